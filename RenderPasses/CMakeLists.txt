@@ -1,0 +1,29 @@
+# VTK module ParallelSurfaceLIC::RenderPasses: the surface-LIC render pass. The GLSL sources in
+# Shaders/ are embedded as C strings at build time (vtk_encode_string), one header per shader.
+set(psl_shaders
+  psl_projection_vs
+  psl_projection_fs
+  psl_quad_vs
+  psl_lic_fs
+  psl_highpass_fs
+  psl_shade_fs)
+set(psl_shader_sources)
+set(psl_shader_headers)
+foreach (shader IN LISTS psl_shaders)
+  vtk_encode_string(
+    INPUT         "${PROJECT_SOURCE_DIR}/Shaders/${shader}.glsl"
+    NAME          "${shader}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND psl_shader_sources "${source}")
+  list(APPEND psl_shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
+  CLASSES
+    vtkParallelSurfaceLICPass
+  SOURCES
+    ${psl_shader_sources}
+  PRIVATE_HEADERS
+    ${psl_shader_headers})
+vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)

@@ -1,0 +1,10 @@
+# psl_core: the plain C++17 core of the project (no GL, VTK or MPI). Unit-tested with Catch2.
+add_library(psl_core STATIC
+  psl_noise.cxx
+  psl_lic_reference.cxx
+  psl_image_metrics.cxx)
+target_include_directories(psl_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(psl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(psl_core PRIVATE -Wall -Wextra)
+endif ()

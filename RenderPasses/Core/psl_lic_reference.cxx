@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "psl_lic_reference.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace psl {
+namespace {
+struct V2
+{
+  double x, y;
+};
+
+inline V2 operator+(V2 a, V2 b)
+{
+  return { a.x + b.x, a.y + b.y };
+}
+inline V2 operator*(double s, V2 a)
+{
+  return { s * a.x, s * a.y };
+}
+
+class Field
+{
+public:
+  explicit Field(const VectorImage& img)
+    : Img(img)
+  {}
+
+  V2 Texel(int i, int j) const
+  {
+    i = std::min(std::max(i, 0), this->Img.Width - 1);
+    j = std::min(std::max(j, 0), this->Img.Height - 1);
+    const std::size_t k = 2 * (static_cast<std::size_t>(j) * this->Img.Width + i);
+    double x = this->Img.Vectors[k];
+    double y = this->Img.Vectors[k + 1];
+    return { std::isfinite(x) ? x : 0.0, std::isfinite(y) ? y : 0.0 };
+  }
+
+  V2 Sample(V2 p) const
+  {
+    const double u = p.x - 0.5;
+    const double v = p.y - 0.5;
+    const double fu = std::floor(u);
+    const double fv = std::floor(v);
+    const int i = static_cast<int>(fu);
+    const int j = static_cast<int>(fv);
+    const double a = u - fu;
+    const double b = v - fv;
+    const V2 v00 = this->Texel(i, j);
+    const V2 v10 = this->Texel(i + 1, j);
+    const V2 v01 = this->Texel(i, j + 1);
+    const V2 v11 = this->Texel(i + 1, j + 1);
+    const V2 r0 = (1 - a) * v00 + a * v10;
+    const V2 r1 = (1 - a) * v01 + a * v11;
+    return (1 - b) * r0 + b * r1;
+  }
+
+  bool Inside(V2 p) const
+  {
+    return p.x >= 0 && p.y >= 0 && p.x < this->Img.Width && p.y < this->Img.Height;
+  }
+
+private:
+  const VectorImage& Img;
+};
+
+inline double Weight(const LICParams& p, int s)
+{
+  if (p.Weights == Kernel::Hann)
+  {
+    return 0.5 * (1.0 + std::cos(3.14159265358979323846 * s / (p.Steps + 1)));
+  }
+  return 1.0;
+}
+
+// One integration step from p with signed step h. Returns false if the streamline stops here.
+inline bool Step(const Field& f, Integrator m, double h, V2& p)
+{
+  const V2 k1 = f.Sample(p);
+  if (k1.x * k1.x + k1.y * k1.y < StopEpsilon2)
+  {
+    return false;
+  }
+  switch (m)
+  {
+    case Integrator::Euler:
+      p = p + h * k1;
+      break;
+    case Integrator::RK2: {
+      const V2 k2 = f.Sample(p + (0.5 * h) * k1);
+      p = p + h * k2;
+      break;
+    }
+    case Integrator::RK4:
+    default: {
+      const V2 k2 = f.Sample(p + (0.5 * h) * k1);
+      const V2 k3 = f.Sample(p + (0.5 * h) * k2);
+      const V2 k4 = f.Sample(p + h * k3);
+      p = p + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      break;
+    }
+  }
+  return f.Inside(p);
+}
+}
+
+bool Advance(const VectorImage& field, Integrator method, double h, double p[2])
+{
+  const Field f(field);
+  V2 q = { p[0], p[1] };
+  const bool ok = Step(f, method, h, q);
+  p[0] = q.x;
+  p[1] = q.y;
+  return ok;
+}
+
+LICParams SanitizeParams(LICParams p, double fallbackStep)
+{
+  p.Steps = std::min(std::max(p.Steps, 0), MaxSteps);
+  if (!std::isfinite(p.StepSize) || p.StepSize <= 0)
+  {
+    p.StepSize = fallbackStep;
+  }
+  return p;
+}
+
+void ReferenceLIC(
+  const VectorImage& field, const float* noise, const LICParams& params, std::vector<float>& out)
+{
+  const int w = field.Width;
+  const int h = field.Height;
+  out.assign(static_cast<std::size_t>(w) * h, -1.0f);
+  const Field f(field);
+  auto texel = [&](int i, int j) {
+    i = std::min(std::max(i, 0), w - 1);
+    j = std::min(std::max(j, 0), h - 1);
+    return std::max(0.0, static_cast<double>(noise[static_cast<std::size_t>(j) * w + i]));
+  };
+  auto noiseAt = [&](V2 p) {
+    const double u = p.x - 0.5, v = p.y - 0.5;
+    const double fu = std::floor(u), fv = std::floor(v);
+    const int i = static_cast<int>(fu), j = static_cast<int>(fv);
+    const double a = u - fu, b = v - fv;
+    const double r0 = (1 - a) * texel(i, j) + a * texel(i + 1, j);
+    const double r1 = (1 - a) * texel(i, j + 1) + a * texel(i + 1, j + 1);
+    return (1 - b) * r0 + b * r1;
+  };
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t k = static_cast<std::size_t>(j) * w + i;
+      if (!field.Covered[k])
+      {
+        continue;
+      }
+      const V2 p0 = { i + 0.5, j + 0.5 };
+      double wsum = Weight(params, 0);
+      double acc = wsum * noiseAt(p0);
+      for (int dir = -1; dir <= 1; dir += 2)
+      {
+        V2 p = p0;
+        const double hstep = dir * params.StepSize;
+        for (int s = 1; s <= params.Steps; ++s)
+        {
+          if (!Step(f, params.Method, hstep, p))
+          {
+            break;
+          }
+          const double wt = Weight(params, s);
+          acc += wt * noiseAt(p);
+          wsum += wt;
+        }
+      }
+      out[k] = static_cast<float>(acc / wsum);
+    }
+  }
+}
+
+bool CoveredRange(const std::vector<float>& img, double range[2])
+{
+  double lo = 1e300, hi = -1e300;
+  for (float v : img)
+  {
+    if (v >= 0)
+    {
+      lo = std::min(lo, static_cast<double>(v));
+      hi = std::max(hi, static_cast<double>(v));
+    }
+  }
+  range[0] = lo;
+  range[1] = hi;
+  return hi >= lo;
+}
+
+void Stretch(std::vector<float>& img, const double range[2])
+{
+  const double d = range[1] - range[0];
+  if (!(d >= 1e-6))
+  {
+    return;
+  }
+  for (float& v : img)
+  {
+    if (v >= 0)
+    {
+      v = static_cast<float>(std::min(1.0, std::max(0.0, (v - range[0]) / d)));
+    }
+  }
+}
+
+void HighPass(const std::vector<float>& img, int w, int h, std::vector<float>& out)
+{
+  out.assign(img.size(), -1.0f);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      const float v = img[static_cast<std::size_t>(j) * w + i];
+      if (v < 0)
+      {
+        continue;
+      }
+      double sum = 0;
+      int n = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+      {
+        for (int di = -1; di <= 1; ++di)
+        {
+          const int ii = i + di, jj = j + dj;
+          if (ii < 0 || jj < 0 || ii >= w || jj >= h)
+          {
+            continue;
+          }
+          const float u = img[static_cast<std::size_t>(jj) * w + ii];
+          if (u >= 0)
+          {
+            sum += u;
+            ++n;
+          }
+        }
+      }
+      const double m = sum / n;
+      out[static_cast<std::size_t>(j) * w + i] =
+        static_cast<float>(std::min(1.0, std::max(0.0, v + 2.0 * (v - m))));
+    }
+  }
+}
+
+std::vector<float> NoiseToFloat(const std::vector<std::uint8_t>& bytes)
+{
+  std::vector<float> out(bytes.size());
+  for (std::size_t k = 0; k < bytes.size(); ++k)
+  {
+    out[k] = bytes[k] / 255.0f;
+  }
+  return out;
+}
+}

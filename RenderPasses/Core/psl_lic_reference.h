@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file psl_lic_reference.h
+ * @brief CPU reference line integral convolution (double precision).
+ *
+ * This is the specification of the GPU LIC stage (Shaders/psl_lic_fs.glsl): the same image-space
+ * vector field, the same integrators, kernel, noise lookup and termination rules, computed in
+ * double precision. Tests compare the GPU result against it.
+ *
+ * Conventions (shared with the shader):
+ * - The field is a w x h image of 2D vectors in pixels per unit "time", row 0 at the bottom.
+ *   Pixel (i, j) has its centre at (i + 0.5, j + 0.5).
+ * - Vectors are interpolated bilinearly between texel centres, clamped at the image edges
+ *   (GL_LINEAR with GL_CLAMP_TO_EDGE). Non-finite components read as zero.
+ * - A streamline starts at the pixel centre and is integrated `Steps` times in each direction with
+ *   step `StepSize` (pixels). Before each step, if the squared length of the vector at the current
+ *   position is below StopEpsilon2 the streamline stops (critical point, zero field, background).
+ *   After each step, if the position left the image the streamline stops.
+ * - The noise is interpolated bilinearly between texel centres like the vectors (a continuous
+ *   function of the position, so float and double streamlines read nearly the same values);
+ *   negative texels (uncovered pixels of an enhanced-LIC input) read as 0.
+ * - Kernel weight of sample s (s = 0 at the centre, 1..Steps along each direction):
+ *   box: 1; Hann: 0.5 * (1 + cos(pi * s / (Steps + 1))).
+ * - The intensity is sum(weight * noise) / sum(weight) over the samples actually taken, so a
+ *   pixel always gets a defined value in [0, 1].
+ */
+#ifndef psl_lic_reference_h
+#define psl_lic_reference_h
+
+#include <cstdint>
+#include <vector>
+
+namespace psl {
+enum class Integrator : int
+{
+  Euler = 0,
+  RK2 = 1, ///< explicit midpoint
+  RK4 = 2  ///< classical Runge-Kutta
+};
+
+enum class Kernel : int
+{
+  Box = 0,
+  Hann = 1
+};
+
+/// Squared vector length (pixels^2) below which a streamline stops. Shared with the shader.
+constexpr double StopEpsilon2 = 1e-12;
+
+struct LICParams
+{
+  int Steps = 20;        ///< integration steps in each direction
+  double StepSize = 0.5; ///< pixels
+  Integrator Method = Integrator::RK4;
+  Kernel Weights = Kernel::Box;
+};
+
+/// An image-space vector field and its coverage mask (nonzero = covered by LIC geometry).
+struct VectorImage
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<float> Vectors;        ///< 2 floats per pixel, row-major, row 0 at the bottom
+  std::vector<std::uint8_t> Covered; ///< 1 byte per pixel
+};
+
+/// Clamp an integer step count and a step size to what the LIC stage accepts.
+/// Steps are clamped to [0, MaxSteps]; a step size that is not finite or <= 0 becomes `fallback`.
+constexpr int MaxSteps = 1000;
+LICParams SanitizeParams(LICParams p, double fallbackStep = 0.5);
+
+/**
+ * Line integral convolution of `noise` (w*h values in [0,1]) along `field`.
+ * `out` is resized to w*h; covered pixels get the intensity, uncovered pixels get -1.
+ */
+void ReferenceLIC(
+  const VectorImage& field, const float* noise, const LICParams& params, std::vector<float>& out);
+
+/**
+ * One integration step of the LIC stage from p (pixels) with signed step h: returns false if the
+ * streamline stops (zero vector at p, or the new position left the image). Exposed for tests and
+ * the error reports.
+ */
+bool Advance(const VectorImage& field, Integrator method, double h, double p[2]);
+
+/// Min and max of the covered (value >= 0) pixels of an image. Returns false if none is covered.
+bool CoveredRange(const std::vector<float>& img, double range[2]);
+
+/// Contrast stretch of covered pixels to [0,1] with the given range (no-op if the range is < 1e-6).
+void Stretch(std::vector<float>& img, const double range[2]);
+
+/**
+ * High-pass (sharpening) filter used as input of the enhanced second LIC pass:
+ * hp = clamp(v + 2 (v - m), 0, 1), m the mean of the covered pixels of the 3x3 neighbourhood.
+ * Uncovered pixels stay -1.
+ */
+void HighPass(const std::vector<float>& img, int w, int h, std::vector<float>& out);
+
+/// Noise bytes to floats in [0,1] (byte / 255).
+std::vector<float> NoiseToFloat(const std::vector<std::uint8_t>& bytes);
+}
+
+#endif

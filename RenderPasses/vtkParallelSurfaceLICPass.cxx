@@ -1,0 +1,1103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkParallelSurfaceLICPass.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPropCollection.h"
+#include "vtkProperty.h"
+#include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
+#include "vtkScalarsToColors.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtk_glew.h"
+
+#include "psl_lic_reference.h"
+#include "psl_noise.h"
+
+// embedded shaders (Shaders/*.glsl)
+#include "psl_highpass_fs.h"
+#include "psl_lic_fs.h"
+#include "psl_projection_fs.h"
+#include "psl_projection_vs.h"
+#include "psl_quad_vs.h"
+#include "psl_shade_fs.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace {
+std::string WithDefines(const char* src, const std::string& defines)
+{
+  std::string s(src);
+  const std::string tag = "//PSL::Defines";
+  const auto pos = s.find(tag);
+  if (pos != std::string::npos)
+  {
+    s.replace(pos, tag.size(), defines);
+  }
+  return s;
+}
+
+// Column-major float copy of a (row-major, untransposed) vtkMatrix4x4, for glUniformMatrix4fv.
+void ToGL(vtkMatrix4x4* m, float out[16])
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+}
+
+// GPU geometry of one LIC prop.
+struct PropGeometry
+{
+  GLuint Buffers[4] = { 0, 0, 0, 0 }; // points, normals, vectors, colours
+  GLuint Indices = 0;
+  GLsizei IndexCount = 0;
+  vtkMTimeType BuildTime = 0;
+  std::string ArrayKey; // which vectors were uploaded
+
+  void Release()
+  {
+    if (this->Buffers[0])
+    {
+      glDeleteBuffers(4, this->Buffers);
+      glDeleteBuffers(1, &this->Indices);
+    }
+    std::fill(this->Buffers, this->Buffers + 4, 0u);
+    this->Indices = 0;
+    this->IndexCount = 0;
+    this->BuildTime = 0;
+  }
+};
+
+// Fan-triangulate polygons and unroll strips.
+void Triangulate(vtkPolyData* pd, std::vector<unsigned int>& tris)
+{
+  tris.clear();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkCellArray* polys = pd->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      tris.push_back(static_cast<unsigned int>(pts[0]));
+      tris.push_back(static_cast<unsigned int>(pts[k]));
+      tris.push_back(static_cast<unsigned int>(pts[k + 1]));
+    }
+  }
+  vtkCellArray* strips = pd->GetStrips();
+  for (strips->InitTraversal(); strips->GetNextCell(npts, pts);)
+  {
+    for (vtkIdType k = 0; k + 2 < npts; ++k)
+    {
+      const bool even = (k % 2) == 0;
+      tris.push_back(static_cast<unsigned int>(pts[k]));
+      tris.push_back(static_cast<unsigned int>(pts[even ? k + 1 : k + 2]));
+      tris.push_back(static_cast<unsigned int>(pts[even ? k + 2 : k + 1]));
+    }
+  }
+}
+
+// Area-weighted vertex normals (used when the surface has none or they are not finite).
+void ComputeNormals(
+  const std::vector<float>& p, const std::vector<unsigned int>& tris, std::vector<float>& n)
+{
+  n.assign(p.size(), 0.0f);
+  for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
+  {
+    const float* a = &p[3 * tris[t]];
+    const float* b = &p[3 * tris[t + 1]];
+    const float* c = &p[3 * tris[t + 2]];
+    const float e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const float e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const float f[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] };
+    if (!(std::isfinite(f[0]) && std::isfinite(f[1]) && std::isfinite(f[2])))
+    {
+      continue;
+    }
+    for (int v = 0; v < 3; ++v)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        n[3 * tris[t + v] + d] += f[d];
+      }
+    }
+  }
+  for (std::size_t i = 0; i + 2 < n.size(); i += 3)
+  {
+    const float l = std::sqrt(n[i] * n[i] + n[i + 1] * n[i + 1] + n[i + 2] * n[i + 2]);
+    if (l > 0 && std::isfinite(l))
+    {
+      n[i] /= l;
+      n[i + 1] /= l;
+      n[i + 2] /= l;
+    }
+    else
+    {
+      n[i] = 0;
+      n[i + 1] = 0;
+      n[i + 2] = 1;
+    }
+  }
+}
+
+void Upload(GLuint buffer, GLenum target, const void* data, std::size_t bytes)
+{
+  glBindBuffer(target, buffer);
+  glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+}
+}
+
+//------------------------------------------------------------------------------
+class vtkParallelSurfaceLICPass::vtkInternals
+{
+public:
+  vtkNew<vtkPropCollection> LICProps;
+  std::map<vtkProp*, PropGeometry> Geometry;
+
+  vtkOpenGLRenderWindow* Context = nullptr;
+  int Size[2] = { 0, 0 };
+
+  vtkNew<vtkTextureObject> VectorTex;   // RG32F
+  vtkNew<vtkTextureObject> ColorTex;    // RGBA8
+  vtkNew<vtkTextureObject> DepthTex;    // depth 32F
+  vtkNew<vtkTextureObject> LICTex;      // R32F
+  vtkNew<vtkTextureObject> HighPassTex; // R32F
+  vtkNew<vtkTextureObject> NoiseTex;    // R8
+  vtkNew<vtkTextureObject> VolumeTex;   // RGB32F 3D
+  vtkNew<vtkOpenGLFramebufferObject> ProjectionFBO;
+  vtkNew<vtkOpenGLFramebufferObject> LICFBO;
+  vtkNew<vtkOpenGLFramebufferObject> HighPassFBO;
+  bool TexturesAllocated = false;
+  int NoiseSize[2] = { 0, 0 };
+  unsigned int NoiseSeed = 0;
+  vtkMTimeType VolumeUploadTime = 0;
+  vtkImageData* UploadedVolume = nullptr;
+  bool VolumeValid = false;
+  double VolumeOrigin[3] = { 0, 0, 0 };
+  double VolumeInvSpacing[3] = { 1, 1, 1 };
+  double VolumeDims[3] = { 1, 1, 1 };
+
+  GLuint VAO = 0;
+  std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Quads;
+
+  vtkNew<vtkFloatArray> CapturedVectors;
+  vtkNew<vtkFloatArray> CapturedDepth;
+  vtkNew<vtkFloatArray> CapturedLIC;
+  int CapturedSize[2] = { 0, 0 };
+  double ContrastRange[2] = { 0, 1 };
+
+  std::string Plan;
+  std::map<std::string, double> Times;
+  std::string LastWarning;
+
+  vtkOpenGLQuadHelper* Quad(const std::string& key, const std::string& fs)
+  {
+    auto& q = this->Quads[key];
+    if (!q)
+    {
+      q.reset(new vtkOpenGLQuadHelper(this->Context, psl_quad_vs, fs.c_str(), ""));
+    }
+    else
+    {
+      this->Context->GetShaderCache()->ReadyShaderProgram(q->Program);
+    }
+    return q->Program ? q.get() : nullptr;
+  }
+
+  void Release(vtkWindow* w)
+  {
+    for (auto& g : this->Geometry)
+    {
+      g.second.Release();
+    }
+    this->Geometry.clear();
+    for (auto& q : this->Quads)
+    {
+      q.second->ReleaseGraphicsResources(w);
+    }
+    this->Quads.clear();
+    this->VectorTex->ReleaseGraphicsResources(w);
+    this->ColorTex->ReleaseGraphicsResources(w);
+    this->DepthTex->ReleaseGraphicsResources(w);
+    this->LICTex->ReleaseGraphicsResources(w);
+    this->HighPassTex->ReleaseGraphicsResources(w);
+    this->NoiseTex->ReleaseGraphicsResources(w);
+    this->VolumeTex->ReleaseGraphicsResources(w);
+    this->ProjectionFBO->ReleaseGraphicsResources(w);
+    this->LICFBO->ReleaseGraphicsResources(w);
+    this->HighPassFBO->ReleaseGraphicsResources(w);
+    if (this->VAO)
+    {
+      glDeleteVertexArrays(1, &this->VAO);
+      this->VAO = 0;
+    }
+    this->TexturesAllocated = false;
+    this->NoiseSize[0] = this->NoiseSize[1] = 0;
+    this->VolumeUploadTime = 0;
+    this->UploadedVolume = nullptr;
+    this->Context = nullptr;
+    this->Size[0] = this->Size[1] = 0;
+  }
+
+  bool AllocateTargets(int w, int h)
+  {
+    if (this->TexturesAllocated && this->Size[0] == w && this->Size[1] == h)
+    {
+      return true;
+    }
+    auto setup = [&](vtkTextureObject* t, bool linear) {
+      t->SetContext(this->Context);
+      t->SetWrapS(vtkTextureObject::ClampToEdge);
+      t->SetWrapT(vtkTextureObject::ClampToEdge);
+      t->SetMinificationFilter(linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest);
+      t->SetMagnificationFilter(linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest);
+    };
+    setup(this->VectorTex, true);
+    setup(this->ColorTex, false);
+    setup(this->DepthTex, false);
+    setup(this->LICTex, false);
+    setup(this->HighPassTex, false);
+    bool ok = this->VectorTex->Allocate2D(w, h, 2, VTK_FLOAT);
+    ok = ok && this->ColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+    ok = ok && this->DepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
+    ok = ok && this->LICTex->Allocate2D(w, h, 1, VTK_FLOAT);
+    ok = ok && this->HighPassTex->Allocate2D(w, h, 1, VTK_FLOAT);
+    if (!ok)
+    {
+      return false;
+    }
+    this->ProjectionFBO->SetContext(this->Context);
+    this->LICFBO->SetContext(this->Context);
+    this->HighPassFBO->SetContext(this->Context);
+    vtkOpenGLState* st = this->Context->GetState();
+    st->PushFramebufferBindings();
+    this->ProjectionFBO->Bind();
+    this->ProjectionFBO->AddColorAttachment(0, this->VectorTex);
+    this->ProjectionFBO->AddColorAttachment(1, this->ColorTex);
+    this->ProjectionFBO->AddDepthAttachment(this->DepthTex);
+    this->ProjectionFBO->ActivateDrawBuffers(2);
+    ok = this->ProjectionFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    this->LICFBO->Bind();
+    this->LICFBO->AddColorAttachment(0, this->LICTex);
+    this->LICFBO->AddDepthAttachment(this->DepthTex);
+    this->LICFBO->ActivateDrawBuffers(1);
+    ok = ok && this->LICFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    this->HighPassFBO->Bind();
+    this->HighPassFBO->AddColorAttachment(0, this->HighPassTex);
+    this->HighPassFBO->AddDepthAttachment(this->DepthTex);
+    this->HighPassFBO->ActivateDrawBuffers(1);
+    ok = ok && this->HighPassFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    st->PopFramebufferBindings();
+    this->TexturesAllocated = ok;
+    this->Size[0] = w;
+    this->Size[1] = h;
+    return ok;
+  }
+
+  void UpdateNoise(int x0, int y0, int w, int h, unsigned int seed)
+  {
+    if (this->NoiseSize[0] == w && this->NoiseSize[1] == h && this->NoiseSeed == seed)
+    {
+      return;
+    }
+    std::vector<std::uint8_t> bytes;
+    psl::FillNoise(bytes, x0, y0, w, h, seed);
+    this->NoiseTex->SetContext(this->Context);
+    this->NoiseTex->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->NoiseTex->SetMagnificationFilter(vtkTextureObject::Nearest);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_UNSIGNED_CHAR, bytes.data());
+    this->NoiseSize[0] = w;
+    this->NoiseSize[1] = h;
+    this->NoiseSeed = seed;
+  }
+
+  void ReadBack(vtkOpenGLFramebufferObject* fbo, int attachment, GLenum format, int comps, int w,
+    int h, vtkFloatArray* out)
+  {
+    out->SetNumberOfComponents(comps);
+    out->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+    vtkOpenGLState* st = this->Context->GetState();
+    st->PushReadFramebufferBinding();
+    fbo->Bind(GL_READ_FRAMEBUFFER);
+    if (format != GL_DEPTH_COMPONENT)
+    {
+      fbo->ActivateReadBuffer(attachment);
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, format, GL_FLOAT, out->GetPointer(0));
+    st->PopReadFramebufferBinding();
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkStandardNewMacro(vtkParallelSurfaceLICPass);
+
+//------------------------------------------------------------------------------
+vtkParallelSurfaceLICPass::vtkParallelSurfaceLICPass()
+  : Internals(new vtkInternals)
+{}
+
+//------------------------------------------------------------------------------
+vtkParallelSurfaceLICPass::~vtkParallelSurfaceLICPass()
+{
+  if (this->Internals->Context)
+  {
+    this->ReleaseGraphicsResources(this->Internals->Context);
+  }
+  this->SetDelegatePass(nullptr);
+  this->SetVectorVolume(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::SetDelegatePass(vtkRenderPass* pass)
+{
+  vtkSetObjectBodyMacro(DelegatePass, vtkRenderPass, pass);
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::SetVectorVolume(vtkImageData* volume)
+{
+  vtkSetObjectBodyMacro(VectorVolume, vtkImageData, volume);
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::AddLICProp(vtkProp* prop)
+{
+  if (prop && !this->Internals->LICProps->IsItemPresent(prop))
+  {
+    this->Internals->LICProps->AddItem(prop);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::RemoveLICProp(vtkProp* prop)
+{
+  if (prop && this->Internals->LICProps->IsItemPresent(prop))
+  {
+    auto it = this->Internals->Geometry.find(prop);
+    if (it != this->Internals->Geometry.end())
+    {
+      it->second.Release();
+      this->Internals->Geometry.erase(it);
+    }
+    this->Internals->LICProps->RemoveItem(prop);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::RemoveAllLICProps()
+{
+  for (auto& g : this->Internals->Geometry)
+  {
+    g.second.Release();
+  }
+  this->Internals->Geometry.clear();
+  this->Internals->LICProps->RemoveAllItems();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkPropCollection* vtkParallelSurfaceLICPass::GetLICProps()
+{
+  return this->Internals->LICProps;
+}
+
+//------------------------------------------------------------------------------
+vtkFloatArray* vtkParallelSurfaceLICPass::GetCapturedVectors()
+{
+  return this->Internals->CapturedVectors;
+}
+vtkFloatArray* vtkParallelSurfaceLICPass::GetCapturedDepth()
+{
+  return this->Internals->CapturedDepth;
+}
+vtkFloatArray* vtkParallelSurfaceLICPass::GetCapturedLIC()
+{
+  return this->Internals->CapturedLIC;
+}
+void vtkParallelSurfaceLICPass::GetCapturedSize(int size[2])
+{
+  size[0] = this->Internals->CapturedSize[0];
+  size[1] = this->Internals->CapturedSize[1];
+}
+void vtkParallelSurfaceLICPass::GetLastContrastRange(double range[2])
+{
+  range[0] = this->Internals->ContrastRange[0];
+  range[1] = this->Internals->ContrastRange[1];
+}
+const char* vtkParallelSurfaceLICPass::GetLastStagePlan()
+{
+  return this->Internals->Plan.c_str();
+}
+double vtkParallelSurfaceLICPass::GetLastStageTime(const char* stage)
+{
+  auto it = this->Internals->Times.find(stage ? stage : "");
+  return it == this->Internals->Times.end() ? 0.0 : it->second;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ReduceRange(double*, bool&) {}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Internals->Release(w);
+  if (this->DelegatePass)
+  {
+    this->DelegatePass->ReleaseGraphicsResources(w);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
+{
+  vtkInternals& I = *this->Internals;
+  this->NumberOfRenderedProps = 0;
+  I.Times.clear();
+  std::ostringstream plan;
+  vtkRenderer* ren = s->GetRenderer();
+  auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!renWin)
+  {
+    vtkErrorMacro("vtkParallelSurfaceLICPass needs an OpenGL render window.");
+    return;
+  }
+  if (I.Context && I.Context != renWin)
+  {
+    this->ReleaseGraphicsResources(I.Context);
+  }
+  I.Context = renWin;
+
+  if (!this->DelegatePass)
+  {
+    vtkNew<vtkRenderStepsPass> steps;
+    this->SetDelegatePass(steps);
+  }
+
+  // Split the props: LIC props with usable vectors are ours, the rest go to the delegate.
+  std::vector<vtkProp*> others;
+  std::vector<vtkActor*> licActors;
+  const bool volumeMode = this->VectorVolume != nullptr;
+  for (int k = 0; k < s->GetPropArrayCount(); ++k)
+  {
+    vtkProp* prop = s->GetPropArray()[k];
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    if (!actor || !I.LICProps->IsItemPresent(prop))
+    {
+      others.push_back(prop);
+      continue;
+    }
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+    std::string why;
+    if (!mapper)
+    {
+      why = "its mapper is not a vtkPolyDataMapper";
+    }
+    else
+    {
+      mapper->Update();
+      auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+      if (!pd)
+      {
+        why = "its mapper has no vtkPolyData input";
+      }
+      else if (!volumeMode)
+      {
+        vtkDataArray* vec = this->VectorArrayName.empty()
+                              ? pd->GetPointData()->GetVectors()
+                              : pd->GetPointData()->GetArray(this->VectorArrayName.c_str());
+        if (!vec)
+        {
+          why = this->VectorArrayName.empty()
+                  ? std::string("it has no active point vectors")
+                  : "it has no point array '" + this->VectorArrayName + "'";
+        }
+        else if (vec->GetNumberOfComponents() != 3)
+        {
+          why = "its vector array '" + std::string(vec->GetName() ? vec->GetName() : "") +
+                "' has " + std::to_string(vec->GetNumberOfComponents()) + " components, not 3";
+        }
+      }
+    }
+    if (!why.empty())
+    {
+      const std::string msg = "Surface LIC skipped for a prop (drawn without LIC): " + why + ".";
+      if (msg != I.LastWarning)
+      {
+        vtkWarningMacro(<< msg);
+        I.LastWarning = msg;
+      }
+      plan << "prop skipped: " << why << "\n";
+      others.push_back(prop);
+      continue;
+    }
+    licActors.push_back(actor);
+  }
+
+  vtkTimerLog* timer = nullptr;
+  vtkNew<vtkTimerLog> timerObj;
+  timer = timerObj;
+  auto tic = [&]() {
+    if (this->MeasureStageTimes)
+    {
+      glFinish();
+      timer->StartTimer();
+    }
+  };
+  auto toc = [&](const char* stage) {
+    if (this->MeasureStageTimes)
+    {
+      glFinish();
+      timer->StopTimer();
+      I.Times[stage] = timer->GetElapsedTime();
+    }
+  };
+
+  tic();
+  vtkRenderState s2(ren);
+  s2.SetPropArrayAndCount(
+    others.empty() ? nullptr : others.data(), static_cast<int>(others.size()));
+  s2.SetFrameBuffer(s->GetFrameBuffer());
+  s2.SetRequiredKeys(s->GetRequiredKeys());
+  this->DelegatePass->Render(&s2);
+  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+  toc("delegate");
+
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (licActors.empty() || w < 1 || h < 1)
+  {
+    plan << "projection: skipped (" << (licActors.empty() ? "no LIC prop" : "empty viewport")
+         << ")\nlic: skipped\nshade: skipped\n";
+    I.Plan = plan.str();
+    return;
+  }
+
+  vtkOpenGLState* st = renWin->GetState();
+  if (!I.AllocateTargets(w, h))
+  {
+    vtkErrorMacro("Could not allocate the LIC render targets (" << w << "x" << h << ").");
+    I.Plan = plan.str() + "projection: failed (render targets)\n";
+    return;
+  }
+  I.UpdateNoise(0, 0, w, h, this->NoiseSeed);
+
+  psl::LICParams params;
+  params.Steps = this->NumberOfSteps;
+  params.StepSize = this->StepSize;
+  const psl::LICParams safe = psl::SanitizeParams(params, 0.25);
+  if (safe.StepSize != params.StepSize)
+  {
+    vtkWarningMacro("StepSize " << this->StepSize << " is not a positive finite number; using "
+                                << safe.StepSize << ".");
+  }
+
+  // Volume upload.
+  if (volumeMode)
+  {
+    vtkImageData* vol = this->VectorVolume;
+    if (I.UploadedVolume != vol || I.VolumeUploadTime < vol->GetMTime())
+    {
+      I.VolumeValid = false;
+      vtkDataArray* arr = this->VolumeArrayName.empty()
+                            ? vol->GetPointData()->GetVectors()
+                            : vol->GetPointData()->GetArray(this->VolumeArrayName.c_str());
+      int dims[3];
+      vol->GetDimensions(dims);
+      if (!arr || arr->GetNumberOfComponents() != 3 ||
+          arr->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+      {
+        vtkErrorMacro("The vector volume has no usable 3-component point array"
+                      << (this->VolumeArrayName.empty() ? "" : " '" + this->VolumeArrayName + "'")
+                      << "; LIC surfaces are drawn with zero vectors.");
+      }
+      else
+      {
+        std::vector<float> data(static_cast<std::size_t>(arr->GetNumberOfTuples()) * 3);
+        for (vtkIdType i = 0; i < arr->GetNumberOfTuples(); ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            data[3 * i + c] = static_cast<float>(arr->GetComponent(i, c));
+          }
+        }
+        I.VolumeTex->SetContext(renWin);
+        I.VolumeTex->SetWrapS(vtkTextureObject::ClampToEdge);
+        I.VolumeTex->SetWrapT(vtkTextureObject::ClampToEdge);
+        I.VolumeTex->SetWrapR(vtkTextureObject::ClampToEdge);
+        I.VolumeTex->SetMinificationFilter(vtkTextureObject::Linear);
+        I.VolumeTex->SetMagnificationFilter(vtkTextureObject::Linear);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        I.VolumeValid =
+          I.VolumeTex->Create3DFromRaw(dims[0], dims[1], dims[2], 3, VTK_FLOAT, data.data());
+        double* o = vol->GetOrigin();
+        double* sp = vol->GetSpacing();
+        int ext[6];
+        vol->GetExtent(ext);
+        for (int c = 0; c < 3; ++c)
+        {
+          I.VolumeOrigin[c] = o[c] + ext[2 * c] * sp[c];
+          I.VolumeInvSpacing[c] = sp[c] != 0 ? 1.0 / sp[c] : 0.0;
+          I.VolumeDims[c] = dims[c];
+        }
+      }
+      I.UploadedVolume = vol;
+      I.VolumeUploadTime = vol->GetMTime();
+    }
+  }
+
+  // Matrices.
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4* wcvc = cam->GetModelViewTransformMatrix();
+  // (the vtkRenderer* overload returns a transposed matrix; this one is the plain projection)
+  vtkMatrix4x4* vcdc = cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  float wcvcF[16], vcdcF[16];
+  ToGL(wcvc, wcvcF);
+  ToGL(vcdc, vcdcF);
+
+  vtkOpenGLState::ScopedglViewport savedViewport(st);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(st);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(st);
+  vtkOpenGLState::ScopedglClearColor savedClearColor(st);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(st, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedCull(st, GL_CULL_FACE);
+
+  // ---- projection stage ----
+  tic();
+  st->PushFramebufferBindings();
+  I.ProjectionFBO->Bind();
+  I.ProjectionFBO->ActivateDrawBuffers(2);
+  st->vtkglViewport(0, 0, w, h);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_BLEND);
+  st->vtkglDisable(GL_CULL_FACE);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDepthFunc(GL_LESS);
+  st->vtkglDepthMask(GL_TRUE);
+  st->vtkglClearColor(0, 0, 0, 0);
+  st->vtkglClearDepth(1.0);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  std::string projDefines = std::string("#define PSL_VECTOR_VOLUME ") + (volumeMode ? "1" : "0") +
+                            "\n#define PSL_NORMALIZE " + (this->NormalizeVectors ? "1" : "0") +
+                            "\n";
+  vtkShaderProgram* proj = renWin->GetShaderCache()->ReadyShaderProgram(
+    psl_projection_vs, WithDefines(psl_projection_fs, projDefines).c_str(), "");
+  if (!proj)
+  {
+    st->PopFramebufferBindings();
+    vtkErrorMacro("The projection shader did not compile.");
+    I.Plan = plan.str() + "projection: failed (shader)\n";
+    return;
+  }
+  if (!I.VAO)
+  {
+    glGenVertexArrays(1, &I.VAO);
+  }
+  glBindVertexArray(I.VAO);
+  const float vpSize[2] = { static_cast<float>(w), static_cast<float>(h) };
+  const float one2[2] = { 1.0f, 1.0f };
+  proj->SetUniformMatrix4x4("WCVC", wcvcF);
+  proj->SetUniformMatrix4x4("VCDC", vcdcF);
+  proj->SetUniform2f("viewportSize", vpSize);
+  proj->SetUniform2f("projScale", one2);
+  proj->SetUniformf("maxMagnitude", static_cast<float>(this->MaxVectorMagnitude));
+  if (volumeMode && I.VolumeValid)
+  {
+    I.VolumeTex->Activate();
+    proj->SetUniformi("volumeTex", I.VolumeTex->GetTextureUnit());
+    proj->SetUniform3f("volumeOrigin", I.VolumeOrigin);
+    proj->SetUniform3f("volumeInvSpacing", I.VolumeInvSpacing);
+    proj->SetUniform3f("volumeDims", I.VolumeDims);
+  }
+  else if (volumeMode)
+  {
+    const double far[3] = { 1e30, 1e30, 1e30 };
+    const double one3[3] = { 1, 1, 1 };
+    proj->SetUniform3f("volumeOrigin", far);
+    proj->SetUniform3f("volumeInvSpacing", one3);
+    proj->SetUniform3f("volumeDims", one3);
+  }
+
+  const GLint locP = glGetAttribLocation(proj->GetHandle(), "vertexMC");
+  const GLint locN = glGetAttribLocation(proj->GetHandle(), "normalMC");
+  const GLint locV = glGetAttribLocation(proj->GetHandle(), "vectorMC");
+  const GLint locC = glGetAttribLocation(proj->GetHandle(), "colorMC");
+  std::size_t drawnTriangles = 0;
+  for (vtkActor* actor : licActors)
+  {
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+    auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+    PropGeometry& g = I.Geometry[actor];
+    const vtkMTimeType t =
+      std::max<vtkMTimeType>({ pd->GetMTime(), mapper->GetMTime(), actor->GetProperty()->GetMTime(),
+        mapper->GetLookupTable() ? mapper->GetLookupTable()->GetMTime() : vtkMTimeType(0) });
+    const std::string arrayKey = volumeMode ? std::string() : "vectors:" + this->VectorArrayName;
+    if (!g.Buffers[0] || g.BuildTime < t || g.ArrayKey != arrayKey)
+    {
+      g.Release();
+      glGenBuffers(4, g.Buffers);
+      glGenBuffers(1, &g.Indices);
+      const vtkIdType np = pd->GetNumberOfPoints();
+      std::vector<float> pts(3 * np), nrm, vec(3 * np, 0.0f);
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        double p[3];
+        pd->GetPoint(i, p);
+        for (int c = 0; c < 3; ++c)
+        {
+          pts[3 * i + c] = static_cast<float>(p[c]);
+        }
+      }
+      std::vector<unsigned int> tris;
+      Triangulate(pd, tris);
+      vtkDataArray* normals = pd->GetPointData()->GetNormals();
+      bool normalsOk =
+        normals && normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == np;
+      if (normalsOk)
+      {
+        nrm.resize(3 * np);
+        for (vtkIdType i = 0; i < np && normalsOk; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            nrm[3 * i + c] = static_cast<float>(normals->GetComponent(i, c));
+            normalsOk = normalsOk && std::isfinite(nrm[3 * i + c]);
+          }
+        }
+      }
+      if (!normalsOk)
+      {
+        ComputeNormals(pts, tris, nrm);
+      }
+      if (!volumeMode)
+      {
+        vtkDataArray* v = this->VectorArrayName.empty()
+                            ? pd->GetPointData()->GetVectors()
+                            : pd->GetPointData()->GetArray(this->VectorArrayName.c_str());
+        for (vtkIdType i = 0; i < np; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            vec[3 * i + c] = static_cast<float>(v->GetComponent(i, c));
+          }
+        }
+      }
+      std::vector<unsigned char> colors(4 * np);
+      vtkUnsignedCharArray* mapped =
+        mapper->GetScalarVisibility() ? mapper->MapScalars(1.0) : nullptr;
+      if (mapped && mapped->GetNumberOfTuples() == np && mapped->GetNumberOfComponents() == 4)
+      {
+        std::copy(mapped->GetPointer(0), mapped->GetPointer(0) + 4 * np, colors.begin());
+      }
+      else
+      {
+        double rgb[3];
+        actor->GetProperty()->GetColor(rgb);
+        for (vtkIdType i = 0; i < np; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            colors[4 * i + c] = static_cast<unsigned char>(std::lround(255 * rgb[c]));
+          }
+          colors[4 * i + 3] = 255;
+        }
+      }
+      Upload(g.Buffers[0], GL_ARRAY_BUFFER, pts.data(), pts.size() * sizeof(float));
+      Upload(g.Buffers[1], GL_ARRAY_BUFFER, nrm.data(), nrm.size() * sizeof(float));
+      Upload(g.Buffers[2], GL_ARRAY_BUFFER, vec.data(), vec.size() * sizeof(float));
+      Upload(g.Buffers[3], GL_ARRAY_BUFFER, colors.data(), colors.size());
+      Upload(g.Indices, GL_ELEMENT_ARRAY_BUFFER, tris.data(), tris.size() * sizeof(unsigned int));
+      g.IndexCount = static_cast<GLsizei>(tris.size());
+      g.BuildTime = t;
+      g.ArrayKey = arrayKey;
+    }
+    if (g.IndexCount == 0)
+    {
+      continue;
+    }
+    // matrices of this actor
+    vtkMatrix4x4* mcwc = actor->GetMatrix();
+    float mcwcF[16];
+    ToGL(mcwc, mcwcF);
+    vtkNew<vtkMatrix4x4> mcvc;
+    vtkMatrix4x4::Multiply4x4(wcvc, mcwc, mcvc);
+    vtkNew<vtkMatrix3x3> nm;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        nm->SetElement(r, c, mcvc->GetElement(r, c));
+      }
+    }
+    nm->Invert();
+    nm->Transpose();
+    float nmF[9];
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        nmF[c * 3 + r] = static_cast<float>(nm->GetElement(r, c));
+      }
+    }
+    proj->SetUniformMatrix4x4("MCWC", mcwcF);
+    proj->SetUniformMatrix3x3("normalMCVC", nmF);
+    vtkProperty* prop = actor->GetProperty();
+    proj->SetUniformf("ambient", static_cast<float>(prop->GetAmbient()));
+    proj->SetUniformf("diffuse", static_cast<float>(prop->GetDiffuse()));
+    proj->SetUniformf("specular", static_cast<float>(prop->GetSpecular()));
+    proj->SetUniformf("specularPower", static_cast<float>(prop->GetSpecularPower()));
+    proj->SetUniform3f("specularColor", prop->GetSpecularColor());
+
+    auto bindAttr = [&](GLint loc, GLuint buffer, int comps, GLenum type, GLboolean norm) {
+      if (loc < 0)
+      {
+        return;
+      }
+      glBindBuffer(GL_ARRAY_BUFFER, buffer);
+      glEnableVertexAttribArray(loc);
+      glVertexAttribPointer(loc, comps, type, norm, 0, nullptr);
+    };
+    bindAttr(locP, g.Buffers[0], 3, GL_FLOAT, GL_FALSE);
+    bindAttr(locN, g.Buffers[1], 3, GL_FLOAT, GL_FALSE);
+    bindAttr(locV, g.Buffers[2], 3, GL_FLOAT, GL_FALSE);
+    bindAttr(locC, g.Buffers[3], 4, GL_UNSIGNED_BYTE, GL_TRUE);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
+    glDrawElements(GL_TRIANGLES, g.IndexCount, GL_UNSIGNED_INT, nullptr);
+    drawnTriangles += g.IndexCount / 3;
+    ++this->NumberOfRenderedProps;
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  if (volumeMode && I.VolumeValid)
+  {
+    I.VolumeTex->Deactivate();
+  }
+  toc("projection");
+  plan << "projection: ran (" << licActors.size() << " prop(s), " << drawnTriangles
+       << " triangles, " << (volumeMode ? "vector volume" : "point vectors") << ", " << w << "x"
+       << h << ")\n";
+
+  // ---- LIC stage ----
+  tic();
+  const float fieldSize[2] = { static_cast<float>(w), static_cast<float>(h) };
+  const float invFieldSize[2] = { 1.0f / w, 1.0f / h };
+  const float zero2[2] = { 0.0f, 0.0f };
+  st->vtkglDepthMask(GL_FALSE);
+  st->vtkglDepthFunc(GL_GREATER); // a quad at depth 1 shades covered pixels only
+  const std::string licDefines = "#define PSL_INTEGRATOR " + std::to_string(this->Integrator) +
+                                 "\n#define PSL_KERNEL " + std::to_string(this->Kernel) + "\n";
+  auto runLIC = [&](vtkTextureObject* noise) -> bool {
+    I.LICFBO->Bind();
+    I.LICFBO->ActivateDrawBuffers(1);
+    st->vtkglClearColor(-1, -1, -1, -1);
+    st->vtkglClear(GL_COLOR_BUFFER_BIT);
+    vtkOpenGLQuadHelper* q = I.Quad("lic" + licDefines, WithDefines(psl_lic_fs, licDefines));
+    if (!q)
+    {
+      return false;
+    }
+    I.VectorTex->Activate();
+    noise->Activate();
+    q->Program->SetUniformi("vectorTex", I.VectorTex->GetTextureUnit());
+    q->Program->SetUniformi("noiseTex", noise->GetTextureUnit());
+    q->Program->SetUniform2f("fieldSize", fieldSize);
+    q->Program->SetUniform2f("invFieldSize", invFieldSize);
+    q->Program->SetUniform2f("fragOffset", zero2);
+    q->Program->SetUniformi("steps", safe.Steps);
+    q->Program->SetUniformf("stepSize", static_cast<float>(safe.StepSize));
+    q->Program->SetUniformf("quadDepth", 1.0f);
+    q->Render();
+    noise->Deactivate();
+    I.VectorTex->Deactivate();
+    return true;
+  };
+  auto localRange = [&](double range[2]) -> bool {
+    vtkNew<vtkFloatArray> buf;
+    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, h, buf);
+    double lo = 1e300, hi = -1e300;
+    const float* v = buf->GetPointer(0);
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(w) * h; ++i)
+    {
+      if (v[i] >= 0)
+      {
+        lo = std::min(lo, static_cast<double>(v[i]));
+        hi = std::max(hi, static_cast<double>(v[i]));
+      }
+    }
+    range[0] = lo;
+    range[1] = hi;
+    return hi >= lo;
+  };
+  auto stretchOf = [](const double range[2], bool valid, float out[2]) {
+    const double d = range[1] - range[0];
+    if (valid && d >= 1e-6)
+    {
+      out[0] = static_cast<float>(range[0]);
+      out[1] = static_cast<float>(1.0 / d);
+    }
+    else
+    {
+      out[0] = 0.0f;
+      out[1] = 1.0f;
+    }
+  };
+  bool ok = runLIC(I.NoiseTex);
+  plan << "lic: " << (ok ? "ran" : "failed (shader)") << " ("
+       << (this->Integrator == RK4    ? "RK4"
+            : this->Integrator == RK2 ? "RK2"
+                                      : "Euler")
+       << ", " << safe.Steps << " steps of " << safe.StepSize << " px each way, "
+       << (this->Kernel == HANN ? "Hann" : "box") << " kernel)\n";
+  if (ok && this->EnhancedLIC)
+  {
+    double range[2];
+    bool valid = localRange(range);
+    this->ReduceRange(range, valid);
+    float stretch[2];
+    stretchOf(range, valid, stretch);
+    I.HighPassFBO->Bind();
+    I.HighPassFBO->ActivateDrawBuffers(1);
+    st->vtkglClearColor(-1, -1, -1, -1);
+    st->vtkglClear(GL_COLOR_BUFFER_BIT);
+    vtkOpenGLQuadHelper* q = I.Quad("highpass", psl_highpass_fs);
+    if (q)
+    {
+      I.LICTex->Activate();
+      q->Program->SetUniformi("licTex", I.LICTex->GetTextureUnit());
+      q->Program->SetUniform2f("fieldSize", fieldSize);
+      q->Program->SetUniform2f("fragOffset", zero2);
+      q->Program->SetUniform2f("stretch", stretch);
+      q->Program->SetUniformf("quadDepth", 1.0f);
+      q->Render();
+      I.LICTex->Deactivate();
+      ok = runLIC(I.HighPassTex);
+    }
+    plan << "enhanced lic: " << (q && ok ? "ran" : "failed") << " (high-pass + second LIC)\n";
+  }
+  else
+  {
+    plan << "enhanced lic: skipped (EnhancedLIC off)\n";
+  }
+  double range[2] = { 0, 1 };
+  bool rangeValid = false;
+  if (ok && this->EnhanceContrast)
+  {
+    rangeValid = localRange(range);
+    this->ReduceRange(range, rangeValid);
+    plan << "contrast: ran (range " << range[0] << " .. " << range[1] << ")\n";
+  }
+  else
+  {
+    plan << "contrast: skipped (EnhanceContrast off)\n";
+  }
+  float stretch[2];
+  stretchOf(range, rangeValid, stretch);
+  I.ContrastRange[0] = stretch[0];
+  I.ContrastRange[1] = stretch[0] + 1.0 / stretch[1];
+  if (this->CaptureIntermediates)
+  {
+    I.ReadBack(I.ProjectionFBO, 0, GL_RG, 2, w, h, I.CapturedVectors);
+    I.ReadBack(I.ProjectionFBO, 0, GL_DEPTH_COMPONENT, 1, w, h, I.CapturedDepth);
+    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, h, I.CapturedLIC);
+    I.CapturedSize[0] = w;
+    I.CapturedSize[1] = h;
+  }
+  st->PopFramebufferBindings();
+  toc("lic");
+
+  // ---- shading stage ----
+  tic();
+  st->vtkglViewport(x0, y0, w, h);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDepthFunc(GL_LEQUAL);
+  st->vtkglDepthMask(GL_TRUE);
+  const std::string shadeDefines =
+    "#define PSL_COLOR_MODE " + std::to_string(this->ColorMode) + "\n";
+  vtkOpenGLQuadHelper* q =
+    ok ? I.Quad("shade" + shadeDefines, WithDefines(psl_shade_fs, shadeDefines)) : nullptr;
+  if (q)
+  {
+    I.LICTex->Activate();
+    I.ColorTex->Activate();
+    I.DepthTex->Activate();
+    const float offset[2] = { static_cast<float>(-x0), static_cast<float>(-y0) };
+    q->Program->SetUniformi("licTex", I.LICTex->GetTextureUnit());
+    q->Program->SetUniformi("colorTex", I.ColorTex->GetTextureUnit());
+    q->Program->SetUniformi("depthTex", I.DepthTex->GetTextureUnit());
+    q->Program->SetUniform2f("fragOffset", offset);
+    q->Program->SetUniform2f("stretch", stretch);
+    q->Program->SetUniformf("licIntensity", static_cast<float>(this->LICIntensity));
+    q->Program->SetUniformf("quadDepth", 0.0f);
+    q->Render();
+    I.DepthTex->Deactivate();
+    I.ColorTex->Deactivate();
+    I.LICTex->Deactivate();
+    plan << "shade: ran\n";
+  }
+  else
+  {
+    plan << "shade: failed (LIC or shading shader)\n";
+  }
+  toc("shade");
+  I.Plan = plan.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DelegatePass: " << this->DelegatePass << "\n";
+  os << indent << "LICProps: " << this->Internals->LICProps->GetNumberOfItems() << "\n";
+  os << indent << "VectorArrayName: " << this->VectorArrayName << "\n";
+  os << indent << "VectorVolume: " << this->VectorVolume << "\n";
+  os << indent << "VolumeArrayName: " << this->VolumeArrayName << "\n";
+  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
+  os << indent << "StepSize: " << this->StepSize << "\n";
+  os << indent << "Integrator: " << this->Integrator << "\n";
+  os << indent << "Kernel: " << this->Kernel << "\n";
+  os << indent << "NormalizeVectors: " << this->NormalizeVectors << "\n";
+  os << indent << "MaxVectorMagnitude: " << this->MaxVectorMagnitude << "\n";
+  os << indent << "EnhancedLIC: " << this->EnhancedLIC << "\n";
+  os << indent << "EnhanceContrast: " << this->EnhanceContrast << "\n";
+  os << indent << "ColorMode: " << this->ColorMode << "\n";
+  os << indent << "LICIntensity: " << this->LICIntensity << "\n";
+  os << indent << "NoiseSeed: " << this->NoiseSeed << "\n";
+  os << indent << "CaptureIntermediates: " << this->CaptureIntermediates << "\n";
+  os << indent << "MeasureStageTimes: " << this->MeasureStageTimes << "\n";
+  os << indent << "LastStagePlan:\n" << this->Internals->Plan;
+}

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkParallelSurfaceLICPass
+ * @brief   Render pass that draws chosen props with surface line integral convolution.
+ *
+ * vtkParallelSurfaceLICPass renders the props given to AddLICProp() with surface LIC and hands
+ * every other prop to its delegate pass (a vtkRenderStepsPass by default), so it can replace a
+ * renderer's default passes: `renderer->SetPass(licPass)`.
+ *
+ * A LIC frame has three stages, each a GPU pass into float render targets the size of the viewport:
+ *
+ * 1. **Projection.** The LIC surfaces are rasterised once. Per fragment the 3D vector is taken from
+ *    a point-data vector array of the surface (VectorArrayName) or sampled from a 3D vector volume
+ *    (SetVectorVolume(): a vtkImageData with a 3-component point array, uploaded as a 3D texture
+ * and sampled at the fragment's world position, the hybrid physical/device-space method). The
+ * vector is projected onto the tangent plane and into image space (pixels per unit time),
+ * optionally normalised to unit length, and stored with the depth and the lit surface colour
+ * (scalar colours through the mapper's lookup table, headlight shading with the actor's property).
+ * 2. **LIC.** A single full-screen pass integrates a streamline through every covered pixel,
+ *    NumberOfSteps steps of StepSize pixels in each direction (Euler, RK2 or RK4), and convolves a
+ *    deterministic, screen-anchored white noise (psl::NoiseByte of the global pixel, so every rank
+ *    sees the same value for a pixel) with a box or Hann kernel. Uncovered pixels are rejected by
+ * an early depth test and cost almost nothing. Optionally a second "enhanced" pass convolves the
+ *    high-pass filtered result of the first, and the result is contrast-stretched with the min/max
+ *    over covered pixels (ReduceRange() is the hook through which a parallel subclass makes that
+ *    reduction global).
+ * 3. **Shading.** The LIC intensity is blended with (or multiplied into) the lit surface colour and
+ *    written to the renderer's framebuffer together with the projection depth, so the LIC surface
+ *    composites with the other geometry through the ordinary depth test.
+ *
+ * The CPU function psl::ReferenceLIC (RenderPasses/Core/psl_lic_reference.h) is the specification
+ * of the LIC stage; tests compare the two using the intermediates kept with
+ * CaptureIntermediatesOn().
+ *
+ * Vectors that are NaN, Inf or zero never produce NaN pixels: the projection stage writes zero, and
+ * a streamline stops where the field is zero, so the pixel gets the noise average collected so far.
+ * A LIC prop whose vector array is missing or not a 3-component point array is reported once and
+ * rendered normally by the delegate.
+ *
+ * Limitations: LIC props must use a vtkPolyDataMapper (vtkPolyData input; polygons and strips are
+ * drawn, lines and vertices are not); the vector volume must be axis aligned; LIC surfaces are
+ * opaque and drawn after the delegate's props (translucent props in front of them are not blended
+ * over them).
+ */
+#ifndef vtkParallelSurfaceLICPass_h
+#define vtkParallelSurfaceLICPass_h
+
+#include "PSLRenderPassesModule.h" // for export macro
+#include "vtkRenderPass.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkFloatArray;
+class vtkImageData;
+class vtkProp;
+class vtkPropCollection;
+
+class PSLRENDERPASSES_EXPORT vtkParallelSurfaceLICPass : public vtkRenderPass
+{
+public:
+  static vtkParallelSurfaceLICPass* New();
+  vtkTypeMacro(vtkParallelSurfaceLICPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum IntegratorType
+  {
+    EULER = 0,
+    RK2 = 1, ///< explicit midpoint
+    RK4 = 2
+  };
+
+  enum KernelType
+  {
+    BOX = 0,
+    HANN = 1
+  };
+
+  enum ColorModeType
+  {
+    BLEND = 0,   ///< mix(surface colour, LIC grey, LICIntensity)
+    MULTIPLY = 1 ///< surface colour * mix(1, 2 LIC, LICIntensity)
+  };
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  ///@{
+  /**
+   * Props drawn with surface LIC. Others go to the delegate pass. Empty by default.
+   */
+  void AddLICProp(vtkProp* prop);
+  void RemoveLICProp(vtkProp* prop);
+  void RemoveAllLICProps();
+  vtkPropCollection* GetLICProps();
+  ///@}
+
+  ///@{
+  /**
+   * Pass that renders everything except the LIC props (and clears the framebuffer).
+   * Default: a vtkRenderStepsPass, created on first use.
+   */
+  void SetDelegatePass(vtkRenderPass* pass);
+  vtkGetObjectMacro(DelegatePass, vtkRenderPass);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the 3-component point-data vector array of the LIC surfaces. Empty (the default) means
+   * the active point vectors. Ignored when a vector volume is set.
+   */
+  vtkSetStdStringFromCharMacro(VectorArrayName);
+  vtkGetCharFromStdStringMacro(VectorArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * A 3D vector volume sampled at each fragment's world position instead of the surface's point
+   * vectors (nullptr, the default, means point vectors). The array is VolumeArrayName (empty: the
+   * active point vectors) and must have 3 components.
+   */
+  void SetVectorVolume(vtkImageData* volume);
+  vtkGetObjectMacro(VectorVolume, vtkImageData);
+  vtkSetStdStringFromCharMacro(VolumeArrayName);
+  vtkGetCharFromStdStringMacro(VolumeArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Integration steps in each direction, clamped to [0, 1000]. Default 40.
+   */
+  vtkSetClampMacro(NumberOfSteps, int, 0, 1000);
+  vtkGetMacro(NumberOfSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Step size in pixels (with normalised vectors: pixels per step). Values that are not finite or
+   * not positive are replaced by the default 0.25 at render time (with a warning).
+   */
+  vtkSetMacro(StepSize, double);
+  vtkGetMacro(StepSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Integrator: EULER, RK2 (midpoint) or RK4. Default RK4.
+   */
+  vtkSetClampMacro(Integrator, int, EULER, RK4);
+  vtkGetMacro(Integrator, int);
+  ///@}
+
+  ///@{
+  /**
+   * Convolution kernel: BOX or HANN. Default BOX.
+   */
+  vtkSetClampMacro(Kernel, int, BOX, HANN);
+  vtkGetMacro(Kernel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Normalise the image-space vectors to unit length (streamlines of equal length everywhere).
+   * Default on. Off: vectors keep their image-space magnitude, clamped to MaxVectorMagnitude.
+   */
+  vtkSetMacro(NormalizeVectors, bool);
+  vtkGetMacro(NormalizeVectors, bool);
+  vtkBooleanMacro(NormalizeVectors, bool);
+  vtkSetMacro(MaxVectorMagnitude, double);
+  vtkGetMacro(MaxVectorMagnitude, double);
+  ///@}
+
+  ///@{
+  /**
+   * Enhanced LIC: a second LIC pass over the high-pass filtered (sharpened), contrast-stretched
+   * result of the first. Default off.
+   */
+  vtkSetMacro(EnhancedLIC, bool);
+  vtkGetMacro(EnhancedLIC, bool);
+  vtkBooleanMacro(EnhancedLIC, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Stretch the LIC intensities of the covered pixels to [0, 1] (min/max reduction, made global by
+   * ReduceRange()). Default on.
+   */
+  vtkSetMacro(EnhanceContrast, bool);
+  vtkGetMacro(EnhanceContrast, bool);
+  vtkBooleanMacro(EnhanceContrast, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Shading: ColorMode BLEND (default) or MULTIPLY and the weight of the LIC in it, in [0, 1]
+   * (default 0.8).
+   */
+  vtkSetClampMacro(ColorMode, int, BLEND, MULTIPLY);
+  vtkGetMacro(ColorMode, int);
+  vtkSetClampMacro(LICIntensity, double, 0.0, 1.0);
+  vtkGetMacro(LICIntensity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the screen-anchored noise. Default 1.
+   */
+  vtkSetMacro(NoiseSeed, unsigned int);
+  vtkGetMacro(NoiseSeed, unsigned int);
+  ///@}
+
+  ///@{
+  /**
+   * Keep the last frame's intermediates in host memory (for tests and diagnostics): the projected
+   * image-space vectors (2 components), the projection depth and the raw LIC intensity before the
+   * contrast stretch (-1 on uncovered pixels). Default off (no read-back).
+   */
+  vtkSetMacro(CaptureIntermediates, bool);
+  vtkGetMacro(CaptureIntermediates, bool);
+  vtkBooleanMacro(CaptureIntermediates, bool);
+  vtkFloatArray* GetCapturedVectors();
+  vtkFloatArray* GetCapturedDepth();
+  vtkFloatArray* GetCapturedLIC();
+  /// Width and height of the captured images.
+  void GetCapturedSize(int size[2]);
+  /// Contrast range applied in the last frame (lo, hi); (0, 1) when none.
+  void GetLastContrastRange(double range[2]);
+  ///@}
+
+  ///@{
+  /**
+   * When on, every stage ends with glFinish() and its wall time is recorded; for benchmarks.
+   * Default off.
+   */
+  vtkSetMacro(MeasureStageTimes, bool);
+  vtkGetMacro(MeasureStageTimes, bool);
+  vtkBooleanMacro(MeasureStageTimes, bool);
+  ///@}
+
+  /**
+   * The last frame: which stages ran or were skipped (and why), their times in seconds when
+   * MeasureStageTimes is on, the number of covered pixels when intermediates were captured.
+   */
+  const char* GetLastStagePlan();
+  double GetLastStageTime(const char* stage);
+
+protected:
+  vtkParallelSurfaceLICPass();
+  ~vtkParallelSurfaceLICPass() override;
+
+  /**
+   * Combine the local min/max of the LIC intensities into the range used for the contrast stretch.
+   * The default keeps the local range; a parallel pass reduces it over all ranks. `valid` is false
+   * when this renderer has no covered pixel.
+   */
+  virtual void ReduceRange(double range[2], bool& valid);
+
+  vtkRenderPass* DelegatePass = nullptr;
+  vtkImageData* VectorVolume = nullptr;
+  std::string VectorArrayName;
+  std::string VolumeArrayName;
+  int NumberOfSteps = 40;
+  double StepSize = 0.25;
+  int Integrator = RK4;
+  int Kernel = BOX;
+  bool NormalizeVectors = true;
+  double MaxVectorMagnitude = 1e4;
+  bool EnhancedLIC = false;
+  bool EnhanceContrast = true;
+  int ColorMode = BLEND;
+  double LICIntensity = 0.8;
+  unsigned int NoiseSeed = 1;
+  bool CaptureIntermediates = false;
+  bool MeasureStageTimes = false;
+
+private:
+  vtkParallelSurfaceLICPass(const vtkParallelSurfaceLICPass&) = delete;
+  void operator=(const vtkParallelSurfaceLICPass&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

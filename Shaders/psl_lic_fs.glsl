@@ -1,0 +1,94 @@
+//VTK::System::Dec
+//VTK::Output::Dec
+// LIC stage: single-pass bidirectional fixed-step streamline integration in image space.
+// The specification is psl::ReferenceLIC (RenderPasses/Core/psl_lic_reference.h): same sampling,
+// integrators, kernel and termination rules.
+//PSL::Defines
+// PSL_INTEGRATOR: 0 Euler, 1 RK2 (midpoint), 2 RK4.  PSL_KERNEL: 0 box, 1 Hann.
+uniform sampler2D vectorTex;  // RG32F, GL_LINEAR, clamp to edge
+uniform sampler2D noiseTex;   // R8 or R32F, read with texelFetch (interpolated here, in float)
+uniform vec2 fieldSize;       // size of the vector/noise images in pixels
+uniform vec2 invFieldSize;
+uniform vec2 fragOffset;      // field coordinates = gl_FragCoord.xy + fragOffset
+uniform int steps;
+uniform float stepSize;
+
+const float stopEpsilon2 = 1e-12;
+
+vec2 V(vec2 p)
+{
+  return texture(vectorTex, p * invFieldSize).rg;
+}
+
+// Bilinear interpolation of the noise between texel centres, clamped at the edges; negative texels
+// (uncovered pixels of an enhanced-LIC input) count as 0. Done with four texelFetch and float
+// weights, so that it matches the double-precision reference to rounding.
+float T(ivec2 q)
+{
+  return max(texelFetch(noiseTex, clamp(q, ivec2(0), ivec2(fieldSize) - 1), 0).r, 0.0);
+}
+
+float N(vec2 p)
+{
+  vec2 u = p - 0.5;
+  vec2 f = floor(u);
+  vec2 a = u - f;
+  ivec2 q = ivec2(f);
+  float r0 = mix(T(q), T(q + ivec2(1, 0)), a.x);
+  float r1 = mix(T(q + ivec2(0, 1)), T(q + ivec2(1, 1)), a.x);
+  return mix(r0, r1, a.y);
+}
+
+float W(int s)
+{
+#if PSL_KERNEL == 1
+  return 0.5 * (1.0 + cos(3.14159265358979 * float(s) / float(steps + 1)));
+#else
+  return 1.0;
+#endif
+}
+
+bool stepOnce(inout vec2 p, float h)
+{
+  vec2 k1 = V(p);
+  if (dot(k1, k1) < stopEpsilon2)
+  {
+    return false;
+  }
+#if PSL_INTEGRATOR == 0
+  p += h * k1;
+#elif PSL_INTEGRATOR == 1
+  vec2 k2 = V(p + (0.5 * h) * k1);
+  p += h * k2;
+#else
+  vec2 k2 = V(p + (0.5 * h) * k1);
+  vec2 k3 = V(p + (0.5 * h) * k2);
+  vec2 k4 = V(p + h * k3);
+  p += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+#endif
+  return all(greaterThanEqual(p, vec2(0.0))) && all(lessThan(p, fieldSize));
+}
+
+void main()
+{
+  vec2 p0 = gl_FragCoord.xy + fragOffset;
+  float w0 = W(0);
+  float acc = w0 * N(p0);
+  float wsum = w0;
+  for (int dir = 0; dir < 2; ++dir)
+  {
+    vec2 p = p0;
+    float h = dir == 0 ? -stepSize : stepSize;
+    for (int s = 1; s <= steps; ++s)
+    {
+      if (!stepOnce(p, h))
+      {
+        break;
+      }
+      float w = W(s);
+      acc += w * N(p);
+      wsum += w;
+    }
+  }
+  gl_FragData[0] = vec4(acc / wsum, 0.0, 0.0, 1.0);
+}

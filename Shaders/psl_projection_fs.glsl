@@ -1,0 +1,106 @@
+//VTK::System::Dec
+//VTK::Output::Dec
+// Projection stage, fragment shader. Per fragment:
+//  1. the 3D vector: the interpolated point vector, or a sample of the 3D vector volume at the
+//     fragment's world position (the hybrid physical/device space method);
+//  2. its projection onto the tangent plane (v - (v.n) n);
+//  3. its image-space velocity in pixels: the derivative of the window coordinates along v;
+//  4. optional normalisation to unit length; non-finite values become zero.
+// Outputs (gl_FragData, declared by VTK's shader cache): [0].xy the image-space vector (RG32F),
+// [1] the lit surface colour.
+//PSL::Defines
+in vec3 posVC;
+in vec3 posWC;
+in vec3 normalVC;
+in vec3 vectorVC;
+in vec4 colorVSOut;
+
+uniform mat4 WCVC;
+uniform mat4 VCDC;
+uniform vec2 viewportSize;   // pixels of the full (unrestricted) viewport
+uniform vec2 projScale;      // sub-rectangle scale applied in VCDC (1,1 when unrestricted)
+uniform float maxMagnitude;  // clamp for unnormalised vectors (pixels per unit time)
+
+#if PSL_VECTOR_VOLUME
+uniform sampler3D volumeTex;
+uniform vec3 volumeOrigin;
+uniform vec3 volumeInvSpacing;
+uniform vec3 volumeDims;
+#endif
+
+uniform float ambient;
+uniform float diffuse;
+uniform float specular;
+uniform float specularPower;
+uniform vec3 specularColor;
+
+bool finite3(vec3 v)
+{
+  return !(any(isnan(v)) || any(isinf(v)));
+}
+
+void main()
+{
+  vec3 n = normalVC;
+  float nl = length(n);
+  n = (nl > 0.0 && !isnan(nl) && !isinf(nl)) ? n / nl : vec3(0.0, 0.0, 1.0);
+
+#if PSL_VECTOR_VOLUME
+  vec3 ijk = (posWC - volumeOrigin) * volumeInvSpacing;
+  vec3 v = vec3(0.0);
+  if (all(greaterThanEqual(ijk, vec3(-1e-4))) && all(lessThanEqual(ijk, volumeDims - 1.0 + 1e-4)))
+  {
+    vec3 vWC = texture(volumeTex, (ijk + 0.5) / volumeDims).xyz;
+    v = finite3(vWC) ? (WCVC * vec4(vWC, 0.0)).xyz : vec3(0.0);
+  }
+#else
+  vec3 v = vectorVC;
+#endif
+  if (!finite3(v))
+  {
+    v = vec3(0.0);
+  }
+  // Scale down huge vectors before any product to avoid overflow (1e30 * 1e30).
+  float vm = max(max(abs(v.x), abs(v.y)), abs(v.z));
+  if (vm > 1e10)
+  {
+    v *= 1e10 / vm;
+  }
+  vec3 vt = v - dot(v, n) * n;
+
+  // Image-space velocity: d/dt of the window coordinates of posVC + t vt.
+  vec4 c = VCDC * vec4(posVC, 1.0);
+  vec4 dc = VCDC * vec4(vt, 0.0);
+  vec2 d = (dc.xy * c.w - c.xy * dc.w) / (c.w * c.w);
+  d *= 0.5 * viewportSize * projScale;
+  if (any(isnan(d)) || any(isinf(d)))
+  {
+    d = vec2(0.0);
+  }
+#if PSL_NORMALIZE
+  float dm = max(abs(d.x), abs(d.y));
+  if (dm > 0.0)
+  {
+    d /= dm;
+    d /= length(d);
+  }
+#else
+  float dl = length(d);
+  if (dl > maxMagnitude)
+  {
+    d *= maxMagnitude / dl;
+  }
+#endif
+  gl_FragData[0] = vec4(d, 0.0, 1.0);
+
+  // Headlight shading (light at the camera), two-sided.
+  vec3 viewDir = normalize(-posVC);
+  if (dot(n, viewDir) < 0.0)
+  {
+    n = -n;
+  }
+  float ndl = max(dot(n, viewDir), 0.0);
+  float spec = specular > 0.0 ? specular * pow(ndl, specularPower) : 0.0;
+  vec3 lit = colorVSOut.rgb * (ambient + diffuse * ndl) + spec * specularColor;
+  gl_FragData[1] = vec4(clamp(lit, 0.0, 1.0), 1.0);
+}

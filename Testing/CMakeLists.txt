@@ -1,0 +1,61 @@
+# Tests: Catch2 unit tests of the pure core, GPU tests against the CPU reference, image regression
+# tests against the baselines in Data/Baselines. GPU tests need a display: scripts/test runs ctest
+# under Xvfb (llvmpipe).
+find_package(Catch2 2 REQUIRED)
+
+set(psl_vtk_test_modules
+  VTK::RenderingOpenGL2
+  VTK::InteractionStyle
+  VTK::IOImage
+  VTK::IOXML
+  VTK::ImagingCore
+  VTK::FiltersCore
+  VTK::FiltersSources
+  VTK::RenderingCore)
+
+# ---- unit tests (no GL) ----
+add_executable(psl_unit_tests
+  Cxx/TestMain.cxx
+  Cxx/TestCore.cxx
+  Cxx/TestCoreFilters.cxx)
+target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSurfaceLIC::Filters)
+add_test(NAME psl.unit COMMAND psl_unit_tests)
+
+# ---- GPU tests ----
+add_library(psl_test_scenes STATIC Cxx/PSLTestScenes.cxx)
+target_include_directories(psl_test_scenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+target_link_libraries(psl_test_scenes
+  PUBLIC ParallelSurfaceLIC::RenderPasses ParallelSurfaceLIC::Filters psl_core
+         ${psl_vtk_test_modules})
+vtk_module_autoinit(TARGETS psl_test_scenes MODULES ${psl_vtk_test_modules})
+
+set(psl_baselines "${PROJECT_SOURCE_DIR}/Data/Baselines")
+set(psl_test_output "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${psl_test_output}")
+
+add_executable(TestSurfaceLICReference Cxx/TestSurfaceLICReference.cxx)
+target_link_libraries(TestSurfaceLICReference PRIVATE psl_test_scenes)
+foreach (scene IN ITEMS teapot slice)
+  add_test(NAME psl.reference.${scene}
+    COMMAND TestSurfaceLICReference --scene ${scene} --output "${psl_test_output}")
+endforeach ()
+
+add_executable(TestSurfaceLICImage Cxx/TestSurfaceLICImage.cxx)
+target_link_libraries(TestSurfaceLICImage PRIVATE psl_test_scenes)
+foreach (scene IN ITEMS teapot slice)
+  add_test(NAME psl.image.${scene}
+    COMMAND TestSurfaceLICImage --scene ${scene}
+      --baseline "${psl_baselines}/TestSurfaceLIC_${scene}.png"
+      --output "${psl_test_output}/TestSurfaceLIC_${scene}.png")
+endforeach ()
+
+add_executable(TestSurfaceLICBadInput Cxx/TestSurfaceLICBadInput.cxx)
+target_link_libraries(TestSurfaceLICBadInput PRIVATE psl_test_scenes)
+add_test(NAME psl.badinput COMMAND TestSurfaceLICBadInput)
+
+# ---- benchmarks and demo (not tests) ----
+add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
+target_link_libraries(psl_bench PRIVATE psl_test_scenes)
+add_executable(psl_demo Benchmarks/DemoTeapot.cxx)
+target_link_libraries(psl_demo PRIVATE psl_test_scenes)

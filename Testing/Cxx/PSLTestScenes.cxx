@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PSLTestScenes.h"
+
+#include "vtkCamera.h"
+#include "vtkImageDifference.h"
+#include "vtkLookupTable.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkPSLFlowSource.h"
+#include "vtkPSLTeapotSource.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProbeFilter.h"
+#include "vtkProperty.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cstring>
+#include <iostream>
+#include <sys/stat.h>
+
+namespace psltest {
+vtkSmartPointer<vtkPolyData> MakeTeapot(int resolution)
+{
+  vtkNew<vtkPSLTeapotSource> teapot;
+  teapot->SetResolution(resolution);
+  teapot->Update();
+  double b[6];
+  teapot->GetOutput()->GetBounds(b);
+  const double ext = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  vtkNew<vtkTransform> t;
+  const double s = 1.8 / ext;
+  t->Scale(s, s, s);
+  t->Translate(-(b[0] + b[1]) / 2, -(b[2] + b[3]) / 2, -(b[4] + b[5]) / 2);
+  vtkNew<vtkTransformPolyDataFilter> tf;
+  tf->SetTransform(t);
+  tf->SetInputConnection(teapot->GetOutputPort());
+  tf->Update();
+  vtkSmartPointer<vtkPolyData> out = tf->GetOutput();
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> MakeTornado(int n)
+{
+  vtkNew<vtkPSLFlowSource> src;
+  src->SetFieldType(0); // tornado
+  src->SetWholeExtent(0, n - 1, 0, n - 1, 0, n - 1);
+  src->SetOrigin(-1, -1, -1);
+  const double sp = 2.0 / (n - 1);
+  src->SetSpacing(sp, sp, sp);
+  src->Update();
+  vtkSmartPointer<vtkImageData> out = src->GetOutput();
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> Probe(vtkPolyData* surface, vtkImageData* volume)
+{
+  vtkNew<vtkProbeFilter> probe;
+  probe->SetInputData(surface);
+  probe->SetSourceData(volume);
+  probe->PassPointArraysOn();
+  probe->Update();
+  vtkSmartPointer<vtkPolyData> out = vtkPolyData::SafeDownCast(probe->GetOutput());
+  out->GetPointData()->SetActiveVectors("Velocity");
+  if (surface->GetPointData()->GetNormals())
+  {
+    out->GetPointData()->SetNormals(surface->GetPointData()->GetNormals());
+  }
+  return out;
+}
+
+void SetDefaultCamera(vtkRenderer* ren)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetPosition(-2.2, -3.0, 1.6);
+  cam->SetViewUp(0, 0, 1);
+  cam->SetViewAngle(30);
+  ren->ResetCameraClippingRange();
+}
+
+bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& sc)
+{
+  sc.Volume = MakeTornado(opt.VolumeResolution);
+  sc.Pass = vtkSmartPointer<vtkParallelSurfaceLICPass>::New();
+  vtkNew<vtkPolyDataMapper> mapper;
+  if (name == "teapot")
+  {
+    sc.Surface = MakeTeapot(opt.TeapotResolution);
+    sc.Pass->SetVectorVolume(sc.Volume);
+    mapper->ScalarVisibilityOff();
+  }
+  else if (name == "teapot-points")
+  {
+    sc.Surface = Probe(MakeTeapot(opt.TeapotResolution), sc.Volume);
+    sc.Pass->SetVectorArrayName("Velocity");
+    mapper->ScalarVisibilityOff();
+  }
+  else if (name == "slice")
+  {
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(-0.95, -0.95, -0.6);
+    plane->SetPoint1(0.95, -0.95, 0.2);
+    plane->SetPoint2(-0.95, 0.95, 0.0);
+    plane->SetResolution(120, 120);
+    plane->Update();
+    sc.Surface = Probe(plane->GetOutput(), sc.Volume);
+    sc.Pass->SetVectorArrayName("Velocity");
+    mapper->ScalarVisibilityOn();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray("Velocity");
+    mapper->SetColorModeToMapScalars();
+    vtkNew<vtkLookupTable> lut;
+    lut->SetVectorModeToMagnitude();
+    lut->SetHueRange(0.667, 0.0);
+    lut->Build();
+    mapper->SetLookupTable(lut);
+    double range[2];
+    sc.Surface->GetPointData()->GetArray("Velocity")->GetRange(range, -1);
+    mapper->SetScalarRange(range);
+  }
+  else
+  {
+    return false;
+  }
+  mapper->SetInputData(sc.Surface);
+  sc.Actor = vtkSmartPointer<vtkActor>::New();
+  sc.Actor->SetMapper(mapper);
+  sc.Actor->GetProperty()->SetColor(0.95, 0.85, 0.7);
+  sc.Actor->GetProperty()->SetAmbient(0.2);
+  sc.Actor->GetProperty()->SetDiffuse(0.8);
+  sc.Renderer = vtkSmartPointer<vtkRenderer>::New();
+  sc.Renderer->SetBackground(0.1, 0.1, 0.15);
+  sc.Renderer->AddActor(sc.Actor);
+  sc.Pass->AddLICProp(sc.Actor);
+  sc.Renderer->SetPass(sc.Pass);
+  sc.Window = vtkSmartPointer<vtkRenderWindow>::New();
+  sc.Window->SetOffScreenRendering(opt.Offscreen ? 1 : 0);
+  sc.Window->SetMultiSamples(0);
+  sc.Window->SetSize(opt.Width, opt.Height);
+  sc.Window->AddRenderer(sc.Renderer);
+  SetDefaultCamera(sc.Renderer);
+  return true;
+}
+
+std::vector<float> ReadRGB(vtkRenderWindow* win, int& w, int& h)
+{
+  vtkNew<vtkWindowToImageFilter> w2i;
+  w2i->SetInput(win);
+  w2i->SetInputBufferTypeToRGB();
+  w2i->ReadFrontBufferOff();
+  w2i->Update();
+  int dims[3];
+  w2i->GetOutput()->GetDimensions(dims);
+  w = dims[0];
+  h = dims[1];
+  auto* arr = vtkUnsignedCharArray::SafeDownCast(w2i->GetOutput()->GetPointData()->GetScalars());
+  std::vector<float> out(static_cast<std::size_t>(w) * h * 3);
+  for (std::size_t k = 0; k < out.size(); ++k)
+  {
+    out[k] = arr->GetValue(static_cast<vtkIdType>(k)) / 255.0f;
+  }
+  return out;
+}
+
+bool SavePNG(vtkRenderWindow* win, const std::string& path)
+{
+  vtkNew<vtkWindowToImageFilter> w2i;
+  w2i->SetInput(win);
+  w2i->SetInputBufferTypeToRGB();
+  w2i->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(w2i->GetOutputPort());
+  writer->Write();
+  return writer->GetErrorCode() == 0;
+}
+
+double CompareWithBaseline(vtkRenderWindow* win, const std::string& baseline)
+{
+  struct stat sb;
+  if (stat(baseline.c_str(), &sb) != 0)
+  {
+    std::cerr << "baseline " << baseline << " not found\n";
+    return -1;
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  vtkNew<vtkWindowToImageFilter> w2i;
+  w2i->SetInput(win);
+  w2i->SetInputBufferTypeToRGB();
+  w2i->ReadFrontBufferOff();
+  w2i->Update();
+  vtkNew<vtkImageDifference> diff;
+  diff->SetInputData(w2i->GetOutput());
+  diff->SetImageData(reader->GetOutput());
+  diff->Update();
+  std::cout << "vtkImageDifference: error " << diff->GetError() << ", thresholded error "
+            << diff->GetThresholdedError() << "\n";
+  return diff->GetThresholdedError();
+}
+
+std::string Arg(int argc, char* argv[], const std::string& name, const std::string& def)
+{
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (name == argv[i])
+    {
+      return argv[i + 1];
+    }
+  }
+  return def;
+}
+
+bool HasFlag(int argc, char* argv[], const std::string& name)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    if (name == argv[i])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}

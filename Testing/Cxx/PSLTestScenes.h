@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file PSLTestScenes.h
+ * @brief Scenes shared by the tests, the benchmark and the demo.
+ *
+ * - "teapot": the Utah teapot inside Crawfis' tornado, a vtkImageData vector volume sampled per
+ *   fragment (the hybrid physical/device space method).
+ * - "teapot-points": the same teapot with the tornado resampled to point vectors (vtkProbeFilter),
+ *   the form ParaView's built-in Surface LIC needs.
+ * - "slice": an oblique plane through the tornado volume with probed point vectors, coloured by
+ *   the vector magnitude through a lookup table.
+ */
+#ifndef PSLTestScenes_h
+#define PSLTestScenes_h
+
+#include "vtkActor.h"
+#include "vtkImageData.h"
+#include "vtkParallelSurfaceLICPass.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace psltest {
+struct Scene
+{
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkParallelSurfaceLICPass> Pass;
+  vtkSmartPointer<vtkActor> Actor;      ///< the LIC surface
+  vtkSmartPointer<vtkPolyData> Surface; ///< its polydata (world coordinates)
+  vtkSmartPointer<vtkImageData> Volume; ///< the vector volume
+};
+
+/// Options of MakeScene.
+struct SceneOptions
+{
+  int Width = 400;
+  int Height = 400;
+  int VolumeResolution = 64; ///< vector volume is N^3
+  int TeapotResolution = 10;
+  bool Offscreen = true;
+};
+
+/// Teapot (world coordinates, fits in [-0.9, 0.9]^3, +Z up) and the tornado volume on [-1,1]^3.
+vtkSmartPointer<vtkPolyData> MakeTeapot(int resolution);
+vtkSmartPointer<vtkImageData> MakeTornado(int n);
+/// Resample the volume onto the surface's points (point vectors "Velocity").
+vtkSmartPointer<vtkPolyData> Probe(vtkPolyData* surface, vtkImageData* volume);
+
+/// Build a scene by name ("teapot", "teapot-points", "slice"); returns false for unknown names.
+bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& scene);
+
+/// The default camera of the scenes (teapot seen from the front-left, slightly above).
+void SetDefaultCamera(vtkRenderer* ren);
+
+/// Read back the window's RGB image (row 0 at the bottom) as floats in [0,1], 3 per pixel.
+std::vector<float> ReadRGB(vtkRenderWindow* win, int& w, int& h);
+
+/// Save the window's image to a PNG file.
+bool SavePNG(vtkRenderWindow* win, const std::string& path);
+
+/// Compare the window's image with a PNG baseline through vtkImageDifference; prints the error.
+/// Returns the thresholded error (VTK's measure; < 0 if the baseline could not be read).
+double CompareWithBaseline(vtkRenderWindow* win, const std::string& baseline);
+
+/// Simple argument lookup: value after `--name`, or `def`.
+std::string Arg(int argc, char* argv[], const std::string& name, const std::string& def = "");
+bool HasFlag(int argc, char* argv[], const std::string& name);
+}
+
+#endif

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Unit tests of the pure C++ core: noise, CPU reference LIC, image metrics.
+#include <catch2/catch.hpp>
+
+#include "psl_image_metrics.h"
+#include "psl_lic_reference.h"
+#include "psl_noise.h"
+
+#include <cmath>
+#include <limits>
+
+using namespace psl;
+
+namespace {
+VectorImage UniformField(int w, int h, float vx, float vy)
+{
+  VectorImage f;
+  f.Width = w;
+  f.Height = h;
+  f.Vectors.assign(2 * w * h, 0.0f);
+  f.Covered.assign(w * h, 1);
+  for (int k = 0; k < w * h; ++k)
+  {
+    f.Vectors[2 * k] = vx;
+    f.Vectors[2 * k + 1] = vy;
+  }
+  return f;
+}
+}
+
+TEST_CASE("noise is deterministic and anchored in screen space", "[noise]")
+{
+  std::vector<std::uint8_t> full, part;
+  FillNoise(full, 0, 0, 64, 48, 7);
+  FillNoise(part, 10, 20, 16, 8, 7);
+  for (int j = 0; j < 8; ++j)
+  {
+    for (int i = 0; i < 16; ++i)
+    {
+      REQUIRE(part[j * 16 + i] == full[(j + 20) * 64 + i + 10]);
+    }
+  }
+  std::vector<std::uint8_t> other;
+  FillNoise(other, 0, 0, 64, 48, 8);
+  REQUIRE(other != full);
+  // roughly uniform: mean near 127.5, every quarter of the range used
+  std::vector<std::uint8_t> big;
+  FillNoise(big, 0, 0, 256, 256, 1);
+  double mean = 0;
+  int quarters[4] = { 0, 0, 0, 0 };
+  for (auto b : big)
+  {
+    mean += b;
+    quarters[b / 64]++;
+  }
+  mean /= big.size();
+  REQUIRE(mean == Approx(127.5).margin(1.5));
+  for (int q : quarters)
+  {
+    REQUIRE(q == Approx(big.size() / 4.0).epsilon(0.03));
+  }
+}
+
+TEST_CASE("reference LIC of a uniform horizontal field averages the row", "[lic]")
+{
+  const int w = 64, h = 4;
+  VectorImage f = UniformField(w, h, 1.0f, 0.0f);
+  std::vector<std::uint8_t> nb;
+  FillNoise(nb, 0, 0, w, h, 3);
+  const std::vector<float> noise = NoiseToFloat(nb);
+  for (Integrator m : { Integrator::Euler, Integrator::RK2, Integrator::RK4 })
+  {
+    LICParams p;
+    p.Steps = 5;
+    p.StepSize = 1.0;
+    p.Method = m;
+    std::vector<float> out;
+    ReferenceLIC(f, noise.data(), p, out);
+    const int i = 30, j = 2;
+    double expect = 0;
+    for (int k = -5; k <= 5; ++k)
+    {
+      expect += noise[j * w + i + k];
+    }
+    expect /= 11;
+    REQUIRE(out[j * w + i] == Approx(expect).margin(1e-6));
+    // near the left edge the streamline leaves the image: fewer samples, still an average
+    double e2 = 0;
+    for (int k = 0; k <= 7; ++k)
+    {
+      e2 += noise[j * w + k];
+    }
+    REQUIRE(out[j * w + 2] == Approx(e2 / 8).margin(1e-6));
+  }
+}
+
+TEST_CASE("reference LIC: zero, NaN and Inf vectors give defined values", "[lic]")
+{
+  const int w = 16, h = 16;
+  VectorImage f = UniformField(w, h, 0.0f, 0.0f);
+  f.Vectors[2 * (5 * w + 5)] = std::numeric_limits<float>::quiet_NaN();
+  f.Vectors[2 * (6 * w + 6) + 1] = std::numeric_limits<float>::infinity();
+  f.Covered[0] = 0;
+  std::vector<std::uint8_t> nb;
+  FillNoise(nb, 0, 0, w, h, 1);
+  const auto noise = NoiseToFloat(nb);
+  LICParams p;
+  std::vector<float> out;
+  ReferenceLIC(f, noise.data(), p, out);
+  REQUIRE(out[0] == -1.0f);
+  for (int k = 1; k < w * h; ++k)
+  {
+    REQUIRE(std::isfinite(out[k]));
+    REQUIRE(out[k] == Approx(noise[k]).margin(1e-6)); // streamline stays: the pixel's own noise
+  }
+}
+
+TEST_CASE("integrators: RK4 follows a rotation far better than Euler", "[lic]")
+{
+  // image-space rigid rotation about the centre (32, 32): v = (-(y-32), x-32) / 10
+  const int w = 64, h = 64;
+  VectorImage f;
+  f.Width = w;
+  f.Height = h;
+  f.Vectors.resize(2 * w * h);
+  f.Covered.assign(w * h, 1);
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      f.Vectors[2 * (j * w + i)] = -((j + 0.5f) - 32.0f) / 10.0f;
+      f.Vectors[2 * (j * w + i) + 1] = ((i + 0.5f) - 32.0f) / 10.0f;
+    }
+  }
+  auto radiusError = [&](Integrator m) {
+    double p[2] = { 32.0 + 10.0, 32.0 };
+    for (int s = 0; s < 40; ++s)
+    {
+      REQUIRE(Advance(f, m, 0.5, p));
+    }
+    return std::fabs(std::hypot(p[0] - 32.0, p[1] - 32.0) - 10.0);
+  };
+  const double eEuler = radiusError(Integrator::Euler);
+  const double eRK2 = radiusError(Integrator::RK2);
+  const double eRK4 = radiusError(Integrator::RK4);
+  REQUIRE(eEuler > 0.1);
+  REQUIRE(eRK2 < eEuler);
+  REQUIRE(eRK4 < 1e-4);
+}
+
+TEST_CASE("Hann kernel weights the centre most", "[lic]")
+{
+  const int w = 64, h = 1;
+  VectorImage f = UniformField(w, h, 1.0f, 0.0f);
+  std::vector<float> noise(w, 0.0f);
+  noise[32] = 1.0f;
+  LICParams p;
+  p.Steps = 4;
+  p.StepSize = 1.0;
+  p.Weights = Kernel::Hann;
+  std::vector<float> out;
+  ReferenceLIC(f, noise.data(), p, out);
+  REQUIRE(out[32] > out[33]);
+  REQUIRE(out[33] > out[35]);
+  REQUIRE(out[36] > 0.0f);
+  REQUIRE(out[37] == 0.0f);
+}
+
+TEST_CASE("parameter sanitising", "[lic]")
+{
+  LICParams p;
+  p.Steps = -3;
+  p.StepSize = -1;
+  auto q = SanitizeParams(p, 0.25);
+  REQUIRE(q.Steps == 0);
+  REQUIRE(q.StepSize == 0.25);
+  p.Steps = 100000;
+  p.StepSize = std::numeric_limits<double>::quiet_NaN();
+  q = SanitizeParams(p, 0.5);
+  REQUIRE(q.Steps == MaxSteps);
+  REQUIRE(q.StepSize == 0.5);
+}
+
+TEST_CASE("contrast stretch and high-pass", "[lic]")
+{
+  std::vector<float> img = { -1.0f, 0.2f, 0.4f, 0.6f };
+  double r[2];
+  REQUIRE(CoveredRange(img, r));
+  REQUIRE(r[0] == Approx(0.2));
+  REQUIRE(r[1] == Approx(0.6));
+  Stretch(img, r);
+  REQUIRE(img[0] == -1.0f);
+  REQUIRE(img[1] == Approx(0.0));
+  REQUIRE(img[3] == Approx(1.0));
+  std::vector<float> flat(9, 0.5f), hp;
+  HighPass(flat, 3, 3, hp);
+  for (float v : hp)
+  {
+    REQUIRE(v == Approx(0.5));
+  }
+  std::vector<float> none = { -1.0f, -1.0f };
+  REQUIRE_FALSE(CoveredRange(none, r));
+}
+
+TEST_CASE("image metrics", "[metrics]")
+{
+  const int w = 10, h = 20;
+  std::vector<float> a(w * h, 0.5f), b(w * h, 0.5f);
+  std::vector<std::uint8_t> mask(w * h, 1);
+  for (int i = 0; i < w; ++i)
+  {
+    b[12 * w + i] += 8.0f / 255.0f; // one bad row
+  }
+  ErrorStats s = CompareImages(a.data(), b.data(), mask.data(), w, h);
+  REQUIRE(s.Count == static_cast<std::size_t>(w * h));
+  REQUIRE(s.Max == Approx(8.0 / 255.0));
+  REQUIRE(s.Mean == Approx(8.0 / 255.0 / 20.0));
+  REQUIRE(s.FractionWithin == Approx(19.0 / 20.0));
+  REQUIRE(s.WorstBandMean == Approx(8.0 / 255.0 / 8.0));
+  REQUIRE(s.WorstBandRow >= 5);
+  REQUIRE(s.WorstBandRow <= 12);
+  mask[12 * w + 3] = 0;
+  s = CompareImages(a.data(), b.data(), mask.data(), w, h);
+  REQUIRE(s.Count == static_cast<std::size_t>(w * h - 1));
+  std::vector<double> v = { 5, 1, 4, 2, 3 };
+  REQUIRE(Percentile(v, 100) == 5);
+  REQUIRE(Percentile(v, 50) == 3);
+}

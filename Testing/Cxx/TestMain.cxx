@@ -1,0 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Catch2 v2 main for the unit tests.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// GPU LIC stage against the CPU reference (psl::ReferenceLIC, double precision): the reference runs
+// the same integrator, kernel and noise on the image-space vector field read back from the
+// projection stage. Over covered pixels: mean |GPU - CPU| <= 0.5/255 and 99.9th percentile <=
+// 4/255, for Euler, RK2 and RK4 (box kernel), RK4 with the Hann kernel and RK4 with enhanced LIC.
+#include "PSLTestScenes.h"
+
+#include "psl_image_metrics.h"
+#include "psl_lic_reference.h"
+#include "psl_noise.h"
+
+#include "vtkFloatArray.h"
+
+#include <cmath>
+#include <iostream>
+
+using namespace psltest;
+
+int main(int argc, char* argv[])
+{
+  const std::string sceneName = Arg(argc, argv, "--scene", "teapot");
+  SceneOptions opt;
+  opt.Width = std::stoi(Arg(argc, argv, "--width", "400"));
+  opt.Height = std::stoi(Arg(argc, argv, "--height", "360"));
+  Scene sc;
+  if (!MakeScene(sceneName, opt, sc))
+  {
+    std::cerr << "unknown scene " << sceneName << "\n";
+    return 1;
+  }
+  struct Case
+  {
+    const char* Name;
+    int Integrator;
+    int Kernel;
+    bool Enhanced;
+  };
+  const Case cases[] = {
+    { "Euler", vtkParallelSurfaceLICPass::EULER, vtkParallelSurfaceLICPass::BOX, false },
+    { "RK2", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX, false },
+    { "RK4", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::BOX, false },
+    { "RK4-Hann", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::HANN, false },
+    { "RK4-enhanced", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::BOX, true },
+  };
+  const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
+  int failures = 0;
+  sc.Pass->CaptureIntermediatesOn();
+  sc.Pass->SetNumberOfSteps(40);
+  sc.Pass->SetStepSize(0.25);
+  for (const Case& c : cases)
+  {
+    sc.Pass->SetIntegrator(c.Integrator);
+    sc.Pass->SetKernel(c.Kernel);
+    sc.Pass->SetEnhancedLIC(c.Enhanced);
+    sc.Window->Render();
+    int size[2];
+    sc.Pass->GetCapturedSize(size);
+    const int w = size[0], h = size[1];
+    psl::VectorImage field;
+    field.Width = w;
+    field.Height = h;
+    vtkFloatArray* vec = sc.Pass->GetCapturedVectors();
+    vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+    vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+    field.Vectors.assign(vec->GetPointer(0), vec->GetPointer(0) + 2 * w * h);
+    field.Covered.resize(static_cast<std::size_t>(w) * h);
+    std::size_t covered = 0;
+    for (std::size_t k = 0; k < field.Covered.size(); ++k)
+    {
+      field.Covered[k] = depth->GetValue(k) < 1.0f ? 1 : 0;
+      covered += field.Covered[k];
+    }
+    std::vector<std::uint8_t> noiseBytes;
+    psl::FillNoise(noiseBytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
+    const std::vector<float> noise = psl::NoiseToFloat(noiseBytes);
+    psl::LICParams p;
+    p.Steps = sc.Pass->GetNumberOfSteps();
+    p.StepSize = sc.Pass->GetStepSize();
+    p.Method = static_cast<psl::Integrator>(c.Integrator);
+    p.Weights = static_cast<psl::Kernel>(c.Kernel);
+    std::vector<float> ref;
+    psl::ReferenceLIC(field, noise.data(), p, ref);
+    if (c.Enhanced)
+    {
+      double range[2];
+      psl::CoveredRange(ref, range);
+      psl::Stretch(ref, range);
+      std::vector<float> hp;
+      psl::HighPass(ref, w, h, hp);
+      psl::ReferenceLIC(field, hp.data(), p, ref);
+    }
+    bool finite = true;
+    for (vtkIdType k = 0; k < lic->GetNumberOfValues(); ++k)
+    {
+      finite = finite && std::isfinite(lic->GetValue(k));
+    }
+    const psl::ErrorStats st =
+      psl::CompareImages(lic->GetPointer(0), ref.data(), field.Covered.data(), w, h);
+    const bool pass = finite && covered > 1000 && st.Mean <= meanBound && st.P999 <= p999Bound;
+    std::cout << sceneName << " " << c.Name << ": covered " << covered << " px, " << st.ToString()
+              << (pass ? "  PASS" : "  FAIL") << "\n";
+    failures += pass ? 0 : 1;
+  }
+  std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastStagePlan();
+  return failures == 0 ? 0 : 1;
+}
