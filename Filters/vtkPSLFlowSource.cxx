@@ -18,12 +18,11 @@
 
 vtkStandardNewMacro(vtkPSLFlowSource);
 
-namespace
-{
+namespace {
 
 // Evaluates the field on the points of `ext`, writing the vectors (and, if mag is non-null, the
 // magnitudes) in VTK's x-fastest point order.
-template <typename T>
+template<typename T>
 struct FlowSampler
 {
   psl::FlowField Field;
@@ -70,7 +69,7 @@ struct FlowSampler
   }
 };
 
-template <typename ArrayT>
+template<typename ArrayT>
 void Sample(psl::FlowField field, const psl::FlowParams& params, const int ext[6],
   const double origin[3], const double spacing[3], ArrayT* vectors, ArrayT* magnitudes)
 {
@@ -190,7 +189,8 @@ int vtkPSLFlowSource::RequestData(
   output->SetExtent(ext);
 
   const vtkIdType numPoints = static_cast<vtkIdType>(ext[1] - ext[0] + 1) *
-    static_cast<vtkIdType>(ext[3] - ext[2] + 1) * static_cast<vtkIdType>(ext[5] - ext[4] + 1);
+                              static_cast<vtkIdType>(ext[3] - ext[2] + 1) *
+                              static_cast<vtkIdType>(ext[5] - ext[4] + 1);
 
   psl::FlowParams params;
   params.Time = this->Time;
@@ -246,8 +246,8 @@ void vtkPSLFlowSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   const char* fieldName = psl::IsValidFlowField(this->FieldType)
-    ? psl::FlowFieldName(static_cast<psl::FlowField>(this->FieldType))
-    : "(invalid)";
+                            ? psl::FlowFieldName(static_cast<psl::FlowField>(this->FieldType))
+                            : "(invalid)";
   os << indent << "FieldType: " << this->FieldType << " (" << fieldName << ")\n";
   os << indent << "WholeExtent: (" << this->WholeExtent[0] << ", " << this->WholeExtent[1] << ", "
      << this->WholeExtent[2] << ", " << this->WholeExtent[3] << ", " << this->WholeExtent[4] << ", "

@@ -74,8 +74,9 @@ int vtkPSLTeapotSource::RequestData(
     this->IncludeBottom ? psl::TeapotNumberOfPatches : psl::TeapotFirstBottomPatch;
 
   // Patch p belongs to piece floor(p * numPieces / numPatches): contiguous blocks of patches.
-  auto pieceOfPatch = [&](int p)
-  { return static_cast<int>((static_cast<long long>(p) * numPieces) / numPatches); };
+  auto pieceOfPatch = [&](int p) {
+    return static_cast<int>((static_cast<long long>(p) * numPieces) / numPatches);
+  };
 
   // Keep this piece's triangles and the vertices they use (renumbered in order of first use).
   const std::size_t numTris = mesh.NumberOfTriangles();

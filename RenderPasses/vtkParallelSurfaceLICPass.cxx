@@ -285,7 +285,7 @@ public:
     setup(this->ColorTex, false);
     setup(this->DepthTex, false);
     setup(this->LICTex, false);
-    setup(this->HighPassTex, false);
+    setup(this->HighPassTex, true);
     bool ok = this->VectorTex->Allocate2D(w, h, 2, VTK_FLOAT);
     ok = ok && this->ColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
     ok = ok && this->DepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
@@ -332,8 +332,10 @@ public:
     std::vector<std::uint8_t> bytes;
     psl::FillNoise(bytes, x0, y0, w, h, seed);
     this->NoiseTex->SetContext(this->Context);
-    this->NoiseTex->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->NoiseTex->SetMagnificationFilter(vtkTextureObject::Nearest);
+    this->NoiseTex->SetMinificationFilter(vtkTextureObject::Linear);
+    this->NoiseTex->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->NoiseTex->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->NoiseTex->SetWrapT(vtkTextureObject::ClampToEdge);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_UNSIGNED_CHAR, bytes.data());
     this->NoiseSize[0] = w;
@@ -992,7 +994,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     stretchOf(range, valid, stretch);
     I.HighPassFBO->Bind();
     I.HighPassFBO->ActivateDrawBuffers(1);
-    st->vtkglClearColor(-1, -1, -1, -1);
+    st->vtkglClearColor(0, 0, 0, 0); // uncovered texels read as 0 by the second LIC pass
     st->vtkglClear(GL_COLOR_BUFFER_BIT);
     vtkOpenGLQuadHelper* q = I.Quad("highpass", psl_highpass_fs);
     if (q)

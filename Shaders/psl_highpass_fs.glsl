@@ -2,7 +2,8 @@
 //VTK::Output::Dec
 // Enhanced LIC: high-pass (sharpening) filter of the contrast-stretched first LIC pass, the input
 // "noise" of the second pass. Matches psl::HighPass: hp = clamp(v + 2 (v - m), 0, 1) with m the mean
-// of the covered (>= 0) pixels of the 3x3 neighbourhood. Runs on covered pixels only.
+// of the covered (>= 0) pixels of the 3x3 neighbourhood. Runs on covered pixels only; the target is
+// cleared to 0, which is how the reference reads uncovered (-1) texels.
 uniform sampler2D licTex;   // R32F, -1 on uncovered pixels
 uniform vec2 fieldSize;
 uniform vec2 fragOffset;

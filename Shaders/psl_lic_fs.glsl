@@ -6,7 +6,7 @@
 //PSL::Defines
 // PSL_INTEGRATOR: 0 Euler, 1 RK2 (midpoint), 2 RK4.  PSL_KERNEL: 0 box, 1 Hann.
 uniform sampler2D vectorTex;  // RG32F, GL_LINEAR, clamp to edge
-uniform sampler2D noiseTex;   // R8 or R32F, read with texelFetch (interpolated here, in float)
+uniform sampler2D noiseTex;   // R8 or R32F, GL_LINEAR, clamp to edge
 uniform vec2 fieldSize;       // size of the vector/noise images in pixels
 uniform vec2 invFieldSize;
 uniform vec2 fragOffset;      // field coordinates = gl_FragCoord.xy + fragOffset
@@ -20,23 +20,12 @@ vec2 V(vec2 p)
   return texture(vectorTex, p * invFieldSize).rg;
 }
 
-// Bilinear interpolation of the noise between texel centres, clamped at the edges; negative texels
-// (uncovered pixels of an enhanced-LIC input) count as 0. Done with four texelFetch and float
-// weights, so that it matches the double-precision reference to rounding.
-float T(ivec2 q)
-{
-  return max(texelFetch(noiseTex, clamp(q, ivec2(0), ivec2(fieldSize) - 1), 0).r, 0.0);
-}
 
+// Noise, interpolated bilinearly by the texture unit (GL_LINEAR, clamp to edge). Uncovered texels of
+// an enhanced-LIC input hold 0.
 float N(vec2 p)
 {
-  vec2 u = p - 0.5;
-  vec2 f = floor(u);
-  vec2 a = u - f;
-  ivec2 q = ivec2(f);
-  float r0 = mix(T(q), T(q + ivec2(1, 0)), a.x);
-  float r1 = mix(T(q + ivec2(0, 1)), T(q + ivec2(1, 1)), a.x);
-  return mix(r0, r1, a.y);
+  return max(texture(noiseTex, p * invFieldSize).r, 0.0);
 }
 
 float W(int s)

@@ -3,10 +3,8 @@
 
 #include <cmath>
 
-namespace psl
-{
-namespace
-{
+namespace psl {
+namespace {
 
 constexpr double TwoPi = 6.283185307179586476925286766559;
 
@@ -122,8 +120,7 @@ void EvaluateFlow(FlowField f, const double p[3], double v[3], const FlowParams&
       v[1] = -params.SaddleRate * (p[1] - c[1]);
       v[2] = 0.0;
       return;
-    case FlowField::SpiralSink:
-    {
+    case FlowField::SpiralSink: {
       const double a = params.SinkRate;
       const double X = p[0] - c[0];
       const double Y = p[1] - c[1];
@@ -145,8 +142,7 @@ bool ExactFlowMap(FlowField f, const double p0[3], double t, double p[3], const 
   const double Z0 = p0[2] - c[2];
   switch (f)
   {
-    case FlowField::RigidRotation:
-    {
+    case FlowField::RigidRotation: {
       const double angle = params.Omega * t;
       const double cs = std::cos(angle);
       const double sn = std::sin(angle);
@@ -155,16 +151,14 @@ bool ExactFlowMap(FlowField f, const double p0[3], double t, double p[3], const 
       p[2] = p0[2];
       return true;
     }
-    case FlowField::Saddle:
-    {
+    case FlowField::Saddle: {
       const double k = params.SaddleRate;
       p[0] = c[0] + X0 * std::exp(k * t);
       p[1] = c[1] + Y0 * std::exp(-k * t);
       p[2] = p0[2];
       return true;
     }
-    case FlowField::SpiralSink:
-    {
+    case FlowField::SpiralSink: {
       const double decay = std::exp(-params.SinkRate * t);
       const double cs = std::cos(t);
       const double sn = std::sin(t);

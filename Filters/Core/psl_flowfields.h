@@ -39,8 +39,7 @@
 #ifndef psl_flowfields_h
 #define psl_flowfields_h
 
-namespace psl
-{
+namespace psl {
 
 enum class FlowField : int
 {

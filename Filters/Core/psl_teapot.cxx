@@ -9,10 +9,8 @@
 #include <unordered_map>
 #include <vector>
 
-namespace psl
-{
-namespace
-{
+namespace psl {
+namespace {
 
 // ---------------------------------------------------------------------------------------------
 // The classic public-domain Newell teapot data: 32 patches of 16 control point indices (1-based,
@@ -523,8 +521,7 @@ public:
   explicit Welder(double tolerance)
     : Tolerance(tolerance)
     , Cell(10.0 * tolerance)
-  {
-  }
+  {}
 
   // The id of the vertex at p in part `part`, adding it if new.
   unsigned Insert(int part, const Vec3& p)
@@ -610,8 +607,7 @@ struct ZeroBased
 
 const ZeroBased& ZeroBasedPatches()
 {
-  static const ZeroBased table = []
-  {
+  static const ZeroBased table = [] {
     ZeroBased t{};
     for (int p = 0; p < TeapotNumberOfPatches; ++p)
     {

@@ -51,8 +51,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace psl
-{
+namespace psl {
 
 /// An indexed triangle mesh with per-vertex normals.
 struct TriMesh

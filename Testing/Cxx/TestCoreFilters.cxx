@@ -19,8 +19,7 @@
 #include <utility>
 #include <vector>
 
-namespace
-{
+namespace {
 
 using Vec = std::array<double, 3>;
 
@@ -259,7 +258,7 @@ TEST_CASE("Teapot: all normals are unit length and finite", "[teapot]")
         const Vec n = Normal(m, static_cast<unsigned>(v));
         const double len = std::sqrt(Dot(n, n));
         if (!std::isfinite(n[0]) || !std::isfinite(n[1]) || !std::isfinite(n[2]) ||
-          std::fabs(len - 1.0) > 1e-5)
+            std::fabs(len - 1.0) > 1e-5)
         {
           ++bad;
         }
@@ -391,16 +390,14 @@ TEST_CASE("Teapot: bounds", "[teapot]")
 // Flow fields
 // ---------------------------------------------------------------------------------------------
 
-namespace
-{
+namespace {
 
 // Classic RK4 of the steady field f from p over time t in n steps.
 Vec IntegrateRK4(psl::FlowField f, const Vec& p0, double t, int n, const psl::FlowParams& params)
 {
   const double h = t / n;
   Vec p = p0;
-  auto eval = [&](const Vec& q)
-  {
+  auto eval = [&](const Vec& q) {
     Vec v;
     psl::EvaluateFlow(f, q.data(), v.data(), params);
     return v;
@@ -456,7 +453,7 @@ TEST_CASE("Flow: exact flow maps agree with a fine RK4 integration", "[flow]")
           REQUIRE(psl::ExactFlowMap(f, p0.data(), t, exact.data(), params));
           const Vec rk = IntegrateRK4(f, p0, t, 4000, params);
           INFO(psl::FlowFieldName(f)
-            << " t " << t << " from " << p0[0] << " " << p0[1] << " " << p0[2]);
+               << " t " << t << " from " << p0[0] << " " << p0[1] << " " << p0[2]);
           for (int c = 0; c < 3; ++c)
           {
             CHECK(rk[c] == Approx(exact[c]).margin(1e-6));
