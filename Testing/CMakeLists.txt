@@ -59,3 +59,19 @@ add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
 target_link_libraries(psl_bench PRIVATE psl_test_scenes)
 add_executable(psl_demo Benchmarks/DemoTeapot.cxx)
 target_link_libraries(psl_demo PRIVATE psl_test_scenes)
+
+# ---- the ParaView plugin: LoadPlugin in pvbatch, 1 and 2 MPI ranks ----
+find_program(PSL_PVBATCH pvbatch)
+find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
+set(psl_plugin_file
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ParallelSurfaceLIC/ParallelSurfaceLIC.so")
+if (PSL_PVBATCH)
+  add_test(NAME psl.plugin.pvbatch
+    COMMAND "${PSL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginSources.py"
+            "${psl_plugin_file}")
+  if (PSL_MPIEXEC)
+    add_test(NAME psl.plugin.pvbatch.mpi2
+      COMMAND "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2 "${PSL_PVBATCH}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginSources.py" "${psl_plugin_file}")
+  endif ()
+endif ()

@@ -13,6 +13,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProbeFilter.h"
 #include "vtkProperty.h"
+#include "vtkSphereSource.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkUnsignedCharArray.h"
@@ -136,6 +137,21 @@ bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& sc)
   sc.Renderer->SetBackground(0.1, 0.1, 0.15);
   sc.Renderer->AddActor(sc.Actor);
   sc.Pass->AddLICProp(sc.Actor);
+  if (name == "teapot")
+  {
+    // an ordinary (non-LIC) prop through the teapot: drawn by the delegate, depth-composited
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(0.3, -0.45, -0.05);
+    sphere->SetRadius(0.2);
+    sphere->SetThetaResolution(32);
+    sphere->SetPhiResolution(32);
+    vtkNew<vtkPolyDataMapper> sm;
+    sm->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> sa;
+    sa->SetMapper(sm);
+    sa->GetProperty()->SetColor(0.9, 0.3, 0.2);
+    sc.Renderer->AddActor(sa);
+  }
   sc.Renderer->SetPass(sc.Pass);
   sc.Window = vtkSmartPointer<vtkRenderWindow>::New();
   sc.Window->SetOffScreenRendering(opt.Offscreen ? 1 : 0);
