@@ -1031,6 +1031,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   stretchOf(range, rangeValid, stretch);
   I.ContrastRange[0] = stretch[0];
   I.ContrastRange[1] = stretch[0] + 1.0 / stretch[1];
+  toc("lic");
   if (this->CaptureIntermediates)
   {
     I.ReadBack(I.ProjectionFBO, 0, GL_RG, 2, w, h, I.CapturedVectors);
@@ -1040,7 +1041,6 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     I.CapturedSize[1] = h;
   }
   st->PopFramebufferBindings();
-  toc("lic");
 
   // ---- shading stage ----
   tic();

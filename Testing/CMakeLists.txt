@@ -75,3 +75,13 @@ if (PSL_PVBATCH)
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginSources.py" "${psl_plugin_file}")
   endif ()
 endif ()
+
+# ---- the ParaView GUI loads the plugin (paraview --script under Xvfb) ----
+find_program(PSL_PARAVIEW paraview)
+if (PSL_PARAVIEW)
+  set(psl_gui_png "${psl_test_output}/TestPluginGUI.png")
+  add_test(NAME psl.plugin.gui
+    COMMAND sh -c "rm -f '${psl_gui_png}.ok' && '${PSL_PARAVIEW}' --script='${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginGUI.py' --exit; test -f '${psl_gui_png}.ok'")
+  set_tests_properties(psl.plugin.gui PROPERTIES
+    ENVIRONMENT "PSL_PLUGIN=${psl_plugin_file};PSL_OUTPUT=${psl_gui_png}")
+endif ()

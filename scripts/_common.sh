@@ -19,6 +19,8 @@ PSL_PACKAGES=(
   libswresample-dev libgl2ps-dev libsdl2-dev libtbb-dev libdouble-conversion-dev libqt5opengl5-dev
   libopenmpi-dev openmpi-bin
   catch2
+  libeigen3-dev libexpat1-dev libfreetype-dev libjpeg-dev libpng-dev libtiff-dev libx11-dev
+  libxt-dev libicu-dev liblzma-dev libxml2-dev zlib1g-dev libboost-dev python3-mpi4py libgl-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   python3-numpy python3-matplotlib
 )

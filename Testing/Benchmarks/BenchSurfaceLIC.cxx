@@ -5,6 +5,7 @@
 //   psl_bench --scene teapot-points --width 800 --height 800 --volume 128 --steps 40
 //             --step-size 0.25 --integrator rk4 --frames 5 --warmup 1 --json out.json
 //             [--write-vtp teapot.vtp] [--png last.png] [--enhanced 0|1] [--contrast 0|1]
+//             [--dolly F]  (F < 1: camera farther away, fewer covered pixels)
 //
 // Each timed frame moves the camera azimuth by +-0.01 degrees (alternating) so that every frame
 // is a full recomputation for either implementation, then renders and waits for completion.
@@ -12,6 +13,7 @@
 #include "PSLTestScenes.h"
 
 #include "vtkCamera.h"
+#include "vtkFloatArray.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -89,6 +91,8 @@ int main(int argc, char* argv[])
   sc.Pass->SetEnhancedLIC(Arg(argc, argv, "--enhanced", "0") == "1");
   sc.Pass->SetEnhanceContrast(Arg(argc, argv, "--contrast", "0") == "1");
   sc.Renderer->SetBackground(0, 0, 0);
+  // --dolly F < 1 moves the camera away: fewer covered pixels, same viewport (background cost)
+  sc.Renderer->GetActiveCamera()->Dolly(std::stod(Arg(argc, argv, "--dolly", "1")));
   sc.Renderer->ResetCameraClippingRange();
   auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(sc.Window);
   std::vector<double> wall, cpu;
@@ -109,7 +113,14 @@ int main(int argc, char* argv[])
   }
   // stage times of one extra, synchronised frame
   sc.Pass->MeasureStageTimesOn();
+  sc.Pass->CaptureIntermediatesOn();
   sc.Window->Render();
+  std::size_t covered = 0;
+  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+  for (vtkIdType k = 0; k < depth->GetNumberOfValues(); ++k)
+  {
+    covered += depth->GetValue(k) < 1.0f ? 1 : 0;
+  }
   const std::string png = Arg(argc, argv, "--png");
   if (!png.empty())
   {
@@ -131,7 +142,8 @@ int main(int argc, char* argv[])
     js << (i ? ", " : "") << cpu[i];
   }
   js << "], \"median_s\": " << Median(wall) << ", \"median_cpu_s\": " << Median(cpu)
-     << ", \"stages_s\": {";
+     << ", \"covered_px\": " << covered << ", \"lic_us_per_covered_px\": "
+     << (covered ? 1e6 * sc.Pass->GetLastStageTime("lic") / covered : 0.0) << ", \"stages_s\": {";
   const char* stages[] = { "delegate", "projection", "lic", "shade" };
   for (int i = 0; i < 4; ++i)
   {
