@@ -17,7 +17,8 @@ set(psl_vtk_test_modules
 add_executable(psl_unit_tests
   Cxx/TestMain.cxx
   Cxx/TestCore.cxx
-  Cxx/TestCoreFilters.cxx)
+  Cxx/TestCoreFilters.cxx
+  Cxx/TestStripes.cxx)
 target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSurfaceLIC::Filters)
 add_test(NAME psl.unit COMMAND psl_unit_tests)

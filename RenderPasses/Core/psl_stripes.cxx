@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "psl_stripes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace psl {
+int BufferZoneRows(int steps, double stepSize, double vmax, double scale)
+{
+  const double s = steps * stepSize * vmax * scale;
+  if (!(s > 0) || !std::isfinite(s))
+  {
+    return 0;
+  }
+  return static_cast<int>(std::ceil(std::min(s, 1e7))) + 1;
+}
+
+RowRange StripeRows(const std::vector<int>& b, int rank)
+{
+  RowRange r;
+  if (rank < 0 || rank + 1 >= static_cast<int>(b.size()))
+  {
+    return r;
+  }
+  r.Begin = b[rank];
+  r.End = b[rank + 1];
+  return r;
+}
+
+RowRange ProjectedRows(const std::vector<int>& b, int rank, int zone)
+{
+  RowRange r = StripeRows(b, rank);
+  if (r.Empty() || b.empty())
+  {
+    return RowRange();
+  }
+  const int height = b.back();
+  const bool below = r.Begin > 0; // some non-empty stripe owns rows below
+  const bool above = r.End < height;
+  if (below)
+  {
+    r.Begin = std::max(0, r.Begin - zone);
+  }
+  if (above)
+  {
+    r.End = std::min(height, r.End + zone);
+  }
+  return r;
+}
+
+std::vector<int> QuantiseBoundaries(const std::vector<double>& bd, int height, int minHeight)
+{
+  const int n = static_cast<int>(bd.size()) - 1;
+  std::vector<int> b(n + 1, 0);
+  if (n < 1)
+  {
+    return { 0, std::max(height, 0) };
+  }
+  height = std::max(height, 0);
+  minHeight = std::max(minHeight, 1);
+  // How many ranks can get a stripe of minHeight rows?
+  const int usable = std::max(1, std::min(n, height / minHeight));
+  if (usable < n)
+  {
+    // Fewer usable stripes than ranks: the first `usable` ranks share the image equally (keeping
+    // the requested proportions is meaningless at this size), the others get empty stripes.
+    for (int r = 0; r <= n; ++r)
+    {
+      b[r] = r >= usable ? height : static_cast<int>((static_cast<long long>(height) * r) / usable);
+    }
+    return b;
+  }
+  for (int r = 0; r <= n; ++r)
+  {
+    double v = bd[r];
+    if (!std::isfinite(v))
+    {
+      v = static_cast<double>(height) * r / n;
+    }
+    b[r] = static_cast<int>(std::lround(std::min(std::max(v, 0.0), static_cast<double>(height))));
+  }
+  b[0] = 0;
+  b[n] = height;
+  for (int r = 1; r <= n; ++r)
+  {
+    b[r] = std::max(b[r], b[r - 1] + minHeight);
+  }
+  b[n] = height;
+  for (int r = n - 1; r >= 1; --r)
+  {
+    b[r] = std::min(b[r], b[r + 1] - minHeight);
+  }
+  return b;
+}
+
+std::vector<int> StaticBoundaries(int height, int ranks, int minHeight)
+{
+  ranks = std::max(ranks, 1);
+  std::vector<double> bd(ranks + 1);
+  for (int r = 0; r <= ranks; ++r)
+  {
+    bd[r] = static_cast<double>(height) * r / ranks;
+  }
+  return QuantiseBoundaries(bd, height, minHeight);
+}
+
+namespace {
+// Invert a cumulative function given per-row costs: boundary r at the (fractional) row where the
+// cumulative cost reaches r/n of the total.
+std::vector<double> InvertCumulative(const std::vector<double>& cost, int ranks)
+{
+  const int height = static_cast<int>(cost.size());
+  double total = 0;
+  for (double c : cost)
+  {
+    total += c;
+  }
+  std::vector<double> bd(ranks + 1);
+  bd[0] = 0;
+  bd[ranks] = height;
+  int row = 0;
+  double acc = 0; // cumulative cost of rows [0, row)
+  for (int r = 1; r < ranks; ++r)
+  {
+    const double target = total * r / ranks;
+    while (row < height && acc + cost[row] < target)
+    {
+      acc += cost[row];
+      ++row;
+    }
+    const double frac = row < height && cost[row] > 0 ? (target - acc) / cost[row] : 0.0;
+    bd[r] = std::min(static_cast<double>(height), row + std::min(std::max(frac, 0.0), 1.0));
+  }
+  return bd;
+}
+
+bool UsableWeights(const std::vector<double>& w, double& total)
+{
+  total = 0;
+  for (double v : w)
+  {
+    if (!(v >= 0) || !std::isfinite(v))
+    {
+      return false;
+    }
+    total += v;
+  }
+  return total > 0 && std::isfinite(total);
+}
+}
+
+std::vector<int> BoundariesFromRowWeights(
+  const std::vector<double>& rowWeight, int ranks, int minHeight)
+{
+  ranks = std::max(ranks, 1);
+  const int height = static_cast<int>(rowWeight.size());
+  double total;
+  if (!UsableWeights(rowWeight, total))
+  {
+    return StaticBoundaries(height, ranks, minHeight);
+  }
+  return QuantiseBoundaries(InvertCumulative(rowWeight, ranks), height, minHeight);
+}
+
+std::vector<double> UpsampleRows(const std::vector<double>& low, int height)
+{
+  std::vector<double> out(std::max(height, 0), 0.0);
+  const int n = static_cast<int>(low.size());
+  if (n == 0 || height <= 0)
+  {
+    return out;
+  }
+  const double rowsPer = static_cast<double>(height) / n;
+  for (int y = 0; y < height; ++y)
+  {
+    const int k = std::min(n - 1, static_cast<int>((y + 0.5) / rowsPer));
+    out[y] = low[k] / rowsPer;
+  }
+  return out;
+}
+
+std::vector<int> UpdateBoundariesFromTimes(
+  const std::vector<int>& b, const std::vector<double>& times, double damping, int minHeight)
+{
+  const int n = static_cast<int>(b.size()) - 1;
+  if (n < 1 || static_cast<int>(times.size()) != n)
+  {
+    return b;
+  }
+  const int height = b.back();
+  damping = std::min(std::max(std::isfinite(damping) ? damping : 0.5, 0.0), 1.0);
+  // cost density per row from the last frame; rows of stripes without a usable time get the
+  // mean density so they neither attract nor repel
+  std::vector<double> density(height, -1.0);
+  double sumT = 0, sumRows = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    const int h = b[r + 1] - b[r];
+    if (h > 0 && times[r] >= 0 && std::isfinite(times[r]))
+    {
+      for (int y = b[r]; y < b[r + 1]; ++y)
+      {
+        density[y] = times[r] / h;
+      }
+      sumT += times[r];
+      sumRows += h;
+    }
+  }
+  if (!(sumT > 0))
+  {
+    return b;
+  }
+  const double mean = sumT / sumRows;
+  for (double& d : density)
+  {
+    // a small floor keeps empty regions from collapsing every stripe onto the busy rows
+    d = (d < 0 ? mean : d) + 1e-3 * mean;
+  }
+  const std::vector<double> target = InvertCumulative(density, n);
+  std::vector<double> bd(n + 1);
+  for (int r = 0; r <= n; ++r)
+  {
+    bd[r] = b[r] + damping * (target[r] - b[r]);
+  }
+  return QuantiseBoundaries(bd, height, minHeight);
+}
+
+double BalanceEfficiency(const std::vector<double>& v)
+{
+  if (v.empty())
+  {
+    return 1.0;
+  }
+  double sum = 0, mx = 0;
+  for (double x : v)
+  {
+    sum += x;
+    mx = std::max(mx, x);
+  }
+  return mx > 0 ? sum / v.size() / mx : 1.0;
+}
+}

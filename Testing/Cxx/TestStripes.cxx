@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Unit tests of the stripe layout, buffer zones, histogram inversion and time-based balancing.
+#include <catch2/catch.hpp>
+
+#include "psl_stripes.h"
+
+#include <cmath>
+#include <limits>
+
+using namespace psl;
+
+namespace {
+void RequireValid(const std::vector<int>& b, int height, int ranks, int minHeight)
+{
+  REQUIRE(static_cast<int>(b.size()) == ranks + 1);
+  REQUIRE(b.front() == 0);
+  REQUIRE(b.back() == height);
+  for (int r = 0; r < ranks; ++r)
+  {
+    const int h = b[r + 1] - b[r];
+    REQUIRE(h >= 0);
+    if (height >= ranks * minHeight)
+    {
+      REQUIRE(h >= minHeight);
+    }
+  }
+}
+
+// cost of each stripe under a per-row cost function
+std::vector<double> StripeCosts(const std::vector<int>& b, const std::vector<double>& rowCost)
+{
+  std::vector<double> t(b.size() - 1, 0.0);
+  for (std::size_t r = 0; r + 1 < b.size(); ++r)
+  {
+    for (int y = b[r]; y < b[r + 1]; ++y)
+    {
+      t[r] += rowCost[y];
+    }
+  }
+  return t;
+}
+
+// a teapot-like workload: nothing in the top and bottom quarter, a bump in the middle
+std::vector<double> BumpCost(int height)
+{
+  std::vector<double> c(height, 0.0);
+  for (int y = 0; y < height; ++y)
+  {
+    const double u = (y + 0.5) / height;
+    c[y] = (u > 0.25 && u < 0.75) ? std::sin((u - 0.25) * 2 * 3.14159265358979) : 0.0;
+  }
+  return c;
+}
+}
+
+TEST_CASE("buffer-zone size", "[stripes]")
+{
+  REQUIRE(BufferZoneRows(40, 0.25) == 11); // 10 rows + 1 of bilinear support
+  REQUIRE(BufferZoneRows(40, 0.25, 1.0, 0.5) == 6);
+  REQUIRE(BufferZoneRows(20, 0.5, 2.0) == 21);
+  REQUIRE(BufferZoneRows(40, 0.25, 1.0, 0.0) == 0); // switched off
+  REQUIRE(BufferZoneRows(0, 0.25) == 0);
+  REQUIRE(BufferZoneRows(40, std::numeric_limits<double>::quiet_NaN()) == 0);
+}
+
+TEST_CASE("static stripes and projected rows", "[stripes]")
+{
+  const auto b = StaticBoundaries(800, 3);
+  RequireValid(b, 800, 3, 1);
+  REQUIRE(b[1] == 267);
+  REQUIRE(b[2] == 533);
+  // zones only towards existing neighbours
+  REQUIRE(ProjectedRows(b, 0, 11).Begin == 0);
+  REQUIRE(ProjectedRows(b, 0, 11).End == 267 + 11);
+  REQUIRE(ProjectedRows(b, 1, 11).Begin == 267 - 11);
+  REQUIRE(ProjectedRows(b, 1, 11).End == 533 + 11);
+  REQUIRE(ProjectedRows(b, 2, 11).End == 800);
+  REQUIRE(ProjectedRows(StaticBoundaries(800, 1), 0, 11).Size() == 800);
+  REQUIRE(ProjectedRows(b, 5, 11).Empty());
+}
+
+TEST_CASE("minimum height and more ranks than rows", "[stripes]")
+{
+  auto b = StaticBoundaries(5, 8);
+  RequireValid(b, 5, 8, 1);
+  int nonEmpty = 0;
+  for (int r = 0; r < 8; ++r)
+  {
+    nonEmpty += StripeRows(b, r).Empty() ? 0 : 1;
+    REQUIRE((StripeRows(b, r).Empty() || StripeRows(b, r).Size() >= 1));
+  }
+  REQUIRE(nonEmpty == 5);
+  b = StaticBoundaries(100, 8, 16);
+  RequireValid(b, 100, 8, 16);
+  for (int r = 0; r < 8; ++r)
+  {
+    REQUIRE((StripeRows(b, r).Empty() || StripeRows(b, r).Size() >= 16));
+  }
+  REQUIRE(StaticBoundaries(0, 3) == std::vector<int>({ 0, 0, 0, 0 }));
+  // an empty stripe projects nothing
+  REQUIRE(ProjectedRows(StaticBoundaries(5, 8), 7, 3).Empty());
+}
+
+TEST_CASE("pixel counting inverts the cumulative histogram", "[stripes]")
+{
+  std::vector<double> w(100, 0.0);
+  for (int y = 40; y < 60; ++y)
+  {
+    w[y] = 1.0;
+  }
+  const auto b = BoundariesFromRowWeights(w, 4);
+  RequireValid(b, 100, 4, 1);
+  REQUIRE(b[1] == 45);
+  REQUIRE(b[2] == 50);
+  REQUIRE(b[3] == 55);
+  // all-zero or NaN weights: static
+  REQUIRE(BoundariesFromRowWeights(std::vector<double>(100, 0.0), 4) == StaticBoundaries(100, 4));
+  std::vector<double> bad(100, 1.0);
+  bad[3] = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE(BoundariesFromRowWeights(bad, 4) == StaticBoundaries(100, 4));
+  // down-sampled histogram (1/5): same answer to within the down-sampling
+  std::vector<double> low(20, 0.0);
+  for (int k = 8; k < 12; ++k)
+  {
+    low[k] = 5.0;
+  }
+  const auto up = UpsampleRows(low, 100);
+  REQUIRE(up[40] == Approx(1.0));
+  REQUIRE(up[39] == 0.0);
+  REQUIRE(BoundariesFromRowWeights(up, 4) == b);
+  // balanced under the true workload
+  const auto cost = BumpCost(800);
+  const auto pb = BoundariesFromRowWeights(cost, 8);
+  REQUIRE(BalanceEfficiency(StripeCosts(pb, cost)) > 0.97);
+  REQUIRE(BalanceEfficiency(StripeCosts(StaticBoundaries(800, 8), cost)) < 0.6);
+}
+
+TEST_CASE("time-based balancing converges without oscillating", "[stripes]")
+{
+  const int height = 800;
+  const auto cost = BumpCost(height);
+  for (int ranks : { 2, 3, 4, 8 })
+  {
+    auto b = StaticBoundaries(height, ranks);
+    double prev = BalanceEfficiency(StripeCosts(b, cost));
+    double eff = prev;
+    int drops = 0;
+    for (int it = 0; it < 12; ++it)
+    {
+      b = UpdateBoundariesFromTimes(b, StripeCosts(b, cost), 0.5);
+      RequireValid(b, height, ranks, 1);
+      eff = BalanceEfficiency(StripeCosts(b, cost));
+      drops += eff < prev - 0.02 ? 1 : 0;
+      prev = eff;
+    }
+    INFO("ranks " << ranks << " efficiency " << eff);
+    REQUIRE(eff > 0.9);
+    REQUIRE(drops == 0);
+    // at the fixed point the boundaries stay put
+    const auto again = UpdateBoundariesFromTimes(b, StripeCosts(b, cost), 0.5);
+    for (int r = 0; r <= ranks; ++r)
+    {
+      REQUIRE(std::abs(again[r] - b[r]) <= 2);
+    }
+  }
+  // bad times leave the boundaries alone
+  const auto b = StaticBoundaries(100, 2);
+  REQUIRE(UpdateBoundariesFromTimes(b, { 0.0, 0.0 }) == b);
+  REQUIRE(UpdateBoundariesFromTimes(b, { 1.0 }) == b);
+}
+
+TEST_CASE("balance efficiency", "[stripes]")
+{
+  REQUIRE(BalanceEfficiency({ 1, 1, 1 }) == Approx(1.0));
+  REQUIRE(BalanceEfficiency({ 2, 0 }) == Approx(0.5));
+  REQUIRE(BalanceEfficiency({}) == 1.0);
+}
