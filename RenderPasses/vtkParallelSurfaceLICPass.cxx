@@ -198,6 +198,7 @@ public:
   vtkNew<vtkOpenGLFramebufferObject> HighPassFBO;
   bool TexturesAllocated = false;
   int NoiseSize[2] = { 0, 0 };
+  int NoiseOrigin[2] = { 0, 0 };
   unsigned int NoiseSeed = 0;
   vtkMTimeType VolumeUploadTime = 0;
   vtkImageData* UploadedVolume = nullptr;
@@ -325,10 +326,13 @@ public:
 
   void UpdateNoise(int x0, int y0, int w, int h, unsigned int seed)
   {
-    if (this->NoiseSize[0] == w && this->NoiseSize[1] == h && this->NoiseSeed == seed)
+    if (this->NoiseSize[0] == w && this->NoiseSize[1] == h && this->NoiseSeed == seed &&
+        this->NoiseOrigin[0] == x0 && this->NoiseOrigin[1] == y0)
     {
       return;
     }
+    this->NoiseOrigin[0] = x0;
+    this->NoiseOrigin[1] = y0;
     std::vector<std::uint8_t> bytes;
     psl::FillNoise(bytes, x0, y0, w, h, seed);
     this->NoiseTex->SetContext(this->Context);
@@ -470,6 +474,28 @@ double vtkParallelSurfaceLICPass::GetLastStageTime(const char* stage)
 }
 
 //------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::SetStripe(int ownBegin, int ownEnd, int projBegin, int projEnd)
+{
+  const int v[4] = { ownBegin, ownEnd, projBegin, projEnd };
+  if (!this->StripeSet || !std::equal(v, v + 4, this->StripeRows))
+  {
+    std::copy(v, v + 4, this->StripeRows);
+    this->StripeSet = true;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ClearStripe()
+{
+  if (this->StripeSet)
+  {
+    this->StripeSet = false;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::ReduceRange(double*, bool&) {}
 
 //------------------------------------------------------------------------------
@@ -599,22 +625,36 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
 
   int w = 0, h = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  if (licActors.empty() || w < 1 || h < 1)
+  // Rows of the viewport this renderer projects (pb..pe) and owns (ob..oe): the whole viewport,
+  // or a stripe with its buffer zones (SetStripe()).
+  int pb = 0, pe = h, ob = 0, oe = h;
+  if (this->StripeSet)
   {
-    plan << "projection: skipped (" << (licActors.empty() ? "no LIC prop" : "empty viewport")
+    ob = std::min(std::max(this->StripeRows[0], 0), h);
+    oe = std::min(std::max(this->StripeRows[1], ob), h);
+    pb = std::min(std::max(this->StripeRows[2], 0), ob);
+    pe = std::min(std::max(this->StripeRows[3], oe), h);
+  }
+  const int fh = pe - pb;
+  if (licActors.empty() || w < 1 || h < 1 || oe <= ob)
+  {
+    plan << "projection: skipped ("
+         << (licActors.empty()   ? "no LIC prop"
+              : (w < 1 || h < 1) ? "empty viewport"
+                                 : "empty stripe")
          << ")\nlic: skipped\nshade: skipped\n";
     I.Plan = plan.str();
     return;
   }
 
   vtkOpenGLState* st = renWin->GetState();
-  if (!I.AllocateTargets(w, h))
+  if (!I.AllocateTargets(w, fh))
   {
-    vtkErrorMacro("Could not allocate the LIC render targets (" << w << "x" << h << ").");
+    vtkErrorMacro("Could not allocate the LIC render targets (" << w << "x" << fh << ").");
     I.Plan = plan.str() + "projection: failed (render targets)\n";
     return;
   }
-  I.UpdateNoise(0, 0, w, h, this->NoiseSeed);
+  I.UpdateNoise(0, pb, w, fh, this->NoiseSeed); // noise of the global pixels projected here
 
   psl::LICParams params;
   params.Steps = this->NumberOfSteps;
@@ -684,7 +724,18 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   vtkCamera* cam = ren->GetActiveCamera();
   vtkMatrix4x4* wcvc = cam->GetModelViewTransformMatrix();
   // (the vtkRenderer* overload returns a transposed matrix; this one is the plain projection)
-  vtkMatrix4x4* vcdc = cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  vtkNew<vtkMatrix4x4> vcdc;
+  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+  if (fh != h)
+  {
+    // restrict the frustum to rows [pb, pe): normalised device y of those rows maps to [-1, 1]
+    const double k = static_cast<double>(h) / fh;
+    const double c = static_cast<double>(pb + pe) / h - 1.0;
+    vtkNew<vtkMatrix4x4> sub;
+    sub->SetElement(1, 1, k);
+    sub->SetElement(1, 3, -k * c);
+    vtkMatrix4x4::Multiply4x4(sub, vcdc, vcdc);
+  }
   float wcvcF[16], vcdcF[16];
   ToGL(wcvc, wcvcF);
   ToGL(vcdc, vcdcF);
@@ -696,6 +747,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglEnableDisable savedDepthTest(st, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglScissor savedScissorBox(st);
   vtkOpenGLState::ScopedglEnableDisable savedCull(st, GL_CULL_FACE);
 
   // ---- projection stage ----
@@ -703,7 +755,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   st->PushFramebufferBindings();
   I.ProjectionFBO->Bind();
   I.ProjectionFBO->ActivateDrawBuffers(2);
-  st->vtkglViewport(0, 0, w, h);
+  st->vtkglViewport(0, 0, w, fh);
   st->vtkglDisable(GL_SCISSOR_TEST);
   st->vtkglDisable(GL_BLEND);
   st->vtkglDisable(GL_CULL_FACE);
@@ -731,7 +783,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     glGenVertexArrays(1, &I.VAO);
   }
   glBindVertexArray(I.VAO);
-  const float vpSize[2] = { static_cast<float>(w), static_cast<float>(h) };
+  const float vpSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
   const float one2[2] = { 1.0f, 1.0f };
   proj->SetUniformMatrix4x4("WCVC", wcvcF);
   proj->SetUniformMatrix4x4("VCDC", vcdcF);
@@ -912,12 +964,16 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   toc("projection");
   plan << "projection: ran (" << licActors.size() << " prop(s), " << drawnTriangles
        << " triangles, " << (volumeMode ? "vector volume" : "point vectors") << ", " << w << "x"
-       << h << ")\n";
+       << fh
+       << (fh != h ? " rows " + std::to_string(pb) + ".." + std::to_string(pe) : std::string())
+       << ")\n";
 
   // ---- LIC stage ----
   tic();
-  const float fieldSize[2] = { static_cast<float>(w), static_cast<float>(h) };
-  const float invFieldSize[2] = { 1.0f / w, 1.0f / h };
+  const float fieldSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
+  const float invFieldSize[2] = { 1.0f / w, 1.0f / fh };
+  // LIC and high-pass run on the owned rows only (the buffer zones are read, not computed)
+  st->vtkglScissor(0, ob - pb, w, oe - ob);
   const float zero2[2] = { 0.0f, 0.0f };
   st->vtkglDepthMask(GL_FALSE);
   st->vtkglDepthFunc(GL_GREATER); // a quad at depth 1 shades covered pixels only
@@ -926,8 +982,10 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   auto runLIC = [&](vtkTextureObject* noise) -> bool {
     I.LICFBO->Bind();
     I.LICFBO->ActivateDrawBuffers(1);
+    st->vtkglDisable(GL_SCISSOR_TEST);
     st->vtkglClearColor(-1, -1, -1, -1);
     st->vtkglClear(GL_COLOR_BUFFER_BIT);
+    st->vtkglEnable(GL_SCISSOR_TEST);
     vtkOpenGLQuadHelper* q = I.Quad("lic" + licDefines, WithDefines(psl_lic_fs, licDefines));
     if (!q)
     {
@@ -950,10 +1008,10 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   };
   auto localRange = [&](double range[2]) -> bool {
     vtkNew<vtkFloatArray> buf;
-    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, h, buf);
+    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, fh, buf);
     double lo = 1e300, hi = -1e300;
     const float* v = buf->GetPointer(0);
-    for (vtkIdType i = 0; i < static_cast<vtkIdType>(w) * h; ++i)
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(w) * fh; ++i)
     {
       if (v[i] >= 0)
       {
@@ -994,8 +1052,10 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     stretchOf(range, valid, stretch);
     I.HighPassFBO->Bind();
     I.HighPassFBO->ActivateDrawBuffers(1);
+    st->vtkglDisable(GL_SCISSOR_TEST);
     st->vtkglClearColor(0, 0, 0, 0); // uncovered texels read as 0 by the second LIC pass
     st->vtkglClear(GL_COLOR_BUFFER_BIT);
+    st->vtkglEnable(GL_SCISSOR_TEST);
     vtkOpenGLQuadHelper* q = I.Quad("highpass", psl_highpass_fs);
     if (q)
     {
@@ -1034,17 +1094,19 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   toc("lic");
   if (this->CaptureIntermediates)
   {
-    I.ReadBack(I.ProjectionFBO, 0, GL_RG, 2, w, h, I.CapturedVectors);
-    I.ReadBack(I.ProjectionFBO, 0, GL_DEPTH_COMPONENT, 1, w, h, I.CapturedDepth);
-    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, h, I.CapturedLIC);
+    I.ReadBack(I.ProjectionFBO, 0, GL_RG, 2, w, fh, I.CapturedVectors);
+    I.ReadBack(I.ProjectionFBO, 0, GL_DEPTH_COMPONENT, 1, w, fh, I.CapturedDepth);
+    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, fh, I.CapturedLIC);
     I.CapturedSize[0] = w;
-    I.CapturedSize[1] = h;
+    I.CapturedSize[1] = fh;
   }
   st->PopFramebufferBindings();
 
   // ---- shading stage ----
   tic();
-  st->vtkglViewport(x0, y0, w, h);
+  st->vtkglViewport(x0, y0 + pb, w, fh);
+  st->vtkglScissor(x0, y0 + ob, w, oe - ob);
+  st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglEnable(GL_DEPTH_TEST);
   st->vtkglDepthFunc(GL_LEQUAL);
   st->vtkglDepthMask(GL_TRUE);
@@ -1057,7 +1119,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     I.LICTex->Activate();
     I.ColorTex->Activate();
     I.DepthTex->Activate();
-    const float offset[2] = { static_cast<float>(-x0), static_cast<float>(-y0) };
+    const float offset[2] = { static_cast<float>(-x0), static_cast<float>(-(y0 + pb)) };
     q->Program->SetUniformi("licTex", I.LICTex->GetTextureUnit());
     q->Program->SetUniformi("colorTex", I.ColorTex->GetTextureUnit());
     q->Program->SetUniformi("depthTex", I.DepthTex->GetTextureUnit());
@@ -1101,5 +1163,12 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NoiseSeed: " << this->NoiseSeed << "\n";
   os << indent << "CaptureIntermediates: " << this->CaptureIntermediates << "\n";
   os << indent << "MeasureStageTimes: " << this->MeasureStageTimes << "\n";
+  os << indent << "Stripe: "
+     << (this->StripeSet
+            ? "own rows " + std::to_string(this->StripeRows[0]) + ".." +
+                std::to_string(this->StripeRows[1]) + ", projected " +
+                std::to_string(this->StripeRows[2]) + ".." + std::to_string(this->StripeRows[3])
+            : std::string("whole viewport"))
+     << "\n";
   os << indent << "LastStagePlan:\n" << this->Internals->Plan;
 }

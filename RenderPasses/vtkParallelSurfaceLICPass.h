@@ -237,6 +237,18 @@ public:
   vtkBooleanMacro(MeasureStageTimes, bool);
   ///@}
 
+  ///@{
+  /**
+   * Sort-first stripe: this renderer computes LIC for viewport rows [ownBegin, ownEnd) only and
+   * projects rows [projBegin, projEnd) (the stripe plus its buffer zones, see
+   * psl::ProjectedRows), with a frustum restricted to those rows so that a pixel gets the same
+   * projected vector as in a whole-viewport render. Rows count from the bottom of the viewport.
+   * Only the owned rows are shaded into the framebuffer. Default: the whole viewport.
+   */
+  void SetStripe(int ownBegin, int ownEnd, int projBegin, int projEnd);
+  void ClearStripe();
+  ///@}
+
   /**
    * The last frame: which stages ran or were skipped (and why), their times in seconds when
    * MeasureStageTimes is on, the number of covered pixels when intermediates were captured.
@@ -272,6 +284,8 @@ protected:
   unsigned int NoiseSeed = 1;
   bool CaptureIntermediates = false;
   bool MeasureStageTimes = false;
+  bool StripeSet = false;
+  int StripeRows[4] = { 0, 0, 0, 0 };
 
 private:
   vtkParallelSurfaceLICPass(const vtkParallelSurfaceLICPass&) = delete;

@@ -51,6 +51,12 @@ foreach (scene IN ITEMS teapot slice)
       --output "${psl_test_output}/TestSurfaceLIC_${scene}.png")
 endforeach ()
 
+add_executable(TestSurfaceLICStripes Cxx/TestSurfaceLICStripes.cxx)
+target_link_libraries(TestSurfaceLICStripes PRIVATE psl_test_scenes)
+foreach (scene IN ITEMS teapot slice)
+  add_test(NAME psl.stripes.${scene} COMMAND TestSurfaceLICStripes --scene ${scene})
+endforeach ()
+
 add_executable(TestSurfaceLICBadInput Cxx/TestSurfaceLICBadInput.cxx)
 target_link_libraries(TestSurfaceLICBadInput PRIVATE psl_test_scenes)
 add_test(NAME psl.badinput COMMAND TestSurfaceLICBadInput)
