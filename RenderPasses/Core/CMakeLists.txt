@@ -3,9 +3,15 @@ add_library(psl_core STATIC
   psl_noise.cxx
   psl_lic_reference.cxx
   psl_image_metrics.cxx
-  psl_stripes.cxx)
+  psl_stripes.cxx
+  psl_tile_codec.cxx)
 target_include_directories(psl_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(psl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(psl_core PRIVATE -Wall -Wextra)
 endif ()
+# LZ4 for the stripe/tile codec (Debian liblz4-dev)
+find_library(PSL_LZ4_LIBRARY NAMES lz4 REQUIRED)
+find_path(PSL_LZ4_INCLUDE_DIR NAMES lz4.h REQUIRED)
+target_include_directories(psl_core PRIVATE "${PSL_LZ4_INCLUDE_DIR}")
+target_link_libraries(psl_core PUBLIC "${PSL_LZ4_LIBRARY}")

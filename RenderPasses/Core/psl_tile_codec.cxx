@@ -314,9 +314,7 @@ std::vector<std::uint8_t> WrapTilePayload(const TileHeader& header, std::uint64_
   }
   out.resize(TileMessageHeaderSize + static_cast<std::size_t>(n));
   WriteHeader(out.data(), header, flags, coveredCount, payloadSize, static_cast<std::uint64_t>(n));
-  std::uint32_t crc = Crc32(out.data(), TileMessageHeaderSize);
-  crc = Crc32(payload ? payload : &dummy, payloadSize, crc);
-  Put32(out.data() + CrcOffset, crc);
+  Put32(out.data() + CrcOffset, Crc32(out.data(), out.size()));
   return out;
 }
 
@@ -519,6 +517,18 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
     return false;
   }
 
+  // The checksum covers every byte of the message (its own field read as zero).
+  std::uint8_t head[TileMessageHeaderSize];
+  std::memcpy(head, data, TileMessageHeaderSize);
+  Put32(head + CrcOffset, 0);
+  const std::uint32_t actual = Crc32(data + TileMessageHeaderSize,
+    static_cast<std::size_t>(compressedSize), Crc32(head, TileMessageHeaderSize));
+  if (actual != crc)
+  {
+    error = "checksum mismatch (corrupt message)";
+    return false;
+  }
+
   // Allocation bounded by min(limits, 255 * received bytes).
   std::vector<std::uint8_t> payload(static_cast<std::size_t>(rawSize));
   std::uint8_t dummy = 0;
@@ -534,15 +544,6 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
   {
     error = "LZ4 payload decoded to " + std::to_string(got) + " bytes, header says " +
             std::to_string(rawSize);
-    return false;
-  }
-  std::uint8_t head[TileMessageHeaderSize];
-  std::memcpy(head, data, TileMessageHeaderSize);
-  Put32(head + CrcOffset, 0);
-  const std::uint32_t actual = Crc32(raw, payload.size(), Crc32(head, TileMessageHeaderSize));
-  if (actual != crc)
-  {
-    error = "checksum mismatch (corrupt message)";
     return false;
   }
 

@@ -19,7 +19,7 @@
  * | 16     | 4    | Width (int32)                                                      |
  * | 20     | 4    | Height (int32)                                                     |
  * | 24     | 4    | Channels (int32)                                                   |
- * | 28     | 4    | CRC-32 (IEEE) of the header with this field zeroed, then the payload |
+ * | 28     | 4    | CRC-32 (IEEE) of the whole message, this field read as 0             |
  * | 32     | 8    | number of covered pixels                                           |
  * | 40     | 8    | raw payload size in bytes                                          |
  * | 48     | 8    | compressed payload size in bytes (= message size - 56)             |
@@ -36,6 +36,10 @@
  * zeros and infinities round-trip exactly. This also lets an 8-bit RGBA final-image stripe with a
  * float depth be sent as a 2-channel tile: channel 0 is the RGBA8 pixel packed bitwise into a float
  * with PackRGBA8() (it may be a NaN pattern; that is fine), channel 1 is the depth.
+ *
+ * The checksum covers every byte of the message (header and compressed payload), so any change
+ * to a message is detected before decompression; LZ4 cannot be relied on for that, since it ignores
+ * some bits (e.g. the match-length nibble of the last sequence).
  *
  * DecodeTile() is meant for untrusted bytes: it validates everything, uses LZ4_decompress_safe
  * only, never reads or writes out of bounds, never throws, and never allocates more than the

@@ -292,6 +292,13 @@ Bytes RunsPayload(std::initializer_list<std::uint64_t> runs, std::size_t values)
   return p;
 }
 
+/// Recompute the checksum of a hand-modified message, so that deeper checks are reached.
+void Reseal(Bytes& m)
+{
+  Put32(m, 28, 0);
+  Put32(m, 28, Crc32(m.data(), m.size()));
+}
+
 Bytes Wrap(const TileHeader& h, std::uint64_t covered, const Bytes& payload,
   std::uint16_t flags = TileFlagByteShuffle)
 {
@@ -650,8 +657,26 @@ TEST_CASE("tile decoder rejects malformed headers and payloads with clear errors
   Put64(m, 48, good.size() - TileMessageHeaderSize - 1);
   RequireRejected(m, "trailing");
   m = good;
-  m[TileMessageHeaderSize] = 0xff; // LZ4 token claiming more literals than present
-  RequireRejected(m, "LZ4");
+  m[TileMessageHeaderSize] ^= 0x10; // any change to the compressed bytes
+  RequireRejected(m, "checksum");
+
+  // Resealed (valid checksum) but inconsistent LZ4 blocks.
+  m.assign(good.begin(), good.begin() + TileMessageHeaderSize);
+  m.insert(m.end(), { 0x00, 0x01, 0x00 }); // match before the start of the output
+  Put64(m, 48, 3);
+  Reseal(m);
+  RequireRejected(m, "LZ4 decoding failed");
+  m = good;
+  Put64(m, 40, 16); // the block decodes to 15 bytes
+  Reseal(m);
+  RequireRejected(m, "decoded to 15 bytes");
+  m = good;
+  Put64(m, 40, 14); // output buffer too small for the block
+  Reseal(m);
+  RequireRejected(m, "LZ4 decoding failed");
+  m = good;
+  Reseal(m);
+  REQUIRE(m == good);
 
   // Well-formed envelopes (correct LZ4 and checksum) around inconsistent payloads.
   const TileHeader s = Shape(4, 2, 1);
@@ -691,8 +716,8 @@ TEST_CASE("tile decoder rejects huge size claims without allocating them", "[til
     { "65536^2 x 1 channel, all uncovered", Shape(65536, 65536, 1), 0, 5, 8, "exceeds" },
     { "8192^2, 1 GiB payload from 64 bytes", Shape(8192, 8192, 1), 8192ull * 8192, 1ull << 30, 64,
       "raw payload size" },
-    { "4096^2, 256 MiB payload from 64 bytes", Shape(4096, 4096, 4), 4096ull * 4096 * 4,
-      256ull << 20, 64, "raw payload size" },
+    { "4096^2, 256 MiB payload from 64 bytes", Shape(4096, 4096, 4), 4096ull * 4096, 256ull << 20,
+      64, "raw payload size" },
     { "4096^2, 64 MiB payload, huge compressed claim", Shape(4096, 4096, 1), 4096ull * 4096,
       64ull << 20, ~0ull, "truncated" },
     { "max raw size", Shape(16, 16, 1), 0, ~0ull, 64, "raw payload size" },
