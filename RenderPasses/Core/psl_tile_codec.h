@@ -19,7 +19,7 @@
  * | 16     | 4    | Width (int32)                                                      |
  * | 20     | 4    | Height (int32)                                                     |
  * | 24     | 4    | Channels (int32)                                                   |
- * | 28     | 4    | CRC-32 (IEEE) of the whole message, this field read as 0             |
+ * | 28     | 4    | CRC-32 (IEEE) of the whole message, this field read as 0           |
  * | 32     | 8    | number of covered pixels                                           |
  * | 40     | 8    | raw payload size in bytes                                          |
  * | 48     | 8    | compressed payload size in bytes (= message size - 56)             |
@@ -29,17 +29,19 @@
  * (unsigned LEB128 varints; the first run is uncovered and may be 0, every later run is >= 1; the
  * runs sum to Width*Height), followed by the covered values in channel-major order (all covered
  * pixels' channel 0, then channel 1, ...), each as the 4 little-endian bytes of its IEEE-754 bit
- * pattern. With the byte-shuffle flag those bytes are stored as 4 planes (all byte 0s, then all
- * byte 1s, ...), which makes smooth float data compress much better.
+ * pattern. With the byte-shuffle flag (the default) those bytes are stored as 4 planes (all byte
+ * 0s, then all byte 1s, ...), which usually helps LZ4 on multi-channel float data (an 800x100
+ * stripe, 30% covered, 4 smooth channels: 89 KB shuffled vs 169 KB not, 1.36 MB raw).
  *
  * Values are copied as bit patterns, never as floating-point arithmetic, so NaN payloads, signed
  * zeros and infinities round-trip exactly. This also lets an 8-bit RGBA final-image stripe with a
  * float depth be sent as a 2-channel tile: channel 0 is the RGBA8 pixel packed bitwise into a float
  * with PackRGBA8() (it may be a NaN pattern; that is fine), channel 1 is the depth.
  *
- * The checksum covers every byte of the message (header and compressed payload), so any change
- * to a message is detected before decompression; LZ4 cannot be relied on for that, since it ignores
- * some bits (e.g. the match-length nibble of the last sequence).
+ * The checksum covers every byte of the message (header and compressed payload) and is verified
+ * before decompression, so corruption anywhere is detected (always for a single burst of up to 32
+ * bits, otherwise with probability 1 - 2^-32). LZ4 alone would not do: it ignores some bits (e.g.
+ * the match-length nibble of the last sequence).
  *
  * DecodeTile() is meant for untrusted bytes: it validates everything, uses LZ4_decompress_safe
  * only, never reads or writes out of bounds, never throws, and never allocates more than the
@@ -78,8 +80,9 @@ struct TileLimits
 /// Encoder settings.
 struct TileEncodeOptions
 {
-  bool ByteShuffle = true; ///< store the value bytes as 4 planes (flag bit 0); better for floats
-  TileLimits Limits;       ///< the encoder refuses tiles the decoder would refuse with these
+  bool ByteShuffle =
+    true;            ///< store value bytes as 4 planes (flag bit 0); usually compresses better
+  TileLimits Limits; ///< the encoder refuses tiles the decoder would refuse with these
 };
 
 /// Size of the message header in bytes.

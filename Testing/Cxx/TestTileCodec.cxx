@@ -477,6 +477,40 @@ TEST_CASE("tile codec compresses a typical sparse stripe", "[tilecodec]")
   }
 }
 
+TEST_CASE("tile codec wire format: header layout and CRC-32", "[tilecodec]")
+{
+  const char* check = "123456789";
+  const auto* c = reinterpret_cast<const std::uint8_t*>(check);
+  REQUIRE(Crc32(c, 9) == 0xCBF43926u); // the standard CRC-32 check value (as zlib)
+  REQUIRE(Crc32(c + 4, 5, Crc32(c, 4)) == 0xCBF43926u);
+  REQUIRE(Crc32(nullptr, 0) == 0u);
+
+  Tile t;
+  t.Header = Shape(3, 2, 2);
+  t.Values = { 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 };
+  t.Mask = { 0, 1, 1, 0, 0, 1 };
+  const Bytes msg = Encode(t, true);
+  auto get32 = [&msg](std::size_t at) {
+    return static_cast<std::uint32_t>(msg[at]) | (static_cast<std::uint32_t>(msg[at + 1]) << 8) |
+           (static_cast<std::uint32_t>(msg[at + 2]) << 16) |
+           (static_cast<std::uint32_t>(msg[at + 3]) << 24);
+  };
+  REQUIRE(std::memcmp(msg.data(), "PSLT", 4) == 0);
+  REQUIRE(get32(4) == (1u | (static_cast<std::uint32_t>(TileFlagByteShuffle) << 16)));
+  REQUIRE(get32(8) == 10);
+  REQUIRE(get32(12) == 20);
+  REQUIRE(get32(16) == 3);
+  REQUIRE(get32(20) == 2);
+  REQUIRE(get32(24) == 2);
+  REQUIRE((get32(32) == 3 && get32(36) == 0));             // covered pixels
+  REQUIRE((get32(40) == 4 + 3 * 2 * 4 && get32(44) == 0)); // runs 1,2,2,1 + 6 floats
+  REQUIRE((get32(48) == msg.size() - TileMessageHeaderSize && get32(52) == 0));
+  Bytes zeroed = msg;
+  Put32(zeroed, 28, 0);
+  REQUIRE(get32(28) == Crc32(zeroed.data(), zeroed.size()));
+  REQUIRE(Encode(t, false)[6] == 0);
+}
+
 TEST_CASE("tile codec encoder refuses invalid tiles", "[tilecodec]")
 {
   std::vector<float> v(16, 1.0f);
