@@ -93,3 +93,14 @@ if (PSL_PARAVIEW)
   set_tests_properties(psl.plugin.gui PROPERTIES
     ENVIRONMENT "PSL_PLUGIN=${psl_plugin_file};PSL_OUTPUT=${psl_gui_png}")
 endif ()
+
+# ---- libFuzzer target for the tile decoder (clang only, off by default) ----
+option(PSL_BUILD_FUZZERS "Build libFuzzer targets (clang)" OFF)
+if (PSL_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_executable(fuzz_tile_decoder Fuzz/fuzz_tile_decoder.cxx
+    "${PROJECT_SOURCE_DIR}/RenderPasses/Core/psl_tile_codec.cxx")
+  target_include_directories(fuzz_tile_decoder PRIVATE "${PROJECT_SOURCE_DIR}/RenderPasses/Core")
+  target_link_libraries(fuzz_tile_decoder PRIVATE "${PSL_LZ4_LIBRARY}")
+  target_compile_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+endif ()
