@@ -6,7 +6,10 @@ set(psl_shaders
   psl_quad_vs
   psl_lic_fs
   psl_highpass_fs
-  psl_shade_fs)
+  psl_shade_fs
+  psl_count_vs
+  psl_count_fs
+  psl_composite_fs)
 set(psl_shader_sources)
 set(psl_shader_headers)
 foreach (shader IN LISTS psl_shaders)
@@ -22,6 +25,7 @@ endforeach ()
 vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
   CLASSES
     vtkParallelSurfaceLICPass
+    vtkPSLStripeCompositer
   SOURCES
     ${psl_shader_sources}
   PRIVATE_HEADERS

@@ -7,8 +7,12 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
+#include "vtkCommunicator.h"
+#include "vtkPSLStripeCompositer.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -30,10 +34,15 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
+#include "psl_clock.h"
 #include "psl_lic_reference.h"
+#include "psl_stripes.h"
 #include "psl_noise.h"
 
 // embedded shaders (Shaders/*.glsl)
+#include "psl_composite_fs.h"
+#include "psl_count_fs.h"
+#include "psl_count_vs.h"
 #include "psl_highpass_fs.h"
 #include "psl_lic_fs.h"
 #include "psl_projection_fs.h"
@@ -44,6 +53,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -217,8 +229,175 @@ public:
   double ContrastRange[2] = { 0, 1 };
 
   std::string Plan;
-  std::map<std::string, double> Times;
+  std::map<std::string, double> Times;    // wall seconds per stage
+  std::map<std::string, double> CpuTimes; // process CPU seconds per stage
   std::string LastWarning;
+  std::string Error;             // the last frame's error (every rank, parallel frames)
+  std::string LastReportedError; // to report a repeated error once
+  std::vector<vtkActor*> FrameActors;
+  bool MeasureFrame = false;
+
+  // sort-first state
+  vtkNew<vtkPSLStripeCompositer> Compositer;
+  bool ParallelActive = false; // inside a parallel frame: ReduceRange() is collective
+  int ReductionsDone = 0;
+  double ReduceWall = 0, ReduceCpu = 0;
+  std::vector<int> LastBoundaries;
+  std::vector<int> NextBoundaries; // root: time-based plan for the next frame
+  std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
+  vtkNew<vtkTextureObject> ShadeColorTex; // RGBA8 stripe output (non-root)
+  vtkNew<vtkTextureObject> ShadeDepthTex;
+  vtkNew<vtkOpenGLFramebufferObject> ShadeFBO;
+  vtkNew<vtkTextureObject> CountColorTex; // pixel counting target
+  vtkNew<vtkTextureObject> CountDepthTex;
+  vtkNew<vtkOpenGLFramebufferObject> CountFBO;
+  int CountSize[2] = { 0, 0 };
+  vtkNew<vtkTextureObject> AssembledColorTex; // root: the other ranks' stripes
+  vtkNew<vtkTextureObject> AssembledDepthTex;
+
+  double TicWall = 0, TicCpu = 0;
+  void Tic(bool finish)
+  {
+    if (finish)
+    {
+      glFinish();
+    }
+    this->ReduceWall = this->ReduceCpu = 0;
+    this->TicWall = psl::WallSeconds();
+    this->TicCpu = psl::CpuSeconds();
+  }
+  void Toc(bool finish, const char* stage)
+  {
+    if (finish)
+    {
+      glFinish();
+    }
+    this->Times[stage] += psl::WallSeconds() - this->TicWall - this->ReduceWall;
+    this->CpuTimes[stage] += psl::CpuSeconds() - this->TicCpu - this->ReduceCpu;
+  }
+
+  bool AllocateCountTarget(int w, int h)
+  {
+    if (this->CountSize[0] == w && this->CountSize[1] == h)
+    {
+      return true;
+    }
+    this->CountColorTex->SetContext(this->Context);
+    this->CountDepthTex->SetContext(this->Context);
+    bool ok = this->CountColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+    ok = ok && this->CountDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
+    if (!ok)
+    {
+      return false;
+    }
+    this->CountFBO->SetContext(this->Context);
+    vtkOpenGLState* st = this->Context->GetState();
+    st->PushFramebufferBindings();
+    this->CountFBO->Bind();
+    this->CountFBO->AddColorAttachment(0, this->CountColorTex);
+    this->CountFBO->AddDepthAttachment(this->CountDepthTex);
+    this->CountFBO->ActivateDrawBuffers(1);
+    ok = this->CountFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    st->PopFramebufferBindings();
+    if (ok)
+    {
+      this->CountSize[0] = w;
+      this->CountSize[1] = h;
+    }
+    return ok;
+  }
+
+  /// Upload (or reuse) the GPU geometry of a LIC actor: points, normals, vectors, colours.
+  PropGeometry& BuildGeometry(vtkActor* actor, bool volumeMode, const std::string& vectorArrayName)
+  {
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+    auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+    PropGeometry& g = this->Geometry[actor];
+    const vtkMTimeType t =
+      std::max<vtkMTimeType>({ pd->GetMTime(), mapper->GetMTime(), actor->GetProperty()->GetMTime(),
+        mapper->GetLookupTable() ? mapper->GetLookupTable()->GetMTime() : vtkMTimeType(0) });
+    const std::string arrayKey = volumeMode ? std::string() : "vectors:" + vectorArrayName;
+    if (!g.Buffers[0] || g.BuildTime < t || g.ArrayKey != arrayKey)
+    {
+      g.Release();
+      glGenBuffers(4, g.Buffers);
+      glGenBuffers(1, &g.Indices);
+      const vtkIdType np = pd->GetNumberOfPoints();
+      std::vector<float> pts(3 * np), nrm, vec(3 * np, 0.0f);
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        double p[3];
+        pd->GetPoint(i, p);
+        for (int c = 0; c < 3; ++c)
+        {
+          pts[3 * i + c] = static_cast<float>(p[c]);
+        }
+      }
+      std::vector<unsigned int> tris;
+      Triangulate(pd, tris);
+      vtkDataArray* normals = pd->GetPointData()->GetNormals();
+      bool normalsOk =
+        normals && normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == np;
+      if (normalsOk)
+      {
+        nrm.resize(3 * np);
+        for (vtkIdType i = 0; i < np && normalsOk; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            nrm[3 * i + c] = static_cast<float>(normals->GetComponent(i, c));
+            normalsOk = normalsOk && std::isfinite(nrm[3 * i + c]);
+          }
+        }
+      }
+      if (!normalsOk)
+      {
+        ComputeNormals(pts, tris, nrm);
+      }
+      if (!volumeMode)
+      {
+        vtkDataArray* v = vectorArrayName.empty()
+                            ? pd->GetPointData()->GetVectors()
+                            : pd->GetPointData()->GetArray(vectorArrayName.c_str());
+        for (vtkIdType i = 0; i < np; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            vec[3 * i + c] = static_cast<float>(v->GetComponent(i, c));
+          }
+        }
+      }
+      std::vector<unsigned char> colors(4 * np);
+      vtkUnsignedCharArray* mapped =
+        mapper->GetScalarVisibility() ? mapper->MapScalars(1.0) : nullptr;
+      if (mapped && mapped->GetNumberOfTuples() == np && mapped->GetNumberOfComponents() == 4)
+      {
+        std::copy(mapped->GetPointer(0), mapped->GetPointer(0) + 4 * np, colors.begin());
+      }
+      else
+      {
+        double rgb[3];
+        actor->GetProperty()->GetColor(rgb);
+        for (vtkIdType i = 0; i < np; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            colors[4 * i + c] = static_cast<unsigned char>(std::lround(255 * rgb[c]));
+          }
+          colors[4 * i + 3] = 255;
+        }
+      }
+      Upload(g.Buffers[0], GL_ARRAY_BUFFER, pts.data(), pts.size() * sizeof(float));
+      Upload(g.Buffers[1], GL_ARRAY_BUFFER, nrm.data(), nrm.size() * sizeof(float));
+      Upload(g.Buffers[2], GL_ARRAY_BUFFER, vec.data(), vec.size() * sizeof(float));
+      Upload(g.Buffers[3], GL_ARRAY_BUFFER, colors.data(), colors.size());
+      Upload(g.Indices, GL_ELEMENT_ARRAY_BUFFER, tris.data(), tris.size() * sizeof(unsigned int));
+      g.IndexCount = static_cast<GLsizei>(tris.size());
+      g.BuildTime = t;
+      g.ArrayKey = arrayKey;
+    }
+    return g;
+  }
 
   vtkOpenGLQuadHelper* Quad(const std::string& key, const std::string& fs)
   {
@@ -256,6 +435,15 @@ public:
     this->ProjectionFBO->ReleaseGraphicsResources(w);
     this->LICFBO->ReleaseGraphicsResources(w);
     this->HighPassFBO->ReleaseGraphicsResources(w);
+    this->ShadeColorTex->ReleaseGraphicsResources(w);
+    this->ShadeDepthTex->ReleaseGraphicsResources(w);
+    this->ShadeFBO->ReleaseGraphicsResources(w);
+    this->CountColorTex->ReleaseGraphicsResources(w);
+    this->CountDepthTex->ReleaseGraphicsResources(w);
+    this->CountFBO->ReleaseGraphicsResources(w);
+    this->AssembledColorTex->ReleaseGraphicsResources(w);
+    this->AssembledDepthTex->ReleaseGraphicsResources(w);
+    this->CountSize[0] = this->CountSize[1] = 0;
     if (this->VAO)
     {
       glDeleteVertexArrays(1, &this->VAO);
@@ -292,6 +480,10 @@ public:
     ok = ok && this->DepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
     ok = ok && this->LICTex->Allocate2D(w, h, 1, VTK_FLOAT);
     ok = ok && this->HighPassTex->Allocate2D(w, h, 1, VTK_FLOAT);
+    setup(this->ShadeColorTex, false);
+    setup(this->ShadeDepthTex, false);
+    ok = ok && this->ShadeColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+    ok = ok && this->ShadeDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
     if (!ok)
     {
       return false;
@@ -299,6 +491,7 @@ public:
     this->ProjectionFBO->SetContext(this->Context);
     this->LICFBO->SetContext(this->Context);
     this->HighPassFBO->SetContext(this->Context);
+    this->ShadeFBO->SetContext(this->Context);
     vtkOpenGLState* st = this->Context->GetState();
     st->PushFramebufferBindings();
     this->ProjectionFBO->Bind();
@@ -317,6 +510,11 @@ public:
     this->HighPassFBO->AddDepthAttachment(this->DepthTex);
     this->HighPassFBO->ActivateDrawBuffers(1);
     ok = ok && this->HighPassFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    this->ShadeFBO->Bind();
+    this->ShadeFBO->AddColorAttachment(0, this->ShadeColorTex);
+    this->ShadeFBO->AddDepthAttachment(this->ShadeDepthTex);
+    this->ShadeFBO->ActivateDrawBuffers(1);
+    ok = ok && this->ShadeFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
     st->PopFramebufferBindings();
     this->TexturesAllocated = ok;
     this->Size[0] = w;
@@ -371,7 +569,9 @@ vtkStandardNewMacro(vtkParallelSurfaceLICPass);
 //------------------------------------------------------------------------------
 vtkParallelSurfaceLICPass::vtkParallelSurfaceLICPass()
   : Internals(new vtkInternals)
-{}
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
 
 //------------------------------------------------------------------------------
 vtkParallelSurfaceLICPass::~vtkParallelSurfaceLICPass()
@@ -382,6 +582,73 @@ vtkParallelSurfaceLICPass::~vtkParallelSurfaceLICPass()
   }
   this->SetDelegatePass(nullptr);
   this->SetVectorVolume(nullptr);
+  this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::SetController(vtkMultiProcessController* controller)
+{
+  vtkSetObjectBodyMacro(Controller, vtkMultiProcessController, controller);
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::SetCompressStripes(bool compress)
+{
+  if (this->Internals->Compositer->GetCompressStripes() != compress)
+  {
+    this->Internals->Compositer->SetCompressStripes(compress);
+    this->Modified();
+  }
+}
+bool vtkParallelSurfaceLICPass::GetCompressStripes()
+{
+  return this->Internals->Compositer->GetCompressStripes();
+}
+vtkPSLStripeCompositer* vtkParallelSurfaceLICPass::GetCompositer()
+{
+  return this->Internals->Compositer;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::GetLastStripeBoundaries(vtkIntArray* out)
+{
+  if (!out)
+  {
+    return;
+  }
+  out->SetNumberOfComponents(1);
+  out->SetNumberOfTuples(static_cast<vtkIdType>(this->Internals->LastBoundaries.size()));
+  for (std::size_t i = 0; i < this->Internals->LastBoundaries.size(); ++i)
+  {
+    out->SetValue(static_cast<vtkIdType>(i), this->Internals->LastBoundaries[i]);
+  }
+}
+const char* vtkParallelSurfaceLICPass::GetLastError()
+{
+  return this->Internals->Error.c_str();
+}
+int vtkParallelSurfaceLICPass::GetLastNumberOfRanks()
+{
+  return static_cast<int>(this->Internals->RankStats.size());
+}
+double vtkParallelSurfaceLICPass::GetLastRankValue(int rank, const char* key)
+{
+  const auto& stats = this->Internals->RankStats;
+  if (rank < 0 || rank >= static_cast<int>(stats.size()) || !key)
+  {
+    return 0.0;
+  }
+  auto it = stats[rank].find(key);
+  return it == stats[rank].end() ? 0.0 : it->second;
+}
+double vtkParallelSurfaceLICPass::GetLastStageCPUTime(const char* stage)
+{
+  auto it = this->Internals->CpuTimes.find(stage ? stage : "");
+  return it == this->Internals->CpuTimes.end() ? 0.0 : it->second;
+}
+bool vtkParallelSurfaceLICPass::Measure() const
+{
+  return this->Internals->MeasureFrame;
 }
 
 //------------------------------------------------------------------------------
@@ -496,7 +763,6 @@ void vtkParallelSurfaceLICPass::ClearStripe()
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::ReduceRange(double*, bool&) {}
 
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::ReleaseGraphicsResources(vtkWindow* w)
@@ -514,6 +780,8 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   vtkInternals& I = *this->Internals;
   this->NumberOfRenderedProps = 0;
   I.Times.clear();
+  I.CpuTimes.clear();
+  I.Error.clear();
   std::ostringstream plan;
   vtkRenderer* ren = s->GetRenderer();
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
@@ -594,65 +862,666 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     licActors.push_back(actor);
   }
 
-  vtkTimerLog* timer = nullptr;
-  vtkNew<vtkTimerLog> timerObj;
-  timer = timerObj;
-  auto tic = [&]() {
-    if (this->MeasureStageTimes)
-    {
-      glFinish();
-      timer->StartTimer();
-    }
-  };
-  auto toc = [&](const char* stage) {
-    if (this->MeasureStageTimes)
-    {
-      glFinish();
-      timer->StopTimer();
-      I.Times[stage] = timer->GetElapsedTime();
-    }
-  };
+  I.FrameActors = licActors;
 
-  tic();
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int ranks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
+  const bool parallel = ranks > 1 && this->StripeCompositing && !this->StripeSet;
+  I.MeasureFrame =
+    this->MeasureStageTimes || (parallel && this->LoadBalancing == TIME_BASED);
+
   vtkRenderState s2(ren);
   s2.SetPropArrayAndCount(
     others.empty() ? nullptr : others.data(), static_cast<int>(others.size()));
   s2.SetFrameBuffer(s->GetFrameBuffer());
   s2.SetRequiredKeys(s->GetRequiredKeys());
+
+  if (parallel)
+  {
+    this->RenderParallel(s, &s2, plan);
+    I.Plan = plan.str();
+    return;
+  }
+  plan << "sort-first: off ("
+       << (!ctrl            ? "no controller"
+            : ranks <= 1    ? "one rank: no compositing, no MPI traffic"
+            : this->StripeSet ? "stripe set by SetStripe()"
+                            : "StripeCompositing off")
+       << ")\n";
+
+  I.Tic(this->Measure());
   this->DelegatePass->Render(&s2);
   this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
-  toc("delegate");
+  I.Toc(this->Measure(), "delegate");
 
   int w = 0, h = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  // Rows of the viewport this renderer projects (pb..pe) and owns (ob..oe): the whole viewport,
-  // or a stripe with its buffer zones (SetStripe()).
   int pb = 0, pe = h, ob = 0, oe = h;
   if (this->StripeSet)
   {
-    ob = std::min(std::max(this->StripeRows[0], 0), h);
-    oe = std::min(std::max(this->StripeRows[1], ob), h);
-    pb = std::min(std::max(this->StripeRows[2], 0), ob);
-    pe = std::min(std::max(this->StripeRows[3], oe), h);
+    ob = this->StripeRows[0];
+    oe = this->StripeRows[1];
+    pb = this->StripeRows[2];
+    pe = this->StripeRows[3];
   }
+  std::string error;
+  this->RenderLICStages(ren, ob, oe, pb, pe, false, plan, error);
+  I.Error = error;
+  I.Plan = plan.str();
+}
+
+//------------------------------------------------------------------------------
+// Layout of the frame broadcast from the root at the start of a parallel frame.
+namespace {
+enum LayoutSlot
+{
+  L_W = 0,
+  L_H,
+  L_CAM, // 16 camera values: position, focal point, view up, view angle, clipping range,
+         // parallel projection, parallel scale, (2 spare)
+  L_STEPS = L_CAM + 16,
+  L_STEP_SIZE,
+  L_ENHANCED,
+  L_CONTRAST,
+  L_BALANCING,
+  L_ZONE_SCALE,
+  L_MIN_HEIGHT,
+  L_COUNT_FACTOR,
+  L_NORMALIZE,
+  L_MAX_MAGNITUDE,
+  L_HAVE_NEXT,
+  L_BOUNDARIES // n + 1 values
+};
+
+std::map<std::string, double> ParseReport(const std::string& text, std::string& error)
+{
+  std::map<std::string, double> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos)
+    {
+      continue;
+    }
+    const std::string key = line.substr(0, eq);
+    if (key == "error")
+    {
+      error += (error.empty() ? "" : "; ") + line.substr(eq + 1);
+      continue;
+    }
+    out[key] = std::strtod(line.c_str() + eq + 1, nullptr);
+  }
+  return out;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::RenderParallel(
+  const vtkRenderState* s, vtkRenderState* s2, std::ostream& plan)
+{
+  vtkInternals& I = *this->Internals;
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int n = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  vtkRenderer* ren = s->GetRenderer();
+  vtkCamera* cam = ren->GetActiveCamera();
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  std::string error; // this rank's failure, if any
+
+  // ---- 1. the root's camera, viewport and settings drive the frame (collective) ----
+  std::vector<double> layout(L_BOUNDARIES + n + 1, 0.0);
+  if (rank == 0)
+  {
+    layout[L_W] = w;
+    layout[L_H] = h;
+    cam->GetPosition(&layout[L_CAM]);
+    cam->GetFocalPoint(&layout[L_CAM + 3]);
+    cam->GetViewUp(&layout[L_CAM + 6]);
+    layout[L_CAM + 9] = cam->GetViewAngle();
+    cam->GetClippingRange(&layout[L_CAM + 10]);
+    layout[L_CAM + 12] = cam->GetParallelProjection();
+    layout[L_CAM + 13] = cam->GetParallelScale();
+    layout[L_STEPS] = this->NumberOfSteps;
+    layout[L_STEP_SIZE] = this->StepSize;
+    layout[L_ENHANCED] = this->EnhancedLIC;
+    layout[L_CONTRAST] = this->EnhanceContrast;
+    layout[L_BALANCING] = this->LoadBalancing;
+    layout[L_ZONE_SCALE] = this->BufferZoneScale;
+    layout[L_MIN_HEIGHT] = this->MinimumStripeHeight;
+    layout[L_COUNT_FACTOR] = this->PixelCountFactor;
+    layout[L_NORMALIZE] = this->NormalizeVectors;
+    layout[L_MAX_MAGNITUDE] = this->MaxVectorMagnitude;
+    const bool haveNext = this->LoadBalancing == TIME_BASED &&
+      static_cast<int>(I.NextBoundaries.size()) == n + 1 && I.NextBoundaries.back() == h;
+    layout[L_HAVE_NEXT] = haveNext;
+    for (int r = 0; haveNext && r <= n; ++r)
+    {
+      layout[L_BOUNDARIES + r] = I.NextBoundaries[r];
+    }
+  }
+  I.Tic(false);
+  ctrl->Broadcast(layout.data(), static_cast<vtkIdType>(layout.size()), 0);
+  I.Toc(false, "sync");
+  const int W = static_cast<int>(layout[L_W]);
+  const int H = static_cast<int>(layout[L_H]);
+  if (rank != 0)
+  {
+    cam->SetPosition(&layout[L_CAM]);
+    cam->SetFocalPoint(&layout[L_CAM + 3]);
+    cam->SetViewUp(&layout[L_CAM + 6]);
+    cam->SetViewAngle(layout[L_CAM + 9]);
+    cam->SetClippingRange(&layout[L_CAM + 10]);
+    cam->SetParallelProjection(layout[L_CAM + 12] != 0);
+    cam->SetParallelScale(layout[L_CAM + 13]);
+    const bool same = this->NumberOfSteps == static_cast<int>(layout[L_STEPS]) &&
+      this->StepSize == layout[L_STEP_SIZE] && this->EnhancedLIC == (layout[L_ENHANCED] != 0) &&
+      this->EnhanceContrast == (layout[L_CONTRAST] != 0) &&
+      this->LoadBalancing == static_cast<int>(layout[L_BALANCING]) &&
+      this->BufferZoneScale == layout[L_ZONE_SCALE] &&
+      this->MinimumStripeHeight == static_cast<int>(layout[L_MIN_HEIGHT]) &&
+      this->PixelCountFactor == static_cast<int>(layout[L_COUNT_FACTOR]) &&
+      this->NormalizeVectors == (layout[L_NORMALIZE] != 0) &&
+      this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE];
+    if (!same)
+    {
+      vtkWarningMacro("Rank " << rank << ": LIC settings differ from the root's; using the root's.");
+      this->NumberOfSteps = static_cast<int>(layout[L_STEPS]);
+      this->StepSize = layout[L_STEP_SIZE];
+      this->EnhancedLIC = layout[L_ENHANCED] != 0;
+      this->EnhanceContrast = layout[L_CONTRAST] != 0;
+      this->LoadBalancing = static_cast<int>(layout[L_BALANCING]);
+      this->BufferZoneScale = layout[L_ZONE_SCALE];
+      this->MinimumStripeHeight = static_cast<int>(layout[L_MIN_HEIGHT]);
+      this->PixelCountFactor = static_cast<int>(layout[L_COUNT_FACTOR]);
+      this->NormalizeVectors = layout[L_NORMALIZE] != 0;
+      this->MaxVectorMagnitude = layout[L_MAX_MAGNITUDE];
+    }
+    if (W != w || H != h)
+    {
+      error = "viewport " + std::to_string(w) + "x" + std::to_string(h) +
+        " differs from the root's " + std::to_string(W) + "x" + std::to_string(H);
+    }
+  }
+  I.ParallelActive = true;
+  I.ReductionsDone = 0;
+  const int expectedReductions = (this->EnhancedLIC ? 1 : 0) + (this->EnhanceContrast ? 1 : 0);
+  plan << "sort-first: on (rank " << rank << " of " << n << ", " << W << "x" << H << ")\n";
+
+  // ---- 2. stripe boundaries ----
+  std::vector<int> b;
+  const int minH = std::max(1, this->MinimumStripeHeight);
+  if (this->LoadBalancing == PIXEL_COUNTING)
+  {
+    const int f = std::max(1, this->PixelCountFactor);
+    const int cw = std::max(1, (W + f - 1) / f);
+    const int ch = std::max(1, (H + f - 1) / f);
+    std::vector<double> rows(ch, 0.0), all(ch, 0.0);
+    I.Tic(this->Measure());
+    if (error.empty() && !this->InjectedFailure("count", error))
+    {
+      this->CountCoveredRows(ren, cw, ch, rows, error);
+    }
+    I.Toc(this->Measure(), "count");
+    I.Tic(false);
+    ctrl->AllReduce(rows.data(), all.data(), ch, vtkCommunicator::MAX_OP);
+    I.Toc(false, "sync");
+    double total = 0;
+    for (double v : all)
+    {
+      total += v;
+    }
+    b = psl::BoundariesFromRowWeights(psl::UpsampleRows(all, H), n, minH);
+    plan << "balance: pixel counting (" << cw << "x" << ch << " unshaded render, 1/" << f
+         << " per dimension, " << total << " covered)\n";
+  }
+  else if (this->LoadBalancing == TIME_BASED && layout[L_HAVE_NEXT] != 0)
+  {
+    b.resize(n + 1);
+    for (int r = 0; r <= n; ++r)
+    {
+      b[r] = static_cast<int>(layout[L_BOUNDARIES + r]);
+    }
+    plan << "balance: time based (damping " << this->TimeBalanceDamping
+         << ", from the last frame's stage times)\n";
+  }
+  else
+  {
+    b = psl::StaticBoundaries(H, n, minH);
+    plan << "balance: "
+         << (this->LoadBalancing == TIME_BASED ? "time based, first frame: static" : "static")
+         << " (equal heights)\n";
+  }
+  I.LastBoundaries = b;
+  const psl::RowRange own = psl::StripeRows(b, rank);
+  psl::LICParams lp;
+  lp.Steps = this->NumberOfSteps;
+  lp.StepSize = this->StepSize;
+  lp = psl::SanitizeParams(lp, 0.25);
+  const double vmax = this->NormalizeVectors ? 1.0 : this->MaxVectorMagnitude;
+  const int zone = psl::BufferZoneRows(lp.Steps, lp.StepSize, vmax, this->BufferZoneScale);
+  const psl::RowRange proj = psl::ProjectedRows(b, rank, zone);
+  plan << "stripe: rows " << own.Begin << ".." << own.End << ", projected " << proj.Begin << ".."
+       << proj.End << " (buffer zone " << zone << " rows where a neighbour exists)\n";
+
+  // ---- 3. the root draws the other props of the whole frame ----
+  if (rank == 0)
+  {
+    I.Tic(this->Measure());
+    this->DelegatePass->Render(s2);
+    this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+    I.Toc(this->Measure(), "delegate");
+    plan << "delegate: ran (root: the other props of the whole frame)\n";
+  }
+  else
+  {
+    plan << "delegate: skipped (non-root rank: the root draws the other props)\n";
+  }
+
+  // ---- 4. LIC of this rank's stripe ----
+  bool ran = false;
+  if (!error.empty())
+  {
+    plan << "projection: skipped (" << error << ")\nlic: skipped\nshade: skipped\n";
+  }
+  else if (own.Empty())
+  {
+    plan << "projection: skipped (empty stripe)\nlic: skipped (empty stripe)\nshade: skipped "
+            "(empty stripe)\n";
+  }
+  else
+  {
+    try
+    {
+      if (this->InjectedFailure("exception", error))
+      {
+        throw std::runtime_error(error);
+      }
+      ran = this->RenderLICStages(
+        ren, own.Begin, own.End, proj.Begin, proj.End, rank != 0, plan, error);
+    }
+    catch (const std::exception& e)
+    {
+      error = std::string("exception: ") + e.what();
+      ran = false;
+    }
+  }
+  while (I.ReductionsDone < expectedReductions)
+  {
+    // collectives this rank did not reach (failure or empty stripe): join them with no data
+    double range[2] = { 0, 1 };
+    bool valid = false;
+    this->CallReduceRange(range, valid);
+  }
+
+  // ---- 5. read back the shaded stripe (non-root) ----
+  std::vector<unsigned char> rgba;
+  std::vector<float> depth;
+  if (rank != 0 && ran && error.empty() && !this->InjectedFailure("readback", error))
+  {
+    I.Tic(this->Measure());
+    const int rows = own.End - own.Begin;
+    rgba.resize(static_cast<std::size_t>(4) * W * rows);
+    depth.resize(static_cast<std::size_t>(W) * rows);
+    vtkOpenGLState* st = I.Context->GetState();
+    st->PushReadFramebufferBinding();
+    I.ShadeFBO->Bind(GL_READ_FRAMEBUFFER);
+    I.ShadeFBO->ActivateReadBuffer(0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, own.Begin - proj.Begin, W, rows, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glReadPixels(0, own.Begin - proj.Begin, W, rows, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    st->PopReadFramebufferBinding();
+    I.Toc(this->Measure(), "readback");
+    plan << "readback: ran (" << W << "x" << rows << " RGBA8 + depth)\n";
+  }
+  else if (rank == 0)
+  {
+    plan << "readback: skipped (root: its stripe is already in the framebuffer)\n";
+  }
+  else
+  {
+    plan << "readback: skipped (" << (error.empty() ? "nothing rendered" : error) << ")\n";
+  }
+
+  // ---- 6. send stripes to the root (collective), with this rank's report ----
+  std::ostringstream rep;
+  rep.precision(9);
+  rep << "rank=" << rank << "\nown.begin=" << own.Begin << "\nown.end=" << own.End
+      << "\nproj.begin=" << proj.Begin << "\nproj.end=" << proj.End << "\n";
+  for (const auto& kv : I.CpuTimes)
+  {
+    rep << "cpu." << kv.first << "=" << kv.second << "\n";
+  }
+  for (const auto& kv : I.Times)
+  {
+    rep << "wall." << kv.first << "=" << kv.second << "\n";
+  }
+  if (!error.empty())
+  {
+    rep << "error=" << error << "\n";
+  }
+  I.Compositer->SetController(ctrl);
+  const bool send = rank != 0 && !rgba.empty();
+  I.Tic(false);
+  const bool gathered = I.Compositer->GatherStripes(W, H, send ? own.Begin : 0,
+    send ? own.End : 0, send ? rgba.data() : nullptr, send ? depth.data() : nullptr, rep.str());
+  I.Toc(false, "gather");
+  if (rank != 0)
+  {
+    I.Times["encode"] = I.Compositer->GetLastEncodeTime();
+    I.CpuTimes["encode"] = I.Compositer->GetLastEncodeCPUTime();
+    plan << "send: " << (n > 1 ? "ran" : "skipped") << " (" << I.Compositer->GetLastBytesSent()
+         << " bytes, raw " << I.Compositer->GetLastRawBytes() << ", "
+         << (I.Compositer->GetCompressStripes() ? "compressed" : "uncompressed") << ")\n";
+  }
+
+  // ---- 7. root: composite the stripes, collect the statistics, plan the next frame ----
+  std::string status;
+  if (rank == 0)
+  {
+    I.Tic(this->Measure());
+    const bool drawn = this->DrawAssembled(ren, W, H);
+    I.Toc(this->Measure(), "composite");
+    plan << "composite: " << (drawn ? "ran" : "skipped (no covered pixel from other ranks)")
+         << " (rows " << I.Compositer->GetAssembledRowBegin() << ".."
+         << I.Compositer->GetAssembledRowEnd() << ")\n";
+    I.RankStats.assign(n, std::map<std::string, double>());
+    std::vector<double> times(n, 0.0);
+    if (!error.empty())
+    {
+      status += "rank 0: " + error + "\n";
+    }
+    for (int r = 0; r < n; ++r)
+    {
+      std::string rankError;
+      I.RankStats[r] = ParseReport(I.Compositer->GetReport(r), rankError);
+      I.RankStats[r]["bytes"] = I.Compositer->GetBytesReceivedFrom(r);
+      I.RankStats[r]["raw"] = r == 0 ? 0.0 : I.Compositer->GetRawBytesOf(r);
+      if (r > 0 && !rankError.empty())
+      {
+        status += "rank " + std::to_string(r) + ": " + rankError + "\n";
+      }
+      auto& st = I.RankStats[r];
+      times[r] = st["cpu.projection"] + st["cpu.lic"] + st["cpu.shade"];
+    }
+    I.RankStats[0]["cpu.composite"] = I.CpuTimes["composite"];
+    I.RankStats[0]["wall.composite"] = I.Times["composite"];
+    I.RankStats[0]["cpu.delegate"] = I.CpuTimes["delegate"];
+    if (!gathered)
+    {
+      status += I.Compositer->GetErrors();
+    }
+    if (this->LoadBalancing == TIME_BASED)
+    {
+      I.NextBoundaries =
+        psl::UpdateBoundariesFromTimes(b, times, this->TimeBalanceDamping, minH);
+    }
+    else
+    {
+      I.NextBoundaries.clear();
+    }
+  }
+
+  // ---- 8. every rank learns whether the frame failed anywhere (collective) ----
+  std::vector<char> msg(2048, 0);
+  if (rank == 0)
+  {
+    std::copy_n(status.begin(), std::min<std::size_t>(status.size(), msg.size() - 1), msg.begin());
+  }
+  ctrl->Broadcast(msg.data(), static_cast<vtkIdType>(msg.size()), 0);
+  I.Error = msg.data();
+  while (!I.Error.empty() && I.Error.back() == '\n')
+  {
+    I.Error.pop_back();
+  }
+  if (!I.Error.empty())
+  {
+    plan << "frame: failed on some rank(s): " << I.Error << "\n";
+    if (I.Error != I.LastReportedError)
+    {
+      vtkErrorMacro("Parallel surface LIC frame failed (reported on every rank):\n" << I.Error);
+    }
+  }
+  I.LastReportedError = I.Error;
+  I.ParallelActive = false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParallelSurfaceLICPass::CountCoveredRows(
+  vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error)
+{
+  vtkInternals& I = *this->Internals;
+  vtkOpenGLRenderWindow* renWin = I.Context;
+  vtkOpenGLState* st = renWin->GetState();
+  if (!I.AllocateCountTarget(cw, ch))
+  {
+    error = "could not allocate the pixel-count target";
+    return false;
+  }
+  vtkShaderProgram* prog =
+    renWin->GetShaderCache()->ReadyShaderProgram(psl_count_vs, psl_count_fs, "");
+  if (!prog)
+  {
+    error = "the pixel-count shader did not compile";
+    return false;
+  }
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4* wcvc = cam->GetModelViewTransformMatrix();
+  vtkNew<vtkMatrix4x4> vcdc;
+  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+  vtkNew<vtkMatrix4x4> wcdc;
+  vtkMatrix4x4::Multiply4x4(vcdc, wcvc, wcdc);
+  vtkOpenGLState::ScopedglViewport savedViewport(st);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(st);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(st);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(st, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedCull(st, GL_CULL_FACE);
+  st->PushFramebufferBindings();
+  I.CountFBO->Bind();
+  I.CountFBO->ActivateDrawBuffers(1);
+  st->vtkglViewport(0, 0, cw, ch);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_BLEND);
+  st->vtkglDisable(GL_CULL_FACE);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDepthFunc(GL_LESS);
+  st->vtkglDepthMask(GL_TRUE);
+  st->vtkglClearDepth(1.0);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!I.VAO)
+  {
+    glGenVertexArrays(1, &I.VAO);
+  }
+  glBindVertexArray(I.VAO);
+  const GLint locP = glGetAttribLocation(prog->GetHandle(), "vertexMC");
+  const bool volumeMode = this->VectorVolume != nullptr;
+  for (vtkActor* actor : I.FrameActors)
+  {
+    PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
+    if (g.IndexCount == 0 || locP < 0)
+    {
+      continue;
+    }
+    vtkNew<vtkMatrix4x4> mcdc;
+    vtkMatrix4x4::Multiply4x4(wcdc, actor->GetMatrix(), mcdc);
+    float m[16];
+    ToGL(mcdc, m);
+    prog->SetUniformMatrix4x4("MCDC", m);
+    glBindBuffer(GL_ARRAY_BUFFER, g.Buffers[0]);
+    glEnableVertexAttribArray(locP);
+    glVertexAttribPointer(locP, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
+    glDrawElements(GL_TRIANGLES, g.IndexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  std::vector<float> d(static_cast<std::size_t>(cw) * ch);
+  st->PushReadFramebufferBinding();
+  I.CountFBO->Bind(GL_READ_FRAMEBUFFER);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, cw, ch, GL_DEPTH_COMPONENT, GL_FLOAT, d.data());
+  st->PopReadFramebufferBinding();
+  st->PopFramebufferBindings();
+  rows.assign(ch, 0.0);
+  for (int y = 0; y < ch; ++y)
+  {
+    for (int x = 0; x < cw; ++x)
+    {
+      rows[y] += d[static_cast<std::size_t>(y) * cw + x] < 1.0f ? 1.0 : 0.0;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
+{
+  vtkInternals& I = *this->Internals;
+  const int rb = I.Compositer->GetAssembledRowBegin();
+  const int re = I.Compositer->GetAssembledRowEnd();
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (re <= rb || w != W || h != H)
+  {
+    return false;
+  }
+  const int rows = re - rb;
+  vtkOpenGLState* st = I.Context->GetState();
+  auto setup = [&](vtkTextureObject* t) {
+    t->SetContext(I.Context);
+    t->SetWrapS(vtkTextureObject::ClampToEdge);
+    t->SetWrapT(vtkTextureObject::ClampToEdge);
+    t->SetMinificationFilter(vtkTextureObject::Nearest);
+    t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  };
+  setup(I.AssembledColorTex);
+  setup(I.AssembledDepthTex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const std::size_t o = static_cast<std::size_t>(rb) * W;
+  bool ok = I.AssembledColorTex->Create2DFromRaw(W, rows, 4, VTK_UNSIGNED_CHAR,
+    const_cast<unsigned char*>(I.Compositer->GetAssembledRGBA().data() + 4 * o));
+  ok = ok &&
+    I.AssembledDepthTex->Create2DFromRaw(W, rows, 1, VTK_FLOAT,
+      const_cast<float*>(I.Compositer->GetAssembledDepth().data() + o));
+  vtkOpenGLQuadHelper* q = ok ? I.Quad("composite", psl_composite_fs) : nullptr;
+  if (!q)
+  {
+    return false;
+  }
+  vtkOpenGLState::ScopedglViewport savedViewport(st);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(st);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(st);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(st, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglScissor savedScissorBox(st);
+  st->vtkglViewport(x0, y0 + rb, W, rows);
+  st->vtkglScissor(x0, y0 + rb, W, rows);
+  st->vtkglEnable(GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_BLEND);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDepthFunc(GL_LEQUAL);
+  st->vtkglDepthMask(GL_TRUE);
+  I.AssembledColorTex->Activate();
+  I.AssembledDepthTex->Activate();
+  const float offset[2] = { static_cast<float>(-x0), static_cast<float>(-(y0 + rb)) };
+  q->Program->SetUniformi("colorTex", I.AssembledColorTex->GetTextureUnit());
+  q->Program->SetUniformi("depthTex", I.AssembledDepthTex->GetTextureUnit());
+  q->Program->SetUniform2f("fragOffset", offset);
+  q->Program->SetUniformf("quadDepth", 0.0f);
+  q->Render();
+  I.AssembledDepthTex->Deactivate();
+  I.AssembledColorTex->Deactivate();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::CallReduceRange(double range[2], bool& valid)
+{
+  vtkInternals& I = *this->Internals;
+  const double w0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
+  this->ReduceRange(range, valid);
+  ++I.ReductionsDone;
+  I.ReduceWall += psl::WallSeconds() - w0;
+  I.ReduceCpu += psl::CpuSeconds() - c0;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ReduceRange(double range[2], bool& valid)
+{
+  vtkInternals& I = *this->Internals;
+  if (!I.ParallelActive || !this->Controller)
+  {
+    return;
+  }
+  const double big = std::numeric_limits<double>::max();
+  double in[2] = { valid ? range[0] : big, valid ? -range[1] : big };
+  double out[2] = { big, big };
+  this->Controller->AllReduce(in, out, 2, vtkCommunicator::MIN_OP);
+  range[0] = out[0];
+  range[1] = -out[1];
+  valid = range[1] >= range[0];
+}
+
+//------------------------------------------------------------------------------
+bool vtkParallelSurfaceLICPass::InjectedFailure(const char* stage, std::string& error)
+{
+  if (this->DebugFailStage.empty() || this->DebugFailStage != stage)
+  {
+    return false;
+  }
+  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+  if (this->DebugFailRank >= 0 && this->DebugFailRank != rank)
+  {
+    return false;
+  }
+  error = "injected failure in stage '" + this->DebugFailStage + "'";
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe, int pb, int pe,
+  bool toShadeTarget, std::ostream& plan, std::string& error)
+{
+  vtkInternals& I = *this->Internals;
+  vtkOpenGLRenderWindow* renWin = I.Context;
+  const std::vector<vtkActor*>& licActors = I.FrameActors;
+  const bool volumeMode = this->VectorVolume != nullptr;
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  // Rows of the viewport this renderer projects (pb..pe) and owns (ob..oe).
+  ob = std::min(std::max(ob, 0), h);
+  oe = std::min(std::max(oe, ob), h);
+  pb = std::min(std::max(pb, 0), ob);
+  pe = std::min(std::max(pe, oe), h);
   const int fh = pe - pb;
   if (licActors.empty() || w < 1 || h < 1 || oe <= ob)
   {
-    plan << "projection: skipped ("
-         << (licActors.empty()   ? "no LIC prop"
-              : (w < 1 || h < 1) ? "empty viewport"
-                                 : "empty stripe")
-         << ")\nlic: skipped\nshade: skipped\n";
-    I.Plan = plan.str();
-    return;
+    const char* why = licActors.empty() ? "no LIC prop"
+      : (w < 1 || h < 1)                ? "empty viewport"
+                                        : "empty stripe";
+    plan << "projection: skipped (" << why << ")\nlic: skipped (" << why << ")\nshade: skipped ("
+         << why << ")\n";
+    return false;
+  }
+  if (this->InjectedFailure("projection", error))
+  {
+    plan << "projection: failed (" << error << ")\n";
+    return false;
   }
 
   vtkOpenGLState* st = renWin->GetState();
   if (!I.AllocateTargets(w, fh))
   {
-    vtkErrorMacro("Could not allocate the LIC render targets (" << w << "x" << fh << ").");
-    I.Plan = plan.str() + "projection: failed (render targets)\n";
-    return;
+    error = "could not allocate the LIC render targets (" + std::to_string(w) + "x" +
+      std::to_string(fh) + ")";
+    vtkErrorMacro(<< error);
+    plan << "projection: failed (render targets)\n";
+    return false;
   }
   I.UpdateNoise(0, pb, w, fh, this->NoiseSeed); // noise of the global pixels projected here
 
@@ -751,7 +1620,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   vtkOpenGLState::ScopedglEnableDisable savedCull(st, GL_CULL_FACE);
 
   // ---- projection stage ----
-  tic();
+  I.Tic(this->Measure());
   st->PushFramebufferBindings();
   I.ProjectionFBO->Bind();
   I.ProjectionFBO->ActivateDrawBuffers(2);
@@ -774,9 +1643,10 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   if (!proj)
   {
     st->PopFramebufferBindings();
-    vtkErrorMacro("The projection shader did not compile.");
-    I.Plan = plan.str() + "projection: failed (shader)\n";
-    return;
+    error = "the projection shader did not compile";
+    vtkErrorMacro(<< error);
+    plan << "projection: failed (shader)\n";
+    return false;
   }
   if (!I.VAO)
   {
@@ -814,92 +1684,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   std::size_t drawnTriangles = 0;
   for (vtkActor* actor : licActors)
   {
-    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-    auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
-    PropGeometry& g = I.Geometry[actor];
-    const vtkMTimeType t =
-      std::max<vtkMTimeType>({ pd->GetMTime(), mapper->GetMTime(), actor->GetProperty()->GetMTime(),
-        mapper->GetLookupTable() ? mapper->GetLookupTable()->GetMTime() : vtkMTimeType(0) });
-    const std::string arrayKey = volumeMode ? std::string() : "vectors:" + this->VectorArrayName;
-    if (!g.Buffers[0] || g.BuildTime < t || g.ArrayKey != arrayKey)
-    {
-      g.Release();
-      glGenBuffers(4, g.Buffers);
-      glGenBuffers(1, &g.Indices);
-      const vtkIdType np = pd->GetNumberOfPoints();
-      std::vector<float> pts(3 * np), nrm, vec(3 * np, 0.0f);
-      for (vtkIdType i = 0; i < np; ++i)
-      {
-        double p[3];
-        pd->GetPoint(i, p);
-        for (int c = 0; c < 3; ++c)
-        {
-          pts[3 * i + c] = static_cast<float>(p[c]);
-        }
-      }
-      std::vector<unsigned int> tris;
-      Triangulate(pd, tris);
-      vtkDataArray* normals = pd->GetPointData()->GetNormals();
-      bool normalsOk =
-        normals && normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == np;
-      if (normalsOk)
-      {
-        nrm.resize(3 * np);
-        for (vtkIdType i = 0; i < np && normalsOk; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            nrm[3 * i + c] = static_cast<float>(normals->GetComponent(i, c));
-            normalsOk = normalsOk && std::isfinite(nrm[3 * i + c]);
-          }
-        }
-      }
-      if (!normalsOk)
-      {
-        ComputeNormals(pts, tris, nrm);
-      }
-      if (!volumeMode)
-      {
-        vtkDataArray* v = this->VectorArrayName.empty()
-                            ? pd->GetPointData()->GetVectors()
-                            : pd->GetPointData()->GetArray(this->VectorArrayName.c_str());
-        for (vtkIdType i = 0; i < np; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            vec[3 * i + c] = static_cast<float>(v->GetComponent(i, c));
-          }
-        }
-      }
-      std::vector<unsigned char> colors(4 * np);
-      vtkUnsignedCharArray* mapped =
-        mapper->GetScalarVisibility() ? mapper->MapScalars(1.0) : nullptr;
-      if (mapped && mapped->GetNumberOfTuples() == np && mapped->GetNumberOfComponents() == 4)
-      {
-        std::copy(mapped->GetPointer(0), mapped->GetPointer(0) + 4 * np, colors.begin());
-      }
-      else
-      {
-        double rgb[3];
-        actor->GetProperty()->GetColor(rgb);
-        for (vtkIdType i = 0; i < np; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            colors[4 * i + c] = static_cast<unsigned char>(std::lround(255 * rgb[c]));
-          }
-          colors[4 * i + 3] = 255;
-        }
-      }
-      Upload(g.Buffers[0], GL_ARRAY_BUFFER, pts.data(), pts.size() * sizeof(float));
-      Upload(g.Buffers[1], GL_ARRAY_BUFFER, nrm.data(), nrm.size() * sizeof(float));
-      Upload(g.Buffers[2], GL_ARRAY_BUFFER, vec.data(), vec.size() * sizeof(float));
-      Upload(g.Buffers[3], GL_ARRAY_BUFFER, colors.data(), colors.size());
-      Upload(g.Indices, GL_ELEMENT_ARRAY_BUFFER, tris.data(), tris.size() * sizeof(unsigned int));
-      g.IndexCount = static_cast<GLsizei>(tris.size());
-      g.BuildTime = t;
-      g.ArrayKey = arrayKey;
-    }
+    PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
     if (g.IndexCount == 0)
     {
       continue;
@@ -961,15 +1746,21 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   {
     I.VolumeTex->Deactivate();
   }
-  toc("projection");
+  I.Toc(this->Measure(), "projection");
   plan << "projection: ran (" << licActors.size() << " prop(s), " << drawnTriangles
        << " triangles, " << (volumeMode ? "vector volume" : "point vectors") << ", " << w << "x"
        << fh
        << (fh != h ? " rows " + std::to_string(pb) + ".." + std::to_string(pe) : std::string())
        << ")\n";
+  if (this->InjectedFailure("lic", error))
+  {
+    st->PopFramebufferBindings();
+    plan << "lic: failed (" << error << ")\n";
+    return false;
+  }
 
   // ---- LIC stage ----
-  tic();
+  I.Tic(this->Measure());
   const float fieldSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
   const float invFieldSize[2] = { 1.0f / w, 1.0f / fh };
   // LIC and high-pass run on the owned rows only (the buffer zones are read, not computed)
@@ -1047,7 +1838,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   {
     double range[2];
     bool valid = localRange(range);
-    this->ReduceRange(range, valid);
+    this->CallReduceRange(range, valid);
     float stretch[2];
     stretchOf(range, valid, stretch);
     I.HighPassFBO->Bind();
@@ -1080,7 +1871,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   if (ok && this->EnhanceContrast)
   {
     rangeValid = localRange(range);
-    this->ReduceRange(range, rangeValid);
+    this->CallReduceRange(range, rangeValid);
     plan << "contrast: ran (range " << range[0] << " .. " << range[1] << ")\n";
   }
   else
@@ -1091,7 +1882,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   stretchOf(range, rangeValid, stretch);
   I.ContrastRange[0] = stretch[0];
   I.ContrastRange[1] = stretch[0] + 1.0 / stretch[1];
-  toc("lic");
+  I.Toc(this->Measure(), "lic");
   if (this->CaptureIntermediates)
   {
     I.ReadBack(I.ProjectionFBO, 0, GL_RG, 2, w, fh, I.CapturedVectors);
@@ -1103,13 +1894,37 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   st->PopFramebufferBindings();
 
   // ---- shading stage ----
-  tic();
-  st->vtkglViewport(x0, y0 + pb, w, fh);
-  st->vtkglScissor(x0, y0 + ob, w, oe - ob);
+  if (this->InjectedFailure("shade", error))
+  {
+    plan << "shade: failed (" << error << ")\n";
+    return false;
+  }
+  I.Tic(this->Measure());
+  float offset[2] = { static_cast<float>(-x0), static_cast<float>(-(y0 + pb)) };
+  st->vtkglDepthMask(GL_TRUE);
+  if (toShadeTarget)
+  {
+    // into this pass's own RGBA8 + depth target (read back and sent to the root)
+    st->PushFramebufferBindings();
+    I.ShadeFBO->Bind();
+    I.ShadeFBO->ActivateDrawBuffers(1);
+    st->vtkglViewport(0, 0, w, fh);
+    st->vtkglDisable(GL_SCISSOR_TEST);
+    st->vtkglClearColor(0, 0, 0, 0);
+    st->vtkglClearDepth(1.0);
+    st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    st->vtkglScissor(0, ob - pb, w, oe - ob);
+    offset[0] = 0.0f;
+    offset[1] = 0.0f;
+  }
+  else
+  {
+    st->vtkglViewport(x0, y0 + pb, w, fh);
+    st->vtkglScissor(x0, y0 + ob, w, oe - ob);
+  }
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglEnable(GL_DEPTH_TEST);
   st->vtkglDepthFunc(GL_LEQUAL);
-  st->vtkglDepthMask(GL_TRUE);
   const std::string shadeDefines =
     "#define PSL_COLOR_MODE " + std::to_string(this->ColorMode) + "\n";
   vtkOpenGLQuadHelper* q =
@@ -1119,7 +1934,6 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     I.LICTex->Activate();
     I.ColorTex->Activate();
     I.DepthTex->Activate();
-    const float offset[2] = { static_cast<float>(-x0), static_cast<float>(-(y0 + pb)) };
     q->Program->SetUniformi("licTex", I.LICTex->GetTextureUnit());
     q->Program->SetUniformi("colorTex", I.ColorTex->GetTextureUnit());
     q->Program->SetUniformi("depthTex", I.DepthTex->GetTextureUnit());
@@ -1131,14 +1945,19 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     I.DepthTex->Deactivate();
     I.ColorTex->Deactivate();
     I.LICTex->Deactivate();
-    plan << "shade: ran\n";
+    plan << "shade: ran" << (toShadeTarget ? " (into the stripe target)" : "") << "\n";
   }
   else
   {
     plan << "shade: failed (LIC or shading shader)\n";
+    error = "the LIC or shading shader did not compile";
   }
-  toc("shade");
-  I.Plan = plan.str();
+  if (toShadeTarget)
+  {
+    st->PopFramebufferBindings();
+  }
+  I.Toc(this->Measure(), "shade");
+  return q != nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -1163,6 +1982,16 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NoiseSeed: " << this->NoiseSeed << "\n";
   os << indent << "CaptureIntermediates: " << this->CaptureIntermediates << "\n";
   os << indent << "MeasureStageTimes: " << this->MeasureStageTimes << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "StripeCompositing: " << this->StripeCompositing << "\n";
+  os << indent << "LoadBalancing: " << this->LoadBalancing << "\n";
+  os << indent << "BufferZoneScale: " << this->BufferZoneScale << "\n";
+  os << indent << "MinimumStripeHeight: " << this->MinimumStripeHeight << "\n";
+  os << indent << "PixelCountFactor: " << this->PixelCountFactor << "\n";
+  os << indent << "TimeBalanceDamping: " << this->TimeBalanceDamping << "\n";
+  os << indent << "CompressStripes: " << this->GetCompressStripes() << "\n";
+  os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
+     << ")\n";
   os << indent << "Stripe: "
      << (this->StripeSet
             ? "own rows " + std::to_string(this->StripeRows[0]) + ".." +

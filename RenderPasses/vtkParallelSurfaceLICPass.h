@@ -37,6 +37,21 @@
  * A LIC prop whose vector array is missing or not a 3-component point array is reported once and
  * rendered normally by the delegate.
  *
+ * **Parallel rendering (sort-first stripes).** With a Controller of more than one process (by
+ * default the global controller, as in pvbatch/pvserver) and StripeCompositing on, every rank holds
+ * the whole scene and renders one horizontal stripe of the image: the projection with a frustum
+ * restricted to the stripe plus its buffer zones (NumberOfSteps * StepSize * vmax *
+ * BufferZoneScale rows, only towards neighbour stripes), LIC and shading of its own rows only. The
+ * root's camera, viewport and LIC settings are broadcast at the start of each frame. Non-root ranks
+ * send the covered pixels of their shaded stripe (RGBA8 + depth, compressed; see
+ * vtkPSLStripeCompositer) to the root, which draws them into its framebuffer with the depth test,
+ * after drawing the other props of the whole frame itself. The contrast range is reduced over all
+ * ranks. Stripe heights follow LoadBalancing: STATIC_STRIPES (equal), TIME_BASED (the last frame's
+ * per-rank stage times, damped) or PIXEL_COUNTING (a down-sampled unshaded render of the LIC
+ * surfaces gives the covered pixels per row). All ranks reach every collective on every path: a
+ * rank that fails (or has an empty stripe) still joins them, and the frame's errors are reported
+ * on every rank (GetLastError()). All ranks must call Render() for the same frames.
+ *
  * Limitations: LIC props must use a vtkPolyDataMapper (vtkPolyData input; polygons and strips are
  * drawn, lines and vertices are not); the vector volume must be axis aligned; LIC surfaces are
  * opaque and drawn after the delegate's props (translucent props in front of them are not blended
@@ -48,11 +63,17 @@
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkRenderPass.h"
 
+#include <iosfwd> // for std::ostream
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkFloatArray;
 class vtkImageData;
+class vtkIntArray;
+class vtkMultiProcessController;
+class vtkPSLStripeCompositer;
+class vtkRenderer;
 class vtkProp;
 class vtkPropCollection;
 
@@ -80,6 +101,13 @@ public:
   {
     BLEND = 0,   ///< mix(surface colour, LIC grey, LICIntensity)
     MULTIPLY = 1 ///< surface colour * mix(1, 2 LIC, LICIntensity)
+  };
+
+  enum LoadBalancingType
+  {
+    STATIC_STRIPES = 0, ///< equal stripe heights
+    TIME_BASED = 1,     ///< heights from the last frame's per-rank stage times (damped)
+    PIXEL_COUNTING = 2  ///< heights from a down-sampled render's covered pixels per row
   };
 
   void Render(const vtkRenderState* s) override;
@@ -229,8 +257,9 @@ public:
 
   ///@{
   /**
-   * When on, every stage ends with glFinish() and its wall time is recorded; for benchmarks.
-   * Default off.
+   * When on, every stage starts and ends with glFinish(), so that its recorded wall and process CPU
+   * times are the stage's own work; for benchmarks. Default off (times are then only the time to
+   * submit the work; time-based balancing turns the glFinish() on for its frames).
    */
   vtkSetMacro(MeasureStageTimes, bool);
   vtkGetMacro(MeasureStageTimes, bool);
@@ -249,6 +278,112 @@ public:
   void ClearStripe();
   ///@}
 
+  ///@{
+  /**
+   * Controller of the ranks that render together. Default: the global controller at construction
+   * (nullptr or one process: single-rank rendering, no compositing, no MPI traffic).
+   */
+  void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /**
+   * Sort-first stripes across the controller's ranks (see the class description). Default on.
+   * Ignored with one rank and while SetStripe() is in effect.
+   */
+  vtkSetMacro(StripeCompositing, bool);
+  vtkGetMacro(StripeCompositing, bool);
+  vtkBooleanMacro(StripeCompositing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How stripe heights are chosen: STATIC_STRIPES, TIME_BASED or PIXEL_COUNTING (default).
+   */
+  vtkSetClampMacro(LoadBalancing, int, STATIC_STRIPES, PIXEL_COUNTING);
+  vtkGetMacro(LoadBalancing, int);
+  ///@}
+
+  ///@{
+  /**
+   * Scale of the buffer-zone height (1, the default, is the exact reach of the streamlines; 0
+   * switches the zones off and shows the seams of the reference's Figure 2.2). Clamped to [0, 16].
+   */
+  vtkSetClampMacro(BufferZoneScale, double, 0.0, 16.0);
+  vtkGetMacro(BufferZoneScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Smallest height of a non-empty stripe, in rows (when the image has enough rows for every rank).
+   * Default 8.
+   */
+  vtkSetClampMacro(MinimumStripeHeight, int, 1, 1 << 20);
+  vtkGetMacro(MinimumStripeHeight, int);
+  ///@}
+
+  ///@{
+  /**
+   * Pixel counting renders at 1/PixelCountFactor of the viewport per dimension. Default 5,
+   * clamped to [1, 64].
+   */
+  vtkSetClampMacro(PixelCountFactor, int, 1, 64);
+  vtkGetMacro(PixelCountFactor, int);
+  ///@}
+
+  ///@{
+  /**
+   * Time-based balancing moves the boundaries this fraction of the way to the estimated balance
+   * each frame. Default 0.5, clamped to [0.05, 1].
+   */
+  vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
+  vtkGetMacro(TimeBalanceDamping, double);
+  ///@}
+
+  ///@{
+  /**
+   * Compress stripes before they travel (forwarded to the compositer). Default on.
+   */
+  void SetCompressStripes(bool compress);
+  bool GetCompressStripes();
+  vtkBooleanMacro(CompressStripes, bool);
+  /// The compositer that moves the stripes (for its traffic statistics).
+  vtkPSLStripeCompositer* GetCompositer();
+  ///@}
+
+  ///@{
+  /**
+   * The last parallel frame: stripe boundaries (ranks + 1 values, row 0 at the bottom; empty after
+   * a single-rank frame), the error reported on every rank (empty when none), and on the root
+   * each rank's statistics: keys "cpu.<stage>" and "wall.<stage>" (seconds; stages count,
+   * projection, lic, shade, readback, encode; delegate and composite for the root), "own.begin",
+   * "own.end", "proj.begin", "proj.end", "bytes" (received from that rank) and "raw" (its stripe's
+   * raw RGBA8 + depth size). Unknown keys give 0.
+   */
+  void GetLastStripeBoundaries(vtkIntArray* out);
+  const char* GetLastError();
+  int GetLastNumberOfRanks();
+  double GetLastRankValue(int rank, const char* key);
+  ///@}
+
+  ///@{
+  /**
+   * For tests: make rank DebugFailRank (-1: every rank) fail in a stage ("count", "projection",
+   * "lic", "shade", "readback", or "exception" to throw from the LIC stages), as a GL or allocation
+   * failure would. Default: no failure.
+   */
+  vtkSetStdStringFromCharMacro(DebugFailStage);
+  vtkGetCharFromStdStringMacro(DebugFailStage);
+  vtkSetMacro(DebugFailRank, int);
+  vtkGetMacro(DebugFailRank, int);
+  ///@}
+
+  /**
+   * Process CPU time of a stage in the last frame (see GetLastStageTime()).
+   */
+  double GetLastStageCPUTime(const char* stage);
+
   /**
    * The last frame: which stages ran or were skipped (and why), their times in seconds when
    * MeasureStageTimes is on, the number of covered pixels when intermediates were captured.
@@ -266,6 +401,16 @@ protected:
    * when this renderer has no covered pixel.
    */
   virtual void ReduceRange(double range[2], bool& valid);
+
+  vtkMultiProcessController* Controller = nullptr;
+  bool StripeCompositing = true;
+  int LoadBalancing = PIXEL_COUNTING;
+  double BufferZoneScale = 1.0;
+  int MinimumStripeHeight = 8;
+  int PixelCountFactor = 5;
+  double TimeBalanceDamping = 0.5;
+  std::string DebugFailStage;
+  int DebugFailRank = -1;
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;
@@ -290,6 +435,16 @@ protected:
 private:
   vtkParallelSurfaceLICPass(const vtkParallelSurfaceLICPass&) = delete;
   void operator=(const vtkParallelSurfaceLICPass&) = delete;
+
+  bool RenderLICStages(vtkRenderer* ren, int ob, int oe, int pb, int pe, bool toShadeTarget,
+    std::ostream& plan, std::string& error);
+  void RenderParallel(const vtkRenderState* s, vtkRenderState* delegateState, std::ostream& plan);
+  bool CountCoveredRows(
+    vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error);
+  bool DrawAssembled(vtkRenderer* ren, int w, int h);
+  void CallReduceRange(double range[2], bool& valid);
+  bool InjectedFailure(const char* stage, std::string& error);
+  bool Measure() const;
 
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
