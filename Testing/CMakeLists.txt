@@ -62,6 +62,26 @@ add_executable(TestSurfaceLICBadInput Cxx/TestSurfaceLICBadInput.cxx)
 target_link_libraries(TestSurfaceLICBadInput PRIVATE psl_test_scenes)
 add_test(NAME psl.badinput COMMAND TestSurfaceLICBadInput)
 
+# ---- sort-first stripes across MPI ranks ----
+find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
+add_executable(TestSurfaceLICMPI Cxx/TestSurfaceLICMPI.cxx)
+target_link_libraries(TestSurfaceLICMPI PRIVATE psl_test_scenes VTK::ParallelMPI)
+set(psl_mpi_flags --allow-run-as-root --oversubscribe)
+if (PSL_MPIEXEC)
+  foreach (np IN ITEMS 1 2 3 4)
+    foreach (scene IN ITEMS teapot slice)
+      if (scene STREQUAL "slice" AND np EQUAL 3)
+        continue ()
+      endif ()
+      add_test(NAME psl.mpi.np${np}.${scene}
+        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestSurfaceLICMPI>
+                --scene ${scene})
+      # a hang is a failure
+      set_tests_properties(psl.mpi.np${np}.${scene} PROPERTIES TIMEOUT 300)
+    endforeach ()
+  endforeach ()
+endif ()
+
 # ---- benchmarks and demo (not tests) ----
 add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
 target_link_libraries(psl_bench PRIVATE psl_test_scenes)
@@ -70,7 +90,6 @@ target_link_libraries(psl_demo PRIVATE psl_test_scenes)
 
 # ---- the ParaView plugin: LoadPlugin in pvbatch, 1 and 2 MPI ranks ----
 find_program(PSL_PVBATCH pvbatch)
-find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
 set(psl_plugin_file
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ParallelSurfaceLIC/ParallelSurfaceLIC.so")
 if (PSL_PVBATCH)

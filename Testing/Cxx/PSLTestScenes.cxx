@@ -168,6 +168,7 @@ std::vector<float> ReadRGB(vtkRenderWindow* win, int& w, int& h)
   w2i->SetInput(win);
   w2i->SetInputBufferTypeToRGB();
   w2i->ReadFrontBufferOff();
+  w2i->ShouldRerenderOff(); // a re-render would be a collective frame in parallel tests
   w2i->Update();
   int dims[3];
   w2i->GetOutput()->GetDimensions(dims);
@@ -188,6 +189,7 @@ bool SavePNG(vtkRenderWindow* win, const std::string& path)
   w2i->SetInput(win);
   w2i->SetInputBufferTypeToRGB();
   w2i->ReadFrontBufferOff();
+  w2i->ShouldRerenderOff();
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(path.c_str());
   writer->SetInputConnection(w2i->GetOutputPort());
@@ -210,6 +212,7 @@ double CompareWithBaseline(vtkRenderWindow* win, const std::string& baseline)
   w2i->SetInput(win);
   w2i->SetInputBufferTypeToRGB();
   w2i->ReadFrontBufferOff();
+  w2i->ShouldRerenderOff(); // a re-render would be a collective frame in parallel tests
   w2i->Update();
   vtkNew<vtkImageDifference> diff;
   diff->SetInputData(w2i->GetOutput());

@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Sort-first stripes across MPI ranks (run with mpirun -np 1..4). Every rank builds the same
+// scene; the root renders the single-rank reference image with StripeCompositing off, then all
+// ranks render the same frame in parallel and the root compares the assembled image with the
+// reference:
+//  - every balancing mode (static, time based over several frames, pixel counting), several
+//    cameras: >= 99.99% of covered pixels within 1/255, none worse than 16/255, no 8-row band
+//    with a mean above 0.25/255;
+//  - buffer zones off (the reference's Figure 2.2): the seam must show (some band > 1/255);
+//  - empty stripes (a minimum stripe height that leaves ranks without rows) and more ranks than
+//    image rows: still equal to the reference;
+//  - one rank: no compositing and no bytes sent;
+//  - an injected failure on one rank (and a thrown exception): the frame completes on every rank
+//    and every rank reports the error naming the failed rank;
+//  - traffic: the compressed stripes are smaller than raw RGBA8 + depth.
+// The exit code is the same on every rank.
+#include "PSLTestScenes.h"
+
+#include "psl_image_metrics.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkMPIController.h"
+#include "vtkPSLStripeCompositer.h"
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+
+using namespace psltest;
+
+namespace {
+struct Reference
+{
+  std::vector<float> Image;
+  std::vector<std::uint8_t> Mask;
+  int W = 0, H = 0;
+};
+
+// Root only: the single-rank image of the current camera and size.
+Reference RenderReference(Scene& sc)
+{
+  Reference ref;
+  sc.Pass->StripeCompositingOff();
+  sc.Pass->CaptureIntermediatesOn();
+  sc.Window->Render();
+  ref.Image = ReadRGB(sc.Window, ref.W, ref.H);
+  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+  ref.Mask.assign(static_cast<std::size_t>(ref.W) * ref.H, 0);
+  if (depth->GetNumberOfTuples() == static_cast<vtkIdType>(ref.Mask.size()))
+  {
+    for (std::size_t k = 0; k < ref.Mask.size(); ++k)
+    {
+      ref.Mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+    }
+  }
+  sc.Pass->CaptureIntermediatesOff();
+  sc.Pass->StripeCompositingOn();
+  return ref;
+}
+
+std::string Boundaries(vtkParallelSurfaceLICPass* pass)
+{
+  vtkNew<vtkIntArray> b;
+  pass->GetLastStripeBoundaries(b);
+  std::ostringstream os;
+  for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
+  {
+    os << (i ? "," : "") << b->GetValue(i);
+  }
+  return os.str();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkMPIController> ctrl;
+  ctrl->Initialize(&argc, &argv);
+  vtkMultiProcessController::SetGlobalController(ctrl);
+  const int rank = ctrl->GetLocalProcessId();
+  const int n = ctrl->GetNumberOfProcesses();
+  int failures = 0;
+  {
+    const std::string sceneName = Arg(argc, argv, "--scene", "teapot");
+    SceneOptions opt;
+    opt.Width = 320;
+    opt.Height = 300;
+    Scene sc;
+    if (!MakeScene(sceneName, opt, sc))
+    {
+      ctrl->Finalize();
+      return 1;
+    }
+    vtkParallelSurfaceLICPass* pass = sc.Pass;
+    pass->SetMinimumStripeHeight(1);
+
+    // The root renders, checks and prints; the other ranks only take part in the frames.
+    auto check = [&](const Reference& ref, const std::string& what, bool expectSeam) {
+      if (rank != 0)
+      {
+        return;
+      }
+      int w, h;
+      const std::vector<float> img = ReadRGB(sc.Window, w, h);
+      bool pass_ = false;
+      psl::ErrorStats st;
+      if (w == ref.W && h == ref.H)
+      {
+        st = psl::CompareImages(img.data(), ref.Image.data(), ref.Mask.data(), w, h, 3);
+        pass_ = st.Count == 0 && !expectSeam ? false // a comparison without covered pixels proves nothing
+          : expectSeam
+          ? st.WorstBandMean > 1.0 / 255
+          : st.FractionWithin >= 0.9999 && st.Max <= 16.0 / 255 && st.WorstBandMean <= 0.25 / 255;
+      }
+      double bytes = 0, raw = 0;
+      for (int r = 1; r < pass->GetLastNumberOfRanks(); ++r)
+      {
+        bytes += pass->GetLastRankValue(r, "bytes");
+        raw += pass->GetLastRankValue(r, "raw");
+      }
+      std::cout << sceneName << " np " << n << " " << what << ": " << st.ToString() << " stripes ["
+                << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw << ")"
+                << (pass_ ? "  PASS" : "  FAIL") << std::endl;
+      if (!pass_)
+      {
+        std::cout << pass->GetLastStagePlan();
+      }
+      failures += pass_ ? 0 : 1;
+    };
+
+    const char* modeName[] = { "static", "time-based", "pixel-counting" };
+    const double azimuths[] = { 0.0, 40.0, 130.0 };
+    for (double az : azimuths)
+    {
+      sc.Renderer->GetActiveCamera()->Azimuth(az);
+      sc.Renderer->ResetCameraClippingRange();
+      Reference ref;
+      if (rank == 0)
+      {
+        ref = RenderReference(sc);
+      }
+      for (int mode = 0; mode < 3; ++mode)
+      {
+        pass->SetLoadBalancing(mode);
+        const int frames = mode == vtkParallelSurfaceLICPass::TIME_BASED ? 4 : 1;
+        for (int f = 0; f < frames; ++f)
+        {
+          sc.Window->Render();
+          std::ostringstream what;
+          what << "azimuth " << az << " " << modeName[mode];
+          if (frames > 1)
+          {
+            what << " frame " << f;
+          }
+          check(ref, what.str(), false);
+        }
+      }
+      if (n > 1)
+      {
+        pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
+        pass->SetBufferZoneScale(0.0);
+        sc.Window->Render();
+        check(ref, "azimuth " + std::to_string(static_cast<int>(az)) +
+            " static, buffer zones OFF (seam expected)",
+          true);
+        pass->SetBufferZoneScale(1.0);
+      }
+    }
+
+    // Empty stripes: a minimum height that only some ranks can get.
+    if (n > 1)
+    {
+      Reference ref;
+      if (rank == 0)
+      {
+        ref = RenderReference(sc);
+      }
+      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
+      pass->SetMinimumStripeHeight(opt.Height / 2 + 1);
+      sc.Window->Render();
+      check(ref, "minimum stripe height " + std::to_string(opt.Height / 2 + 1) + " (empty stripes)",
+        false);
+      pass->SetMinimumStripeHeight(1);
+    }
+
+    // Traffic: compressed stripes against raw, then uncompressed.
+    if (n > 1)
+    {
+      Reference ref;
+      if (rank == 0)
+      {
+        ref = RenderReference(sc);
+      }
+      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
+      sc.Window->Render();
+      double bytes = 0, raw = 0;
+      for (int r = 1; rank == 0 && r < n; ++r)
+      {
+        bytes += pass->GetLastRankValue(r, "bytes");
+        raw += pass->GetLastRankValue(r, "raw");
+      }
+      if (rank == 0)
+      {
+        const bool ok = bytes > 0 && bytes < raw;
+        std::cout << "compressed stripes: " << bytes << " bytes sent vs " << raw << " raw ("
+                  << (bytes > 0 ? raw / bytes : 0) << "x)" << (ok ? "  PASS" : "  FAIL")
+                  << std::endl;
+        failures += ok ? 0 : 1;
+      }
+      pass->CompressStripesOff();
+      sc.Window->Render();
+      check(ref, "uncompressed stripes", false);
+      pass->CompressStripesOn();
+    }
+
+    // More ranks than rows (and tiny viewports): the middle rows of the view at the same pixel
+    // scale (a narrower view angle), so that the teapot covers them.
+    vtkCamera* cam = sc.Renderer->GetActiveCamera();
+    const double angle = cam->GetViewAngle();
+    for (int rows : { n > 1 ? n - 1 : 1, 7 })
+    {
+      sc.Window->SetSize(96, rows);
+      const double pi = 3.14159265358979;
+      cam->SetViewAngle(
+        2.0 * std::atan(std::tan(angle * pi / 360.0) * rows / opt.Height) * 180.0 / pi);
+      Reference ref;
+      if (rank == 0)
+      {
+        ref = RenderReference(sc);
+      }
+      for (int mode = 0; mode < 3; ++mode)
+      {
+        pass->SetLoadBalancing(mode);
+        sc.Window->Render();
+        check(ref, "96x" + std::to_string(rows) + " viewport " + modeName[mode], false);
+      }
+    }
+    sc.Window->SetSize(opt.Width, opt.Height);
+    cam->SetViewAngle(angle);
+
+    // One rank: no compositing, no traffic.
+    if (n == 1)
+    {
+      sc.Window->Render();
+      const std::string plan = pass->GetLastStagePlan();
+      const bool ok = plan.find("sort-first: off (one rank") != std::string::npos &&
+        pass->GetCompositer()->GetLastBytesSent() == 0;
+      std::cout << "one rank: " << plan.substr(0, plan.find('\n')) << (ok ? "  PASS" : "  FAIL")
+                << std::endl;
+      failures += ok ? 0 : 1;
+    }
+
+    // Injected failures: every rank finishes the frame and reports the failed rank.
+    for (const char* stage : { "lic", "exception", "count" })
+    {
+      const int bad = n - 1;
+      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
+      pass->SetDebugFailStage(stage);
+      pass->SetDebugFailRank(bad);
+      sc.Window->Render();
+      const std::string err = pass->GetLastError();
+      const bool local = n == 1 || err.find("rank " + std::to_string(bad)) != std::string::npos;
+      int okAll = local ? 1 : 0, okMin = 0;
+      ctrl->AllReduce(&okAll, &okMin, 1, vtkCommunicator::MIN_OP);
+      if (rank == 0)
+      {
+        std::cout << "injected failure in '" << stage << "' on rank " << bad
+                  << ": error on every rank: " << (okMin ? "yes" : "no") << " (root: \""
+                  << err.substr(0, err.find('\n')) << "\")" << (okMin ? "  PASS" : "  FAIL")
+                  << std::endl;
+      }
+      failures += (rank == 0 && !okMin) ? 1 : 0;
+      pass->SetDebugFailStage("");
+    }
+    // and the next frame is clean again
+    sc.Window->Render();
+    const bool clean = std::strlen(pass->GetLastError()) == 0;
+    if (rank == 0)
+    {
+      std::cout << "frame after the failures: " << (clean ? "no error  PASS" : "error  FAIL")
+                << std::endl;
+      failures += clean ? 0 : 1;
+    }
+  }
+  int all = 0;
+  ctrl->AllReduce(&failures, &all, 1, vtkCommunicator::SUM_OP);
+  ctrl->Finalize();
+  return all ? 1 : 0;
+}
