@@ -82,16 +82,26 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
   this->LastEncodeTime = 0;
   this->LastEncodeCPUTime = 0;
   this->LastDecodeTime = 0;
+  this->LastDecodeCPUTime = 0;
   this->Errors.clear();
   this->Reports.assign(n, std::string());
   this->BytesReceived.assign(n, 0.0);
   this->RawBytes.assign(n, 0.0);
   if (rank == 0)
   {
-    this->RGBA.assign(static_cast<std::size_t>(width) * height * 4, 0);
-    this->Depth.assign(static_cast<std::size_t>(width) * height, 1.0f);
+    // The buffers keep their contents between frames; only rows that receive a stripe are
+    // written, and the rows of the assembled range that none wrote are reset at the end.
+    const std::size_t px = static_cast<std::size_t>(width) * height;
+    if (this->Depth.size() != px)
+    {
+      this->RGBA.assign(px * 4, 0);
+      this->Depth.assign(px, 1.0f);
+    }
+    this->RowWritten.assign(height, 0);
     this->RowsReceived[0] = height;
     this->RowsReceived[1] = 0;
+    this->ColumnsReceived[0] = width;
+    this->ColumnsReceived[1] = 0;
   }
 
   if (n <= 1 || !ctrl)
@@ -99,17 +109,8 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
     // one process: place the local stripe, nothing travels
     this->Reports[0] = report;
     this->RawBytes[0] = this->LastRawBytes;
-    for (std::size_t i = 0; i < px; ++i)
-    {
-      const std::size_t o = static_cast<std::size_t>(rowBegin) * width + i;
-      this->Depth[o] = depth[i];
-      std::memcpy(&this->RGBA[4 * o], rgba + 4 * i, 4);
-    }
-    if (px)
-    {
-      this->RowsReceived[0] = rowBegin;
-      this->RowsReceived[1] = rowEnd;
-    }
+    this->PlaceRows(rowBegin, rowEnd, width, rgba, depth);
+    this->FinishRows(width);
     return true;
   }
 
@@ -126,19 +127,34 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
     {
       if (px && this->CompressStripes)
       {
-        std::vector<float> values(2 * px);
-        std::vector<std::uint8_t> mask(px);
-        for (std::size_t i = 0; i < px; ++i)
+        // only the rows that have covered pixels travel (background rows and pixels are skipped)
+        int first = -1, last = -1;
+        for (std::size_t y = 0; y < rows; ++y)
         {
-          mask[i] = depth[i] < 1.0f ? 1 : 0;
-          values[2 * i] = psl::PackRGBA8(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2], rgba[4 * i + 3]);
-          values[2 * i + 1] = depth[i];
+          const float* d = depth + y * width;
+          if (std::any_of(d, d + width, [](float v) { return v < 1.0f; }))
+          {
+            first = first < 0 ? static_cast<int>(y) : first;
+            last = static_cast<int>(y);
+          }
+        }
+        const std::size_t r0 = first < 0 ? 0 : static_cast<std::size_t>(first);
+        const std::size_t tileRows = first < 0 ? 0 : static_cast<std::size_t>(last - first + 1);
+        const std::size_t tpx = tileRows * width;
+        std::vector<float> values(2 * tpx);
+        std::vector<std::uint8_t> mask(tpx);
+        const std::size_t off = r0 * width;
+        for (std::size_t i = 0; i < tpx; ++i)
+        {
+          mask[i] = depth[off + i] < 1.0f ? 1 : 0;
+          std::memcpy(&values[2 * i], rgba + 4 * (off + i), 4); // RGBA8 as a float bit pattern
+          values[2 * i + 1] = depth[off + i];
         }
         psl::TileHeader th;
         th.X0 = 0;
-        th.Y0 = rowBegin;
+        th.Y0 = rowBegin + static_cast<int>(r0);
         th.Width = width;
-        th.Height = static_cast<int>(rows);
+        th.Height = static_cast<int>(tileRows);
         th.Channels = 2;
         std::string err;
         if (psl::EncodeTile(th, values.data(), mask.data(), payload, err))
@@ -220,26 +236,19 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
 
   // ---- root: place its own stripe, then decode and place the others ----
   const double t0 = psl::WallSeconds();
+  const double c0 = psl::CpuSeconds();
   this->Reports[0] = report;
   this->RawBytes[0] = this->LastRawBytes;
-  for (std::size_t i = 0; i < px; ++i)
-  {
-    const std::size_t o = static_cast<std::size_t>(rowBegin) * width + i;
-    this->Depth[o] = depth[i];
-    std::memcpy(&this->RGBA[4 * o], rgba + 4 * i, 4);
-  }
-  if (px)
-  {
-    this->RowsReceived[0] = rowBegin;
-    this->RowsReceived[1] = rowEnd;
-  }
+  this->PlaceRows(rowBegin, rowEnd, width, rgba, depth);
   bool ok = true;
   for (int r = 1; r < n; ++r)
   {
     this->BytesReceived[r] = static_cast<double>(sizes[r]);
     ok = this->Place(r, all.data() + offsets[r], static_cast<std::size_t>(sizes[r]), width, height) && ok;
   }
+  this->FinishRows(width);
   this->LastDecodeTime = psl::WallSeconds() - t0;
+  this->LastDecodeCPUTime = psl::CpuSeconds() - c0;
   return ok;
 }
 
@@ -264,10 +273,6 @@ bool vtkPSLStripeCompositer::Place(
   this->Reports[rank].assign(reinterpret_cast<const char*>(data + FrameHeader), repLen);
   const std::uint8_t* p = data + FrameHeader + repLen;
   const std::size_t ps = size - FrameHeader - repLen;
-  auto grow = [&](int b, int e) {
-    this->RowsReceived[0] = std::min(this->RowsReceived[0], b);
-    this->RowsReceived[1] = std::max(this->RowsReceived[1], e);
-  };
   if (kind == KindEmpty)
   {
     return ps == 0 ? true : fail("empty stripe with trailing bytes");
@@ -289,13 +294,9 @@ bool vtkPSLStripeCompositer::Place(
       return fail("raw stripe has the wrong size");
     }
     this->RawBytes[rank] = 8.0 * static_cast<double>(px);
-    const std::size_t o = static_cast<std::size_t>(b) * w;
-    std::memcpy(&this->RGBA[4 * o], p + 12, 4 * px);
-    std::memcpy(&this->Depth[o], p + 12 + 4 * px, 4 * px);
-    if (px)
-    {
-      grow(static_cast<int>(b), static_cast<int>(e));
-    }
+    std::vector<float> d(px);
+    std::memcpy(d.data(), p + 12 + 4 * px, 4 * px);
+    this->PlaceRows(static_cast<int>(b), static_cast<int>(e), width, p + 12, d.data());
     return true;
   }
   if (kind != KindTile)
@@ -316,22 +317,77 @@ bool vtkPSLStripeCompositer::Place(
   }
   const std::size_t px = static_cast<std::size_t>(th.Width) * th.Height;
   this->RawBytes[rank] = 8.0 * static_cast<double>(px);
+  // uncovered pixels were decoded with depth 1 (the fill value); their colour is not used
   const std::size_t o = static_cast<std::size_t>(th.Y0) * width;
-  bool any = false;
-  for (std::size_t i = 0; i < px; ++i)
+  for (int y = 0; y < th.Height; ++y)
   {
-    if (mask[i])
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    int first = -1, last = -1;
+    for (int x = 0; x < width; ++x)
     {
-      psl::UnpackRGBA8(values[2 * i], &this->RGBA[4 * (o + i)]);
+      const std::size_t i = row + x;
+      std::memcpy(&this->RGBA[4 * (o + i)], &values[2 * i], 4);
       this->Depth[o + i] = values[2 * i + 1];
-      any = true;
+      if (mask[i])
+      {
+        first = first < 0 ? x : first;
+        last = x;
+      }
     }
-  }
-  if (any)
-  {
-    grow(th.Y0, th.Y0 + th.Height);
+    this->MarkRow(th.Y0 + y, first, last);
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::MarkRow(int y, int firstCovered, int lastCovered)
+{
+  this->RowWritten[y] = 1;
+  if (firstCovered >= 0)
+  {
+    this->RowsReceived[0] = std::min(this->RowsReceived[0], y);
+    this->RowsReceived[1] = std::max(this->RowsReceived[1], y + 1);
+    this->ColumnsReceived[0] = std::min(this->ColumnsReceived[0], firstCovered);
+    this->ColumnsReceived[1] = std::max(this->ColumnsReceived[1], lastCovered + 1);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::PlaceRows(
+  int rowBegin, int rowEnd, int width, const unsigned char* rgba, const float* depth)
+{
+  for (int y = rowBegin; y < rowEnd; ++y)
+  {
+    const std::size_t src = static_cast<std::size_t>(y - rowBegin) * width;
+    const std::size_t dst = static_cast<std::size_t>(y) * width;
+    std::memcpy(&this->RGBA[4 * dst], rgba + 4 * src, 4 * static_cast<std::size_t>(width));
+    int first = -1, last = -1;
+    for (int x = 0; x < width; ++x)
+    {
+      const float d = depth[src + x];
+      const bool c = d < 1.0f;
+      this->Depth[dst + x] = c ? d : 1.0f; // uncovered (or NaN): 1
+      if (c)
+      {
+        first = first < 0 ? x : first;
+        last = x;
+      }
+    }
+    this->MarkRow(y, first, last);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::FinishRows(int width)
+{
+  // rows of the assembled range that no stripe wrote this frame hold an older frame: clear them
+  for (int y = this->RowsReceived[0]; y < this->RowsReceived[1]; ++y)
+  {
+    if (!this->RowWritten[y])
+    {
+      std::fill_n(&this->Depth[static_cast<std::size_t>(y) * width], width, 1.0f);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -366,8 +422,19 @@ void vtkPSLStripeCompositer::CompositeBuffer(
   this->GatherStripes(w, h, b, e, rgba->GetPointer(0) + 4 * o, zBuf->GetPointer(0) + o, "");
   if (rank == 0)
   {
-    std::copy(this->RGBA.begin(), this->RGBA.end(), rgba->GetPointer(0));
-    std::copy(this->Depth.begin(), this->Depth.end(), zBuf->GetPointer(0));
+    // covered pixels of every stripe replace the root's; background pixels (depth 1) keep the
+    // root's values (only covered pixels travel)
+    unsigned char* pc = rgba->GetPointer(0);
+    float* pz = zBuf->GetPointer(0);
+    const std::size_t end = static_cast<std::size_t>(this->RowsReceived[1]) * w;
+    for (std::size_t i = static_cast<std::size_t>(this->RowsReceived[0]) * w; i < end; ++i)
+    {
+      if (this->Depth[i] < 1.0f)
+      {
+        pz[i] = this->Depth[i];
+        std::memcpy(pc + 4 * i, &this->RGBA[4 * i], 4);
+      }
+    }
   }
 }
 

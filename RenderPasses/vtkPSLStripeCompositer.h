@@ -66,12 +66,16 @@ public:
   /**
    * Root only, after GatherStripes(): the assembled image (4 bytes per pixel RGBA8, and depth; 1
    * where no rank covered the pixel), the range of rows that received any covered pixel
-   * [GetAssembledRowBegin(), GetAssembledRowEnd()), each rank's report, the errors.
+   * [GetAssembledRowBegin(), GetAssembledRowEnd()), each rank's report, the errors. Only the
+   * rows in that range are valid (the others may hold an older frame).
    */
   const std::vector<unsigned char>& GetAssembledRGBA() const { return this->RGBA; }
   const std::vector<float>& GetAssembledDepth() const { return this->Depth; }
   int GetAssembledRowBegin() const { return this->RowsReceived[0]; }
   int GetAssembledRowEnd() const { return this->RowsReceived[1]; }
+  /// Columns [begin, end) that hold covered pixels from the other ranks' stripes.
+  int GetAssembledColumnBegin() const { return this->ColumnsReceived[0]; }
+  int GetAssembledColumnEnd() const { return this->ColumnsReceived[1]; }
   std::string GetReport(int rank) const;
   const std::string& GetErrors() const { return this->Errors; }
   ///@}
@@ -89,6 +93,7 @@ public:
   vtkGetMacro(LastEncodeTime, double);
   vtkGetMacro(LastEncodeCPUTime, double);
   vtkGetMacro(LastDecodeTime, double);
+  vtkGetMacro(LastDecodeCPUTime, double);
   double GetBytesReceivedFrom(int rank) const;
   double GetRawBytesOf(int rank) const;
   ///@}
@@ -97,8 +102,8 @@ public:
   /**
    * vtkCompositer interface. The stripe rows of each rank (n + 1 boundaries, from 0 to the image
    * height) must be set first; pBuf is RGBA unsigned char (4 components) and zBuf the depth, both
-   * full size on every rank. The root's pBuf and zBuf receive the assembled image; pTmp and zTmp
-   * are not used.
+   * full size on every rank. Only covered pixels (depth < 1) travel: on the root they replace the
+   * root's own pixels, background pixels keep the root's values. pTmp and zTmp are not used.
    */
   void SetStripeBoundaries(const int* boundaries, int count);
   void CompositeBuffer(
@@ -115,17 +120,23 @@ protected:
   double LastEncodeTime = 0;
   double LastEncodeCPUTime = 0;
   double LastDecodeTime = 0;
+  double LastDecodeCPUTime = 0;
 
 private:
   vtkPSLStripeCompositer(const vtkPSLStripeCompositer&) = delete;
   void operator=(const vtkPSLStripeCompositer&) = delete;
 
   bool Place(int rank, const std::uint8_t* data, std::size_t size, int width, int height);
+  void PlaceRows(int rowBegin, int rowEnd, int width, const unsigned char* rgba, const float* depth);
+  void MarkRow(int y, int firstCovered, int lastCovered);
+  void FinishRows(int width);
 
   std::vector<int> Boundaries;
   std::vector<unsigned char> RGBA;
   std::vector<float> Depth;
   int RowsReceived[2] = { 0, 0 };
+  int ColumnsReceived[2] = { 0, 0 };
+  std::vector<unsigned char> RowWritten;
   std::vector<std::string> Reports;
   std::vector<double> BytesReceived;
   std::vector<double> RawBytes;

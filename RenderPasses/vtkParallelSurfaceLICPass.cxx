@@ -10,6 +10,7 @@
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMPICommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkCommunicator.h"
 #include "vtkPSLStripeCompositer.h"
@@ -56,6 +57,7 @@
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -93,6 +95,59 @@ struct PropGeometry
   GLsizei IndexCount = 0;
   vtkMTimeType BuildTime = 0;
   std::string ArrayKey; // which vectors were uploaded
+  // Model-space bounds of consecutive runs of ChunkTriangles triangles, so that a stripe draws
+  // only the chunks whose projection can reach its rows (sort-first: each rank processes the
+  // vertices of its part of the screen, not the whole surface).
+  static constexpr int ChunkTriangles = 256;
+  std::vector<std::array<double, 6>> ChunkBounds;
+
+  void ComputeChunks(const std::vector<float>& pts, const std::vector<unsigned int>& tris)
+  {
+    this->ChunkBounds.clear();
+    const std::size_t nt = tris.size() / 3;
+    for (std::size_t t0 = 0; t0 < nt; t0 += ChunkTriangles)
+    {
+      std::array<double, 6> b = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+      const std::size_t t1 = std::min(nt, t0 + ChunkTriangles);
+      for (std::size_t i = 3 * t0; i < 3 * t1; ++i)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const double v = pts[3 * tris[i] + c];
+          b[2 * c] = std::min(b[2 * c], v);
+          b[2 * c + 1] = std::max(b[2 * c + 1], v);
+        }
+      }
+      this->ChunkBounds.push_back(b);
+    }
+  }
+
+  /// Whether a chunk's bounds, through the model-to-clip matrix, can reach the viewport.
+  bool ChunkVisible(std::size_t k, const double m[16]) const
+  {
+    const std::array<double, 6>& b = this->ChunkBounds[k];
+    double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double p[3] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)] };
+      double clip[4];
+      for (int r = 0; r < 4; ++r)
+      {
+        clip[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+      }
+      if (!(clip[3] > 1e-12))
+      {
+        return true; // crosses the eye plane: keep it
+      }
+      for (int c = 0; c < 2; ++c)
+      {
+        lo[c] = std::min(lo[c], clip[c] / clip[3]);
+        hi[c] = std::max(hi[c], clip[c] / clip[3]);
+      }
+    }
+    const double slack = 1e-3;
+    return hi[0] >= -1 - slack && lo[0] <= 1 + slack && hi[1] >= -1 - slack && lo[1] <= 1 + slack;
+  }
 
   void Release()
   {
@@ -240,13 +295,16 @@ public:
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;
   bool ParallelActive = false; // inside a parallel frame: ReduceRange() is collective
+  bool SleepFrame = false;      // this frame's waits sleep (SleepWhileWaiting)
   int ReductionsDone = 0;
   double ReduceWall = 0, ReduceCpu = 0;
   std::vector<int> LastBoundaries;
   std::vector<int> NextBoundaries; // root: time-based plan for the next frame
+  double RootExtraPixels = 0;      // root: its extra work as pixels (pixel counting)
+  double RootEstimatedPixels = 0;  // root: estimated covered pixels of its stripe
+  double TotalEstimatedPixels = 0; // root: the weights of the whole image
   std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
   vtkNew<vtkTextureObject> ShadeColorTex; // RGBA8 stripe output (non-root)
-  vtkNew<vtkTextureObject> ShadeDepthTex;
   vtkNew<vtkOpenGLFramebufferObject> ShadeFBO;
   vtkNew<vtkTextureObject> CountColorTex; // pixel counting target
   vtkNew<vtkTextureObject> CountDepthTex;
@@ -254,6 +312,7 @@ public:
   int CountSize[2] = { 0, 0 };
   vtkNew<vtkTextureObject> AssembledColorTex; // root: the other ranks' stripes
   vtkNew<vtkTextureObject> AssembledDepthTex;
+  int AssembledSize[2] = { 0, 0 };
 
   double TicWall = 0, TicCpu = 0;
   void Tic(bool finish)
@@ -393,6 +452,7 @@ public:
       Upload(g.Buffers[3], GL_ARRAY_BUFFER, colors.data(), colors.size());
       Upload(g.Indices, GL_ELEMENT_ARRAY_BUFFER, tris.data(), tris.size() * sizeof(unsigned int));
       g.IndexCount = static_cast<GLsizei>(tris.size());
+      g.ComputeChunks(pts, tris);
       g.BuildTime = t;
       g.ArrayKey = arrayKey;
     }
@@ -436,7 +496,6 @@ public:
     this->LICFBO->ReleaseGraphicsResources(w);
     this->HighPassFBO->ReleaseGraphicsResources(w);
     this->ShadeColorTex->ReleaseGraphicsResources(w);
-    this->ShadeDepthTex->ReleaseGraphicsResources(w);
     this->ShadeFBO->ReleaseGraphicsResources(w);
     this->CountColorTex->ReleaseGraphicsResources(w);
     this->CountDepthTex->ReleaseGraphicsResources(w);
@@ -444,6 +503,7 @@ public:
     this->AssembledColorTex->ReleaseGraphicsResources(w);
     this->AssembledDepthTex->ReleaseGraphicsResources(w);
     this->CountSize[0] = this->CountSize[1] = 0;
+    this->AssembledSize[0] = this->AssembledSize[1] = 0;
     if (this->VAO)
     {
       glDeleteVertexArrays(1, &this->VAO);
@@ -457,12 +517,20 @@ public:
     this->Size[0] = this->Size[1] = 0;
   }
 
-  bool AllocateTargets(int w, int h)
+  /**
+   * Render targets of w x h pixels or taller: stripe heights change from frame to frame, so the
+   * targets keep a capacity (up to maxH rows) and are reallocated only when a stripe outgrows it or
+   * needs less than half of it. The shaders clamp their samples to the h rows in use, so the spare
+   * rows never matter. Size holds the allocated (capacity) size.
+   */
+  bool AllocateTargets(int w, int h, int maxH)
   {
-    if (this->TexturesAllocated && this->Size[0] == w && this->Size[1] == h)
+    if (this->TexturesAllocated && this->Size[0] == w && h <= this->Size[1] &&
+        2 * h >= this->Size[1])
     {
       return true;
     }
+    h = std::max(h, std::min(maxH, h + h / 8 + 16));
     auto setup = [&](vtkTextureObject* t, bool linear) {
       t->SetContext(this->Context);
       t->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -481,9 +549,7 @@ public:
     ok = ok && this->LICTex->Allocate2D(w, h, 1, VTK_FLOAT);
     ok = ok && this->HighPassTex->Allocate2D(w, h, 1, VTK_FLOAT);
     setup(this->ShadeColorTex, false);
-    setup(this->ShadeDepthTex, false);
     ok = ok && this->ShadeColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
-    ok = ok && this->ShadeDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
     if (!ok)
     {
       return false;
@@ -512,7 +578,7 @@ public:
     ok = ok && this->HighPassFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
     this->ShadeFBO->Bind();
     this->ShadeFBO->AddColorAttachment(0, this->ShadeColorTex);
-    this->ShadeFBO->AddDepthAttachment(this->ShadeDepthTex);
+    this->ShadeFBO->AddDepthAttachment(this->DepthTex);
     this->ShadeFBO->ActivateDrawBuffers(1);
     ok = ok && this->ShadeFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
     st->PopFramebufferBindings();
@@ -522,12 +588,13 @@ public:
     return ok;
   }
 
-  void UpdateNoise(int x0, int y0, int w, int h, unsigned int seed)
+  /// The screen-anchored noise of a whole w x h viewport (a stripe samples it at its row offset).
+  bool UpdateNoise(int x0, int y0, int w, int h, unsigned int seed)
   {
     if (this->NoiseSize[0] == w && this->NoiseSize[1] == h && this->NoiseSeed == seed &&
         this->NoiseOrigin[0] == x0 && this->NoiseOrigin[1] == y0)
     {
-      return;
+      return false;
     }
     this->NoiseOrigin[0] = x0;
     this->NoiseOrigin[1] = y0;
@@ -543,6 +610,7 @@ public:
     this->NoiseSize[0] = w;
     this->NoiseSize[1] = h;
     this->NoiseSeed = seed;
+    return true;
   }
 
   void ReadBack(vtkOpenGLFramebufferObject* fbo, int attachment, GLenum format, int comps, int w,
@@ -933,6 +1001,11 @@ enum LayoutSlot
   L_BOUNDARIES // n + 1 values
 };
 
+// Pixel counting's weight of one pixel of a row against one covered pixel: projecting, shading,
+// reading back and encoding a background pixel costs about 0.25% of the LIC of a covered one
+// (llvmpipe, 800x800: ~4 ns against ~1.6 us).
+constexpr double PixelCountRowCost = 0.0025;
+
 std::map<std::string, double> ParseReport(const std::string& text, std::string& error)
 {
   std::map<std::string, double> out;
@@ -1002,7 +1075,9 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       layout[L_BOUNDARIES + r] = I.NextBoundaries[r];
     }
   }
+  I.SleepFrame = this->SleepsWhileWaiting();
   I.Tic(false);
+  this->WaitForAllRanks();
   ctrl->Broadcast(layout.data(), static_cast<vtkIdType>(layout.size()), 0);
   I.Toc(false, "sync");
   const int W = static_cast<int>(layout[L_W]);
@@ -1055,27 +1130,79 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   const int minH = std::max(1, this->MinimumStripeHeight);
   if (this->LoadBalancing == PIXEL_COUNTING)
   {
+    // Every rank holds the whole scene, so the root alone renders the down-sampled count and
+    // broadcasts the boundaries (the other ranks skip the count).
     const int f = std::max(1, this->PixelCountFactor);
     const int cw = std::max(1, (W + f - 1) / f);
     const int ch = std::max(1, (H + f - 1) / f);
-    std::vector<double> rows(ch, 0.0), all(ch, 0.0);
-    I.Tic(this->Measure());
-    if (error.empty() && !this->InjectedFailure("count", error))
+    std::vector<double> bb(n + 1, 0.0);
+    std::ostringstream how;
+    if (rank == 0)
     {
-      this->CountCoveredRows(ren, cw, ch, rows, error);
+      std::vector<double> rows(ch, 0.0);
+      I.Tic(this->Measure());
+      if (error.empty() && !this->InjectedFailure("count", error))
+      {
+        this->CountCoveredRows(ren, cw, ch, rows, error);
+      }
+      I.Toc(this->Measure(), "count");
+      double total = 0;
+      for (double v : rows)
+      {
+        total += v;
+      }
+      // cost model of a row: its covered pixels (LIC) plus a small cost per pixel of width for the
+      // rows a stripe projects, shades and reads back regardless of coverage
+      std::vector<double> weights = psl::UpsampleRows(rows, H); // low-res pixels per row
+      const double toFull = static_cast<double>(W) / cw;         // ... as full-resolution pixels
+      const double perRow = total > 0 ? PixelCountRowCost * W : 0.0;
+      for (double& v : weights)
+      {
+        v = v * toFull + perRow;
+      }
+      // the root's own extra work (the other props, the count), as pixels of its LIC cost
+      double fullTotal = 0;
+      for (double v : weights)
+      {
+        fullTotal += v;
+      }
+      const double extra =
+        total > 0 ? std::min(I.RootExtraPixels, fullTotal / std::max(n, 1)) : 0.0;
+      if (!weights.empty())
+      {
+        weights[0] += extra;
+      }
+      const std::vector<int> bi = psl::BoundariesFromRowWeights(weights, n, minH);
+      double rootPx = -extra;
+      for (int y = bi[0]; y < bi[1]; ++y)
+      {
+        rootPx += weights[y];
+      }
+      I.RootEstimatedPixels = std::max(rootPx, 0.0);
+      I.TotalEstimatedPixels = fullTotal;
+      std::copy(bi.begin(), bi.end(), bb.begin());
+      how << "balance: pixel counting (root: " << cw << "x" << ch << " unshaded render, 1/" << f
+          << " per dimension, " << total << " covered; root's extra work counted as " << extra
+          << " px)\n";
     }
-    I.Toc(this->Measure(), "count");
+    else
+    {
+      how << "count: skipped (the root counts; every rank holds the whole scene)\n";
+    }
     I.Tic(false);
-    ctrl->AllReduce(rows.data(), all.data(), ch, vtkCommunicator::MAX_OP);
+    this->WaitForAllRanks();
+    ctrl->Broadcast(bb.data(), n + 1, 0);
     I.Toc(false, "sync");
-    double total = 0;
-    for (double v : all)
+    b.assign(n + 1, 0);
+    for (int r = 0; r <= n; ++r)
     {
-      total += v;
+      b[r] = static_cast<int>(bb[r]);
     }
-    b = psl::BoundariesFromRowWeights(psl::UpsampleRows(all, H), n, minH);
-    plan << "balance: pixel counting (" << cw << "x" << ch << " unshaded render, 1/" << f
-         << " per dimension, " << total << " covered)\n";
+    if (rank != 0)
+    {
+      how << "balance: pixel counting (boundaries from the root)\n";
+    }
+    plan << how.str();
   }
   else if (this->LoadBalancing == TIME_BASED && layout[L_HAVE_NEXT] != 0)
   {
@@ -1205,6 +1332,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   I.Compositer->SetController(ctrl);
   const bool send = rank != 0 && !rgba.empty();
   I.Tic(false);
+  this->WaitForAllRanks();
   const bool gathered = I.Compositer->GatherStripes(W, H, send ? own.Begin : 0,
     send ? own.End : 0, send ? rgba.data() : nullptr, send ? depth.data() : nullptr, rep.str());
   I.Toc(false, "gather");
@@ -1238,20 +1366,54 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       std::string rankError;
       I.RankStats[r] = ParseReport(I.Compositer->GetReport(r), rankError);
       I.RankStats[r]["bytes"] = I.Compositer->GetBytesReceivedFrom(r);
-      I.RankStats[r]["raw"] = r == 0 ? 0.0 : I.Compositer->GetRawBytesOf(r);
+      // what the stripe would take raw (RGBA8 + float depth of every owned pixel)
+      I.RankStats[r]["raw"] = r == 0
+        ? 0.0
+        : 8.0 * W * (I.RankStats[r]["own.end"] - I.RankStats[r]["own.begin"]);
       if (r > 0 && !rankError.empty())
       {
         status += "rank " + std::to_string(r) + ": " + rankError + "\n";
       }
-      auto& st = I.RankStats[r];
-      times[r] = st["cpu.projection"] + st["cpu.lic"] + st["cpu.shade"];
     }
     I.RankStats[0]["cpu.composite"] = I.CpuTimes["composite"];
     I.RankStats[0]["wall.composite"] = I.Times["composite"];
-    I.RankStats[0]["cpu.delegate"] = I.CpuTimes["delegate"];
+    I.RankStats[0]["cpu.decode"] = I.Compositer->GetLastDecodeCPUTime();
+    I.RankStats[0]["wall.decode"] = I.Compositer->GetLastDecodeTime();
+    for (int r = 0; r < n; ++r)
+    {
+      // a rank's own work before the gather (the root's includes the other props), so that
+      // time-based balancing equalises the critical path up to the assembly
+      auto& st = I.RankStats[r];
+      for (const char* stage :
+        { "count", "delegate", "noise", "projection", "lic", "shade", "readback", "encode" })
+      {
+        times[r] += st[std::string("cpu.") + stage];
+      }
+      st["work"] = times[r];
+    }
     if (!gathered)
     {
       status += I.Compositer->GetErrors();
+    }
+    if (this->LoadBalancing == PIXEL_COUNTING && n > 1)
+    {
+      // The root's share is reduced by its extra work (the other props, the count), as pixels:
+      // an integral controller on the measured imbalance between the root and the mean of the
+      // others, converted with the mean LIC cost of a weighted pixel (robust to the bias of the
+      // down-sampled count and to per-pixel costs that vary across the image).
+      double lic = 0, others = 0;
+      for (int r = 0; r < n; ++r)
+      {
+        lic += I.RankStats[r]["cpu.lic"];
+        others += r > 0 ? times[r] / (n - 1) : 0.0;
+      }
+      if (I.TotalEstimatedPixels > 0 && lic > 0)
+      {
+        const double secondsPerPixel = lic / I.TotalEstimatedPixels;
+        const double px = (times[0] - others) / secondsPerPixel;
+        I.RootExtraPixels = std::min(std::max(0.0, I.RootExtraPixels + 0.5 * px),
+          I.TotalEstimatedPixels / n);
+      }
     }
     if (this->LoadBalancing == TIME_BASED)
     {
@@ -1270,6 +1432,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   {
     std::copy_n(status.begin(), std::min<std::size_t>(status.size(), msg.size() - 1), msg.begin());
   }
+  this->WaitForAllRanks();
   ctrl->Broadcast(msg.data(), static_cast<vtkIdType>(msg.size()), 0);
   I.Error = msg.data();
   while (!I.Error.empty() && I.Error.back() == '\n')
@@ -1398,15 +1561,29 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
     t->SetMinificationFilter(vtkTextureObject::Nearest);
     t->SetMagnificationFilter(vtkTextureObject::Nearest);
   };
-  setup(I.AssembledColorTex);
-  setup(I.AssembledDepthTex);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  bool ok = true;
+  if (I.AssembledSize[0] != W || I.AssembledSize[1] != H)
+  {
+    // full-size textures, allocated once per viewport size; each frame fills the rows it needs
+    setup(I.AssembledColorTex);
+    setup(I.AssembledDepthTex);
+    ok = I.AssembledColorTex->Allocate2D(W, H, 4, VTK_UNSIGNED_CHAR) &&
+      I.AssembledDepthTex->Allocate2D(W, H, 1, VTK_FLOAT);
+    I.AssembledSize[0] = ok ? W : 0;
+    I.AssembledSize[1] = ok ? H : 0;
+  }
   const std::size_t o = static_cast<std::size_t>(rb) * W;
-  bool ok = I.AssembledColorTex->Create2DFromRaw(W, rows, 4, VTK_UNSIGNED_CHAR,
-    const_cast<unsigned char*>(I.Compositer->GetAssembledRGBA().data() + 4 * o));
-  ok = ok &&
-    I.AssembledDepthTex->Create2DFromRaw(W, rows, 1, VTK_FLOAT,
-      const_cast<float*>(I.Compositer->GetAssembledDepth().data() + o));
+  if (ok)
+  {
+    I.AssembledColorTex->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, W, rows, GL_RGBA, GL_UNSIGNED_BYTE,
+      I.Compositer->GetAssembledRGBA().data() + 4 * o);
+    I.AssembledDepthTex->Bind();
+    glTexSubImage2D(
+      GL_TEXTURE_2D, 0, 0, 0, W, rows, GL_RED, GL_FLOAT, I.Compositer->GetAssembledDepth().data() + o);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   vtkOpenGLQuadHelper* q = ok ? I.Quad("composite", psl_composite_fs) : nullptr;
   if (!q)
   {
@@ -1420,7 +1597,9 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
   vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglScissor savedScissorBox(st);
   st->vtkglViewport(x0, y0 + rb, W, rows);
-  st->vtkglScissor(x0, y0 + rb, W, rows);
+  const int cb = I.Compositer->GetAssembledColumnBegin();
+  const int ce = std::max(cb, I.Compositer->GetAssembledColumnEnd());
+  st->vtkglScissor(x0 + cb, y0 + rb, ce - cb, rows);
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglDisable(GL_BLEND);
   st->vtkglEnable(GL_DEPTH_TEST);
@@ -1461,10 +1640,91 @@ void vtkParallelSurfaceLICPass::ReduceRange(double range[2], bool& valid)
   const double big = std::numeric_limits<double>::max();
   double in[2] = { valid ? range[0] : big, valid ? -range[1] : big };
   double out[2] = { big, big };
+  this->WaitForAllRanks();
   this->Controller->AllReduce(in, out, 2, vtkCommunicator::MIN_OP);
   range[0] = out[0];
   range[1] = -out[1];
   valid = range[1] >= range[0];
+}
+
+//------------------------------------------------------------------------------
+bool vtkParallelSurfaceLICPass::SleepsWhileWaiting()
+{
+  if (this->SleepWhileWaiting >= 0)
+  {
+    return this->SleepWhileWaiting > 0;
+  }
+  // automatic: on when this host runs more ranks than it has cores (an oversubscribed pvserver),
+  // where MPI's busy waiting would take the cores from the ranks that still work
+  const char* vars[] = { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "MV2_COMM_WORLD_LOCAL_SIZE" };
+  for (const char* v : vars)
+  {
+    if (const char* value = std::getenv(v))
+    {
+      const long local = std::strtol(value, nullptr, 10);
+      const unsigned cores = std::thread::hardware_concurrency();
+      return cores > 0 && local > static_cast<long>(cores);
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::WaitForAllRanks()
+{
+  // A barrier made of non-blocking messages and short sleeps, entered just before a collective:
+  // ranks that arrive early sleep instead of spinning in MPI, and the collective then finds
+  // everyone there.
+  auto* comm = this->Controller
+    ? vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator())
+    : nullptr;
+  vtkInternals& I = *this->Internals;
+  if (!comm || !I.SleepFrame)
+  {
+    return;
+  }
+  const int n = this->Controller->GetNumberOfProcesses();
+  const int rank = this->Controller->GetLocalProcessId();
+  const int tagIn = 0x50534c31, tagOut = 0x50534c32; // "PSL1", "PSL2"
+  auto waitAll = [](std::vector<vtkMPICommunicator::Request>& reqs) {
+    for (;;)
+    {
+      bool all = true;
+      for (auto& r : reqs)
+      {
+        all = r.Test() && all;
+      }
+      if (all)
+      {
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+  };
+  int token = 1;
+  std::vector<int> in(n, 0);
+  if (rank == 0)
+  {
+    std::vector<vtkMPICommunicator::Request> reqs(n - 1);
+    for (int r = 1; r < n; ++r)
+    {
+      comm->NoBlockReceive(&in[r], 1, r, tagIn, reqs[r - 1]);
+    }
+    waitAll(reqs);
+    std::vector<vtkMPICommunicator::Request> out(n - 1);
+    for (int r = 1; r < n; ++r)
+    {
+      comm->NoBlockSend(&token, 1, r, tagOut, out[r - 1]);
+    }
+    waitAll(out);
+  }
+  else
+  {
+    std::vector<vtkMPICommunicator::Request> reqs(2);
+    comm->NoBlockSend(&token, 1, 0, tagIn, reqs[0]);
+    comm->NoBlockReceive(&in[0], 1, 0, tagOut, reqs[1]);
+    waitAll(reqs);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1515,7 +1775,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   }
 
   vtkOpenGLState* st = renWin->GetState();
-  if (!I.AllocateTargets(w, fh))
+  if (!I.AllocateTargets(w, fh, h))
   {
     error = "could not allocate the LIC render targets (" + std::to_string(w) + "x" +
       std::to_string(fh) + ")";
@@ -1523,7 +1783,10 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     plan << "projection: failed (render targets)\n";
     return false;
   }
-  I.UpdateNoise(0, pb, w, fh, this->NoiseSeed); // noise of the global pixels projected here
+  I.Tic(this->Measure());
+  I.UpdateNoise(0, 0, w, h, this->NoiseSeed); // once per viewport size and seed
+  I.Toc(this->Measure(), "noise");
+  const int capacity = I.Size[1]; // allocated rows of the render targets (>= fh)
 
   psl::LICParams params;
   params.Steps = this->NumberOfSteps;
@@ -1736,8 +1999,31 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     bindAttr(locV, g.Buffers[2], 3, GL_FLOAT, GL_FALSE);
     bindAttr(locC, g.Buffers[3], 4, GL_UNSIGNED_BYTE, GL_TRUE);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
-    glDrawElements(GL_TRIANGLES, g.IndexCount, GL_UNSIGNED_INT, nullptr);
-    drawnTriangles += g.IndexCount / 3;
+    // draw the runs of chunks that can reach the projected rows
+    vtkNew<vtkMatrix4x4> mcdc;
+    vtkMatrix4x4::Multiply4x4(vcdc, mcvc, mcdc);
+    const std::size_t nc = g.ChunkBounds.size();
+    std::size_t k = 0;
+    while (k < nc)
+    {
+      if (!g.ChunkVisible(k, mcdc->GetData()))
+      {
+        ++k;
+        continue;
+      }
+      std::size_t e = k + 1;
+      while (e < nc && g.ChunkVisible(e, mcdc->GetData()))
+      {
+        ++e;
+      }
+      const std::size_t first = k * 3 * PropGeometry::ChunkTriangles;
+      const std::size_t last =
+        std::min(static_cast<std::size_t>(g.IndexCount), e * 3 * PropGeometry::ChunkTriangles);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(last - first), GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(first * sizeof(unsigned int)));
+      drawnTriangles += (last - first) / 3;
+      k = e;
+    }
     ++this->NumberOfRenderedProps;
   }
   glBindVertexArray(0);
@@ -1762,7 +2048,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   // ---- LIC stage ----
   I.Tic(this->Measure());
   const float fieldSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
-  const float invFieldSize[2] = { 1.0f / w, 1.0f / fh };
+  const float invFieldSize[2] = { 1.0f / w, 1.0f / capacity };
   // LIC and high-pass run on the owned rows only (the buffer zones are read, not computed)
   st->vtkglScissor(0, ob - pb, w, oe - ob);
   const float zero2[2] = { 0.0f, 0.0f };
@@ -1788,6 +2074,13 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     q->Program->SetUniformi("noiseTex", noise->GetTextureUnit());
     q->Program->SetUniform2f("fieldSize", fieldSize);
     q->Program->SetUniform2f("invFieldSize", invFieldSize);
+    // the noise of the whole viewport at this stripe's offset, or the (field-sized) high-pass image
+    const bool viewportNoise = noise == I.NoiseTex.GetPointer();
+    const float noiseOffset[2] = { 0.0f, viewportNoise ? static_cast<float>(pb) : 0.0f };
+    const float invNoiseSize[2] = { 1.0f / w,
+      1.0f / (viewportNoise ? static_cast<float>(h) : static_cast<float>(capacity)) };
+    q->Program->SetUniform2f("noiseOffset", noiseOffset);
+    q->Program->SetUniform2f("invNoiseSize", invNoiseSize);
     q->Program->SetUniform2f("fragOffset", zero2);
     q->Program->SetUniformi("steps", safe.Steps);
     q->Program->SetUniformf("stepSize", static_cast<float>(safe.StepSize));
@@ -1797,18 +2090,47 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     I.VectorTex->Deactivate();
     return true;
   };
+  // bounding box of the covered pixels in field coordinates (x0, y0, x1, y1 exclusive), known once
+  // the LIC has been read back for the contrast range; the shading is scissored to it
+  int covered[4] = { 0, ob - pb, w, oe - pb };
   auto localRange = [&](double range[2]) -> bool {
     vtkNew<vtkFloatArray> buf;
     I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, fh, buf);
     double lo = 1e300, hi = -1e300;
     const float* v = buf->GetPointer(0);
-    for (vtkIdType i = 0; i < static_cast<vtkIdType>(w) * fh; ++i)
+    int bx0 = w, by0 = fh, bx1 = 0, by1 = 0;
+    for (int y = 0; y < fh; ++y)
     {
-      if (v[i] >= 0)
+      const float* row = v + static_cast<std::size_t>(y) * w;
+      int first = -1, last = -1;
+      for (int x = 0; x < w; ++x)
       {
-        lo = std::min(lo, static_cast<double>(v[i]));
-        hi = std::max(hi, static_cast<double>(v[i]));
+        if (row[x] >= 0)
+        {
+          lo = std::min(lo, static_cast<double>(row[x]));
+          hi = std::max(hi, static_cast<double>(row[x]));
+          first = first < 0 ? x : first;
+          last = x;
+        }
       }
+      if (first >= 0)
+      {
+        bx0 = std::min(bx0, first);
+        bx1 = std::max(bx1, last + 1);
+        by0 = std::min(by0, y);
+        by1 = y + 1;
+      }
+    }
+    if (bx1 > bx0)
+    {
+      covered[0] = bx0;
+      covered[1] = by0;
+      covered[2] = bx1;
+      covered[3] = by1;
+    }
+    else
+    {
+      covered[0] = covered[1] = covered[2] = covered[3] = 0;
     }
     range[0] = lo;
     range[1] = hi;
@@ -1904,29 +2226,34 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   st->vtkglDepthMask(GL_TRUE);
   if (toShadeTarget)
   {
-    // into this pass's own RGBA8 + depth target (read back and sent to the root)
+    // into this pass's own RGBA8 target, which shares the projection depth: a quad at depth 1
+    // with GL_GREATER shades covered pixels only (no clear: uncovered pixels keep depth 1 and are
+    // never sent)
     st->PushFramebufferBindings();
     I.ShadeFBO->Bind();
     I.ShadeFBO->ActivateDrawBuffers(1);
     st->vtkglViewport(0, 0, w, fh);
-    st->vtkglDisable(GL_SCISSOR_TEST);
-    st->vtkglClearColor(0, 0, 0, 0);
-    st->vtkglClearDepth(1.0);
-    st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    st->vtkglScissor(0, ob - pb, w, oe - ob);
     offset[0] = 0.0f;
     offset[1] = 0.0f;
   }
   else
   {
     st->vtkglViewport(x0, y0 + pb, w, fh);
-    st->vtkglScissor(x0, y0 + ob, w, oe - ob);
+  }
+  {
+    // owned rows, cut to the covered pixels' bounding box (field coordinates)
+    const int sx0 = covered[0], sx1 = std::max(covered[0], covered[2]);
+    const int sy0 = std::max(covered[1], ob - pb);
+    const int sy1 = std::max(sy0, std::min(covered[3], oe - pb));
+    const int ox = toShadeTarget ? 0 : x0, oy = toShadeTarget ? 0 : y0 + pb;
+    st->vtkglScissor(ox + sx0, oy + sy0, sx1 - sx0, sy1 - sy0);
   }
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglEnable(GL_DEPTH_TEST);
-  st->vtkglDepthFunc(GL_LEQUAL);
-  const std::string shadeDefines =
-    "#define PSL_COLOR_MODE " + std::to_string(this->ColorMode) + "\n";
+  st->vtkglDepthFunc(toShadeTarget ? GL_GREATER : GL_LEQUAL);
+  st->vtkglDepthMask(toShadeTarget ? GL_FALSE : GL_TRUE);
+  const std::string shadeDefines = "#define PSL_COLOR_MODE " + std::to_string(this->ColorMode) +
+    "\n#define PSL_WRITE_DEPTH " + (toShadeTarget ? "0" : "1") + "\n";
   vtkOpenGLQuadHelper* q =
     ok ? I.Quad("shade" + shadeDefines, WithDefines(psl_shade_fs, shadeDefines)) : nullptr;
   if (q)
@@ -1940,7 +2267,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     q->Program->SetUniform2f("fragOffset", offset);
     q->Program->SetUniform2f("stretch", stretch);
     q->Program->SetUniformf("licIntensity", static_cast<float>(this->LICIntensity));
-    q->Program->SetUniformf("quadDepth", 0.0f);
+    q->Program->SetUniformf("quadDepth", toShadeTarget ? 1.0f : 0.0f);
     q->Render();
     I.DepthTex->Deactivate();
     I.ColorTex->Deactivate();
@@ -1990,6 +2317,7 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PixelCountFactor: " << this->PixelCountFactor << "\n";
   os << indent << "TimeBalanceDamping: " << this->TimeBalanceDamping << "\n";
   os << indent << "CompressStripes: " << this->GetCompressStripes() << "\n";
+  os << indent << "SleepWhileWaiting: " << this->SleepWhileWaiting << "\n";
   os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
      << ")\n";
   os << indent << "Stripe: "

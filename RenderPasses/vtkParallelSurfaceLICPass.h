@@ -357,7 +357,8 @@ public:
    * The last parallel frame: stripe boundaries (ranks + 1 values, row 0 at the bottom; empty after
    * a single-rank frame), the error reported on every rank (empty when none), and on the root
    * each rank's statistics: keys "cpu.<stage>" and "wall.<stage>" (seconds; stages count,
-   * projection, lic, shade, readback, encode; delegate and composite for the root), "own.begin",
+   * projection, lic, shade, readback, encode; delegate, decode and composite for the root), "work"
+   * (the sum of those before the gather: what time-based balancing equalises), "own.begin",
    * "own.end", "proj.begin", "proj.end", "bytes" (received from that rank) and "raw" (its stripe's
    * raw RGBA8 + depth size). Unknown keys give 0.
    */
@@ -365,6 +366,18 @@ public:
   const char* GetLastError();
   int GetLastNumberOfRanks();
   double GetLastRankValue(int rank, const char* key);
+  ///@}
+
+  ///@{
+  /**
+   * How a rank waits for the others before each collective of a parallel frame: 1 sleeps in short
+   * naps between non-blocking checks (no busy waiting: right when ranks share cores, as with an
+   * oversubscribed pvserver), 0 leaves the waiting to MPI (lowest latency when every rank has its
+   * own cores), -1 (the default) chooses 1 when the host runs more ranks than it has cores
+   * (Open MPI's OMPI_COMM_WORLD_LOCAL_SIZE or MPICH's MPI_LOCALNRANKS against the core count).
+   */
+  vtkSetClampMacro(SleepWhileWaiting, int, -1, 1);
+  vtkGetMacro(SleepWhileWaiting, int);
   ///@}
 
   ///@{
@@ -411,6 +424,7 @@ protected:
   double TimeBalanceDamping = 0.5;
   std::string DebugFailStage;
   int DebugFailRank = -1;
+  int SleepWhileWaiting = -1;
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;
@@ -444,6 +458,8 @@ private:
   bool DrawAssembled(vtkRenderer* ren, int w, int h);
   void CallReduceRange(double range[2], bool& valid);
   bool InjectedFailure(const char* stage, std::string& error);
+  bool SleepsWhileWaiting();
+  void WaitForAllRanks();
   bool Measure() const;
 
   class vtkInternals;

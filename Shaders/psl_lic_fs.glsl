@@ -7,17 +7,26 @@
 // PSL_INTEGRATOR: 0 Euler, 1 RK2 (midpoint), 2 RK4.  PSL_KERNEL: 0 box, 1 Hann.
 uniform sampler2D vectorTex;  // RG32F, GL_LINEAR, clamp to edge
 uniform sampler2D noiseTex;   // R8 or R32F, GL_LINEAR, clamp to edge
-uniform vec2 fieldSize;       // size of the vector/noise images in pixels
-uniform vec2 invFieldSize;
+uniform vec2 fieldSize;       // rows and columns of the vector field in use (w, stripe rows)
+uniform vec2 invFieldSize;    // 1 / allocated size of the vector texture (may be taller)
+uniform vec2 noiseOffset;     // noise texel = field position + noiseOffset (stripe row offset)
+uniform vec2 invNoiseSize;    // 1 / size of the noise texture
 uniform vec2 fragOffset;      // field coordinates = gl_FragCoord.xy + fragOffset
 uniform int steps;
 uniform float stepSize;
 
 const float stopEpsilon2 = 1e-12;
 
+// Samples are clamped to the centres of the field's edge texels: exactly GL_CLAMP_TO_EDGE of a
+// texture of fieldSize texels, whatever the allocated size of the texture.
+vec2 inField(vec2 p)
+{
+  return clamp(p, vec2(0.5), fieldSize - vec2(0.5));
+}
+
 vec2 V(vec2 p)
 {
-  return texture(vectorTex, p * invFieldSize).rg;
+  return texture(vectorTex, inField(p) * invFieldSize).rg;
 }
 
 
@@ -25,7 +34,7 @@ vec2 V(vec2 p)
 // an enhanced-LIC input hold 0.
 float N(vec2 p)
 {
-  return max(texture(noiseTex, p * invFieldSize).r, 0.0);
+  return max(texture(noiseTex, (inField(p) + noiseOffset) * invNoiseSize).r, 0.0);
 }
 
 float W(int s)

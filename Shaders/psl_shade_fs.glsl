@@ -3,7 +3,9 @@
 // Shading stage: blends the LIC intensity with the lit surface colour and writes the projection
 // depth, so the LIC surface composites with the other geometry through the depth test.
 //PSL::Defines
-// PSL_COLOR_MODE: 0 blend, 1 multiply.
+// PSL_COLOR_MODE: 0 blend, 1 multiply. PSL_WRITE_DEPTH: 1 writes the projection depth (into the
+// renderer's framebuffer); 0 into a target that already shares the projection depth (keeps the
+// early depth test, so uncovered pixels cost nothing).
 uniform sampler2D licTex;     // R32F
 uniform sampler2D colorTex;   // RGBA8 lit surface colour
 uniform sampler2D depthTex;   // projection depth
@@ -27,5 +29,7 @@ void main()
   vec3 o = mix(c, vec3(L), licIntensity);
 #endif
   gl_FragData[0] = vec4(clamp(o, 0.0, 1.0), 1.0);
+#if PSL_WRITE_DEPTH
   gl_FragDepth = d;
+#endif
 }

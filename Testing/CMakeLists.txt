@@ -85,6 +85,8 @@ endif ()
 # ---- benchmarks and demo (not tests) ----
 add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
 target_link_libraries(psl_bench PRIVATE psl_test_scenes)
+add_executable(psl_bench_stripes Benchmarks/BenchStripesMPI.cxx)
+target_link_libraries(psl_bench_stripes PRIVATE psl_test_scenes VTK::ParallelMPI)
 add_executable(psl_demo Benchmarks/DemoTeapot.cxx)
 target_link_libraries(psl_demo PRIVATE psl_test_scenes)
 
@@ -119,7 +121,7 @@ if (PSL_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_executable(fuzz_tile_decoder Fuzz/fuzz_tile_decoder.cxx
     "${PROJECT_SOURCE_DIR}/RenderPasses/Core/psl_tile_codec.cxx")
   target_include_directories(fuzz_tile_decoder PRIVATE "${PROJECT_SOURCE_DIR}/RenderPasses/Core")
-  target_link_libraries(fuzz_tile_decoder PRIVATE "${PSL_LZ4_LIBRARY}")
+  target_link_libraries(fuzz_tile_decoder PRIVATE "${PSL_LZ4_LIBRARY}" ZLIB::ZLIB)
   target_compile_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
 endif ()

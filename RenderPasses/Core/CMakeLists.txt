@@ -15,3 +15,6 @@ find_library(PSL_LZ4_LIBRARY NAMES lz4 REQUIRED)
 find_path(PSL_LZ4_INCLUDE_DIR NAMES lz4.h REQUIRED)
 target_include_directories(psl_core PRIVATE "${PSL_LZ4_INCLUDE_DIR}")
 target_link_libraries(psl_core PUBLIC "${PSL_LZ4_LIBRARY}")
+# zlib's crc32 for the codec's checksum
+find_package(ZLIB REQUIRED)
+target_link_libraries(psl_core PUBLIC ZLIB::ZLIB)

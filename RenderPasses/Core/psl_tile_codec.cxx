@@ -2,7 +2,9 @@
 #include "psl_tile_codec.h"
 
 #include <lz4.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <cstdio>
@@ -129,23 +131,6 @@ bool GetVarint(const std::uint8_t*& p, const std::uint8_t* end, std::uint64_t& v
   return false;
 }
 
-const std::array<std::uint32_t, 256>& CrcTable()
-{
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i)
-    {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k)
-      {
-        c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      }
-      t[i] = c;
-    }
-    return t;
-  }();
-  return table;
-}
 
 /// Checks shared by the encoder and the decoder; sets error and returns false if invalid.
 bool CheckShape(const TileHeader& h, const TileLimits& limits, std::uint64_t& pixels,
@@ -268,13 +253,15 @@ void WriteHeader(std::uint8_t* o, const TileHeader& h, std::uint16_t flags, std:
 
 std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc)
 {
-  const auto& t = CrcTable();
-  crc = ~crc;
-  for (std::size_t i = 0; i < size; ++i)
+  // zlib's crc32 (the same IEEE 802.3 CRC, several times faster than a byte-wise table)
+  while (size > 0)
   {
-    crc = t[(crc ^ data[i]) & 0xff] ^ (crc >> 8);
+    const uInt n = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
+    crc = static_cast<std::uint32_t>(::crc32(crc, data, n));
+    data += n;
+    size -= n;
   }
-  return ~crc;
+  return crc;
 }
 
 std::uint64_t RawTileBytes(const TileHeader& h)

@@ -18,6 +18,7 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <ctime>
 #include <fstream>
@@ -94,6 +95,14 @@ int main(int argc, char* argv[])
   // --dolly F < 1 moves the camera away: fewer covered pixels, same viewport (background cost)
   sc.Renderer->GetActiveCamera()->Dolly(std::stod(Arg(argc, argv, "--dolly", "1")));
   sc.Renderer->ResetCameraClippingRange();
+  // --stripe ob,oe,pb,pe: render only that sort-first stripe (for profiling the stripe path)
+  const std::string stripe = Arg(argc, argv, "--stripe");
+  if (!stripe.empty())
+  {
+    int r[4] = { 0, 0, 0, 0 };
+    std::sscanf(stripe.c_str(), "%d,%d,%d,%d", &r[0], &r[1], &r[2], &r[3]);
+    sc.Pass->SetStripe(r[0], r[1], r[2], r[3]);
+  }
   auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(sc.Window);
   std::vector<double> wall, cpu;
   for (int k = 0; k < warmup + frames; ++k)
@@ -144,8 +153,8 @@ int main(int argc, char* argv[])
   js << "], \"median_s\": " << Median(wall) << ", \"median_cpu_s\": " << Median(cpu)
      << ", \"covered_px\": " << covered << ", \"lic_us_per_covered_px\": "
      << (covered ? 1e6 * sc.Pass->GetLastStageTime("lic") / covered : 0.0) << ", \"stages_s\": {";
-  const char* stages[] = { "delegate", "projection", "lic", "shade" };
-  for (int i = 0; i < 4; ++i)
+  const char* stages[] = { "delegate", "noise", "projection", "lic", "shade" };
+  for (int i = 0; i < 5; ++i)
   {
     js << (i ? ", " : "") << "\"" << stages[i] << "\": " << sc.Pass->GetLastStageTime(stages[i]);
   }

@@ -255,7 +255,8 @@ int main(int argc, char* argv[])
     // Injected failures: every rank finishes the frame and reports the failed rank.
     for (const char* stage : { "lic", "exception", "count" })
     {
-      const int bad = n - 1;
+      // the pixel count runs on the root only
+      const int bad = std::strcmp(stage, "count") == 0 ? 0 : n - 1;
       pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
       pass->SetDebugFailStage(stage);
       pass->SetDebugFailRank(bad);

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The reference's Table 2.1: a teapot rotating about its main axis inside a vector volume, sort-first
+// stripes on N MPI ranks, static vs time-based vs pixel-counting balancing. Run under mpirun (one
+// process per rank, LP_NUM_THREADS=1 so that a rank's process CPU time is its own work).
+//
+//   mpirun -np N psl_bench_stripes --width 800 --height 800 --volume 128 --frames 36
+//          --degrees 10 --modes static,time,pixel --json out.json
+//
+// Per mode: one warm-up revolution step (not recorded; time-based balancing starts from static
+// stripes and is then carried from frame to frame), then `frames` frames, the teapot turning by
+// `degrees` about its vertical axis between frames. The root records, per frame and rank, the
+// process CPU time of every stage, the bytes received from each rank and their raw size, and the
+// wall-clock time of the whole frame (Render() + glFinish on the root; the frame ends with a
+// collective, so every rank has finished). Writes one JSON document; Testing/Benchmarks/
+// stripes_report.py turns the documents of several N into the table and the plot.
+#include "PSLTestScenes.h"
+
+#include "psl_clock.h"
+
+#include "vtkCamera.h"
+#include "vtkIntArray.h"
+#include "vtkMPIController.h"
+#include "vtkPSLStripeCompositer.h"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+using namespace psltest;
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkMPIController> ctrl;
+  ctrl->Initialize(&argc, &argv);
+  vtkMultiProcessController::SetGlobalController(ctrl);
+  const int rank = ctrl->GetLocalProcessId();
+  const int n = ctrl->GetNumberOfProcesses();
+  {
+    SceneOptions opt;
+    opt.Width = std::stoi(Arg(argc, argv, "--width", "800"));
+    opt.Height = std::stoi(Arg(argc, argv, "--height", "800"));
+    opt.VolumeResolution = std::stoi(Arg(argc, argv, "--volume", "128"));
+    const int frames = std::stoi(Arg(argc, argv, "--frames", "36"));
+    const double degrees = std::stod(Arg(argc, argv, "--degrees", "10"));
+    const std::string modes = Arg(argc, argv, "--modes", "static,time,pixel");
+    const std::string jsonPath = Arg(argc, argv, "--json", "");
+    Scene sc;
+    MakeScene(Arg(argc, argv, "--scene", "teapot"), opt, sc);
+    vtkParallelSurfaceLICPass* pass = sc.Pass;
+    pass->MeasureStageTimesOn();
+    pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
+    const char* stages[] = { "count", "delegate", "noise", "projection", "lic", "shade",
+      "readback", "encode", "decode", "composite" };
+    std::ostringstream js;
+    js.precision(6);
+    js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height
+       << ", \"volume\": " << opt.VolumeResolution << ", \"frames\": " << frames
+       << ", \"degrees\": " << degrees << ", \"steps\": " << pass->GetNumberOfSteps()
+       << ", \"step_size\": " << pass->GetStepSize() << ", \"modes\": {";
+    std::istringstream ms(modes);
+    std::string mode;
+    bool firstMode = true;
+    while (std::getline(ms, mode, ','))
+    {
+      const int m = mode == "static" ? vtkParallelSurfaceLICPass::STATIC_STRIPES
+        : mode == "time"             ? vtkParallelSurfaceLICPass::TIME_BASED
+                                     : vtkParallelSurfaceLICPass::PIXEL_COUNTING;
+      pass->SetLoadBalancing(m);
+      sc.Actor->SetOrientation(0, 0, 0);
+      sc.Window->Render(); // warm-up (shaders, targets, first time-based plan)
+      js << (firstMode ? "" : ", ") << "\"" << mode << "\": [";
+      firstMode = false;
+      for (int f = 0; f < frames; ++f)
+      {
+        sc.Actor->RotateZ(degrees); // every rank turns its copy the same way
+        const double w0 = psl::WallSeconds();
+        sc.Window->Render();
+        sc.Window->WaitForCompletion();
+        const double wall = psl::WallSeconds() - w0;
+        if (rank != 0)
+        {
+          continue;
+        }
+        js << (f ? ", " : "") << "{\"wall\": " << wall;
+        vtkNew<vtkIntArray> b;
+        pass->GetLastStripeBoundaries(b);
+        js << ", \"boundaries\": [";
+        for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
+        {
+          js << (i ? ", " : "") << b->GetValue(i);
+        }
+        js << "], \"per_rank\": [";
+        for (int r = 0; r < n; ++r)
+        {
+          js << (r ? ", " : "") << "{";
+          bool first = true;
+          for (const char* st : stages)
+          {
+            double v = n > 1 ? pass->GetLastRankValue(r, (std::string("cpu.") + st).c_str())
+                             : pass->GetLastStageCPUTime(st);
+            js << (first ? "" : ", ") << "\"" << st << "\": " << v;
+            first = false;
+          }
+          const double licWall = n > 1 ? pass->GetLastRankValue(r, "wall.lic")
+                                       : pass->GetLastStageTime("lic");
+          js << ", \"lic_wall\": " << licWall;
+          js << ", \"bytes\": " << (n > 1 ? pass->GetLastRankValue(r, "bytes") : 0.0)
+             << ", \"raw\": " << (n > 1 ? pass->GetLastRankValue(r, "raw") : 0.0) << "}";
+        }
+        js << "]}";
+      }
+      js << "]";
+      if (rank == 0)
+      {
+        std::cerr << "np " << n << " " << mode << ": done; last plan:\n"
+                  << pass->GetLastStagePlan();
+      }
+    }
+    js << "}}\n";
+    if (rank == 0)
+    {
+      if (jsonPath.empty())
+      {
+        std::cout << js.str();
+      }
+      else
+      {
+        std::ofstream(jsonPath) << js.str();
+      }
+    }
+  }
+  ctrl->Finalize();
+  return 0;
+}

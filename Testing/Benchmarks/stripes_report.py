@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""Table 2.1 of the reference, from the JSON documents of psl_bench_stripes (one per rank count).
+
+Usage: stripes_report.py DIR   (reads DIR/np*.json, writes DIR/summary.json, DIR/table.md,
+                                DIR/speedup.png and prints the table)
+
+Modelled frame time of a frame on N ranks (each rank's process CPU time, LP_NUM_THREADS=1):
+  max over ranks of its work (non-root: noise + projection + lic + shade + readback + encode;
+  root: count + delegate + noise + projection + lic + shade)
+  + root assembly (decode + composite)
+  + bytes sent to the root / link bandwidth (800 MB/s InfiniBand as in the reference; 125 MB/s
+    Gigabit Ethernet as a second column).
+One rank: delegate + noise + projection + lic + shade (no compositing). Speedup = mean frame time on one
+rank / mean on N (the reference quotes frames per second over the revolution). Load-balance
+efficiency = mean over frames of (mean / max of the per-rank LIC-stage time).
+"""
+import glob
+import json
+import os
+import statistics
+import sys
+
+IB = 800e6
+GIGE = 125e6
+REFERENCE = {"static": 2.8, "time": 4.9, "pixel": 4.3}  # speedups at 8 nodes (Table 2.1)
+MODES = ["static", "time", "pixel"]
+
+
+def frame_model(fr, ranks, bandwidth):
+    pr = fr["per_rank"]
+    if ranks == 1:
+        r = pr[0]
+        return r["delegate"] + r.get("noise", 0) + r["projection"] + r["lic"] + r["shade"], 0.0
+    work = []
+    for i, r in enumerate(pr):
+        w = r["count"] + r.get("noise", 0) + r["projection"] + r["lic"] + r["shade"]
+        w += r["delegate"] if i == 0 else r["readback"] + r["encode"]
+        work.append(w)
+    assembly = pr[0]["decode"] + pr[0]["composite"]
+    nbytes = sum(r["bytes"] for r in pr[1:])
+    return max(work) + assembly + nbytes / bandwidth, nbytes
+
+
+def efficiency(fr):
+    lic = [r["lic"] for r in fr["per_rank"]]
+    return statistics.mean(lic) / max(lic) if max(lic) > 0 else 1.0
+
+
+def main():
+    out = sys.argv[1]
+    docs = {}
+    for p in glob.glob(os.path.join(out, "np*.json")):
+        with open(p) as f:
+            d = json.load(f)
+        docs[d["ranks"]] = d
+    if 1 not in docs:
+        sys.exit("need np1.json for the speedups")
+    base = {m: statistics.mean(frame_model(fr, 1, IB)[0] for fr in docs[1]["modes"][m])
+            for m in MODES if m in docs[1]["modes"]}
+    base_all = statistics.mean(base.values())
+    base_wall = statistics.median(fr["wall"] for m in MODES for fr in docs[1]["modes"].get(m, []))
+    rows = []
+    for n in sorted(docs):
+        for m in MODES:
+            frames = docs[n]["modes"].get(m)
+            if not frames:
+                continue
+            t_ib = statistics.mean(frame_model(fr, n, IB)[0] for fr in frames)
+            t_ge = statistics.mean(frame_model(fr, n, GIGE)[0] for fr in frames)
+            nbytes = statistics.mean(frame_model(fr, n, IB)[1] for fr in frames)
+            raw = statistics.mean(sum(r["raw"] for r in fr["per_rank"][1:]) for fr in frames)
+            eff = statistics.mean(efficiency(fr) for fr in frames) if n > 1 else 1.0
+            wall = statistics.median(fr["wall"] for fr in frames)
+            rows.append({
+                "ranks": n, "mode": m, "model_frame_s": t_ib, "model_frame_gige_s": t_ge,
+                "speedup": base_all / t_ib, "speedup_gige": base_all / t_ge,
+                "fps_model": 1.0 / t_ib, "balance_efficiency": eff,
+                "bytes_per_frame": nbytes, "raw_bytes_per_frame": raw,
+                "wall_frame_s": wall, "wall_speedup": base_wall / wall,
+            })
+    summary = {"one_rank_model_frame_s": base_all, "one_rank_wall_frame_s": base_wall,
+               "interconnect_bytes_per_s": IB, "viewer_link_bytes_per_s": GIGE,
+               "reference_speedup_8": REFERENCE, "rows": rows}
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    lines = ["| ranks | mode | modelled frame (ms) | speedup (IB) | speedup (GigE) | balance eff. "
+             "| KB sent/frame (raw) | wall frame (ms) | wall speedup |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        wall = "%.0f" % (1e3 * r["wall_frame_s"])
+        wsp = "%.2f" % r["wall_speedup"] if r["ranks"] <= 2 else "(shared cores)"
+        lines.append("| %d | %s | %.1f | %.2f | %.2f | %.3f | %.0f (%.0f) | %s | %s |" % (
+            r["ranks"], r["mode"], 1e3 * r["model_frame_s"], r["speedup"], r["speedup_gige"],
+            r["balance_efficiency"], r["bytes_per_frame"] / 1e3, r["raw_bytes_per_frame"] / 1e3,
+            wall, wsp))
+    table = "\n".join(lines)
+    with open(os.path.join(out, "table.md"), "w") as f:
+        f.write(table + "\n")
+    print(table)
+    print("one rank: modelled %.1f ms, wall %.1f ms a frame" % (1e3 * base_all, 1e3 * base_wall))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        ns = sorted({r["ranks"] for r in rows})
+        ax.plot(ns, ns, "k:", label="ideal")
+        names = {"static": "static", "time": "time-based", "pixel": "pixel counting"}
+        for m, c in zip(MODES, ["tab:gray", "tab:blue", "tab:orange"]):
+            pts = [(r["ranks"], r["speedup"]) for r in rows if r["mode"] == m]
+            if pts:
+                ax.plot(*zip(*pts), "o-", color=c, label="ours, " + names[m])
+            ax.plot([8], [REFERENCE[m]], "s", color=c, markerfacecolor="none", markersize=9,
+                    label="reference (8 nodes), " + names[m])
+        ax.set_xlabel("ranks")
+        ax.set_ylabel("speedup (modelled frame time, 800 MB/s)")
+        ax.set_title("Sort-first stripes, 800x800, 128^3 field, rotating teapot")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "speedup.png"), dpi=110)
+        print("plot:", os.path.join(out, "speedup.png"))
+    except ImportError:
+        print("matplotlib missing: no plot")
+
+
+if __name__ == "__main__":
+    main()
