@@ -300,8 +300,9 @@ public:
   double ReduceWall = 0, ReduceCpu = 0;
   std::vector<int> LastBoundaries;
   std::vector<int> NextBoundaries; // root: time-based plan for the next frame
-  double RootExtraPixels = 0;      // root: its extra work as pixels (pixel counting)
-  double RootEstimatedPixels = 0;  // root: estimated covered pixels of its stripe
+  psl::TimeBalancer TimeBalance;   // root: learned per-row cost (time-based balancing)
+  std::vector<double> ShareCorrection; // root: per-rank correction in pixels (pixel counting)
+  std::vector<int> RowCoverage;        // covered pixels per owned row of the last LIC (-1: none)
   double TotalEstimatedPixels = 0; // root: the weights of the whole image
   std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
   vtkNew<vtkTextureObject> ShadeColorTex; // RGBA8 stripe output (non-root)
@@ -1006,7 +1007,8 @@ enum LayoutSlot
 // (llvmpipe, 800x800: ~4 ns against ~1.6 us).
 constexpr double PixelCountRowCost = 0.0025;
 
-std::map<std::string, double> ParseReport(const std::string& text, std::string& error)
+std::map<std::string, double> ParseReport(
+  const std::string& text, std::string& error, std::vector<double>* profile = nullptr)
 {
   std::map<std::string, double> out;
   std::istringstream in(text);
@@ -1022,6 +1024,19 @@ std::map<std::string, double> ParseReport(const std::string& text, std::string& 
     if (key == "error")
     {
       error += (error.empty() ? "" : "; ") + line.substr(eq + 1);
+      continue;
+    }
+    if (key == "profile")
+    {
+      if (profile)
+      {
+        std::istringstream vals(line.substr(eq + 1));
+        std::string v;
+        while (std::getline(vals, v, ','))
+        {
+          profile->push_back(std::strtod(v.c_str(), nullptr));
+        }
+      }
       continue;
     }
     out[key] = std::strtod(line.c_str() + eq + 1, nullptr);
@@ -1160,30 +1175,30 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       {
         v = v * toFull + perRow;
       }
-      // the root's own extra work (the other props, the count), as pixels of its LIC cost
+      // Each rank's share of the weight: equal, corrected by what the last frames measured (the
+      // root's extra work, per-pixel costs the count does not see), as pixels.
       double fullTotal = 0;
       for (double v : weights)
       {
         fullTotal += v;
       }
-      const double extra =
-        total > 0 ? std::min(I.RootExtraPixels, fullTotal / std::max(n, 1)) : 0.0;
-      if (!weights.empty())
+      if (static_cast<int>(I.ShareCorrection.size()) != n)
       {
-        weights[0] += extra;
+        I.ShareCorrection.assign(n, 0.0);
       }
-      const std::vector<int> bi = psl::BoundariesFromRowWeights(weights, n, minH);
-      double rootPx = -extra;
-      for (int y = bi[0]; y < bi[1]; ++y)
+      std::vector<double> shares(n);
+      double largest = 0;
+      for (int r = 0; r < n; ++r)
       {
-        rootPx += weights[y];
+        shares[r] = std::max(0.0, fullTotal / n - I.ShareCorrection[r]);
+        largest = std::max(largest, std::abs(I.ShareCorrection[r]));
       }
-      I.RootEstimatedPixels = std::max(rootPx, 0.0);
+      const std::vector<int> bi = psl::BoundariesFromRowWeights(weights, shares, minH);
       I.TotalEstimatedPixels = fullTotal;
       std::copy(bi.begin(), bi.end(), bb.begin());
       how << "balance: pixel counting (root: " << cw << "x" << ch << " unshaded render, 1/" << f
-          << " per dimension, " << total << " covered; root's extra work counted as " << extra
-          << " px)\n";
+          << " per dimension, " << total << " covered; measured correction up to " << largest
+          << " px a rank)\n";
     }
     else
     {
@@ -1325,6 +1340,17 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   {
     rep << "wall." << kv.first << "=" << kv.second << "\n";
   }
+  if (this->LoadBalancing == TIME_BASED && ran &&
+    static_cast<int>(I.RowCoverage.size()) == own.End - own.Begin && !I.RowCoverage.empty() &&
+    I.RowCoverage[0] >= 0)
+  {
+    rep << "profile=";
+    for (std::size_t k = 0; k < I.RowCoverage.size(); ++k)
+    {
+      rep << (k ? "," : "") << I.RowCoverage[k];
+    }
+    rep << "\n";
+  }
   if (!error.empty())
   {
     rep << "error=" << error << "\n";
@@ -1357,6 +1383,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
          << I.Compositer->GetAssembledRowEnd() << ")\n";
     I.RankStats.assign(n, std::map<std::string, double>());
     std::vector<double> times(n, 0.0);
+    std::vector<std::vector<double>> profiles(n);
     if (!error.empty())
     {
       status += "rank 0: " + error + "\n";
@@ -1364,7 +1391,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     for (int r = 0; r < n; ++r)
     {
       std::string rankError;
-      I.RankStats[r] = ParseReport(I.Compositer->GetReport(r), rankError);
+      profiles[r].clear();
+      I.RankStats[r] = ParseReport(I.Compositer->GetReport(r), rankError, &profiles[r]);
       I.RankStats[r]["bytes"] = I.Compositer->GetBytesReceivedFrom(r);
       // what the stripe would take raw (RGBA8 + float depth of every owned pixel)
       I.RankStats[r]["raw"] = r == 0
@@ -1397,28 +1425,45 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     }
     if (this->LoadBalancing == PIXEL_COUNTING && n > 1)
     {
-      // The root's share is reduced by its extra work (the other props, the count), as pixels:
-      // an integral controller on the measured imbalance between the root and the mean of the
-      // others, converted with the mean LIC cost of a weighted pixel (robust to the bias of the
-      // down-sampled count and to per-pixel costs that vary across the image).
-      double lic = 0, others = 0;
+      // Pixel counting predicts the LIC work; an integral controller on each rank's measured work
+      // against the mean corrects the shares for what the count does not see (the root's other
+      // props and count, buffer-zone projection, per-pixel costs that vary across the image).
+      // Converted to pixels with the mean LIC cost of a weighted pixel.
+      double lic = 0, mean = 0;
       for (int r = 0; r < n; ++r)
       {
         lic += I.RankStats[r]["cpu.lic"];
-        others += r > 0 ? times[r] / (n - 1) : 0.0;
+        mean += times[r] / n;
       }
-      if (I.TotalEstimatedPixels > 0 && lic > 0)
+      if (I.TotalEstimatedPixels > 0 && lic > 0 && static_cast<int>(I.ShareCorrection.size()) == n)
       {
         const double secondsPerPixel = lic / I.TotalEstimatedPixels;
-        const double px = (times[0] - others) / secondsPerPixel;
-        I.RootExtraPixels = std::min(std::max(0.0, I.RootExtraPixels + 0.5 * px),
-          I.TotalEstimatedPixels / n);
+        double sum = 0;
+        for (int r = 0; r < n; ++r)
+        {
+          I.ShareCorrection[r] += 0.5 * (times[r] - mean) / secondsPerPixel;
+          sum += I.ShareCorrection[r];
+        }
+        const double bound = 0.5 * I.TotalEstimatedPixels / n;
+        for (int r = 0; r < n; ++r)
+        {
+          I.ShareCorrection[r] = std::min(std::max(I.ShareCorrection[r] - sum / n, -bound), bound);
+        }
       }
     }
     if (this->LoadBalancing == TIME_BASED)
     {
+      // each stripe's time spread over its rows by its measured covered pixels (plus the small
+      // per-row cost of a background row), so that the learned cost has the image's resolution
+      for (auto& prof : profiles)
+      {
+        for (double& v : prof)
+        {
+          v += PixelCountRowCost * W;
+        }
+      }
       I.NextBoundaries =
-        psl::UpdateBoundariesFromTimes(b, times, this->TimeBalanceDamping, minH);
+        I.TimeBalance.Update(b, times, profiles, this->TimeBalanceDamping, minH);
     }
     else
     {
@@ -2093,6 +2138,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   // bounding box of the covered pixels in field coordinates (x0, y0, x1, y1 exclusive), known once
   // the LIC has been read back for the contrast range; the shading is scissored to it
   int covered[4] = { 0, ob - pb, w, oe - pb };
+  I.RowCoverage.assign(oe - ob, -1); // -1: not measured
   auto localRange = [&](double range[2]) -> bool {
     vtkNew<vtkFloatArray> buf;
     I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, fh, buf);
@@ -2102,7 +2148,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     for (int y = 0; y < fh; ++y)
     {
       const float* row = v + static_cast<std::size_t>(y) * w;
-      int first = -1, last = -1;
+      int first = -1, last = -1, count = 0;
       for (int x = 0; x < w; ++x)
       {
         if (row[x] >= 0)
@@ -2111,7 +2157,12 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
           hi = std::max(hi, static_cast<double>(row[x]));
           first = first < 0 ? x : first;
           last = x;
+          ++count;
         }
+      }
+      if (y >= ob - pb && y < oe - pb)
+      {
+        I.RowCoverage[y - (ob - pb)] = first >= 0 ? count : 0;
       }
       if (first >= 0)
       {
@@ -2199,6 +2250,11 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   else
   {
     plan << "contrast: skipped (EnhanceContrast off)\n";
+    if (ok && I.ParallelActive && this->LoadBalancing == TIME_BASED)
+    {
+      double unused[2];
+      localRange(unused); // the covered pixels per row, for time-based balancing
+    }
   }
   float stretch[2];
   stretchOf(range, rangeValid, stretch);

@@ -108,7 +108,9 @@ std::vector<int> StaticBoundaries(int height, int ranks, int minHeight)
 namespace {
 // Invert a cumulative function given per-row costs: boundary r at the (fractional) row where the
 // cumulative cost reaches r/n of the total.
-std::vector<double> InvertCumulative(const std::vector<double>& cost, int ranks)
+// Invert the cumulative cost at the cumulative shares (fractions of the total; equal when empty).
+std::vector<double> InvertCumulative(
+  const std::vector<double>& cost, int ranks, const std::vector<double>& shares = {})
 {
   const int height = static_cast<int>(cost.size());
   double total = 0;
@@ -121,9 +123,11 @@ std::vector<double> InvertCumulative(const std::vector<double>& cost, int ranks)
   bd[ranks] = height;
   int row = 0;
   double acc = 0; // cumulative cost of rows [0, row)
+  double cum = 0; // cumulative share of the ranks below r
   for (int r = 1; r < ranks; ++r)
   {
-    const double target = total * r / ranks;
+    cum += shares.empty() ? 1.0 / ranks : shares[r - 1];
+    const double target = total * cum;
     while (row < height && acc + cost[row] < target)
     {
       acc += cost[row];
@@ -161,6 +165,30 @@ std::vector<int> BoundariesFromRowWeights(
     return StaticBoundaries(height, ranks, minHeight);
   }
   return QuantiseBoundaries(InvertCumulative(rowWeight, ranks), height, minHeight);
+}
+
+std::vector<int> BoundariesFromRowWeights(const std::vector<double>& rowWeight,
+  const std::vector<double>& shares, int minHeight)
+{
+  const int ranks = std::max(static_cast<int>(shares.size()), 1);
+  const int height = static_cast<int>(rowWeight.size());
+  double total, sum = 0;
+  bool ok = UsableWeights(rowWeight, total) && !shares.empty();
+  for (double v : shares)
+  {
+    ok = ok && v >= 0 && std::isfinite(v);
+    sum += v;
+  }
+  if (!ok || !(sum > 0))
+  {
+    return BoundariesFromRowWeights(rowWeight, ranks, minHeight);
+  }
+  std::vector<double> normalised(shares);
+  for (double& v : normalised)
+  {
+    v /= sum;
+  }
+  return QuantiseBoundaries(InvertCumulative(rowWeight, ranks, normalised), height, minHeight);
 }
 
 std::vector<double> UpsampleRows(const std::vector<double>& low, int height)
@@ -224,6 +252,89 @@ std::vector<int> UpdateBoundariesFromTimes(
     bd[r] = b[r] + damping * (target[r] - b[r]);
   }
   return QuantiseBoundaries(bd, height, minHeight);
+}
+
+void TimeBalancer::Reset()
+{
+  this->RowDensity.clear();
+  this->Seen.clear();
+}
+
+std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vector<double>& times,
+  double rate, int minHeight)
+{
+  return this->Update(b, times, {}, rate, minHeight);
+}
+
+std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vector<double>& times,
+  const std::vector<std::vector<double>>& profiles, double rate, int minHeight)
+{
+  const int n = static_cast<int>(b.size()) - 1;
+  if (n < 1 || static_cast<int>(times.size()) != n || b.back() <= 0)
+  {
+    return b;
+  }
+  const int height = b.back();
+  if (static_cast<int>(this->RowDensity.size()) != height)
+  {
+    this->RowDensity.assign(height, 0.0);
+    this->Seen.assign(height, 0);
+  }
+  rate = std::min(std::max(std::isfinite(rate) ? rate : 0.5, 0.01), 1.0);
+  for (int r = 0; r < n; ++r)
+  {
+    const int h = b[r + 1] - b[r];
+    if (h <= 0 || !(times[r] >= 0) || !std::isfinite(times[r]) || b[r] < 0 || b[r + 1] > height)
+    {
+      continue;
+    }
+    // the stripe's time spread over its rows: by the measured profile, or evenly
+    const std::vector<double>* prof =
+      r < static_cast<int>(profiles.size()) && static_cast<int>(profiles[r].size()) == h
+      ? &profiles[r]
+      : nullptr;
+    double psum = 0;
+    for (int k = 0; prof && k < h; ++k)
+    {
+      const double v = (*prof)[k];
+      psum += v >= 0 && std::isfinite(v) ? v : 0.0;
+    }
+    if (!(psum > 0))
+    {
+      prof = nullptr;
+    }
+    for (int y = b[r]; y < b[r + 1]; ++y)
+    {
+      double d = times[r] / h;
+      if (prof)
+      {
+        const double v = (*prof)[y - b[r]];
+        d = times[r] * (v >= 0 && std::isfinite(v) ? v : 0.0) / psum;
+      }
+      this->RowDensity[y] = this->Seen[y] ? (1.0 - rate) * this->RowDensity[y] + rate * d : d;
+      this->Seen[y] = 1;
+    }
+  }
+  double sum = 0;
+  int seen = 0;
+  for (int y = 0; y < height; ++y)
+  {
+    sum += this->Seen[y] ? this->RowDensity[y] : 0.0;
+    seen += this->Seen[y] ? 1 : 0;
+  }
+  if (!(sum > 0) || seen == 0)
+  {
+    return b;
+  }
+  const double mean = sum / seen;
+  std::vector<double> density(height);
+  for (int y = 0; y < height; ++y)
+  {
+    // unseen rows get the mean; a small floor keeps empty regions from collapsing every stripe
+    // onto the busy rows
+    density[y] = (this->Seen[y] ? this->RowDensity[y] : mean) + 1e-3 * mean;
+  }
+  return QuantiseBoundaries(InvertCumulative(density, n), height, minHeight);
 }
 
 double BalanceEfficiency(const std::vector<double>& v)

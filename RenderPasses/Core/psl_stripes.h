@@ -65,6 +65,14 @@ std::vector<int> BoundariesFromRowWeights(
   const std::vector<double>& rowWeight, int ranks, int minHeight = 1);
 
 /**
+ * As above with unequal targets: rank r gets the fraction shares[r] of the total weight (shares
+ * are normalised; invalid shares fall back to equal ones). Used to correct pixel counting with
+ * measured per-rank costs.
+ */
+std::vector<int> BoundariesFromRowWeights(
+  const std::vector<double>& rowWeight, const std::vector<double>& shares, int minHeight = 1);
+
+/**
  * Expand a histogram of `rowsLow` down-sampled rows to `height` rows: each full-resolution row
  * gets the weight of the down-sampled row it falls in, divided by the rows per down-sampled row.
  */
@@ -77,6 +85,41 @@ std::vector<double> UpsampleRows(const std::vector<double>& low, int height);
  */
 std::vector<int> UpdateBoundariesFromTimes(const std::vector<int>& boundaries,
   const std::vector<double>& times, double damping = 0.5, int minHeight = 1);
+
+/**
+ * Time-based balancing with memory: a per-row cost density learned over frames. Each frame, the
+ * time of each stripe, spread evenly over its rows, is blended into the density of those rows with
+ * weight `rate` (rows measured for the first time take it as is), and the next boundaries invert
+ * the cumulative density at equal intervals. Because the boundaries move from frame to frame, the
+ * density gets finer than one value per stripe, which UpdateBoundariesFromTimes() cannot do; the
+ * blending damps it, so that it settles instead of oscillating under temporal coherence.
+ */
+class TimeBalancer
+{
+public:
+  /// Forget what was learned (also done automatically when the image height changes).
+  void Reset();
+  /**
+   * Learn from the last frame (its boundaries and each rank's time in seconds; ranks with empty
+   * stripes or unusable times are ignored) and return the next frame's boundaries.
+   */
+  std::vector<int> Update(const std::vector<int>& boundaries, const std::vector<double>& times,
+    double rate = 0.5, int minHeight = 1);
+  /**
+   * As above, with a measured profile of each stripe: profiles[r] has one non-negative weight per
+   * row of stripe r (e.g. its covered pixels in the last frame plus a small per-row cost), and the
+   * stripe's time is spread over its rows in proportion to it instead of evenly. A profile of the
+   * wrong length, or all zero, falls back to even spreading.
+   */
+  std::vector<int> Update(const std::vector<int>& boundaries, const std::vector<double>& times,
+    const std::vector<std::vector<double>>& profiles, double rate = 0.5, int minHeight = 1);
+  /// The learned cost per row (seconds), empty before the first Update().
+  const std::vector<double>& Density() const { return this->RowDensity; }
+
+private:
+  std::vector<double> RowDensity;
+  std::vector<unsigned char> Seen;
+};
 
 /// mean / max of the values (1 for an empty or all-zero list): the load-balance efficiency.
 double BalanceEfficiency(const std::vector<double>& perRank);

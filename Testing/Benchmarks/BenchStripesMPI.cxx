@@ -5,9 +5,11 @@
 //
 //   mpirun -np N psl_bench_stripes --width 800 --height 800 --volume 128 --frames 36
 //          --degrees 10 --modes static,time,pixel --json out.json
+//          [--warmup 5] [--compress 1] [--time-rate 0.5] [--count-factor 5]
 //
-// Per mode: one warm-up revolution step (not recorded; time-based balancing starts from static
-// stripes and is then carried from frame to frame), then `frames` frames, the teapot turning by
+// Per mode: `--warmup` frames at the start position (default 5, not recorded: shader compilation,
+// and time-based balancing's convergence from static stripes, which the unit tests and the
+// per-frame JSON with --warmup 0 show), then `frames` frames, the teapot turning by
 // `degrees` about its vertical axis between frames. The root records, per frame and rank, the
 // process CPU time of every stage, the bytes received from each rank and their raw size, and the
 // wall-clock time of the whole frame (Render() + glFinish on the root; the frame ends with a
@@ -44,18 +46,21 @@ int main(int argc, char* argv[])
     const double degrees = std::stod(Arg(argc, argv, "--degrees", "10"));
     const std::string modes = Arg(argc, argv, "--modes", "static,time,pixel");
     const std::string jsonPath = Arg(argc, argv, "--json", "");
+    const int warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
     Scene sc;
     MakeScene(Arg(argc, argv, "--scene", "teapot"), opt, sc);
     vtkParallelSurfaceLICPass* pass = sc.Pass;
     pass->MeasureStageTimesOn();
     pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
+    pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
+    pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
     const char* stages[] = { "count", "delegate", "noise", "projection", "lic", "shade",
       "readback", "encode", "decode", "composite" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height
        << ", \"volume\": " << opt.VolumeResolution << ", \"frames\": " << frames
-       << ", \"degrees\": " << degrees << ", \"steps\": " << pass->GetNumberOfSteps()
+       << ", \"degrees\": " << degrees << ", \"warmup\": " << warmup << ", \"steps\": " << pass->GetNumberOfSteps()
        << ", \"step_size\": " << pass->GetStepSize() << ", \"modes\": {";
     std::istringstream ms(modes);
     std::string mode;
@@ -67,7 +72,10 @@ int main(int argc, char* argv[])
                                      : vtkParallelSurfaceLICPass::PIXEL_COUNTING;
       pass->SetLoadBalancing(m);
       sc.Actor->SetOrientation(0, 0, 0);
-      sc.Window->Render(); // warm-up (shaders, targets, first time-based plan)
+      for (int k = 0; k < warmup; ++k)
+      {
+        sc.Window->Render(); // warm-up: shaders, targets, time-based balancing's first frames
+      }
       js << (firstMode ? "" : ", ") << "\"" << mode << "\": [";
       firstMode = false;
       for (int f = 0; f < frames; ++f)

@@ -1,12 +1,17 @@
 #!/usr/bin/python3
 """Table 2.1 of the reference, from the JSON documents of psl_bench_stripes (one per rank count).
 
-Usage: stripes_report.py DIR   (reads DIR/np*.json, writes DIR/summary.json, DIR/table.md,
-                                DIR/speedup.png and prints the table)
+Usage: stripes_report.py DIR   (reads DIR/rep*/np*.json, or DIR/np*.json; writes
+                                DIR/summary.json, DIR/table.md, DIR/speedup.png; prints the table)
+
+With several repetitions (rep1, rep2, ...: every rank count run once per repetition, interleaved)
+each number is computed per repetition (speedups against that repetition's one-rank run) and the
+median over the repetitions is reported.
 
 Modelled frame time of a frame on N ranks (each rank's process CPU time, LP_NUM_THREADS=1):
-  max over ranks of its work (non-root: noise + projection + lic + shade + readback + encode;
-  root: count + delegate + noise + projection + lic + shade)
+  the root's pixel count (pixel counting only: every rank waits for the boundaries it gives)
+  + max over ranks of its work (non-root: noise + projection + lic + shade + readback + encode;
+    root: delegate + noise + projection + lic + shade)
   + root assembly (decode + composite)
   + bytes sent to the root / link bandwidth (800 MB/s InfiniBand as in the reference; 125 MB/s
     Gigabit Ethernet as a second column).
@@ -33,12 +38,13 @@ def frame_model(fr, ranks, bandwidth):
         return r["delegate"] + r.get("noise", 0) + r["projection"] + r["lic"] + r["shade"], 0.0
     work = []
     for i, r in enumerate(pr):
-        w = r["count"] + r.get("noise", 0) + r["projection"] + r["lic"] + r["shade"]
+        w = r.get("noise", 0) + r["projection"] + r["lic"] + r["shade"]
         w += r["delegate"] if i == 0 else r["readback"] + r["encode"]
         work.append(w)
+    count = pr[0]["count"]  # every rank waits for the root's pixel count (pixel counting only)
     assembly = pr[0]["decode"] + pr[0]["composite"]
     nbytes = sum(r["bytes"] for r in pr[1:])
-    return max(work) + assembly + nbytes / bandwidth, nbytes
+    return count + max(work) + assembly + nbytes / bandwidth, nbytes
 
 
 def efficiency(fr):
@@ -46,18 +52,21 @@ def efficiency(fr):
     return statistics.mean(lic) / max(lic) if max(lic) > 0 else 1.0
 
 
-def main():
-    out = sys.argv[1]
+def load(d):
     docs = {}
-    for p in glob.glob(os.path.join(out, "np*.json")):
+    for p in glob.glob(os.path.join(d, "np*.json")):
         with open(p) as f:
-            d = json.load(f)
-        docs[d["ranks"]] = d
+            doc = json.load(f)
+        docs[doc["ranks"]] = doc
+    return docs
+
+
+def rows_of(docs):
+    """Table rows of one repetition (one document per rank count)."""
     if 1 not in docs:
         sys.exit("need np1.json for the speedups")
-    base = {m: statistics.mean(frame_model(fr, 1, IB)[0] for fr in docs[1]["modes"][m])
-            for m in MODES if m in docs[1]["modes"]}
-    base_all = statistics.mean(base.values())
+    base = [frame_model(fr, 1, IB)[0] for m in MODES for fr in docs[1]["modes"].get(m, [])]
+    base_all = statistics.mean(base)
     base_wall = statistics.median(fr["wall"] for m in MODES for fr in docs[1]["modes"].get(m, []))
     rows = []
     for n in sorted(docs):
@@ -77,7 +86,28 @@ def main():
                 "fps_model": 1.0 / t_ib, "balance_efficiency": eff,
                 "bytes_per_frame": nbytes, "raw_bytes_per_frame": raw,
                 "wall_frame_s": wall, "wall_speedup": base_wall / wall,
+                "one_rank_model_frame_s": base_all, "one_rank_wall_frame_s": base_wall,
             })
+    return rows
+
+
+def main():
+    out = sys.argv[1]
+    reps = sorted(glob.glob(os.path.join(out, "rep*")))
+    per_rep = [rows_of(load(d)) for d in reps] if reps else [rows_of(load(out))]
+    # median over repetitions of every number, per (ranks, mode)
+    rows = []
+    for proto in per_rep[0]:
+        same = [r for rr in per_rep for r in rr
+                if r["ranks"] == proto["ranks"] and r["mode"] == proto["mode"]]
+        row = {"ranks": proto["ranks"], "mode": proto["mode"], "repetitions": len(same)}
+        for k, v in proto.items():
+            if isinstance(v, (int, float)) and k != "ranks":
+                row[k] = statistics.median(r[k] for r in same)
+        row["speedup_per_repetition"] = [r["speedup"] for r in same]
+        rows.append(row)
+    base_all = statistics.median(r["one_rank_model_frame_s"] for r in rows)
+    base_wall = statistics.median(r["one_rank_wall_frame_s"] for r in rows)
     summary = {"one_rank_model_frame_s": base_all, "one_rank_wall_frame_s": base_wall,
                "interconnect_bytes_per_s": IB, "viewer_link_bytes_per_s": GIGE,
                "reference_speedup_8": REFERENCE, "rows": rows}
@@ -97,7 +127,8 @@ def main():
     with open(os.path.join(out, "table.md"), "w") as f:
         f.write(table + "\n")
     print(table)
-    print("one rank: modelled %.1f ms, wall %.1f ms a frame" % (1e3 * base_all, 1e3 * base_wall))
+    print("one rank: modelled %.1f ms, wall %.1f ms a frame (medians over %d repetition(s))"
+          % (1e3 * base_all, 1e3 * base_wall, len(per_rep)))
     try:
         import matplotlib
         matplotlib.use("Agg")

@@ -5,6 +5,7 @@
 #include "psl_stripes.h"
 
 #include <cmath>
+#include <numeric>
 #include <limits>
 
 using namespace psl;
@@ -135,6 +136,20 @@ TEST_CASE("pixel counting inverts the cumulative histogram", "[stripes]")
   REQUIRE(BalanceEfficiency(StripeCosts(StaticBoundaries(800, 8), cost)) < 0.6);
 }
 
+TEST_CASE("pixel counting with unequal shares", "[stripes]")
+{
+  const std::vector<double> w(100, 1.0);
+  REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ 1, 1, 2 }) ==
+    std::vector<int>({ 0, 25, 50, 100 }));
+  REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ 0.5, 0.5 }) ==
+    BoundariesFromRowWeights(w, 2));
+  // invalid shares: equal ones
+  REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ -1, 1 }) ==
+    BoundariesFromRowWeights(w, 2));
+  REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ 0, 0 }) ==
+    BoundariesFromRowWeights(w, 2));
+}
+
 TEST_CASE("time-based balancing converges without oscillating", "[stripes]")
 {
   const int height = 800;
@@ -167,6 +182,86 @@ TEST_CASE("time-based balancing converges without oscillating", "[stripes]")
   const auto b = StaticBoundaries(100, 2);
   REQUIRE(UpdateBoundariesFromTimes(b, { 0.0, 0.0 }) == b);
   REQUIRE(UpdateBoundariesFromTimes(b, { 1.0 }) == b);
+}
+
+TEST_CASE("learned time-based balancing: converges, settles, follows a moving load", "[stripes]")
+{
+  const int height = 800;
+  for (int ranks : { 2, 4, 8 })
+  {
+    TimeBalancer tb;
+    auto b = StaticBoundaries(height, ranks);
+    const auto cost = BumpCost(height);
+    std::vector<double> eff;
+    std::vector<std::vector<int>> history;
+    for (int it = 0; it < 30; ++it)
+    {
+      auto t = StripeCosts(b, cost);
+      t[0] += 0.02 * std::accumulate(cost.begin(), cost.end(), 0.0) / ranks; // the root's extra
+      eff.push_back(BalanceEfficiency(t));
+      history.push_back(b);
+      b = tb.Update(b, t, 0.5);
+      RequireValid(b, height, ranks, 1);
+    }
+    INFO("ranks " << ranks << " efficiency after 6 frames " << eff[6] << ", last " << eff.back());
+    REQUIRE(eff[6] > 0.9);
+    REQUIRE(eff.back() > 0.95);
+    // settled: the boundaries of the last 10 frames move by at most 2 rows
+    for (std::size_t f = history.size() - 10; f < history.size(); ++f)
+    {
+      for (int r = 0; r <= ranks; ++r)
+      {
+        REQUIRE(std::abs(history[f][r] - history.back()[r]) <= 2);
+      }
+    }
+  }
+  // a load that drifts by 2 rows a frame (temporal coherence) stays balanced
+  TimeBalancer tb;
+  auto b = StaticBoundaries(height, 8);
+  auto bd = b; // the memoryless damped update, for comparison
+  double worst = 1, worstDamped = 1;
+  for (int it = 0; it < 60; ++it)
+  {
+    std::vector<double> cost(height, 0.01);
+    for (int y = 0; y < height; ++y)
+    {
+      const double c = 250.0 + 2.0 * it;
+      cost[y] += std::exp(-(y - c) * (y - c) / (2 * 80.0 * 80.0));
+    }
+    const auto t = StripeCosts(b, cost);
+    const auto td = StripeCosts(bd, cost);
+    if (it >= 10)
+    {
+      worst = std::min(worst, BalanceEfficiency(t));
+      worstDamped = std::min(worstDamped, BalanceEfficiency(td));
+    }
+    b = tb.Update(b, t, 0.5);
+    bd = UpdateBoundariesFromTimes(bd, td, 0.5);
+  }
+  INFO("worst efficiency under a drifting load " << worst << " (damped update: " << worstDamped
+                                                  << ")");
+  // the memory that makes it settle costs a little under a steady drift (0.84 against 0.88 for
+  // the memoryless update at the time of writing)
+  REQUIRE(worst > 0.8);
+  // with each stripe's measured profile (here the true cost) one frame is enough
+  {
+    TimeBalancer tp;
+    const auto cost = BumpCost(height);
+    auto bp = StaticBoundaries(height, 8);
+    std::vector<std::vector<double>> prof(8);
+    for (int r = 0; r < 8; ++r)
+    {
+      prof[r].assign(cost.begin() + bp[r], cost.begin() + bp[r + 1]);
+    }
+    bp = tp.Update(bp, StripeCosts(bp, cost), prof, 1.0);
+    REQUIRE(BalanceEfficiency(StripeCosts(bp, cost)) > 0.97);
+  }
+  // unusable input leaves the boundaries alone
+  TimeBalancer bad;
+  const auto s = StaticBoundaries(100, 2);
+  REQUIRE(bad.Update(s, { 0.0, 0.0 }) == s);
+  REQUIRE(bad.Update(s, { 1.0 }) == s);
+  REQUIRE(bad.Update(s, { std::nan(""), -1.0 }) == s);
 }
 
 TEST_CASE("balance efficiency", "[stripes]")
