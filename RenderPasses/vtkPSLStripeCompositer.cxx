@@ -31,7 +31,7 @@ void PutU32(std::vector<std::uint8_t>& out, std::size_t at, std::uint32_t v)
 std::uint32_t GetU32(const std::uint8_t* p)
 {
   return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
-    (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
 }
 }
 
@@ -45,14 +45,14 @@ vtkPSLStripeCompositer::~vtkPSLStripeCompositer() = default;
 std::string vtkPSLStripeCompositer::GetReport(int rank) const
 {
   return rank >= 0 && rank < static_cast<int>(this->Reports.size()) ? this->Reports[rank]
-                                                                     : std::string();
+                                                                    : std::string();
 }
 
 double vtkPSLStripeCompositer::GetBytesReceivedFrom(int rank) const
 {
   return rank >= 0 && rank < static_cast<int>(this->BytesReceived.size())
-    ? this->BytesReceived[rank]
-    : 0.0;
+           ? this->BytesReceived[rank]
+           : 0.0;
 }
 
 double vtkPSLStripeCompositer::GetRawBytesOf(int rank) const
@@ -244,7 +244,9 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
   for (int r = 1; r < n; ++r)
   {
     this->BytesReceived[r] = static_cast<double>(sizes[r]);
-    ok = this->Place(r, all.data() + offsets[r], static_cast<std::size_t>(sizes[r]), width, height) && ok;
+    ok =
+      this->Place(r, all.data() + offsets[r], static_cast<std::size_t>(sizes[r]), width, height) &&
+      ok;
   }
   this->FinishRows(width);
   this->LastDecodeTime = psl::WallSeconds() - t0;
@@ -405,9 +407,10 @@ void vtkPSLStripeCompositer::CompositeBuffer(
   const int n = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
   const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
   const bool valid = rgba && zBuf && rgba->GetNumberOfComponents() == 4 &&
-    static_cast<int>(this->Boundaries.size()) == n + 1 && this->Boundaries.back() > 0 &&
-    rgba->GetNumberOfTuples() == zBuf->GetNumberOfTuples() &&
-    zBuf->GetNumberOfTuples() % this->Boundaries.back() == 0;
+                     static_cast<int>(this->Boundaries.size()) == n + 1 &&
+                     this->Boundaries.back() > 0 &&
+                     rgba->GetNumberOfTuples() == zBuf->GetNumberOfTuples() &&
+                     zBuf->GetNumberOfTuples() % this->Boundaries.back() == 0;
   if (!valid)
   {
     vtkErrorMacro("CompositeBuffer needs RGBA unsigned char and float depth buffers of equal size "

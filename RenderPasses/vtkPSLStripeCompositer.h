@@ -127,7 +127,8 @@ private:
   void operator=(const vtkPSLStripeCompositer&) = delete;
 
   bool Place(int rank, const std::uint8_t* data, std::size_t size, int width, int height);
-  void PlaceRows(int rowBegin, int rowEnd, int width, const unsigned char* rgba, const float* depth);
+  void PlaceRows(
+    int rowBegin, int rowEnd, int width, const unsigned char* rgba, const float* depth);
   void MarkRow(int y, int firstCovered, int lastCovered);
   void FinishRows(int width);
 

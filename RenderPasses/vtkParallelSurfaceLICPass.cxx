@@ -4,22 +4,22 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkMPICommunicator.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
-#include "vtkMPICommunicator.h"
 #include "vtkMultiProcessController.h"
-#include "vtkCommunicator.h"
-#include "vtkPSLStripeCompositer.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkPSLStripeCompositer.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -37,8 +37,8 @@
 
 #include "psl_clock.h"
 #include "psl_lic_reference.h"
-#include "psl_stripes.h"
 #include "psl_noise.h"
+#include "psl_stripes.h"
 
 // embedded shaders (Shaders/*.glsl)
 #include "psl_composite_fs.h"
@@ -56,10 +56,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <stdexcept>
-#include <thread>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -295,17 +295,17 @@ public:
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;
   bool ParallelActive = false; // inside a parallel frame: ReduceRange() is collective
-  bool SleepFrame = false;      // this frame's waits sleep (SleepWhileWaiting)
+  bool SleepFrame = false;     // this frame's waits sleep (SleepWhileWaiting)
   int ReductionsDone = 0;
   double ReduceWall = 0, ReduceCpu = 0;
   std::vector<int> LastBoundaries;
-  std::vector<int> NextBoundaries; // root: time-based plan for the next frame
-  psl::TimeBalancer TimeBalance;   // root: learned per-row cost (time-based balancing)
+  std::vector<int> NextBoundaries;     // root: time-based plan for the next frame
+  psl::TimeBalancer TimeBalance;       // root: learned per-row cost (time-based balancing)
   std::vector<double> ShareCorrection; // root: per-rank correction in pixels (pixel counting)
   std::vector<int> RowCoverage;        // covered pixels per owned row of the last LIC (-1: none)
-  double TotalEstimatedPixels = 0; // root: the weights of the whole image
+  double TotalEstimatedPixels = 0;     // root: the weights of the whole image
   std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
-  vtkNew<vtkTextureObject> ShadeColorTex; // RGBA8 stripe output (non-root)
+  vtkNew<vtkTextureObject> ShadeColorTex;               // RGBA8 stripe output (non-root)
   vtkNew<vtkOpenGLFramebufferObject> ShadeFBO;
   vtkNew<vtkTextureObject> CountColorTex; // pixel counting target
   vtkNew<vtkTextureObject> CountDepthTex;
@@ -344,7 +344,7 @@ public:
     }
     this->CountColorTex->SetContext(this->Context);
     this->CountDepthTex->SetContext(this->Context);
-    bool ok = this->CountColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+    bool ok = this->CountColorTex->Allocate2D(w, h, 1, VTK_UNSIGNED_CHAR);
     ok = ok && this->CountDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
     if (!ok)
     {
@@ -936,8 +936,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   vtkMultiProcessController* ctrl = this->Controller;
   const int ranks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
   const bool parallel = ranks > 1 && this->StripeCompositing && !this->StripeSet;
-  I.MeasureFrame =
-    this->MeasureStageTimes || (parallel && this->LoadBalancing == TIME_BASED);
+  I.MeasureFrame = this->MeasureStageTimes || (parallel && this->LoadBalancing == TIME_BASED);
 
   vtkRenderState s2(ren);
   s2.SetPropArrayAndCount(
@@ -952,10 +951,10 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     return;
   }
   plan << "sort-first: off ("
-       << (!ctrl            ? "no controller"
-            : ranks <= 1    ? "one rank: no compositing, no MPI traffic"
+       << (!ctrl              ? "no controller"
+            : ranks <= 1      ? "one rank: no compositing, no MPI traffic"
             : this->StripeSet ? "stripe set by SetStripe()"
-                            : "StripeCompositing off")
+                              : "StripeCompositing off")
        << ")\n";
 
   I.Tic(this->Measure());
@@ -1083,7 +1082,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     layout[L_NORMALIZE] = this->NormalizeVectors;
     layout[L_MAX_MAGNITUDE] = this->MaxVectorMagnitude;
     const bool haveNext = this->LoadBalancing == TIME_BASED &&
-      static_cast<int>(I.NextBoundaries.size()) == n + 1 && I.NextBoundaries.back() == h;
+                          static_cast<int>(I.NextBoundaries.size()) == n + 1 &&
+                          I.NextBoundaries.back() == h;
     layout[L_HAVE_NEXT] = haveNext;
     for (int r = 0; haveNext && r <= n; ++r)
     {
@@ -1107,17 +1107,19 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     cam->SetParallelProjection(layout[L_CAM + 12] != 0);
     cam->SetParallelScale(layout[L_CAM + 13]);
     const bool same = this->NumberOfSteps == static_cast<int>(layout[L_STEPS]) &&
-      this->StepSize == layout[L_STEP_SIZE] && this->EnhancedLIC == (layout[L_ENHANCED] != 0) &&
-      this->EnhanceContrast == (layout[L_CONTRAST] != 0) &&
-      this->LoadBalancing == static_cast<int>(layout[L_BALANCING]) &&
-      this->BufferZoneScale == layout[L_ZONE_SCALE] &&
-      this->MinimumStripeHeight == static_cast<int>(layout[L_MIN_HEIGHT]) &&
-      this->PixelCountFactor == static_cast<int>(layout[L_COUNT_FACTOR]) &&
-      this->NormalizeVectors == (layout[L_NORMALIZE] != 0) &&
-      this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE];
+                      this->StepSize == layout[L_STEP_SIZE] &&
+                      this->EnhancedLIC == (layout[L_ENHANCED] != 0) &&
+                      this->EnhanceContrast == (layout[L_CONTRAST] != 0) &&
+                      this->LoadBalancing == static_cast<int>(layout[L_BALANCING]) &&
+                      this->BufferZoneScale == layout[L_ZONE_SCALE] &&
+                      this->MinimumStripeHeight == static_cast<int>(layout[L_MIN_HEIGHT]) &&
+                      this->PixelCountFactor == static_cast<int>(layout[L_COUNT_FACTOR]) &&
+                      this->NormalizeVectors == (layout[L_NORMALIZE] != 0) &&
+                      this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE];
     if (!same)
     {
-      vtkWarningMacro("Rank " << rank << ": LIC settings differ from the root's; using the root's.");
+      vtkWarningMacro(
+        "Rank " << rank << ": LIC settings differ from the root's; using the root's.");
       this->NumberOfSteps = static_cast<int>(layout[L_STEPS]);
       this->StepSize = layout[L_STEP_SIZE];
       this->EnhancedLIC = layout[L_ENHANCED] != 0;
@@ -1132,7 +1134,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     if (W != w || H != h)
     {
       error = "viewport " + std::to_string(w) + "x" + std::to_string(h) +
-        " differs from the root's " + std::to_string(W) + "x" + std::to_string(H);
+              " differs from the root's " + std::to_string(W) + "x" + std::to_string(H);
     }
   }
   I.ParallelActive = true;
@@ -1169,7 +1171,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       // cost model of a row: its covered pixels (LIC) plus a small cost per pixel of width for the
       // rows a stripe projects, shades and reads back regardless of coverage
       std::vector<double> weights = psl::UpsampleRows(rows, H); // low-res pixels per row
-      const double toFull = static_cast<double>(W) / cw;         // ... as full-resolution pixels
+      const double toFull = static_cast<double>(W) / cw;        // ... as full-resolution pixels
       const double perRow = total > 0 ? PixelCountRowCost * W : 0.0;
       for (double& v : weights)
       {
@@ -1341,8 +1343,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     rep << "wall." << kv.first << "=" << kv.second << "\n";
   }
   if (this->LoadBalancing == TIME_BASED && ran &&
-    static_cast<int>(I.RowCoverage.size()) == own.End - own.Begin && !I.RowCoverage.empty() &&
-    I.RowCoverage[0] >= 0)
+      static_cast<int>(I.RowCoverage.size()) == own.End - own.Begin && !I.RowCoverage.empty() &&
+      I.RowCoverage[0] >= 0)
   {
     rep << "profile=";
     for (std::size_t k = 0; k < I.RowCoverage.size(); ++k)
@@ -1359,8 +1361,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   const bool send = rank != 0 && !rgba.empty();
   I.Tic(false);
   this->WaitForAllRanks();
-  const bool gathered = I.Compositer->GatherStripes(W, H, send ? own.Begin : 0,
-    send ? own.End : 0, send ? rgba.data() : nullptr, send ? depth.data() : nullptr, rep.str());
+  const bool gathered = I.Compositer->GatherStripes(W, H, send ? own.Begin : 0, send ? own.End : 0,
+    send ? rgba.data() : nullptr, send ? depth.data() : nullptr, rep.str());
   I.Toc(false, "gather");
   if (rank != 0)
   {
@@ -1395,9 +1397,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       I.RankStats[r] = ParseReport(I.Compositer->GetReport(r), rankError, &profiles[r]);
       I.RankStats[r]["bytes"] = I.Compositer->GetBytesReceivedFrom(r);
       // what the stripe would take raw (RGBA8 + float depth of every owned pixel)
-      I.RankStats[r]["raw"] = r == 0
-        ? 0.0
-        : 8.0 * W * (I.RankStats[r]["own.end"] - I.RankStats[r]["own.begin"]);
+      I.RankStats[r]["raw"] =
+        r == 0 ? 0.0 : 8.0 * W * (I.RankStats[r]["own.end"] - I.RankStats[r]["own.begin"]);
       if (r > 0 && !rankError.empty())
       {
         status += "rank " + std::to_string(r) + ": " + rankError + "\n";
@@ -1462,8 +1463,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
           v += PixelCountRowCost * W;
         }
       }
-      I.NextBoundaries =
-        I.TimeBalance.Update(b, times, profiles, this->TimeBalanceDamping, minH);
+      I.NextBoundaries = I.TimeBalance.Update(b, times, profiles, this->TimeBalanceDamping, minH);
     }
     else
     {
@@ -1528,6 +1528,7 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedCull(st, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglClearColor savedClearColor(st);
   st->PushFramebufferBindings();
   I.CountFBO->Bind();
   I.CountFBO->ActivateDrawBuffers(1);
@@ -1535,11 +1536,10 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   st->vtkglDisable(GL_SCISSOR_TEST);
   st->vtkglDisable(GL_BLEND);
   st->vtkglDisable(GL_CULL_FACE);
-  st->vtkglEnable(GL_DEPTH_TEST);
-  st->vtkglDepthFunc(GL_LESS);
-  st->vtkglDepthMask(GL_TRUE);
-  st->vtkglClearDepth(1.0);
-  st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  st->vtkglDisable(GL_DEPTH_TEST); // coverage only: no depth test, no depth writes
+  st->vtkglDepthMask(GL_FALSE);
+  st->vtkglClearColor(0, 0, 0, 0);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT);
   if (!I.VAO)
   {
     glGenVertexArrays(1, &I.VAO);
@@ -1567,11 +1567,12 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   }
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  std::vector<float> d(static_cast<std::size_t>(cw) * ch);
+  std::vector<unsigned char> d(static_cast<std::size_t>(cw) * ch);
   st->PushReadFramebufferBinding();
   I.CountFBO->Bind(GL_READ_FRAMEBUFFER);
+  I.CountFBO->ActivateReadBuffer(0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, cw, ch, GL_DEPTH_COMPONENT, GL_FLOAT, d.data());
+  glReadPixels(0, 0, cw, ch, GL_RED, GL_UNSIGNED_BYTE, d.data());
   st->PopReadFramebufferBinding();
   st->PopFramebufferBindings();
   rows.assign(ch, 0.0);
@@ -1579,7 +1580,7 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   {
     for (int x = 0; x < cw; ++x)
     {
-      rows[y] += d[static_cast<std::size_t>(y) * cw + x] < 1.0f ? 1.0 : 0.0;
+      rows[y] += d[static_cast<std::size_t>(y) * cw + x] ? 1.0 : 0.0;
     }
   }
   return true;
@@ -1614,23 +1615,29 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
     setup(I.AssembledColorTex);
     setup(I.AssembledDepthTex);
     ok = I.AssembledColorTex->Allocate2D(W, H, 4, VTK_UNSIGNED_CHAR) &&
-      I.AssembledDepthTex->Allocate2D(W, H, 1, VTK_FLOAT);
+         I.AssembledDepthTex->Allocate2D(W, H, 1, VTK_FLOAT);
     I.AssembledSize[0] = ok ? W : 0;
     I.AssembledSize[1] = ok ? H : 0;
   }
-  const std::size_t o = static_cast<std::size_t>(rb) * W;
-  if (ok)
+  // upload only the covered box: rows [rb, re), columns [cb, ce), into the textures' corner
+  const int cb = I.Compositer->GetAssembledColumnBegin();
+  const int ce = std::max(cb, I.Compositer->GetAssembledColumnEnd());
+  const int cols = ce - cb;
+  const std::size_t o = static_cast<std::size_t>(rb) * W + cb;
+  if (ok && cols > 0)
   {
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, W);
     I.AssembledColorTex->Bind();
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, W, rows, GL_RGBA, GL_UNSIGNED_BYTE,
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, cols, rows, GL_RGBA, GL_UNSIGNED_BYTE,
       I.Compositer->GetAssembledRGBA().data() + 4 * o);
     I.AssembledDepthTex->Bind();
-    glTexSubImage2D(
-      GL_TEXTURE_2D, 0, 0, 0, W, rows, GL_RED, GL_FLOAT, I.Compositer->GetAssembledDepth().data() + o);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, cols, rows, GL_RED, GL_FLOAT,
+      I.Compositer->GetAssembledDepth().data() + o);
     glBindTexture(GL_TEXTURE_2D, 0);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   }
   vtkOpenGLQuadHelper* q = ok ? I.Quad("composite", psl_composite_fs) : nullptr;
-  if (!q)
+  if (!q || cols <= 0)
   {
     return false;
   }
@@ -1641,10 +1648,8 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
   vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglScissor savedScissorBox(st);
-  st->vtkglViewport(x0, y0 + rb, W, rows);
-  const int cb = I.Compositer->GetAssembledColumnBegin();
-  const int ce = std::max(cb, I.Compositer->GetAssembledColumnEnd());
-  st->vtkglScissor(x0 + cb, y0 + rb, ce - cb, rows);
+  st->vtkglViewport(x0 + cb, y0 + rb, cols, rows);
+  st->vtkglScissor(x0 + cb, y0 + rb, cols, rows);
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglDisable(GL_BLEND);
   st->vtkglEnable(GL_DEPTH_TEST);
@@ -1652,7 +1657,7 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
   st->vtkglDepthMask(GL_TRUE);
   I.AssembledColorTex->Activate();
   I.AssembledDepthTex->Activate();
-  const float offset[2] = { static_cast<float>(-x0), static_cast<float>(-(y0 + rb)) };
+  const float offset[2] = { static_cast<float>(-(x0 + cb)), static_cast<float>(-(y0 + rb)) };
   q->Program->SetUniformi("colorTex", I.AssembledColorTex->GetTextureUnit());
   q->Program->SetUniformi("depthTex", I.AssembledDepthTex->GetTextureUnit());
   q->Program->SetUniform2f("fragOffset", offset);
@@ -1701,7 +1706,8 @@ bool vtkParallelSurfaceLICPass::SleepsWhileWaiting()
   }
   // automatic: on when this host runs more ranks than it has cores (an oversubscribed pvserver),
   // where MPI's busy waiting would take the cores from the ranks that still work
-  const char* vars[] = { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "MV2_COMM_WORLD_LOCAL_SIZE" };
+  const char* vars[] = { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS",
+    "MV2_COMM_WORLD_LOCAL_SIZE" };
   for (const char* v : vars)
   {
     if (const char* value = std::getenv(v))
@@ -1721,8 +1727,8 @@ void vtkParallelSurfaceLICPass::WaitForAllRanks()
   // ranks that arrive early sleep instead of spinning in MPI, and the collective then finds
   // everyone there.
   auto* comm = this->Controller
-    ? vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator())
-    : nullptr;
+                 ? vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator())
+                 : nullptr;
   vtkInternals& I = *this->Internals;
   if (!comm || !I.SleepFrame)
   {
@@ -1806,9 +1812,9 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   const int fh = pe - pb;
   if (licActors.empty() || w < 1 || h < 1 || oe <= ob)
   {
-    const char* why = licActors.empty() ? "no LIC prop"
-      : (w < 1 || h < 1)                ? "empty viewport"
-                                        : "empty stripe";
+    const char* why = licActors.empty()  ? "no LIC prop"
+                      : (w < 1 || h < 1) ? "empty viewport"
+                                         : "empty stripe";
     plan << "projection: skipped (" << why << ")\nlic: skipped (" << why << ")\nshade: skipped ("
          << why << ")\n";
     return false;
@@ -1823,7 +1829,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   if (!I.AllocateTargets(w, fh, h))
   {
     error = "could not allocate the LIC render targets (" + std::to_string(w) + "x" +
-      std::to_string(fh) + ")";
+            std::to_string(fh) + ")";
     vtkErrorMacro(<< error);
     plan << "projection: failed (render targets)\n";
     return false;
@@ -2309,7 +2315,8 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   st->vtkglDepthFunc(toShadeTarget ? GL_GREATER : GL_LEQUAL);
   st->vtkglDepthMask(toShadeTarget ? GL_FALSE : GL_TRUE);
   const std::string shadeDefines = "#define PSL_COLOR_MODE " + std::to_string(this->ColorMode) +
-    "\n#define PSL_WRITE_DEPTH " + (toShadeTarget ? "0" : "1") + "\n";
+                                   "\n#define PSL_WRITE_DEPTH " + (toShadeTarget ? "0" : "1") +
+                                   "\n";
   vtkOpenGLQuadHelper* q =
     ok ? I.Quad("shade" + shadeDefines, WithDefines(psl_shade_fs, shadeDefines)) : nullptr;
   if (q)

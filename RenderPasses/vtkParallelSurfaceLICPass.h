@@ -334,8 +334,9 @@ public:
 
   ///@{
   /**
-   * Time-based balancing learns a per-row cost from the stripes' measured times (psl::TimeBalancer);
-   * each frame's measurement is blended in with this weight. Default 0.5, clamped to [0.05, 1].
+   * Time-based balancing learns a per-row cost from the stripes' measured times
+   * (psl::TimeBalancer); each frame's measurement is blended in with this weight. Default 0.5,
+   * clamped to [0.05, 1].
    */
   vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
   vtkGetMacro(TimeBalanceDamping, double);

@@ -167,8 +167,8 @@ std::vector<int> BoundariesFromRowWeights(
   return QuantiseBoundaries(InvertCumulative(rowWeight, ranks), height, minHeight);
 }
 
-std::vector<int> BoundariesFromRowWeights(const std::vector<double>& rowWeight,
-  const std::vector<double>& shares, int minHeight)
+std::vector<int> BoundariesFromRowWeights(
+  const std::vector<double>& rowWeight, const std::vector<double>& shares, int minHeight)
 {
   const int ranks = std::max(static_cast<int>(shares.size()), 1);
   const int height = static_cast<int>(rowWeight.size());
@@ -260,8 +260,8 @@ void TimeBalancer::Reset()
   this->Seen.clear();
 }
 
-std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vector<double>& times,
-  double rate, int minHeight)
+std::vector<int> TimeBalancer::Update(
+  const std::vector<int>& b, const std::vector<double>& times, double rate, int minHeight)
 {
   return this->Update(b, times, {}, rate, minHeight);
 }
@@ -291,8 +291,8 @@ std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vect
     // the stripe's time spread over its rows: by the measured profile, or evenly
     const std::vector<double>* prof =
       r < static_cast<int>(profiles.size()) && static_cast<int>(profiles[r].size()) == h
-      ? &profiles[r]
-      : nullptr;
+        ? &profiles[r]
+        : nullptr;
     double psum = 0;
     for (int k = 0; prof && k < h; ++k)
     {

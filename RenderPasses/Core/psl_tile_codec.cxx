@@ -131,7 +131,6 @@ bool GetVarint(const std::uint8_t*& p, const std::uint8_t* end, std::uint64_t& v
   return false;
 }
 
-
 /// Checks shared by the encoder and the decoder; sets error and returns false if invalid.
 bool CheckShape(const TileHeader& h, const TileLimits& limits, std::uint64_t& pixels,
   std::uint64_t& decodedBytes, std::string& error)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The reference's Table 2.1: a teapot rotating about its main axis inside a vector volume, sort-first
-// stripes on N MPI ranks, static vs time-based vs pixel-counting balancing. Run under mpirun (one
-// process per rank, LP_NUM_THREADS=1 so that a rank's process CPU time is its own work).
+// The reference's Table 2.1: a teapot rotating about its main axis inside a vector volume,
+// sort-first stripes on N MPI ranks, static vs time-based vs pixel-counting balancing. Run under
+// mpirun (one process per rank, LP_NUM_THREADS=1 so that a rank's process CPU time is its own
+// work).
 //
 //   mpirun -np N psl_bench_stripes --width 800 --height 800 --volume 128 --frames 36
 //          --degrees 10 --modes static,time,pixel --json out.json
@@ -18,8 +19,10 @@
 #include "PSLTestScenes.h"
 
 #include "psl_clock.h"
+#include "psl_image_metrics.h"
 
 #include "vtkCamera.h"
+#include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
 #include "vtkPSLStripeCompositer.h"
@@ -54,21 +57,22 @@ int main(int argc, char* argv[])
     pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
-    const char* stages[] = { "count", "delegate", "noise", "projection", "lic", "shade",
-      "readback", "encode", "decode", "composite" };
+    const char* stages[] = { "count", "delegate", "noise", "projection", "lic", "shade", "readback",
+      "encode", "decode", "composite" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height
        << ", \"volume\": " << opt.VolumeResolution << ", \"frames\": " << frames
-       << ", \"degrees\": " << degrees << ", \"warmup\": " << warmup << ", \"steps\": " << pass->GetNumberOfSteps()
-       << ", \"step_size\": " << pass->GetStepSize() << ", \"modes\": {";
+       << ", \"degrees\": " << degrees << ", \"warmup\": " << warmup
+       << ", \"steps\": " << pass->GetNumberOfSteps() << ", \"step_size\": " << pass->GetStepSize()
+       << ", \"modes\": {";
     std::istringstream ms(modes);
     std::string mode;
     bool firstMode = true;
     while (std::getline(ms, mode, ','))
     {
       const int m = mode == "static" ? vtkParallelSurfaceLICPass::STATIC_STRIPES
-        : mode == "time"             ? vtkParallelSurfaceLICPass::TIME_BASED
+                    : mode == "time" ? vtkParallelSurfaceLICPass::TIME_BASED
                                      : vtkParallelSurfaceLICPass::PIXEL_COUNTING;
       pass->SetLoadBalancing(m);
       sc.Actor->SetOrientation(0, 0, 0);
@@ -109,8 +113,8 @@ int main(int argc, char* argv[])
             js << (first ? "" : ", ") << "\"" << st << "\": " << v;
             first = false;
           }
-          const double licWall = n > 1 ? pass->GetLastRankValue(r, "wall.lic")
-                                       : pass->GetLastStageTime("lic");
+          const double licWall =
+            n > 1 ? pass->GetLastRankValue(r, "wall.lic") : pass->GetLastStageTime("lic");
           js << ", \"lic_wall\": " << licWall;
           js << ", \"bytes\": " << (n > 1 ? pass->GetLastRankValue(r, "bytes") : 0.0)
              << ", \"raw\": " << (n > 1 ? pass->GetLastRankValue(r, "raw") : 0.0) << "}";
@@ -118,9 +122,33 @@ int main(int argc, char* argv[])
         js << "]}";
       }
       js << "]";
+      // seam check of the last frame: the root renders it alone and compares
+      std::vector<float> parallelImage;
+      int w = 0, h = 0;
       if (rank == 0)
       {
-        std::cerr << "np " << n << " " << mode << ": done; last plan:\n"
+        parallelImage = ReadRGB(sc.Window, w, h);
+        pass->StripeCompositingOff();
+        pass->CaptureIntermediatesOn();
+        sc.Window->Render();
+        int w1, h1;
+        const std::vector<float> single = ReadRGB(sc.Window, w1, h1);
+        vtkFloatArray* depth = pass->GetCapturedDepth();
+        std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
+        for (std::size_t k = 0;
+             k < mask.size() && static_cast<vtkIdType>(k) < depth->GetNumberOfTuples(); ++k)
+        {
+          mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+        }
+        const psl::ErrorStats st =
+          psl::CompareImages(parallelImage.data(), single.data(), mask.data(), w, h, 3);
+        js << ", \"" << mode << "_seam\": {\"fraction_within_1\": " << st.FractionWithin
+           << ", \"max\": " << st.Max * 255 << ", \"worst_band_mean\": " << st.WorstBandMean * 255
+           << "}";
+        pass->CaptureIntermediatesOff();
+        pass->StripeCompositingOn();
+        std::cerr << "np " << n << " " << mode << ": last frame against one rank: " << st.ToString()
+                  << "\nlast plan:\n"
                   << pass->GetLastStagePlan();
       }
     }

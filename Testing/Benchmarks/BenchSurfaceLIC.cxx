@@ -18,8 +18,8 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <iostream>

@@ -80,7 +80,11 @@ def rows_of(docs):
             raw = statistics.mean(sum(r["raw"] for r in fr["per_rank"][1:]) for fr in frames)
             eff = statistics.mean(efficiency(fr) for fr in frames) if n > 1 else 1.0
             wall = statistics.median(fr["wall"] for fr in frames)
+            seam = docs[n]["modes"].get(m + "_seam", {})
             rows.append({
+                "seam_fraction_within_1": seam.get("fraction_within_1", 1.0),
+                "seam_max_255": seam.get("max", 0.0),
+                "seam_worst_band_255": seam.get("worst_band_mean", 0.0),
                 "ranks": n, "mode": m, "model_frame_s": t_ib, "model_frame_gige_s": t_ge,
                 "speedup": base_all / t_ib, "speedup_gige": base_all / t_ge,
                 "fps_model": 1.0 / t_ib, "balance_efficiency": eff,
@@ -114,15 +118,15 @@ def main():
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     lines = ["| ranks | mode | modelled frame (ms) | speedup (IB) | speedup (GigE) | balance eff. "
-             "| KB sent/frame (raw) | wall frame (ms) | wall speedup |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| KB sent/frame (raw) | wall frame (ms) | wall speedup | seam: max, worst band (1/255) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         wall = "%.0f" % (1e3 * r["wall_frame_s"])
         wsp = "%.2f" % r["wall_speedup"] if r["ranks"] <= 2 else "(shared cores)"
-        lines.append("| %d | %s | %.1f | %.2f | %.2f | %.3f | %.0f (%.0f) | %s | %s |" % (
+        lines.append("| %d | %s | %.1f | %.2f | %.2f | %.3f | %.0f (%.0f) | %s | %s | %.0f, %.3f |" % (
             r["ranks"], r["mode"], 1e3 * r["model_frame_s"], r["speedup"], r["speedup_gige"],
             r["balance_efficiency"], r["bytes_per_frame"] / 1e3, r["raw_bytes_per_frame"] / 1e3,
-            wall, wsp))
+            wall, wsp, r["seam_max_255"], r["seam_worst_band_255"]))
     table = "\n".join(lines)
     with open(os.path.join(out, "table.md"), "w") as f:
         f.write(table + "\n")

@@ -5,8 +5,8 @@
 #include "psl_stripes.h"
 
 #include <cmath>
-#include <numeric>
 #include <limits>
+#include <numeric>
 
 using namespace psl;
 
@@ -140,14 +140,14 @@ TEST_CASE("pixel counting with unequal shares", "[stripes]")
 {
   const std::vector<double> w(100, 1.0);
   REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ 1, 1, 2 }) ==
-    std::vector<int>({ 0, 25, 50, 100 }));
-  REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ 0.5, 0.5 }) ==
-    BoundariesFromRowWeights(w, 2));
+          std::vector<int>({ 0, 25, 50, 100 }));
+  REQUIRE(
+    BoundariesFromRowWeights(w, std::vector<double>{ 0.5, 0.5 }) == BoundariesFromRowWeights(w, 2));
   // invalid shares: equal ones
-  REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ -1, 1 }) ==
-    BoundariesFromRowWeights(w, 2));
-  REQUIRE(BoundariesFromRowWeights(w, std::vector<double>{ 0, 0 }) ==
-    BoundariesFromRowWeights(w, 2));
+  REQUIRE(
+    BoundariesFromRowWeights(w, std::vector<double>{ -1, 1 }) == BoundariesFromRowWeights(w, 2));
+  REQUIRE(
+    BoundariesFromRowWeights(w, std::vector<double>{ 0, 0 }) == BoundariesFromRowWeights(w, 2));
 }
 
 TEST_CASE("time-based balancing converges without oscillating", "[stripes]")
@@ -239,7 +239,7 @@ TEST_CASE("learned time-based balancing: converges, settles, follows a moving lo
     bd = UpdateBoundariesFromTimes(bd, td, 0.5);
   }
   INFO("worst efficiency under a drifting load " << worst << " (damped update: " << worstDamped
-                                                  << ")");
+                                                 << ")");
   // the memory that makes it settle costs a little under a steady drift (0.84 against 0.88 for
   // the memoryless update at the time of writing)
   REQUIRE(worst > 0.8);

@@ -109,10 +109,11 @@ int main(int argc, char* argv[])
       if (w == ref.W && h == ref.H)
       {
         st = psl::CompareImages(img.data(), ref.Image.data(), ref.Mask.data(), w, h, 3);
-        pass_ = st.Count == 0 && !expectSeam ? false // a comparison without covered pixels proves nothing
+        pass_ =
+          st.Count == 0 && !expectSeam ? false // a comparison without covered pixels proves nothing
           : expectSeam
-          ? st.WorstBandMean > 1.0 / 255
-          : st.FractionWithin >= 0.9999 && st.Max <= 16.0 / 255 && st.WorstBandMean <= 0.25 / 255;
+            ? st.WorstBandMean > 1.0 / 255
+            : st.FractionWithin >= 0.9999 && st.Max <= 16.0 / 255 && st.WorstBandMean <= 0.25 / 255;
       }
       double bytes = 0, raw = 0;
       for (int r = 1; r < pass->GetLastNumberOfRanks(); ++r)
@@ -162,7 +163,8 @@ int main(int argc, char* argv[])
         pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
         pass->SetBufferZoneScale(0.0);
         sc.Window->Render();
-        check(ref, "azimuth " + std::to_string(static_cast<int>(az)) +
+        check(ref,
+          "azimuth " + std::to_string(static_cast<int>(az)) +
             " static, buffer zones OFF (seam expected)",
           true);
         pass->SetBufferZoneScale(1.0);
@@ -246,7 +248,7 @@ int main(int argc, char* argv[])
       sc.Window->Render();
       const std::string plan = pass->GetLastStagePlan();
       const bool ok = plan.find("sort-first: off (one rank") != std::string::npos &&
-        pass->GetCompositer()->GetLastBytesSent() == 0;
+                      pass->GetCompositer()->GetLastBytesSent() == 0;
       std::cout << "one rank: " << plan.substr(0, plan.find('\n')) << (ok ? "  PASS" : "  FAIL")
                 << std::endl;
       failures += ok ? 0 : 1;
