@@ -70,9 +70,6 @@ set(psl_mpi_flags --allow-run-as-root --oversubscribe)
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 1 2 3 4)
     foreach (scene IN ITEMS teapot slice)
-      if (scene STREQUAL "slice" AND np EQUAL 3)
-        continue ()
-      endif ()
       add_test(NAME psl.mpi.np${np}.${scene}
         COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestSurfaceLICMPI>
                 --scene ${scene})

@@ -6,7 +6,8 @@
 //  - every balancing mode (static, time based over several frames, pixel counting), several
 //    cameras: >= 99.99% of covered pixels within 1/255, none worse than 16/255, no 8-row band
 //    with a mean above 0.25/255;
-//  - buffer zones off (the reference's Figure 2.2): the seam must show (some band > 1/255);
+//  - buffer zones off (the reference's Figure 2.2): the seam must show (a band > 1/255 for at
+//    least one camera; a camera may have nothing covered near the stripe borders);
 //  - empty stripes (a minimum stripe height that leaves ranks without rows) and more ranks than
 //    image rows: still equal to the reference;
 //  - one rank: no compositing and no bytes sent;
@@ -37,6 +38,7 @@ struct Reference
   std::vector<float> Image;
   std::vector<std::uint8_t> Mask;
   int W = 0, H = 0;
+  double Range[2] = { 0, 1 }; // contrast range of the one-rank frame
 };
 
 // Root only: the single-rank image of the current camera and size.
@@ -56,6 +58,7 @@ Reference RenderReference(Scene& sc)
       ref.Mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
     }
   }
+  sc.Pass->GetLastContrastRange(ref.Range);
   sc.Pass->CaptureIntermediatesOff();
   sc.Pass->StripeCompositingOn();
   return ref;
@@ -96,6 +99,7 @@ int main(int argc, char* argv[])
     vtkParallelSurfaceLICPass* pass = sc.Pass;
     pass->SetMinimumStripeHeight(1);
 
+    double strongestSeam = 0; // worst band with the buffer zones off, over the cameras
     // The root renders, checks and prints; the other ranks only take part in the frames.
     auto check = [&](const Reference& ref, const std::string& what, bool expectSeam) {
       if (rank != 0)
@@ -109,11 +113,19 @@ int main(int argc, char* argv[])
       if (w == ref.W && h == ref.H)
       {
         st = psl::CompareImages(img.data(), ref.Image.data(), ref.Mask.data(), w, h, 3);
-        pass_ =
-          st.Count == 0 && !expectSeam ? false // a comparison without covered pixels proves nothing
-          : expectSeam
-            ? st.WorstBandMean > 1.0 / 255
-            : st.FractionWithin >= 0.9999 && st.Max <= 16.0 / 255 && st.WorstBandMean <= 0.25 / 255;
+        if (expectSeam)
+        {
+          // a camera may have nothing covered near the stripe borders: the seam is required in
+          // at least one of them (checked after the cameras); each case is printed
+          strongestSeam = std::max(strongestSeam, st.WorstBandMean);
+          pass_ = true;
+        }
+        else
+        {
+          // a comparison without covered pixels proves nothing
+          pass_ = st.Count > 0 && st.FractionWithin >= 0.9999 && st.Max <= 16.0 / 255 &&
+                  st.WorstBandMean <= 0.25 / 255;
+        }
       }
       double bytes = 0, raw = 0;
       for (int r = 1; r < pass->GetLastNumberOfRanks(); ++r)
@@ -121,9 +133,12 @@ int main(int argc, char* argv[])
         bytes += pass->GetLastRankValue(r, "bytes");
         raw += pass->GetLastRankValue(r, "raw");
       }
-      std::cout << sceneName << " np " << n << " " << what << ": " << st.ToString() << " stripes ["
-                << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw << ")"
-                << (pass_ ? "  PASS" : "  FAIL") << std::endl;
+      double range[2];
+      pass->GetLastContrastRange(range);
+      std::cout << sceneName << " np " << n << " " << what << ": " << st.ToString() << " contrast ["
+                << range[0] << ", " << range[1] << "] vs one rank [" << ref.Range[0] << ", "
+                << ref.Range[1] << "] stripes [" << Boundaries(pass) << "] bytes " << bytes
+                << " (raw " << raw << ")" << (pass_ ? "  PASS" : "  FAIL") << std::endl;
       if (!pass_)
       {
         std::cout << pass->GetLastStagePlan();
@@ -169,6 +184,15 @@ int main(int argc, char* argv[])
           true);
         pass->SetBufferZoneScale(1.0);
       }
+    }
+
+    if (rank == 0 && n > 1)
+    {
+      const bool ok = strongestSeam > 1.0 / 255;
+      std::cout << "buffer zones off: strongest seam (worst 8-row band over the cameras) "
+                << strongestSeam * 255 << "/255, must exceed 1/255" << (ok ? "  PASS" : "  FAIL")
+                << std::endl;
+      failures += ok ? 0 : 1;
     }
 
     // Empty stripes: a minimum height that only some ranks can get.
