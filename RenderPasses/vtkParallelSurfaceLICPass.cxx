@@ -1001,6 +1001,11 @@ enum LayoutSlot
   L_BOUNDARIES // n + 1 values
 };
 
+// Rows of the blocks a rasteriser shades together (llvmpipe: 4x4 stamps, run as 4x2 halves).
+// Stripe boundaries and buffer zones are multiples of it, so that no stripe pays for rows of its
+// neighbours (about 5% of the LIC stage of a 40-row stripe otherwise, measured).
+constexpr int BlockRows = 2;
+
 // Pixel counting's weight of one pixel of a row against one covered pixel: projecting, shading,
 // reading back and encoding a background pixel costs about 0.25% of the LIC of a covered one
 // (llvmpipe, 800x800: ~4 ns against ~1.6 us).
@@ -1238,6 +1243,11 @@ void vtkParallelSurfaceLICPass::RenderParallel(
          << (this->LoadBalancing == TIME_BASED ? "time based, first frame: static" : "static")
          << " (equal heights)\n";
   }
+  // stripes start and end on the rasteriser's blocks of rows of their render targets (below)
+  if (H >= 4 * n)
+  {
+    b = psl::AlignBoundaries(b, BlockRows);
+  }
   I.LastBoundaries = b;
   const psl::RowRange own = psl::StripeRows(b, rank);
   psl::LICParams lp;
@@ -1245,7 +1255,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   lp.StepSize = this->StepSize;
   lp = psl::SanitizeParams(lp, 0.25);
   const double vmax = this->NormalizeVectors ? 1.0 : this->MaxVectorMagnitude;
-  const int zone = psl::BufferZoneRows(lp.Steps, lp.StepSize, vmax, this->BufferZoneScale);
+  const int zone = psl::AlignUp(
+    psl::BufferZoneRows(lp.Steps, lp.StepSize, vmax, this->BufferZoneScale), BlockRows);
   const psl::RowRange proj = psl::ProjectedRows(b, rank, zone);
   plan << "stripe: rows " << own.Begin << ".." << own.End << ", projected " << proj.Begin << ".."
        << proj.End << " (buffer zone " << zone << " rows where a neighbour exists)\n";

@@ -337,6 +337,27 @@ std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vect
   return QuantiseBoundaries(InvertCumulative(density, n), height, minHeight);
 }
 
+std::vector<int> AlignBoundaries(const std::vector<int>& b, int g)
+{
+  if (g < 2 || b.size() < 3)
+  {
+    return b;
+  }
+  std::vector<int> out(b);
+  const int height = b.back();
+  for (std::size_t r = 1; r + 1 < b.size(); ++r)
+  {
+    const int v = ((b[r] + g / 2) / g) * g;
+    out[r] = std::min(std::max(v, out[r - 1]), height);
+  }
+  return out;
+}
+
+int AlignUp(int v, int g)
+{
+  return g < 2 || v <= 0 ? v : ((v + g - 1) / g) * g;
+}
+
 double BalanceEfficiency(const std::vector<double>& v)
 {
   if (v.empty())

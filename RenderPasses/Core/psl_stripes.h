@@ -121,6 +121,18 @@ private:
   std::vector<unsigned char> Seen;
 };
 
+/**
+ * Round the interior boundaries to multiples of `granularity` rows (the first and last stay 0 and
+ * the height), keeping them non-decreasing. Rasterisers shade blocks of pixels (llvmpipe: 4x4), so
+ * a stripe whose rows start or end inside a block pays for the whole block; with aligned boundaries
+ * and buffer zones that are multiples of the granularity, every stripe's own rows start and end on
+ * block rows of its render target.
+ */
+std::vector<int> AlignBoundaries(const std::vector<int>& boundaries, int granularity);
+
+/// v rounded up to a multiple of granularity (v itself for granularity < 2).
+int AlignUp(int v, int granularity);
+
 /// mean / max of the values (1 for an empty or all-zero list): the load-balance efficiency.
 double BalanceEfficiency(const std::vector<double>& perRank);
 

@@ -264,6 +264,24 @@ TEST_CASE("learned time-based balancing: converges, settles, follows a moving lo
   REQUIRE(bad.Update(s, { std::nan(""), -1.0 }) == s);
 }
 
+TEST_CASE("block-aligned boundaries", "[stripes]")
+{
+  REQUIRE(AlignBoundaries({ 0, 13, 45, 46, 101 }, 4) == std::vector<int>({ 0, 12, 44, 48, 101 }));
+  const auto a = AlignBoundaries({ 0, 1, 2, 3 }, 4);
+  REQUIRE(a.front() == 0);
+  REQUIRE(a.back() == 3);
+  for (std::size_t r = 1; r < a.size(); ++r)
+  {
+    REQUIRE(a[r] >= a[r - 1]);
+    REQUIRE(a[r] <= 3);
+  }
+  REQUIRE(AlignBoundaries({ 0, 7, 9 }, 1) == std::vector<int>({ 0, 7, 9 }));
+  REQUIRE(AlignUp(11, 4) == 12);
+  REQUIRE(AlignUp(12, 4) == 12);
+  REQUIRE(AlignUp(0, 4) == 0);
+  REQUIRE(AlignUp(5, 1) == 5);
+}
+
 TEST_CASE("balance efficiency", "[stripes]")
 {
   REQUIRE(BalanceEfficiency({ 1, 1, 1 }) == Approx(1.0));
