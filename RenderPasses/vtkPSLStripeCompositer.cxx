@@ -98,6 +98,7 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
       this->Depth.assign(px, 1.0f);
     }
     this->RowWritten.assign(height, 0);
+    this->RowSpans.assign(2 * static_cast<std::size_t>(height), 0);
     this->RowsReceived[0] = height;
     this->RowsReceived[1] = 0;
     this->ColumnsReceived[0] = width;
@@ -345,6 +346,8 @@ bool vtkPSLStripeCompositer::Place(
 void vtkPSLStripeCompositer::MarkRow(int y, int firstCovered, int lastCovered)
 {
   this->RowWritten[y] = 1;
+  this->RowSpans[2 * y] = firstCovered >= 0 ? firstCovered : 0;
+  this->RowSpans[2 * y + 1] = firstCovered >= 0 ? lastCovered + 1 : 0;
   if (firstCovered >= 0)
   {
     this->RowsReceived[0] = std::min(this->RowsReceived[0], y);
@@ -388,6 +391,7 @@ void vtkPSLStripeCompositer::FinishRows(int width)
     if (!this->RowWritten[y])
     {
       std::fill_n(&this->Depth[static_cast<std::size_t>(y) * width], width, 1.0f);
+      this->RowSpans[2 * y] = this->RowSpans[2 * y + 1] = 0;
     }
   }
 }

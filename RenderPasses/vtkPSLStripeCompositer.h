@@ -76,6 +76,8 @@ public:
   /// Columns [begin, end) that hold covered pixels from the other ranks' stripes.
   int GetAssembledColumnBegin() const { return this->ColumnsReceived[0]; }
   int GetAssembledColumnEnd() const { return this->ColumnsReceived[1]; }
+  /// Per row: its first and one past its last covered column (0, 0 when it has none).
+  const std::vector<int>& GetAssembledRowSpans() const { return this->RowSpans; }
   std::string GetReport(int rank) const;
   const std::string& GetErrors() const { return this->Errors; }
   ///@}
@@ -138,6 +140,7 @@ private:
   int RowsReceived[2] = { 0, 0 };
   int ColumnsReceived[2] = { 0, 0 };
   std::vector<unsigned char> RowWritten;
+  std::vector<int> RowSpans; // 2 per row
   std::vector<std::string> Reports;
   std::vector<double> BytesReceived;
   std::vector<double> RawBytes;

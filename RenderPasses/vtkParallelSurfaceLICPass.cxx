@@ -36,6 +36,7 @@
 #include "vtk_glew.h"
 
 #include "psl_clock.h"
+#include "psl_coverage.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
 #include "psl_stripes.h"
@@ -87,6 +88,11 @@ void ToGL(vtkMatrix4x4* m, float out[16])
   }
 }
 
+// Pixel counting rasterises surfaces of up to this many triangles on the CPU: for the teapot's
+// 6,400 triangles that costs 0.2 ms where llvmpipe's triangle set-up costs 1.1 ms; larger surfaces
+// (where a GPU is the better rasteriser) are counted with GL.
+constexpr std::size_t CpuCountMaxTriangles = 200000;
+
 // GPU geometry of one LIC prop.
 struct PropGeometry
 {
@@ -99,6 +105,8 @@ struct PropGeometry
   // only the chunks whose projection can reach its rows (sort-first: each rank processes the
   // vertices of its part of the screen, not the whole surface).
   static constexpr int ChunkTriangles = 256;
+  std::vector<float> HostPoints;           // kept for surfaces of up to CpuCountMaxTriangles
+  std::vector<unsigned int> HostTriangles; // (pixel counting on the CPU)
   std::vector<std::array<double, 6>> ChunkBounds;
 
   void ComputeChunks(const std::vector<float>& pts, const std::vector<unsigned int>& tris)
@@ -303,6 +311,7 @@ public:
   psl::TimeBalancer TimeBalance;       // root: learned per-row cost (time-based balancing)
   std::vector<double> ShareCorrection; // root: per-rank correction in pixels (pixel counting)
   std::vector<int> RowCoverage;        // covered pixels per owned row of the last LIC (-1: none)
+  const char* CountPath = "";          // how the last pixel count was rasterised
   double TotalEstimatedPixels = 0;     // root: the weights of the whole image
   std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
   vtkNew<vtkTextureObject> ShadeColorTex;               // RGBA8 stripe output (non-root)
@@ -454,6 +463,17 @@ public:
       Upload(g.Indices, GL_ELEMENT_ARRAY_BUFFER, tris.data(), tris.size() * sizeof(unsigned int));
       g.IndexCount = static_cast<GLsizei>(tris.size());
       g.ComputeChunks(pts, tris);
+      // host copies for the CPU pixel count of small surfaces (see CountCoveredRows)
+      if (tris.size() / 3 <= CpuCountMaxTriangles)
+      {
+        g.HostPoints = pts;
+        g.HostTriangles = tris;
+      }
+      else
+      {
+        g.HostPoints.clear();
+        g.HostTriangles.clear();
+      }
       g.BuildTime = t;
       g.ArrayKey = arrayKey;
     }
@@ -615,7 +635,7 @@ public:
   }
 
   void ReadBack(vtkOpenGLFramebufferObject* fbo, int attachment, GLenum format, int comps, int w,
-    int h, vtkFloatArray* out)
+    int h, vtkFloatArray* out, int y0 = 0)
   {
     out->SetNumberOfComponents(comps);
     out->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
@@ -627,7 +647,7 @@ public:
       fbo->ActivateReadBuffer(attachment);
     }
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, format, GL_FLOAT, out->GetPointer(0));
+    glReadPixels(0, y0, w, h, format, GL_FLOAT, out->GetPointer(0));
     st->PopReadFramebufferBinding();
   }
 };
@@ -1203,9 +1223,9 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       const std::vector<int> bi = psl::BoundariesFromRowWeights(weights, shares, minH);
       I.TotalEstimatedPixels = fullTotal;
       std::copy(bi.begin(), bi.end(), bb.begin());
-      how << "balance: pixel counting (root: " << cw << "x" << ch << " unshaded render, 1/" << f
-          << " per dimension, " << total << " covered; measured correction up to " << largest
-          << " px a rank)\n";
+      how << "balance: pixel counting (root: " << cw << "x" << ch << " unshaded " << I.CountPath
+          << " render, 1/" << f << " per dimension, " << total
+          << " covered; measured correction up to " << largest << " px a rank)\n";
     }
     else
     {
@@ -1512,6 +1532,43 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error)
 {
   vtkInternals& I = *this->Internals;
+  {
+    // small surfaces: rasterise the coverage on the CPU (cheaper than GL's set-up with llvmpipe)
+    const bool volumeMode = this->VectorVolume != nullptr;
+    std::size_t triangles = 0;
+    bool host = true;
+    for (vtkActor* actor : I.FrameActors)
+    {
+      PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
+      triangles += g.IndexCount / 3;
+      host = host && (g.IndexCount == 0 || !g.HostTriangles.empty());
+    }
+    if (host && triangles <= CpuCountMaxTriangles)
+    {
+      vtkCamera* cam = ren->GetActiveCamera();
+      vtkNew<vtkMatrix4x4> vcdc, wcdc, mcdc;
+      vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+      vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
+      std::vector<unsigned char> cov(static_cast<std::size_t>(cw) * ch, 0);
+      for (vtkActor* actor : I.FrameActors)
+      {
+        PropGeometry& g = I.Geometry[actor];
+        vtkMatrix4x4::Multiply4x4(wcdc, actor->GetMatrix(), mcdc);
+        psl::RasteriseCoverage(g.HostPoints, g.HostTriangles, mcdc->GetData(), cw, ch, cov);
+      }
+      rows.assign(ch, 0.0);
+      for (int y = 0; y < ch; ++y)
+      {
+        for (int x = 0; x < cw; ++x)
+        {
+          rows[y] += cov[static_cast<std::size_t>(y) * cw + x];
+        }
+      }
+      I.CountPath = "CPU";
+      return true;
+    }
+  }
+  I.CountPath = "GL";
   vtkOpenGLRenderWindow* renWin = I.Context;
   vtkOpenGLState* st = renWin->GetState();
   if (!I.AllocateCountTarget(cw, ch))
@@ -1673,7 +1730,28 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
   q->Program->SetUniformi("depthTex", I.AssembledDepthTex->GetTextureUnit());
   q->Program->SetUniform2f("fragOffset", offset);
   q->Program->SetUniformf("quadDepth", 0.0f);
-  q->Render();
+  // in bands of rows, each scissored to the covered columns of its rows: the box's uncovered
+  // corners are not shaded (one quad per row would cost more in triangle set-up than it saves)
+  const std::vector<int>& spans = I.Compositer->GetAssembledRowSpans();
+  const int band = 16;
+  for (int y = rb; y < re; y += band)
+  {
+    const int ye = std::min(re, y + band);
+    int a = ce, e = cb;
+    for (int k = y; k < ye; ++k)
+    {
+      if (spans[2 * k + 1] > spans[2 * k])
+      {
+        a = std::min(a, spans[2 * k]);
+        e = std::max(e, spans[2 * k + 1]);
+      }
+    }
+    if (e > a)
+    {
+      st->vtkglScissor(x0 + a, y0 + y, e - a, ye - y);
+      q->Render();
+    }
+  }
   I.AssembledDepthTex->Deactivate();
   I.AssembledColorTex->Deactivate();
   return true;
@@ -2158,13 +2236,14 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   I.RowCoverage.assign(oe - ob, -1); // -1: not measured
   auto localRange = [&](double range[2]) -> bool {
     vtkNew<vtkFloatArray> buf;
-    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, fh, buf);
+    // only the owned rows hold LIC values (the buffer zones are read, not computed)
+    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, oe - ob, buf, ob - pb);
     double lo = 1e300, hi = -1e300;
     const float* v = buf->GetPointer(0);
     int bx0 = w, by0 = fh, bx1 = 0, by1 = 0;
-    for (int y = 0; y < fh; ++y)
+    for (int y = ob - pb; y < oe - pb; ++y)
     {
-      const float* row = v + static_cast<std::size_t>(y) * w;
+      const float* row = v + static_cast<std::size_t>(y - (ob - pb)) * w;
       int first = -1, last = -1, count = 0;
       for (int x = 0; x < w; ++x)
       {

@@ -2,6 +2,7 @@
 // Unit tests of the stripe layout, buffer zones, histogram inversion and time-based balancing.
 #include <catch2/catch.hpp>
 
+#include "psl_coverage.h"
 #include "psl_stripes.h"
 
 #include <cmath>
@@ -287,4 +288,42 @@ TEST_CASE("balance efficiency", "[stripes]")
   REQUIRE(BalanceEfficiency({ 1, 1, 1 }) == Approx(1.0));
   REQUIRE(BalanceEfficiency({ 2, 0 }) == Approx(0.5));
   REQUIRE(BalanceEfficiency({}) == 1.0);
+}
+
+TEST_CASE("coverage rasteriser of pixel counting", "[stripes]")
+{
+  // identity model-to-clip: clip = model, the grid spans [-1, 1]^2
+  const double id[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  // a square over the left half of the grid's lower half, as two triangles
+  const std::vector<float> pts = { -1, -1, 0, 0, -1, 0, 0, 0, 0, -1, 0, 0 };
+  const std::vector<unsigned int> tris = { 0, 1, 2, 0, 2, 3 };
+  std::vector<unsigned char> cov(16 * 8, 0);
+  RasteriseCoverage(pts, tris, id, 16, 8, cov);
+  int covered = 0;
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 16; ++x)
+    {
+      const bool expect = x < 8 && y < 4;
+      REQUIRE((cov[y * 16 + x] != 0) == expect);
+      covered += cov[y * 16 + x];
+    }
+  }
+  REQUIRE(covered == 32);
+  // either winding counts; triangles behind the eye or beyond the far plane do not
+  std::vector<unsigned char> cov2(16 * 8, 0);
+  RasteriseCoverage(pts, { 2, 1, 0 }, id, 16, 8, cov2);
+  REQUIRE(std::accumulate(cov2.begin(), cov2.end(), 0) > 0);
+  const double behind[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1 };
+  std::vector<unsigned char> cov3(16 * 8, 0);
+  RasteriseCoverage(pts, tris, behind, 16, 8, cov3);
+  REQUIRE(std::accumulate(cov3.begin(), cov3.end(), 0) == 0);
+  // huge coordinates are skipped, bad indices ignored; a large (but sane) triangle covers all
+  const std::vector<float> far = { -1e20f, -1e20f, 0, 1e20f, -1e20f, 0, 0, 1e20f, 0 };
+  std::vector<unsigned char> cov4(16 * 8, 0);
+  RasteriseCoverage(far, { 0, 1, 2, 0, 1, 7 }, id, 16, 8, cov4);
+  REQUIRE(std::accumulate(cov4.begin(), cov4.end(), 0) == 0);
+  const std::vector<float> big = { -100, -100, 0, 100, -100, 0, 0, 100, 0 };
+  RasteriseCoverage(big, { 0, 1, 2 }, id, 16, 8, cov4);
+  REQUIRE(std::accumulate(cov4.begin(), cov4.end(), 0) == 16 * 8);
 }
