@@ -1409,7 +1409,16 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   if (rank == 0)
   {
     I.Tic(this->Measure());
-    const bool drawn = this->DrawAssembled(ren, W, H);
+    bool drawn = false;
+    try
+    {
+      drawn = this->DrawAssembled(ren, W, H);
+    }
+    catch (const std::exception& e)
+    {
+      // reported to every rank with the frame's status below, never thrown past a collective
+      status += std::string("rank 0: composite failed: ") + e.what() + "\n";
+    }
     I.Toc(this->Measure(), "composite");
     plan << "composite: " << (drawn ? "ran" : "skipped (no covered pixel from other ranks)")
          << " (rows " << I.Compositer->GetAssembledRowBegin() << ".."

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "psl_bricks.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace psl {
+namespace {
+void Split(const Extent& e, int pieces, std::vector<Extent>& out)
+{
+  if (pieces <= 1)
+  {
+    out.push_back(e);
+    return;
+  }
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    if (e.Hi[a] - e.Lo[a] > e.Hi[axis] - e.Lo[axis])
+    {
+      axis = a;
+    }
+  }
+  const int cells = std::max(e.Hi[axis] - e.Lo[axis], 0);
+  const int left = pieces / 2;
+  // cells divided in proportion to the pieces on each side; the cut layer is shared
+  const int cut = e.Lo[axis] + static_cast<int>(static_cast<long long>(cells) * left / pieces);
+  Extent a = e, b = e;
+  a.Hi[axis] = cut;
+  b.Lo[axis] = cut;
+  Split(a, left, out);
+  Split(b, pieces - left, out);
+}
+}
+
+std::vector<Extent> SplitExtent(const Extent& whole, int pieces)
+{
+  std::vector<Extent> out;
+  Split(whole, std::max(pieces, 1), out);
+  return out;
+}
+
+void ExtentBounds(const Extent& e, const double origin[3], const double spacing[3], double b[6])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double p0 = origin[a] + spacing[a] * e.Lo[a];
+    const double p1 = origin[a] + spacing[a] * e.Hi[a];
+    b[2 * a] = std::min(p0, p1);
+    b[2 * a + 1] = std::max(p0, p1);
+  }
+}
+
+bool Owns(const double b[6], const bool lastOnAxis[3], const double p[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(p[a] >= b[2 * a]))
+    {
+      return false;
+    }
+    if (lastOnAxis[a] ? !(p[a] <= b[2 * a + 1]) : !(p[a] < b[2 * a + 1]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+RowRange RowsOfBox(const double bounds[6], const double m[16], int height)
+{
+  RowRange all;
+  all.Begin = 0;
+  all.End = std::max(height, 0);
+  double lo = 1e300, hi = -1e300;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[3] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
+      bounds[4 + ((corner >> 2) & 1)] };
+    const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
+    const double w = m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
+    if (!(w > 1e-12) || !std::isfinite(y))
+    {
+      return all; // crosses the eye plane: anything may be covered
+    }
+    const double row = (y / w + 1.0) * 0.5 * height;
+    lo = std::min(lo, row);
+    hi = std::max(hi, row);
+  }
+  RowRange r;
+  r.Begin = static_cast<int>(std::max(0.0, std::floor(lo) - 1.0));
+  r.End = static_cast<int>(std::min(static_cast<double>(height), std::ceil(hi) + 1.0));
+  if (r.End <= r.Begin)
+  {
+    r.Begin = r.End = 0;
+  }
+  return r;
+}
+
+std::vector<int> StripesReached(const RowRange& rows, const std::vector<int>& boundaries, int zone)
+{
+  std::vector<int> out;
+  const int n = static_cast<int>(boundaries.size()) - 1;
+  for (int r = 0; r < n && !rows.Empty(); ++r)
+  {
+    const RowRange p = ProjectedRows(boundaries, r, zone);
+    if (!p.Empty() && p.Begin < rows.End && rows.Begin < p.End)
+    {
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+std::size_t DepthComposite(std::vector<float>& dstDepth, std::vector<float>& dstPayload,
+  std::vector<int>& dstRank, const float* depth, const float* payload, int channels, int rank)
+{
+  const std::size_t n = dstDepth.size();
+  if (!depth || channels < 0 || dstRank.size() != n ||
+      dstPayload.size() != n * static_cast<std::size_t>(channels) || (channels > 0 && !payload))
+  {
+    return 0;
+  }
+  std::size_t taken = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float d = depth[i];
+    if (!(d < 1.0f) || !std::isfinite(d))
+    {
+      continue; // uncovered in the piece
+    }
+    const float cur = dstDepth[i];
+    const bool nearer = d < cur || (d == cur && (dstRank[i] < 0 || rank < dstRank[i]));
+    if (!nearer)
+    {
+      continue;
+    }
+    dstDepth[i] = d;
+    dstRank[i] = rank;
+    std::copy(
+      payload + i * channels, payload + (i + 1) * channels, dstPayload.begin() + i * channels);
+    ++taken;
+  }
+  return taken;
+}
+}
