@@ -35,11 +35,13 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
+#include "psl_bricks.h"
 #include "psl_clock.h"
 #include "psl_coverage.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
 #include "psl_stripes.h"
+#include "psl_tile_codec.h"
 
 // embedded shaders (Shaders/*.glsl)
 #include "psl_composite_fs.h"
@@ -92,6 +94,15 @@ void ToGL(vtkMatrix4x4* m, float out[16])
 // 6,400 triangles that costs 0.2 ms where llvmpipe's triangle set-up costs 1.1 ms; larger surfaces
 // (where a GPU is the better rasteriser) are counted with GL.
 constexpr std::size_t CpuCountMaxTriangles = 200000;
+
+// How the projection stage gets its field: it projects (the default), it projects this rank's
+// brick only and stops there (bricked, before the exchange), or it takes a composited field.
+enum class FieldMode
+{
+  Project,
+  ProjectOnly,
+  FromField
+};
 
 // GPU geometry of one LIC prop.
 struct PropGeometry
@@ -307,8 +318,17 @@ public:
   int ReductionsDone = 0;
   double ReduceWall = 0, ReduceCpu = 0;
   std::vector<int> LastBoundaries;
-  std::vector<int> NextBoundaries;     // root: time-based plan for the next frame
-  psl::TimeBalancer TimeBalance;       // root: learned per-row cost (time-based balancing)
+  std::vector<int> NextBoundaries; // root: time-based plan for the next frame
+  psl::TimeBalancer TimeBalance;   // root: learned per-row cost (time-based balancing)
+  struct ProjectedField
+  {
+    FieldMode Mode = FieldMode::Project;
+    double Own[6] = { 0, 0, 0, 0, 0, 0 }; // bricked: the world bounds this rank owns
+    bool Last[3] = { false, false, false };
+    std::vector<float> Vectors;        // 2 per pixel
+    std::vector<unsigned char> Colors; // RGBA8
+    std::vector<float> Depth;
+  } Field;
   std::vector<double> ShareCorrection; // root: per-rank correction in pixels (pixel counting)
   std::vector<int> RowCoverage;        // covered pixels per owned row of the last LIC (-1: none)
   const char* CountPath = "";          // how the last pixel count was rasterised
@@ -1295,6 +1315,18 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     plan << "delegate: skipped (non-root rank: the root draws the other props)\n";
   }
 
+  // ---- 3b. bricked vector field: project this rank's brick, exchange, depth-composite ----
+  const bool bricked = this->BrickedVectorField && this->VectorVolume != nullptr;
+  if (bricked)
+  {
+    this->ExchangeBrickPieces(ren, b, zone, W, H, proj.Begin, proj.End, error, plan);
+  }
+  else
+  {
+    plan << "bricking: skipped ("
+         << (this->BrickedVectorField ? "no vector volume" : "BrickedVectorField off") << ")\n";
+  }
+
   // ---- 4. LIC of this rank's stripe ----
   bool ran = false;
   if (!error.empty())
@@ -1314,13 +1346,16 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       {
         throw std::runtime_error(error);
       }
+      I.Field.Mode = bricked ? FieldMode::FromField : FieldMode::Project;
       ran = this->RenderLICStages(
         ren, own.Begin, own.End, proj.Begin, proj.End, rank != 0, plan, error);
+      I.Field.Mode = FieldMode::Project;
     }
     catch (const std::exception& e)
     {
       error = std::string("exception: ") + e.what();
       ran = false;
+      I.Field.Mode = FieldMode::Project;
     }
   }
   while (I.ReductionsDone < expectedReductions)
@@ -1534,6 +1569,206 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   }
   I.LastReportedError = I.Error;
   I.ParallelActive = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std::vector<int>& b,
+  int zone, int W, int H, int pb, int pe, std::string& error, std::ostream& plan)
+{
+  // Every rank reaches every collective below, whatever fails locally.
+  vtkInternals& I = *this->Internals;
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int n = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
+
+  // (1) the whole extent (union of the bricks) and this brick's owned world bounds
+  int ext[6] = { 0, -1, 0, -1, 0, -1 };
+  vtkImageData* vol = this->VectorVolume;
+  vol->GetExtent(ext);
+  int mine[6] = { ext[0], -ext[1], ext[2], -ext[3], ext[4], -ext[5] }, all[6];
+  ctrl->AllReduce(mine, all, 6, vtkCommunicator::MIN_OP);
+  psl::Extent e;
+  for (int a = 0; a < 3; ++a)
+  {
+    e.Lo[a] = ext[2 * a];
+    e.Hi[a] = ext[2 * a + 1];
+    I.Field.Last[a] = ext[2 * a + 1] == -all[2 * a + 1];
+  }
+  psl::ExtentBounds(e, vol->GetOrigin(), vol->GetSpacing(), I.Field.Own);
+
+  // (2) the rows this brick can reach on screen, and everyone's
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> vcdc, wcdc;
+  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+  vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
+  psl::RowRange reach =
+    error.empty() ? psl::RowsOfBox(I.Field.Own, wcdc->GetData(), H) : psl::RowRange();
+  I.Tic(this->Measure());
+  bool projected = false;
+  std::string perr;
+  if (!reach.Empty())
+  {
+    I.Field.Mode = FieldMode::ProjectOnly;
+    std::ostringstream sub;
+    try
+    {
+      projected = this->RenderLICStages(
+        ren, reach.Begin, reach.End, reach.Begin, reach.End, false, sub, perr);
+    }
+    catch (const std::exception& ex)
+    {
+      perr = std::string("exception: ") + ex.what();
+    }
+    I.Field.Mode = FieldMode::Project;
+    if (!perr.empty() && error.empty())
+    {
+      error = perr;
+    }
+  }
+  I.Toc(this->Measure(), "brick");
+
+  // (3) one piece for every stripe the brick reaches: its projected rows, covered pixels only
+  std::vector<std::vector<std::uint8_t>> out(n);
+  const int fhReach = reach.Size();
+  for (int t = 0; t < n && projected; ++t)
+  {
+    const psl::RowRange pt = psl::ProjectedRows(b, t, zone);
+    const int r0 = std::max(pt.Begin, reach.Begin), r1 = std::min(pt.End, reach.End);
+    if (r1 <= r0)
+    {
+      continue;
+    }
+    const std::size_t px = static_cast<std::size_t>(W) * (r1 - r0);
+    const std::size_t off = static_cast<std::size_t>(W) * (r0 - reach.Begin);
+    std::vector<float> values(4 * px);
+    std::vector<std::uint8_t> mask(px);
+    bool any = false;
+    for (std::size_t i = 0; i < px; ++i)
+    {
+      const float d = I.Field.Depth[off + i];
+      mask[i] = d < 1.0f ? 1 : 0;
+      any = any || mask[i];
+      values[4 * i] = I.Field.Vectors[2 * (off + i)];
+      values[4 * i + 1] = I.Field.Vectors[2 * (off + i) + 1];
+      std::memcpy(&values[4 * i + 2], &I.Field.Colors[4 * (off + i)], 4);
+      values[4 * i + 3] = d;
+    }
+    if (!any)
+    {
+      continue;
+    }
+    psl::TileHeader th;
+    th.Y0 = r0;
+    th.Width = W;
+    th.Height = r1 - r0;
+    th.Channels = 4;
+    std::string err;
+    if (!psl::EncodeTile(th, values.data(), mask.data(), out[t], err))
+    {
+      out[t].clear();
+      error = "brick piece encoding failed: " + err;
+    }
+  }
+  (void)fhReach;
+
+  // (4) sizes to everyone, then the pieces point to point
+  std::vector<vtkIdType> sizes(n), matrix(static_cast<std::size_t>(n) * n);
+  for (int t = 0; t < n; ++t)
+  {
+    sizes[t] = static_cast<vtkIdType>(out[t].size());
+  }
+  ctrl->AllGather(sizes.data(), matrix.data(), n);
+  std::vector<std::vector<std::uint8_t>> in(n);
+  std::vector<vtkMPICommunicator::Request> reqs;
+  reqs.reserve(2 * n);
+  const int tag = 0x50534c50; // "PSLP"
+  double bytesSent = 0;
+  for (int s = 0; s < n && comm; ++s)
+  {
+    const vtkIdType len = matrix[static_cast<std::size_t>(s) * n + rank];
+    if (s != rank && len > 0)
+    {
+      in[s].resize(static_cast<std::size_t>(len));
+      reqs.emplace_back();
+      comm->NoBlockReceive(
+        reinterpret_cast<char*>(in[s].data()), static_cast<int>(len), s, tag, reqs.back());
+    }
+  }
+  for (int t = 0; t < n && comm; ++t)
+  {
+    if (t != rank && !out[t].empty())
+    {
+      reqs.emplace_back();
+      comm->NoBlockSend(reinterpret_cast<const char*>(out[t].data()),
+        static_cast<int>(out[t].size()), t, tag, reqs.back());
+      bytesSent += static_cast<double>(out[t].size());
+    }
+  }
+  for (;;)
+  {
+    bool done = true;
+    for (auto& r : reqs)
+    {
+      done = r.Test() && done;
+    }
+    if (done)
+    {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(20));
+  }
+  in[rank] = std::move(out[rank]);
+
+  // (5) depth-composite the pieces into this stripe's projected field
+  const int fh = pe - pb;
+  const std::size_t px = static_cast<std::size_t>(W) * std::max(fh, 0);
+  std::vector<float> payload(3 * px, 0.0f), depth(px, 1.0f);
+  std::vector<int> from(px, -1);
+  std::size_t pieces = 0, taken = 0;
+  for (int s = 0; s < n; ++s)
+  {
+    if (in[s].empty())
+    {
+      continue;
+    }
+    psl::TileHeader th;
+    std::vector<float> values;
+    std::vector<std::uint8_t> mask;
+    std::string err;
+    if (!psl::DecodeTile(in[s].data(), in[s].size(), th, values, mask, err, 1.0f) ||
+        th.Channels != 4 || th.Width != W || th.Y0 < pb || th.Y0 + th.Height > pe)
+    {
+      error += (error.empty() ? "" : "; ") + std::string("piece from rank ") + std::to_string(s) +
+               " rejected" + (err.empty() ? "" : ": " + err);
+      continue;
+    }
+    const std::size_t tpx = static_cast<std::size_t>(W) * th.Height;
+    std::vector<float> pd(tpx), pp(3 * tpx);
+    for (std::size_t i = 0; i < tpx; ++i)
+    {
+      pd[i] = mask[i] ? values[4 * i + 3] : 1.0f;
+      std::memcpy(&pp[3 * i], &values[4 * i], 3 * sizeof(float));
+    }
+    const std::size_t o = static_cast<std::size_t>(W) * (th.Y0 - pb);
+    taken += psl::DepthComposite(
+      depth.data() + o, payload.data() + 3 * o, from.data() + o, tpx, pd.data(), pp.data(), 3, s);
+    ++pieces;
+  }
+  I.Field.Vectors.resize(2 * px);
+  I.Field.Colors.resize(4 * px);
+  I.Field.Depth = depth;
+  for (std::size_t i = 0; i < px; ++i)
+  {
+    I.Field.Vectors[2 * i] = payload[3 * i];
+    I.Field.Vectors[2 * i + 1] = payload[3 * i + 1];
+    std::memcpy(&I.Field.Colors[4 * i], &payload[3 * i + 2], 4);
+  }
+  I.Times["brick.bytes"] = bytesSent;
+  plan << "bricking: ran (brick extent " << ext[0] << ".." << ext[1] << " x " << ext[2] << ".."
+       << ext[3] << " x " << ext[4] << ".." << ext[5] << ", projected rows " << reach.Begin << ".."
+       << reach.End << ", " << pieces << " piece(s) composited into rows " << pb << ".." << pe
+       << ", " << taken << " pixels taken, " << bytesSent << " bytes sent)\n";
 }
 
 //------------------------------------------------------------------------------
@@ -2034,159 +2269,221 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   // ---- projection stage ----
   I.Tic(this->Measure());
   st->PushFramebufferBindings();
-  I.ProjectionFBO->Bind();
-  I.ProjectionFBO->ActivateDrawBuffers(2);
-  st->vtkglViewport(0, 0, w, fh);
-  st->vtkglDisable(GL_SCISSOR_TEST);
-  st->vtkglDisable(GL_BLEND);
-  st->vtkglDisable(GL_CULL_FACE);
-  st->vtkglEnable(GL_DEPTH_TEST);
-  st->vtkglDepthFunc(GL_LESS);
-  st->vtkglDepthMask(GL_TRUE);
-  st->vtkglClearColor(0, 0, 0, 0);
-  st->vtkglClearDepth(1.0);
-  st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (I.Field.Mode == FieldMode::FromField)
+  {
+    // bricked: the projected field was composited from the ranks' pieces; upload it, and set the
+    // state the projection would have left for the stages below
+    I.ProjectionFBO->Bind();
+    I.ProjectionFBO->ActivateDrawBuffers(2);
+    st->vtkglViewport(0, 0, w, fh);
+    st->vtkglDisable(GL_SCISSOR_TEST);
+    st->vtkglDisable(GL_BLEND);
+    st->vtkglDisable(GL_CULL_FACE);
+    st->vtkglEnable(GL_DEPTH_TEST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    I.VectorTex->Bind();
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, fh, GL_RG, GL_FLOAT, I.Field.Vectors.data());
+    I.ColorTex->Bind();
+    glTexSubImage2D(
+      GL_TEXTURE_2D, 0, 0, 0, w, fh, GL_RGBA, GL_UNSIGNED_BYTE, I.Field.Colors.data());
+    I.DepthTex->Bind();
+    glTexSubImage2D(
+      GL_TEXTURE_2D, 0, 0, 0, w, fh, GL_DEPTH_COMPONENT, GL_FLOAT, I.Field.Depth.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    I.Toc(this->Measure(), "projection");
+    plan << "projection: composited from the bricks' pieces (" << w << "x" << fh << " rows " << pb
+         << ".." << pe << ")\n";
+  }
+  else
+  {
+    I.ProjectionFBO->Bind();
+    I.ProjectionFBO->ActivateDrawBuffers(2);
+    st->vtkglViewport(0, 0, w, fh);
+    st->vtkglDisable(GL_SCISSOR_TEST);
+    st->vtkglDisable(GL_BLEND);
+    st->vtkglDisable(GL_CULL_FACE);
+    st->vtkglEnable(GL_DEPTH_TEST);
+    st->vtkglDepthFunc(GL_LESS);
+    st->vtkglDepthMask(GL_TRUE);
+    st->vtkglClearColor(0, 0, 0, 0);
+    st->vtkglClearDepth(1.0);
+    st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-  std::string projDefines = std::string("#define PSL_VECTOR_VOLUME ") + (volumeMode ? "1" : "0") +
-                            "\n#define PSL_NORMALIZE " + (this->NormalizeVectors ? "1" : "0") +
-                            "\n";
-  vtkShaderProgram* proj = renWin->GetShaderCache()->ReadyShaderProgram(
-    psl_projection_vs, WithDefines(psl_projection_fs, projDefines).c_str(), "");
-  if (!proj)
-  {
-    st->PopFramebufferBindings();
-    error = "the projection shader did not compile";
-    vtkErrorMacro(<< error);
-    plan << "projection: failed (shader)\n";
-    return false;
-  }
-  if (!I.VAO)
-  {
-    glGenVertexArrays(1, &I.VAO);
-  }
-  glBindVertexArray(I.VAO);
-  const float vpSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
-  const float one2[2] = { 1.0f, 1.0f };
-  proj->SetUniformMatrix4x4("WCVC", wcvcF);
-  proj->SetUniformMatrix4x4("VCDC", vcdcF);
-  proj->SetUniform2f("viewportSize", vpSize);
-  proj->SetUniform2f("projScale", one2);
-  proj->SetUniformf("maxMagnitude", static_cast<float>(this->MaxVectorMagnitude));
-  if (volumeMode && I.VolumeValid)
-  {
-    I.VolumeTex->Activate();
-    proj->SetUniformi("volumeTex", I.VolumeTex->GetTextureUnit());
-    proj->SetUniform3f("volumeOrigin", I.VolumeOrigin);
-    proj->SetUniform3f("volumeInvSpacing", I.VolumeInvSpacing);
-    proj->SetUniform3f("volumeDims", I.VolumeDims);
-  }
-  else if (volumeMode)
-  {
-    const double far[3] = { 1e30, 1e30, 1e30 };
-    const double one3[3] = { 1, 1, 1 };
-    proj->SetUniform3f("volumeOrigin", far);
-    proj->SetUniform3f("volumeInvSpacing", one3);
-    proj->SetUniform3f("volumeDims", one3);
-  }
-
-  const GLint locP = glGetAttribLocation(proj->GetHandle(), "vertexMC");
-  const GLint locN = glGetAttribLocation(proj->GetHandle(), "normalMC");
-  const GLint locV = glGetAttribLocation(proj->GetHandle(), "vectorMC");
-  const GLint locC = glGetAttribLocation(proj->GetHandle(), "colorMC");
-  std::size_t drawnTriangles = 0;
-  for (vtkActor* actor : licActors)
-  {
-    PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
-    if (g.IndexCount == 0)
+    std::string projDefines = std::string("#define PSL_VECTOR_VOLUME ") + (volumeMode ? "1" : "0") +
+                              "\n#define PSL_NORMALIZE " + (this->NormalizeVectors ? "1" : "0") +
+                              "\n" + "#define PSL_BRICKED " +
+                              (I.Field.Mode == FieldMode::ProjectOnly ? "1" : "0") + "\n";
+    vtkShaderProgram* proj = renWin->GetShaderCache()->ReadyShaderProgram(
+      psl_projection_vs, WithDefines(psl_projection_fs, projDefines).c_str(), "");
+    if (!proj)
     {
-      continue;
+      st->PopFramebufferBindings();
+      error = "the projection shader did not compile";
+      vtkErrorMacro(<< error);
+      plan << "projection: failed (shader)\n";
+      return false;
     }
-    // matrices of this actor
-    vtkMatrix4x4* mcwc = actor->GetMatrix();
-    float mcwcF[16];
-    ToGL(mcwc, mcwcF);
-    vtkNew<vtkMatrix4x4> mcvc;
-    vtkMatrix4x4::Multiply4x4(wcvc, mcwc, mcvc);
-    vtkNew<vtkMatrix3x3> nm;
-    for (int r = 0; r < 3; ++r)
+    if (!I.VAO)
     {
+      glGenVertexArrays(1, &I.VAO);
+    }
+    glBindVertexArray(I.VAO);
+    const float vpSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
+    const float one2[2] = { 1.0f, 1.0f };
+    proj->SetUniformMatrix4x4("WCVC", wcvcF);
+    proj->SetUniformMatrix4x4("VCDC", vcdcF);
+    proj->SetUniform2f("viewportSize", vpSize);
+    proj->SetUniform2f("projScale", one2);
+    proj->SetUniformf("maxMagnitude", static_cast<float>(this->MaxVectorMagnitude));
+    if (I.Field.Mode == FieldMode::ProjectOnly)
+    {
+      // this rank projects only the fragments of its own brick (half-open bounds)
+      float lo[3], hi[3], last[3];
       for (int c = 0; c < 3; ++c)
       {
-        nm->SetElement(r, c, mcvc->GetElement(r, c));
+        lo[c] = static_cast<float>(I.Field.Own[2 * c]);
+        hi[c] = static_cast<float>(I.Field.Own[2 * c + 1]);
+        last[c] = I.Field.Last[c] ? 1.0f : 0.0f;
       }
+      proj->SetUniform3f("ownLo", lo);
+      proj->SetUniform3f("ownHi", hi);
+      proj->SetUniform3f("ownLast", last);
     }
-    nm->Invert();
-    nm->Transpose();
-    float nmF[9];
-    for (int c = 0; c < 3; ++c)
+    if (volumeMode && I.VolumeValid)
     {
-      for (int r = 0; r < 3; ++r)
-      {
-        nmF[c * 3 + r] = static_cast<float>(nm->GetElement(r, c));
-      }
+      I.VolumeTex->Activate();
+      proj->SetUniformi("volumeTex", I.VolumeTex->GetTextureUnit());
+      proj->SetUniform3f("volumeOrigin", I.VolumeOrigin);
+      proj->SetUniform3f("volumeInvSpacing", I.VolumeInvSpacing);
+      proj->SetUniform3f("volumeDims", I.VolumeDims);
     }
-    proj->SetUniformMatrix4x4("MCWC", mcwcF);
-    proj->SetUniformMatrix3x3("normalMCVC", nmF);
-    vtkProperty* prop = actor->GetProperty();
-    proj->SetUniformf("ambient", static_cast<float>(prop->GetAmbient()));
-    proj->SetUniformf("diffuse", static_cast<float>(prop->GetDiffuse()));
-    proj->SetUniformf("specular", static_cast<float>(prop->GetSpecular()));
-    proj->SetUniformf("specularPower", static_cast<float>(prop->GetSpecularPower()));
-    proj->SetUniform3f("specularColor", prop->GetSpecularColor());
+    else if (volumeMode)
+    {
+      const double far[3] = { 1e30, 1e30, 1e30 };
+      const double one3[3] = { 1, 1, 1 };
+      proj->SetUniform3f("volumeOrigin", far);
+      proj->SetUniform3f("volumeInvSpacing", one3);
+      proj->SetUniform3f("volumeDims", one3);
+    }
 
-    auto bindAttr = [&](GLint loc, GLuint buffer, int comps, GLenum type, GLboolean norm) {
-      if (loc < 0)
-      {
-        return;
-      }
-      glBindBuffer(GL_ARRAY_BUFFER, buffer);
-      glEnableVertexAttribArray(loc);
-      glVertexAttribPointer(loc, comps, type, norm, 0, nullptr);
-    };
-    bindAttr(locP, g.Buffers[0], 3, GL_FLOAT, GL_FALSE);
-    bindAttr(locN, g.Buffers[1], 3, GL_FLOAT, GL_FALSE);
-    bindAttr(locV, g.Buffers[2], 3, GL_FLOAT, GL_FALSE);
-    bindAttr(locC, g.Buffers[3], 4, GL_UNSIGNED_BYTE, GL_TRUE);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
-    // draw the runs of chunks that can reach the projected rows
-    vtkNew<vtkMatrix4x4> mcdc;
-    vtkMatrix4x4::Multiply4x4(vcdc, mcvc, mcdc);
-    const std::size_t nc = g.ChunkBounds.size();
-    std::size_t k = 0;
-    while (k < nc)
+    const GLint locP = glGetAttribLocation(proj->GetHandle(), "vertexMC");
+    const GLint locN = glGetAttribLocation(proj->GetHandle(), "normalMC");
+    const GLint locV = glGetAttribLocation(proj->GetHandle(), "vectorMC");
+    const GLint locC = glGetAttribLocation(proj->GetHandle(), "colorMC");
+    std::size_t drawnTriangles = 0;
+    for (vtkActor* actor : licActors)
     {
-      if (!g.ChunkVisible(k, mcdc->GetData()))
+      PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
+      if (g.IndexCount == 0)
       {
-        ++k;
         continue;
       }
-      std::size_t e = k + 1;
-      while (e < nc && g.ChunkVisible(e, mcdc->GetData()))
+      // matrices of this actor
+      vtkMatrix4x4* mcwc = actor->GetMatrix();
+      float mcwcF[16];
+      ToGL(mcwc, mcwcF);
+      vtkNew<vtkMatrix4x4> mcvc;
+      vtkMatrix4x4::Multiply4x4(wcvc, mcwc, mcvc);
+      vtkNew<vtkMatrix3x3> nm;
+      for (int r = 0; r < 3; ++r)
       {
-        ++e;
+        for (int c = 0; c < 3; ++c)
+        {
+          nm->SetElement(r, c, mcvc->GetElement(r, c));
+        }
       }
-      const std::size_t first = k * 3 * PropGeometry::ChunkTriangles;
-      const std::size_t last =
-        std::min(static_cast<std::size_t>(g.IndexCount), e * 3 * PropGeometry::ChunkTriangles);
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(last - first), GL_UNSIGNED_INT,
-        reinterpret_cast<const void*>(first * sizeof(unsigned int)));
-      drawnTriangles += (last - first) / 3;
-      k = e;
+      nm->Invert();
+      nm->Transpose();
+      float nmF[9];
+      for (int c = 0; c < 3; ++c)
+      {
+        for (int r = 0; r < 3; ++r)
+        {
+          nmF[c * 3 + r] = static_cast<float>(nm->GetElement(r, c));
+        }
+      }
+      proj->SetUniformMatrix4x4("MCWC", mcwcF);
+      proj->SetUniformMatrix3x3("normalMCVC", nmF);
+      vtkProperty* prop = actor->GetProperty();
+      proj->SetUniformf("ambient", static_cast<float>(prop->GetAmbient()));
+      proj->SetUniformf("diffuse", static_cast<float>(prop->GetDiffuse()));
+      proj->SetUniformf("specular", static_cast<float>(prop->GetSpecular()));
+      proj->SetUniformf("specularPower", static_cast<float>(prop->GetSpecularPower()));
+      proj->SetUniform3f("specularColor", prop->GetSpecularColor());
+
+      auto bindAttr = [&](GLint loc, GLuint buffer, int comps, GLenum type, GLboolean norm) {
+        if (loc < 0)
+        {
+          return;
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glEnableVertexAttribArray(loc);
+        glVertexAttribPointer(loc, comps, type, norm, 0, nullptr);
+      };
+      bindAttr(locP, g.Buffers[0], 3, GL_FLOAT, GL_FALSE);
+      bindAttr(locN, g.Buffers[1], 3, GL_FLOAT, GL_FALSE);
+      bindAttr(locV, g.Buffers[2], 3, GL_FLOAT, GL_FALSE);
+      bindAttr(locC, g.Buffers[3], 4, GL_UNSIGNED_BYTE, GL_TRUE);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
+      // draw the runs of chunks that can reach the projected rows
+      vtkNew<vtkMatrix4x4> mcdc;
+      vtkMatrix4x4::Multiply4x4(vcdc, mcvc, mcdc);
+      const std::size_t nc = g.ChunkBounds.size();
+      std::size_t k = 0;
+      while (k < nc)
+      {
+        if (!g.ChunkVisible(k, mcdc->GetData()))
+        {
+          ++k;
+          continue;
+        }
+        std::size_t e = k + 1;
+        while (e < nc && g.ChunkVisible(e, mcdc->GetData()))
+        {
+          ++e;
+        }
+        const std::size_t first = k * 3 * PropGeometry::ChunkTriangles;
+        const std::size_t last =
+          std::min(static_cast<std::size_t>(g.IndexCount), e * 3 * PropGeometry::ChunkTriangles);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(last - first), GL_UNSIGNED_INT,
+          reinterpret_cast<const void*>(first * sizeof(unsigned int)));
+        drawnTriangles += (last - first) / 3;
+        k = e;
+      }
+      ++this->NumberOfRenderedProps;
     }
-    ++this->NumberOfRenderedProps;
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    if (volumeMode && I.VolumeValid)
+    {
+      I.VolumeTex->Deactivate();
+    }
+    I.Toc(this->Measure(), "projection");
+    plan << "projection: ran (" << licActors.size() << " prop(s), " << drawnTriangles
+         << " triangles, " << (volumeMode ? "vector volume" : "point vectors") << ", " << w << "x"
+         << fh
+         << (fh != h ? " rows " + std::to_string(pb) + ".." + std::to_string(pe) : std::string())
+         << ")\n";
   }
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  if (volumeMode && I.VolumeValid)
+  if (I.Field.Mode == FieldMode::ProjectOnly)
   {
-    I.VolumeTex->Deactivate();
+    // bricked: read the projected field of this brick back for the exchange
+    const std::size_t px = static_cast<std::size_t>(w) * fh;
+    I.Field.Vectors.resize(2 * px);
+    I.Field.Colors.resize(4 * px);
+    I.Field.Depth.resize(px);
+    st->PushReadFramebufferBinding();
+    I.ProjectionFBO->Bind(GL_READ_FRAMEBUFFER);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    I.ProjectionFBO->ActivateReadBuffer(0);
+    glReadPixels(0, 0, w, fh, GL_RG, GL_FLOAT, I.Field.Vectors.data());
+    I.ProjectionFBO->ActivateReadBuffer(1);
+    glReadPixels(0, 0, w, fh, GL_RGBA, GL_UNSIGNED_BYTE, I.Field.Colors.data());
+    glReadPixels(0, 0, w, fh, GL_DEPTH_COMPONENT, GL_FLOAT, I.Field.Depth.data());
+    st->PopReadFramebufferBinding();
+    st->PopFramebufferBindings();
+    return true;
   }
-  I.Toc(this->Measure(), "projection");
-  plan << "projection: ran (" << licActors.size() << " prop(s), " << drawnTriangles
-       << " triangles, " << (volumeMode ? "vector volume" : "point vectors") << ", " << w << "x"
-       << fh
-       << (fh != h ? " rows " + std::to_string(pb) + ".." + std::to_string(pe) : std::string())
-       << ")\n";
   if (this->InjectedFailure("lic", error))
   {
     st->PopFramebufferBindings();

@@ -371,6 +371,20 @@ public:
 
   ///@{
   /**
+   * Object-space bricking (parallel frames with a vector volume): each rank's VectorVolume is only
+   * its brick of the field (a sub-extent of the whole, sharing one sample layer with each
+   * neighbour brick; see psl_bricks.h). Each rank projects the part of the LIC surfaces inside its
+   * brick over the rows the brick can reach, sends each stripe's piece (covered pixels,
+   * compressed) to that stripe's owner, and the owner depth-composites the pieces into its
+   * stripe's projected field before the LIC. Default off (every rank holds the whole field).
+   */
+  vtkSetMacro(BrickedVectorField, bool);
+  vtkGetMacro(BrickedVectorField, bool);
+  vtkBooleanMacro(BrickedVectorField, bool);
+  ///@}
+
+  ///@{
+  /**
    * How a rank waits for the others before each collective of a parallel frame: 1 sleeps in short
    * naps between non-blocking checks (no busy waiting: right when ranks share cores, as with an
    * oversubscribed pvserver), 0 leaves the waiting to MPI (lowest latency when every rank has its
@@ -426,6 +440,7 @@ protected:
   std::string DebugFailStage;
   int DebugFailRank = -1;
   int SleepWhileWaiting = -1;
+  bool BrickedVectorField = false;
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;
@@ -460,6 +475,8 @@ private:
   void CallReduceRange(double range[2], bool& valid);
   bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();
+  void ExchangeBrickPieces(vtkRenderer* ren, const std::vector<int>& boundaries, int zone, int w,
+    int h, int pb, int pe, std::string& error, std::ostream& plan);
   void WaitForAllRanks();
   bool Measure() const;
 

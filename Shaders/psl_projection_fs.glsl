@@ -39,8 +39,37 @@ bool finite3(vec3 v)
   return !(any(isnan(v)) || any(isinf(v)));
 }
 
+#if PSL_BRICKED
+// Bricked vector field: this rank projects only the surface inside its brick, owned half-open
+// (lo <= p < hi, and p <= hi on the axes where the brick touches the volume's upper face), so
+// every fragment is projected by exactly one rank.
+uniform vec3 ownLo;
+uniform vec3 ownHi;
+uniform vec3 ownLast;
+bool owned(vec3 p)
+{
+  bvec3 aboveLo = greaterThanEqual(p, ownLo);
+  bvec3 belowHi = lessThan(p, ownHi);
+  bvec3 atHi = lessThanEqual(p, ownHi);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!aboveLo[a] || !(belowHi[a] || (ownLast[a] > 0.5 && atHi[a])))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+#endif
+
 void main()
 {
+#if PSL_BRICKED
+  if (!owned(posWC))
+  {
+    discard;
+  }
+#endif
   vec3 n = normalVC;
   float nl = length(n);
   n = (nl > 0.0 && !isnan(nl) && !isinf(nl)) ? n / nl : vec3(0.0, 0.0, 1.0);

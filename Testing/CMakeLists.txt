@@ -80,6 +80,18 @@ if (PSL_MPIEXEC)
   endforeach ()
 endif ()
 
+# ---- bricked vector field: each rank holds only its brick; sort-last compositing into stripes ----
+if (PSL_MPIEXEC)
+  foreach (np IN ITEMS 2 3 4)
+    foreach (scene IN ITEMS teapot slice)
+      add_test(NAME psl.mpi.bricked.np${np}.${scene}
+        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestSurfaceLICMPI>
+                --scene ${scene} --bricked)
+      set_tests_properties(psl.mpi.bricked.np${np}.${scene} PROPERTIES TIMEOUT 300)
+    endforeach ()
+  endforeach ()
+endif ()
+
 # ---- benchmarks and demo (not tests) ----
 add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
 target_link_libraries(psl_bench PRIVATE psl_test_scenes)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace psl {
 namespace {
@@ -112,12 +113,11 @@ std::vector<int> StripesReached(const RowRange& rows, const std::vector<int>& bo
   return out;
 }
 
-std::size_t DepthComposite(std::vector<float>& dstDepth, std::vector<float>& dstPayload,
-  std::vector<int>& dstRank, const float* depth, const float* payload, int channels, int rank)
+std::size_t DepthComposite(float* dstDepth, float* dstPayload, int* dstRank, std::size_t n,
+  const float* depth, const float* payload, int channels, int rank)
 {
-  const std::size_t n = dstDepth.size();
-  if (!depth || channels < 0 || dstRank.size() != n ||
-      dstPayload.size() != n * static_cast<std::size_t>(channels) || (channels > 0 && !payload))
+  if (!dstDepth || !dstRank || !depth || channels < 0 ||
+    (channels > 0 && (!payload || !dstPayload)))
   {
     return 0;
   }
@@ -130,15 +130,13 @@ std::size_t DepthComposite(std::vector<float>& dstDepth, std::vector<float>& dst
       continue; // uncovered in the piece
     }
     const float cur = dstDepth[i];
-    const bool nearer = d < cur || (d == cur && (dstRank[i] < 0 || rank < dstRank[i]));
-    if (!nearer)
+    if (!(d < cur || (d == cur && (dstRank[i] < 0 || rank < dstRank[i]))))
     {
       continue;
     }
     dstDepth[i] = d;
     dstRank[i] = rank;
-    std::copy(
-      payload + i * channels, payload + (i + 1) * channels, dstPayload.begin() + i * channels);
+    std::memcpy(dstPayload + i * channels, payload + i * channels, sizeof(float) * channels);
     ++taken;
   }
   return taken;

@@ -65,15 +65,15 @@ RowRange RowsOfBox(const double bounds[6], const double m[16], int height);
 std::vector<int> StripesReached(const RowRange& rows, const std::vector<int>& boundaries, int zone);
 
 /**
- * Sort-last depth compositing of one piece of a projected field into a destination of the same
- * size: where the piece's depth is smaller (nearer), its depth and its `channels` payload floats
- * replace the destination's; equal depths keep the piece from the lower `rank` (deterministic
- * whatever the arrival order). `dstRank` holds, per pixel, the rank its value came from (start
- * with -1 and depth 1). Depths that are not finite or >= 1 are uncovered. Returns the number of
- * pixels taken from the piece.
+ * Sort-last depth compositing of one piece of a projected field into a destination of n pixels:
+ * where the piece's depth is smaller (nearer), its depth and its `channels` payload floats
+ * (copied bitwise: a payload may hold packed bytes) replace the destination's; equal depths keep
+ * the piece from the lower `rank` (deterministic whatever the arrival order). `dstRank` holds, per
+ * pixel, the rank its value came from (start with -1 and depth 1). Depths that are not finite or
+ * >= 1 are uncovered. Returns the number of pixels taken from the piece.
  */
-std::size_t DepthComposite(std::vector<float>& dstDepth, std::vector<float>& dstPayload,
-  std::vector<int>& dstRank, const float* depth, const float* payload, int channels, int rank);
+std::size_t DepthComposite(float* dstDepth, float* dstPayload, int* dstRank, std::size_t n,
+  const float* depth, const float* payload, int channels, int rank);
 }
 
 #endif

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 using namespace psl;
@@ -187,10 +188,10 @@ TEST_CASE("depth compositing of projected-field pieces", "[bricks]")
   std::vector<int> ra, rb;
   fresh(da, pa, ra);
   fresh(db, pb, rb);
-  DepthComposite(da, pa, ra, d1, p1, 2, 1);
-  DepthComposite(da, pa, ra, d2, p2, 2, 2);
-  DepthComposite(db, pb, rb, d2, p2, 2, 2);
-  DepthComposite(db, pb, rb, d1, p1, 2, 1);
+  DepthComposite(da.data(), pa.data(), ra.data(), n, d1, p1, 2, 1);
+  DepthComposite(da.data(), pa.data(), ra.data(), n, d2, p2, 2, 2);
+  DepthComposite(db.data(), pb.data(), rb.data(), n, d2, p2, 2, 2);
+  DepthComposite(db.data(), pb.data(), rb.data(), n, d1, p1, 2, 1);
   // the same result whatever the order
   REQUIRE(da == db);
   REQUIRE(pa == pb);
@@ -202,6 +203,16 @@ TEST_CASE("depth compositing of projected-field pieces", "[bricks]")
   REQUIRE(pa[6] == 4);
   REQUIRE(pa[8] == 50);
   // malformed input: nothing taken
-  std::vector<float> bad(3);
-  REQUIRE(DepthComposite(bad, pa, ra, d1, p1, 2, 0) == 0);
+  REQUIRE(DepthComposite(da.data(), nullptr, ra.data(), n, d1, p1, 2, 0) == 0);
+  // payloads are copied bitwise (packed RGBA8 bytes may form NaN patterns)
+  std::vector<float> dd(1, 1.0f), pp(1, 0.0f);
+  std::vector<int> rr(1, -1);
+  const unsigned int bits = 0xffc00001u;
+  float packed;
+  std::memcpy(&packed, &bits, 4);
+  const float d0 = 0.5f;
+  REQUIRE(DepthComposite(dd.data(), pp.data(), rr.data(), 1, &d0, &packed, 1, 0) == 1);
+  unsigned int back;
+  std::memcpy(&back, pp.data(), 4);
+  REQUIRE(back == bits);
 }

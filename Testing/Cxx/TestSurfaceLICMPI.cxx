@@ -14,12 +14,17 @@
 //  - an injected failure on one rank (and a thrown exception): the frame completes on every rank
 //    and every rank reports the error naming the failed rank;
 //  - traffic: the compressed stripes are smaller than raw RGBA8 + depth.
+// With --bricked every rank keeps only its brick of the vector volume (psl::SplitExtent, one
+// shared sample layer per face) and the images must equal the one-rank image of the whole volume
+// within the same bounds, including a camera looking along brick faces (azimuth 90).
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
 
+#include "psl_bricks.h"
 #include "psl_image_metrics.h"
 
 #include "vtkCamera.h"
+#include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
@@ -42,9 +47,19 @@ struct Reference
 };
 
 // Root only: the single-rank image of the current camera and size.
+// Bricked runs: the one-rank reference uses the whole volume, the parallel frames the brick.
+vtkImageData* WholeVolume = nullptr;
+vtkSmartPointer<vtkImageData> Brick;
+
 Reference RenderReference(Scene& sc)
 {
   Reference ref;
+  const bool bricked = sc.Pass->GetBrickedVectorField();
+  if (bricked)
+  {
+    sc.Pass->SetVectorVolume(WholeVolume);
+    sc.Pass->BrickedVectorFieldOff();
+  }
   sc.Pass->StripeCompositingOff();
   sc.Pass->CaptureIntermediatesOn();
   sc.Window->Render();
@@ -61,6 +76,11 @@ Reference RenderReference(Scene& sc)
   sc.Pass->GetLastContrastRange(ref.Range);
   sc.Pass->CaptureIntermediatesOff();
   sc.Pass->StripeCompositingOn();
+  if (bricked)
+  {
+    sc.Pass->SetVectorVolume(Brick);
+    sc.Pass->BrickedVectorFieldOn();
+  }
   return ref;
 }
 
@@ -98,6 +118,37 @@ int main(int argc, char* argv[])
     }
     vtkParallelSurfaceLICPass* pass = sc.Pass;
     pass->SetMinimumStripeHeight(1);
+    const bool bricked = HasFlag(argc, argv, "--bricked");
+    if (bricked)
+    {
+      // each rank keeps only its brick of the vector volume (one shared sample layer per face)
+      if (!sc.Volume)
+      {
+        std::cerr << "--bricked needs a scene with a vector volume\n";
+        ctrl->Finalize();
+        return 1;
+      }
+      int we[6];
+      sc.Volume->GetExtent(we);
+      psl::Extent whole;
+      for (int a = 0; a < 3; ++a)
+      {
+        whole.Lo[a] = we[2 * a];
+        whole.Hi[a] = we[2 * a + 1];
+      }
+      const psl::Extent mine = psl::SplitExtent(whole, n)[rank];
+      vtkNew<vtkExtractVOI> voi;
+      voi->SetInputData(sc.Volume);
+      voi->SetVOI(mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2]);
+      voi->Update();
+      Brick = voi->GetOutput();
+      WholeVolume = sc.Volume;
+      pass->SetVectorVolume(Brick);
+      pass->BrickedVectorFieldOn();
+      std::cout << "rank " << rank << " brick " << mine.Lo[0] << ".." << mine.Hi[0] << " x "
+                << mine.Lo[1] << ".." << mine.Hi[1] << " x " << mine.Lo[2] << ".." << mine.Hi[2]
+                << " (" << mine.Count() << " of " << whole.Count() << " samples)" << std::endl;
+    }
 
     double strongestSeam = 0; // worst band with the buffer zones off, over the cameras
     // The root renders, checks and prints; the other ranks only take part in the frames.
@@ -135,10 +186,11 @@ int main(int argc, char* argv[])
       }
       double range[2];
       pass->GetLastContrastRange(range);
-      std::cout << sceneName << " np " << n << " " << what << ": " << st.ToString() << " contrast ["
-                << range[0] << ", " << range[1] << "] vs one rank [" << ref.Range[0] << ", "
-                << ref.Range[1] << "] stripes [" << Boundaries(pass) << "] bytes " << bytes
-                << " (raw " << raw << ")" << (pass_ ? "  PASS" : "  FAIL") << std::endl;
+      std::cout << sceneName << (bricked ? " bricked" : "") << " np " << n << " " << what << ": "
+                << st.ToString() << " contrast [" << range[0] << ", " << range[1]
+                << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1] << "] stripes ["
+                << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw << ")"
+                << (pass_ ? "  PASS" : "  FAIL") << std::endl;
       if (!pass_)
       {
         std::cout << pass->GetLastStagePlan();
@@ -147,7 +199,9 @@ int main(int argc, char* argv[])
     };
 
     const char* modeName[] = { "static", "time-based", "pixel-counting" };
-    const double azimuths[] = { 0.0, 40.0, 130.0 };
+    // (90: the view looks along the brick faces normal to y)
+    const std::vector<double> azimuths =
+      bricked ? std::vector<double>{ 0.0, 45.0, 90.0 } : std::vector<double>{ 0.0, 40.0, 130.0 };
     for (double az : azimuths)
     {
       sc.Renderer->GetActiveCamera()->Azimuth(az);
