@@ -95,6 +95,24 @@ void ToGL(vtkMatrix4x4* m, float out[16])
 // (where a GPU is the better rasteriser) are counted with GL.
 constexpr std::size_t CpuCountMaxTriangles = 200000;
 
+// Complete non-blocking requests, napping between checks instead of spinning.
+void WaitAllSleeping(std::vector<vtkMPICommunicator::Request>& reqs)
+{
+  for (;;)
+  {
+    bool all = true;
+    for (auto& r : reqs)
+    {
+      all = r.Test() && all;
+    }
+    if (all)
+    {
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+}
+
 // How the projection stage gets its field: it projects (the default), it projects this rank's
 // brick only and stops there (bricked, before the exchange), or it takes a composited field.
 enum class FieldMode
@@ -1705,19 +1723,7 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
       bytesSent += static_cast<double>(out[t].size());
     }
   }
-  for (;;)
-  {
-    bool done = true;
-    for (auto& r : reqs)
-    {
-      done = r.Test() && done;
-    }
-    if (done)
-    {
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::microseconds(20));
-  }
+  WaitAllSleeping(reqs);
   in[rank] = std::move(out[rank]);
 
   // (5) depth-composite the pieces into this stripe's projected field
@@ -2070,21 +2076,7 @@ void vtkParallelSurfaceLICPass::WaitForAllRanks()
   const int n = this->Controller->GetNumberOfProcesses();
   const int rank = this->Controller->GetLocalProcessId();
   const int tagIn = 0x50534c31, tagOut = 0x50534c32; // "PSL1", "PSL2"
-  auto waitAll = [](std::vector<vtkMPICommunicator::Request>& reqs) {
-    for (;;)
-    {
-      bool all = true;
-      for (auto& r : reqs)
-      {
-        all = r.Test() && all;
-      }
-      if (all)
-      {
-        return;
-      }
-      std::this_thread::sleep_for(std::chrono::microseconds(50));
-    }
-  };
+  auto waitAll = [](std::vector<vtkMPICommunicator::Request>& reqs) { WaitAllSleeping(reqs); };
   int token = 1;
   std::vector<int> in(n, 0);
   if (rank == 0)
