@@ -63,6 +63,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include <sys/resource.h>
 #include <vector>
 
 namespace {
@@ -133,7 +135,7 @@ struct PropGeometry
   // Model-space bounds of consecutive runs of ChunkTriangles triangles, so that a stripe draws
   // only the chunks whose projection can reach its rows (sort-first: each rank processes the
   // vertices of its part of the screen, not the whole surface).
-  static constexpr int ChunkTriangles = 256;
+  static constexpr int ChunkTriangles = 64;
   std::vector<float> HostPoints;           // kept for surfaces of up to CpuCountMaxTriangles
   std::vector<unsigned int> HostTriangles; // (pixel counting on the CPU)
   std::vector<std::array<double, 6>> ChunkBounds;
@@ -157,6 +159,60 @@ struct PropGeometry
       }
       this->ChunkBounds.push_back(b);
     }
+  }
+
+  /// The world box of chunk k (through the model-to-world matrix m) clipped to the world box b;
+  /// false when they do not overlap.
+  bool ChunkWorldBox(std::size_t k, const double m[16], const double b[6], double out[6]) const
+  {
+    const std::array<double, 6>& c = this->ChunkBounds[k];
+    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double p[3] = { c[corner & 1], c[2 + ((corner >> 1) & 1)], c[4 + ((corner >> 2) & 1)] };
+      for (int r = 0; r < 3; ++r)
+      {
+        const double v = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+        lo[r] = std::min(lo[r], v);
+        hi[r] = std::max(hi[r], v);
+      }
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      out[2 * r] = std::max(lo[r], b[2 * r]);
+      out[2 * r + 1] = std::min(hi[r], b[2 * r + 1]);
+      if (out[2 * r] > out[2 * r + 1] + 1e-6)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// Whether a chunk's bounds, through the model-to-world matrix m, overlap the world box b.
+  bool ChunkInBox(std::size_t k, const double m[16], const double b[6]) const
+  {
+    const std::array<double, 6>& c = this->ChunkBounds[k];
+    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double p[3] = { c[corner & 1], c[2 + ((corner >> 1) & 1)], c[4 + ((corner >> 2) & 1)] };
+      for (int r = 0; r < 3; ++r)
+      {
+        const double v = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+        lo[r] = std::min(lo[r], v);
+        hi[r] = std::max(hi[r], v);
+      }
+    }
+    const double eps = 1e-6;
+    for (int r = 0; r < 3; ++r)
+    {
+      if (hi[r] < b[2 * r] - eps || lo[r] > b[2 * r + 1] + eps)
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
   /// Whether a chunk's bounds, through the model-to-clip matrix, can reach the viewport.
@@ -348,6 +404,7 @@ public:
     std::vector<float> Depth;
   } Field;
   std::vector<double> ShareCorrection; // root: per-rank correction in pixels (pixel counting)
+  double BrickBytesSent = 0;           // bricked: bytes of projected-field pieces sent this frame
   std::vector<int> RowCoverage;        // covered pixels per owned row of the last LIC (-1: none)
   const char* CountPath = "";          // how the last pixel count was rasterised
   double TotalEstimatedPixels = 0;     // root: the weights of the whole image
@@ -578,16 +635,15 @@ public:
 
   /**
    * Render targets of w x h pixels or taller: stripe heights change from frame to frame, so the
-   * targets keep a capacity (up to maxH rows) and are reallocated only when a stripe outgrows it or
-   * needs less than half of it. The shaders clamp their samples to the h rows in use, so the spare
-   * rows never matter. Size holds the allocated (capacity) size.
+   * targets keep a capacity (up to maxH rows) and are reallocated only when a stripe outgrows it.
+   * The shaders clamp their samples to the h rows in use, so the spare rows never matter. Size
+   * holds the allocated (capacity) size.
    */
   bool AllocateTargets(int w, int h, int maxH)
   {
-    if (this->TexturesAllocated && this->Size[0] == w && h <= this->Size[1] &&
-        2 * h >= this->Size[1])
+    if (this->TexturesAllocated && this->Size[0] == w && h <= this->Size[1])
     {
-      return true;
+      return true; // never shrunk: at most the viewport, and a bricked frame alternates sizes
     }
     h = std::max(h, std::min(maxH, h + h / 8 + 16));
     auto setup = [&](vtkTextureObject* t, bool linear) {
@@ -1437,6 +1493,22 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     }
     rep << "\n";
   }
+  {
+    // memory: the vector field this rank holds (3D texture and host array) and its peak RSS
+    double volumeBytes = 0;
+    if (this->VectorVolume)
+    {
+      int dims[3];
+      this->VectorVolume->GetDimensions(dims);
+      volumeBytes = 12.0 * dims[0] * dims[1] * dims[2];
+    }
+    rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    rep << "brick.bytes=" << (bricked ? I.BrickBytesSent : 0.0)
+        << "\nvolume.texture.bytes=" << (I.VolumeValid ? volumeBytes : 0.0)
+        << "\nvolume.host.bytes=" << volumeBytes
+        << "\nrss.peak.bytes=" << 1024.0 * static_cast<double>(ru.ru_maxrss) << "\n";
+  }
   if (!error.empty())
   {
     rep << "error=" << error << "\n";
@@ -1620,9 +1692,45 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   vtkNew<vtkMatrix4x4> vcdc, wcdc;
   vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
   vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
-  psl::RowRange reach =
-    error.empty() ? psl::RowsOfBox(I.Field.Own, wcdc->GetData(), H) : psl::RowRange();
-  I.Tic(this->Measure());
+  // reach: the rows of the LIC surfaces' chunks inside the brick (each chunk's world box clipped
+  // to the brick), much tighter than the brick's own box
+  psl::RowRange reach;
+  if (error.empty())
+  {
+    reach.Begin = H;
+    reach.End = 0;
+    for (vtkActor* actor : I.FrameActors)
+    {
+      PropGeometry& g = I.BuildGeometry(actor, true, this->VectorArrayName);
+      const double* m = actor->GetMatrix()->GetData();
+      for (std::size_t k = 0; k < g.ChunkBounds.size(); ++k)
+      {
+        double box[6];
+        if (!g.ChunkWorldBox(k, m, I.Field.Own, box))
+        {
+          continue;
+        }
+        const psl::RowRange r = psl::RowsOfBox(box, wcdc->GetData(), H);
+        if (!r.Empty())
+        {
+          reach.Begin = std::min(reach.Begin, r.Begin);
+          reach.End = std::max(reach.End, r.End);
+        }
+      }
+    }
+    if (reach.End <= reach.Begin)
+    {
+      reach = psl::RowRange();
+    }
+  }
+  // the whole exchange is the "brick" stage (the stages run inside it are not counted again)
+  if (this->Measure())
+  {
+    glFinish();
+  }
+  const double brickWall0 = psl::WallSeconds(), brickCpu0 = psl::CpuSeconds();
+  const auto savedTimes = I.Times;
+  const auto savedCpuTimes = I.CpuTimes;
   bool projected = false;
   std::string perr;
   if (!reach.Empty())
@@ -1644,7 +1752,6 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
       error = perr;
     }
   }
-  I.Toc(this->Measure(), "brick");
 
   // (3) one piece for every stripe the brick reaches: its projected rows, covered pixels only
   std::vector<std::vector<std::uint8_t>> out(n);
@@ -1652,7 +1759,20 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   for (int t = 0; t < n && projected; ++t)
   {
     const psl::RowRange pt = psl::ProjectedRows(b, t, zone);
-    const int r0 = std::max(pt.Begin, reach.Begin), r1 = std::min(pt.End, reach.End);
+    int r0 = std::max(pt.Begin, reach.Begin), r1 = std::min(pt.End, reach.End);
+    // only the rows with covered pixels travel
+    auto rowCovered = [&](int y) {
+      const float* d = I.Field.Depth.data() + static_cast<std::size_t>(W) * (y - reach.Begin);
+      return std::any_of(d, d + W, [](float v) { return v < 1.0f; });
+    };
+    while (r0 < r1 && !rowCovered(r0))
+    {
+      ++r0;
+    }
+    while (r1 > r0 && !rowCovered(r1 - 1))
+    {
+      --r1;
+    }
     if (r1 <= r0)
     {
       continue;
@@ -1690,7 +1810,8 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   }
   (void)fhReach;
 
-  // (4) sizes to everyone, then the pieces point to point
+  // (4) sizes to everyone, then the pieces point to point (waiting is not the brick's work)
+  const double waitWall0 = psl::WallSeconds(), waitCpu0 = psl::CpuSeconds();
   std::vector<vtkIdType> sizes(n), matrix(static_cast<std::size_t>(n) * n);
   for (int t = 0; t < n; ++t)
   {
@@ -1724,6 +1845,7 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
     }
   }
   WaitAllSleeping(reqs);
+  const double waitWall = psl::WallSeconds() - waitWall0, waitCpu = psl::CpuSeconds() - waitCpu0;
   in[rank] = std::move(out[rank]);
 
   // (5) depth-composite the pieces into this stripe's projected field
@@ -1770,7 +1892,13 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
     I.Field.Vectors[2 * i + 1] = payload[3 * i + 1];
     std::memcpy(&I.Field.Colors[4 * i], &payload[3 * i + 2], 4);
   }
-  I.Times["brick.bytes"] = bytesSent;
+  I.BrickBytesSent = bytesSent;
+  I.Times = savedTimes;
+  I.CpuTimes = savedCpuTimes;
+  I.Times["brick"] += psl::WallSeconds() - brickWall0 - waitWall;
+  I.CpuTimes["brick"] += psl::CpuSeconds() - brickCpu0 - waitCpu;
+  I.Times["sync"] += waitWall;
+  I.CpuTimes["sync"] += waitCpu;
   plan << "bricking: ran (brick extent " << ext[0] << ".." << ext[1] << " x " << ext[2] << ".."
        << ext[3] << " x " << ext[4] << ".." << ext[5] << ", projected rows " << reach.Begin << ".."
        << reach.End << ", " << pieces << " piece(s) composited into rows " << pb << ".." << pe
@@ -2421,16 +2549,22 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       vtkNew<vtkMatrix4x4> mcdc;
       vtkMatrix4x4::Multiply4x4(vcdc, mcvc, mcdc);
       const std::size_t nc = g.ChunkBounds.size();
+      // bricked: also skip the chunks that lie outside this rank's brick
+      const bool brickOnly = I.Field.Mode == FieldMode::ProjectOnly;
+      auto wanted = [&](std::size_t c) {
+        return g.ChunkVisible(c, mcdc->GetData()) &&
+               (!brickOnly || g.ChunkInBox(c, mcwc->GetData(), I.Field.Own));
+      };
       std::size_t k = 0;
       while (k < nc)
       {
-        if (!g.ChunkVisible(k, mcdc->GetData()))
+        if (!wanted(k))
         {
           ++k;
           continue;
         }
         std::size_t e = k + 1;
-        while (e < nc && g.ChunkVisible(e, mcdc->GetData()))
+        while (e < nc && wanted(e))
         {
           ++e;
         }

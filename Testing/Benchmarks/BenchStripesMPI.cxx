@@ -21,10 +21,12 @@
 #include "psl_clock.h"
 #include "psl_image_metrics.h"
 
+#include "psl_bricks.h"
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
+#include "vtkPSLFlowSource.h"
 #include "vtkPSLStripeCompositer.h"
 
 #include <fstream>
@@ -50,20 +52,44 @@ int main(int argc, char* argv[])
     const std::string modes = Arg(argc, argv, "--modes", "static,time,pixel");
     const std::string jsonPath = Arg(argc, argv, "--json", "");
     const int warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
+    // --bricked: every rank generates and keeps only its brick of the field (the analytic source
+    // computes just the requested sub-extent), the scene's own volume is a token 8^3
+    const bool bricked = HasFlag(argc, argv, "--bricked");
+    const int fieldN = opt.VolumeResolution;
+    if (bricked)
+    {
+      opt.VolumeResolution = 8;
+    }
     Scene sc;
     MakeScene(Arg(argc, argv, "--scene", "teapot"), opt, sc);
     vtkParallelSurfaceLICPass* pass = sc.Pass;
+    vtkNew<vtkPSLFlowSource> flow;
+    if (bricked)
+    {
+      psl::Extent whole;
+      whole.Hi[0] = whole.Hi[1] = whole.Hi[2] = fieldN - 1;
+      const psl::Extent mine = psl::SplitExtent(whole, n)[rank];
+      flow->SetFieldType(0); // tornado
+      flow->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
+      flow->SetOrigin(-1, -1, -1);
+      const double sp = 2.0 / (fieldN - 1);
+      flow->SetSpacing(sp, sp, sp);
+      int ue[6] = { mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2] };
+      flow->UpdateExtent(ue);
+      pass->SetVectorVolume(flow->GetOutput());
+      pass->BrickedVectorFieldOn();
+    }
     pass->MeasureStageTimesOn();
     pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
-    const char* stages[] = { "count", "delegate", "noise", "projection", "lic", "shade", "readback",
-      "encode", "decode", "composite" };
+    const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "lic", "shade",
+      "readback", "encode", "decode", "composite" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height
-       << ", \"volume\": " << opt.VolumeResolution << ", \"frames\": " << frames
-       << ", \"degrees\": " << degrees << ", \"warmup\": " << warmup
+       << ", \"volume\": " << fieldN << ", \"bricked\": " << (bricked ? "true" : "false")
+       << ", \"frames\": " << frames << ", \"degrees\": " << degrees << ", \"warmup\": " << warmup
        << ", \"steps\": " << pass->GetNumberOfSteps() << ", \"step_size\": " << pass->GetStepSize()
        << ", \"modes\": {";
     std::istringstream ms(modes);
@@ -116,6 +142,11 @@ int main(int argc, char* argv[])
           const double licWall =
             n > 1 ? pass->GetLastRankValue(r, "wall.lic") : pass->GetLastStageTime("lic");
           js << ", \"lic_wall\": " << licWall;
+          for (const char* key :
+            { "brick.bytes", "volume.texture.bytes", "volume.host.bytes", "rss.peak.bytes" })
+          {
+            js << ", \"" << key << "\": " << (n > 1 ? pass->GetLastRankValue(r, key) : 0.0);
+          }
           js << ", \"bytes\": " << (n > 1 ? pass->GetLastRankValue(r, "bytes") : 0.0)
              << ", \"raw\": " << (n > 1 ? pass->GetLastRankValue(r, "raw") : 0.0) << "}";
         }
@@ -125,7 +156,7 @@ int main(int argc, char* argv[])
       // seam check of the last frame: the root renders it alone and compares
       std::vector<float> parallelImage;
       int w = 0, h = 0;
-      if (rank == 0)
+      if (rank == 0 && !bricked)
       {
         parallelImage = ReadRGB(sc.Window, w, h);
         pass->StripeCompositingOff();
