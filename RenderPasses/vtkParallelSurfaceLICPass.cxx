@@ -192,27 +192,8 @@ struct PropGeometry
   /// Whether a chunk's bounds, through the model-to-world matrix m, overlap the world box b.
   bool ChunkInBox(std::size_t k, const double m[16], const double b[6]) const
   {
-    const std::array<double, 6>& c = this->ChunkBounds[k];
-    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double p[3] = { c[corner & 1], c[2 + ((corner >> 1) & 1)], c[4 + ((corner >> 2) & 1)] };
-      for (int r = 0; r < 3; ++r)
-      {
-        const double v = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-        lo[r] = std::min(lo[r], v);
-        hi[r] = std::max(hi[r], v);
-      }
-    }
-    const double eps = 1e-6;
-    for (int r = 0; r < 3; ++r)
-    {
-      if (hi[r] < b[2 * r] - eps || lo[r] > b[2 * r + 1] + eps)
-      {
-        return false;
-      }
-    }
-    return true;
+    double clipped[6];
+    return this->ChunkWorldBox(k, m, b, clipped);
   }
 
   /// Whether a chunk's bounds, through the model-to-clip matrix, can reach the viewport.
@@ -1578,8 +1559,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       // a rank's own work before the gather (the root's includes the other props), so that
       // time-based balancing equalises the critical path up to the assembly
       auto& st = I.RankStats[r];
-      for (const char* stage :
-        { "count", "delegate", "noise", "projection", "lic", "shade", "readback", "encode" })
+      for (const char* stage : { "count", "delegate", "noise", "brick", "projection", "lic",
+             "shade", "readback", "encode" })
       {
         times[r] += st[std::string("cpu.") + stage];
       }
