@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""Bricking benchmark report: DIR/{replicated_128,bricked_128,bricked_512}.json from
+psl_bench_stripes. Modelled frame time per frame = the root's pixel count + max over ranks of its
+stage CPU times (the brick stage included) + the root's assembly + the stripe bytes over 800 MB/s
++ the largest per-rank bytes of brick pieces over 800 MB/s; the mean over frames. Writes
+DIR/summary.json and DIR/table.md and prints the table."""
+import json
+import os
+import statistics
+import sys
+
+IB = 800e6
+
+
+def model(fr):
+    pr = fr["per_rank"]
+    work = []
+    for i, r in enumerate(pr):
+        w = r.get("noise", 0) + r.get("brick", 0) + r["projection"] + r["lic"] + r["shade"]
+        w += r["delegate"] if i == 0 else r["readback"] + r["encode"]
+        work.append(w)
+    stripes = sum(r["bytes"] for r in pr[1:])
+    bricks = max(r.get("brick.bytes", 0) for r in pr)
+    t = pr[0]["count"] + max(work) + pr[0]["decode"] + pr[0]["composite"] + (stripes + bricks) / IB
+    return t, stripes, sum(r.get("brick.bytes", 0) for r in pr)
+
+
+def main():
+    out = sys.argv[1]
+    rows = []
+    for name in ("replicated_128", "bricked_128", "bricked_512"):
+        p = os.path.join(out, name + ".json")
+        if not os.path.exists(p):
+            continue
+        d = json.load(open(p))
+        for m in ("time", "pixel"):
+            frames = d["modes"].get(m, [])
+            if not frames:
+                continue
+            t = statistics.mean(model(f)[0] for f in frames)
+            last = frames[-1]["per_rank"]
+            rows.append({
+                "config": name, "mode": m, "ranks": d["ranks"], "model_frame_s": t,
+                "stripe_bytes_per_frame": statistics.mean(model(f)[1] for f in frames),
+                "brick_bytes_per_frame": statistics.mean(model(f)[2] for f in frames),
+                "brick_stage_mean_s": statistics.mean(
+                    statistics.mean(r.get("brick", 0) for r in f["per_rank"]) for f in frames),
+                "field_texture_bytes_max": max(r["volume.texture.bytes"] for r in last),
+                "field_host_bytes_max": max(r["volume.host.bytes"] for r in last),
+                "rss_peak_bytes_max": max(r["rss.peak.bytes"] for r in last),
+                "field_bytes_total": 12.0 * d["volume"] ** 3,
+            })
+    json.dump(rows, open(os.path.join(out, "summary.json"), "w"), indent=1)
+    base = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "replicated_128"}
+    b128 = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "bricked_128"}
+    lines = ["| field | mode | modelled frame (ms) | vs replicated 128^3 | vs bricked 128^3 | brick stage (ms, mean) | pieces KB/frame | stripes KB/frame | field texture / rank (MB) | of the whole field | peak RSS / rank (MB) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        rel = r["model_frame_s"] / base[r["mode"]] if r["mode"] in base else float("nan")
+        relb = r["model_frame_s"] / b128[r["mode"]] if r["mode"] in b128 else float("nan")
+        lines.append("| %s | %s | %.1f | %.2fx | %.2fx | %.1f | %.0f | %.0f | %.1f | 1/%.1f | %.0f |" % (
+            r["config"].replace("_", " ") + "^3", r["mode"], 1e3 * r["model_frame_s"], rel, relb,
+            1e3 * r["brick_stage_mean_s"], r["brick_bytes_per_frame"] / 1e3,
+            r["stripe_bytes_per_frame"] / 1e3, r["field_texture_bytes_max"] / 1e6,
+            r["field_bytes_total"] / max(r["field_texture_bytes_max"], 1), r["rss_peak_bytes_max"] / 1e6))
+    table = "\n".join(lines)
+    open(os.path.join(out, "table.md"), "w").write(table + "\n")
+    print(table)
+
+
+if __name__ == "__main__":
+    main()
