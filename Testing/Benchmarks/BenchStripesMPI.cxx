@@ -156,9 +156,23 @@ int main(int argc, char* argv[])
       // seam check of the last frame: the root renders it alone and compares
       std::vector<float> parallelImage;
       int w = 0, h = 0;
-      if (rank == 0 && !bricked)
+      // (bricked: the root generates the whole field for the check, up to 256^3)
+      if (rank == 0 && (!bricked || fieldN <= 256))
       {
         parallelImage = ReadRGB(sc.Window, w, h);
+        vtkSmartPointer<vtkImageData> brick = pass->GetVectorVolume();
+        vtkNew<vtkPSLFlowSource> wholeFlow;
+        if (bricked)
+        {
+          wholeFlow->SetFieldType(0);
+          wholeFlow->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
+          wholeFlow->SetOrigin(-1, -1, -1);
+          const double sp = 2.0 / (fieldN - 1);
+          wholeFlow->SetSpacing(sp, sp, sp);
+          wholeFlow->Update();
+          pass->SetVectorVolume(wholeFlow->GetOutput());
+          pass->BrickedVectorFieldOff();
+        }
         pass->StripeCompositingOff();
         pass->CaptureIntermediatesOn();
         sc.Window->Render();
@@ -178,6 +192,11 @@ int main(int argc, char* argv[])
            << "}";
         pass->CaptureIntermediatesOff();
         pass->StripeCompositingOn();
+        if (bricked)
+        {
+          pass->SetVectorVolume(brick);
+          pass->BrickedVectorFieldOn();
+        }
         std::cerr << "np " << n << " " << mode << ": last frame against one rank: " << st.ToString()
                   << "\nlast plan:\n"
                   << pass->GetLastStagePlan();

@@ -39,7 +39,10 @@ def main():
                 continue
             t = statistics.mean(model(f)[0] for f in frames)
             last = frames[-1]["per_rank"]
+            seam = d["modes"].get(m + "_seam", {})
             rows.append({
+                "seam_max_255": seam.get("max"), "seam_worst_band_255": seam.get("worst_band_mean"),
+                "seam_fraction_within_1": seam.get("fraction_within_1"),
                 "config": name, "mode": m, "ranks": d["ranks"], "model_frame_s": t,
                 "stripe_bytes_per_frame": statistics.mean(model(f)[1] for f in frames),
                 "brick_bytes_per_frame": statistics.mean(model(f)[2] for f in frames),
@@ -53,19 +56,40 @@ def main():
     json.dump(rows, open(os.path.join(out, "summary.json"), "w"), indent=1)
     base = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "replicated_128"}
     b128 = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "bricked_128"}
-    lines = ["| field | mode | modelled frame (ms) | vs replicated 128^3 | vs bricked 128^3 | brick stage (ms, mean) | pieces KB/frame | stripes KB/frame | field texture / rank (MB) | of the whole field | peak RSS / rank (MB) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| field | mode | modelled frame (ms) | vs replicated 128^3 | vs bricked 128^3 | brick stage (ms, mean) | pieces KB/frame | stripes KB/frame | field texture / rank (MB) | of the whole field | peak RSS / rank (MB) | last frame vs one rank: max, worst band (1/255) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         rel = r["model_frame_s"] / base[r["mode"]] if r["mode"] in base else float("nan")
         relb = r["model_frame_s"] / b128[r["mode"]] if r["mode"] in b128 else float("nan")
-        lines.append("| %s | %s | %.1f | %.2fx | %.2fx | %.1f | %.0f | %.0f | %.1f | 1/%.1f | %.0f |" % (
+        seam = ("%.0f, %.3f" % (r["seam_max_255"], r["seam_worst_band_255"])
+                if r["seam_max_255"] is not None else "not checked (root lacks the field)")
+        lines.append("| %s | %s | %.1f | %.2fx | %.2fx | %.1f | %.0f | %.0f | %.1f | 1/%.1f | %.0f | %s |" % (
             r["config"].replace("_", " ") + "^3", r["mode"], 1e3 * r["model_frame_s"], rel, relb,
             1e3 * r["brick_stage_mean_s"], r["brick_bytes_per_frame"] / 1e3,
             r["stripe_bytes_per_frame"] / 1e3, r["field_texture_bytes_max"] / 1e6,
-            r["field_bytes_total"] / max(r["field_texture_bytes_max"], 1), r["rss_peak_bytes_max"] / 1e6))
+            r["field_bytes_total"] / max(r["field_texture_bytes_max"], 1), r["rss_peak_bytes_max"] / 1e6,
+            seam))
     table = "\n".join(lines)
     open(os.path.join(out, "table.md"), "w").write(table + "\n")
     print(table)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        names = [r["config"].replace("_", " ") + "^3\n" + r["mode"] for r in rows]
+        ax.bar(range(len(rows)), [1e3 * r["model_frame_s"] for r in rows],
+               color=["tab:gray" if r["config"].startswith("rep") else "tab:blue" for r in rows])
+        ax.set_xticks(range(len(rows)))
+        ax.set_xticklabels(names, fontsize=7)
+        ax.set_ylabel("modelled frame time (ms)")
+        ax.set_title("8 ranks: replicated against bricked vector field")
+        ax.grid(axis="y", alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "bricks.png"), dpi=110)
+        print("plot:", os.path.join(out, "bricks.png"))
+    except ImportError:
+        print("matplotlib missing: no plot")
 
 
 if __name__ == "__main__":
