@@ -2884,6 +2884,7 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeBalanceDamping: " << this->TimeBalanceDamping << "\n";
   os << indent << "CompressStripes: " << this->GetCompressStripes() << "\n";
   os << indent << "SleepWhileWaiting: " << this->SleepWhileWaiting << "\n";
+  os << indent << "BrickedVectorField: " << this->BrickedVectorField << "\n";
   os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
      << ")\n";
   os << indent << "Stripe: "

@@ -360,8 +360,10 @@ public:
    * each rank's statistics: keys "cpu.<stage>" and "wall.<stage>" (seconds; stages count,
    * projection, lic, shade, readback, encode; delegate, decode and composite for the root), "work"
    * (the sum of those before the gather: what time-based balancing equalises), "own.begin",
-   * "own.end", "proj.begin", "proj.end", "bytes" (received from that rank) and "raw" (its stripe's
-   * raw RGBA8 + depth size). Unknown keys give 0.
+   * "own.end", "proj.begin", "proj.end", "bytes" (received from that rank), "raw" (its stripe's
+   * raw RGBA8 + depth size), "brick.bytes" (bricked: the projected-field pieces it sent; its
+   * "cpu.brick" stage is their projection, encoding and compositing), "volume.texture.bytes",
+   * "volume.host.bytes" (the vector field it holds) and "rss.peak.bytes". Unknown keys give 0.
    */
   void GetLastStripeBoundaries(vtkIntArray* out);
   const char* GetLastError();
