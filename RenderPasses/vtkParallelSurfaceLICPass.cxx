@@ -31,7 +31,6 @@
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
@@ -96,6 +95,31 @@ void ToGL(vtkMatrix4x4* m, float out[16])
 // 6,400 triangles that costs 0.2 ms where llvmpipe's triangle set-up costs 1.1 ms; larger surfaces
 // (where a GPU is the better rasteriser) are counted with GL.
 constexpr std::size_t CpuCountMaxTriangles = 200000;
+
+// The GL state the stages change, saved on construction and restored on destruction.
+struct SavedGLState
+{
+  explicit SavedGLState(vtkOpenGLState* st)
+    : Viewport(st)
+    , DepthFunc(st)
+    , DepthMask(st)
+    , ClearColor(st)
+    , Scissor(st)
+    , DepthTest(st, GL_DEPTH_TEST)
+    , Blend(st, GL_BLEND)
+    , ScissorTest(st, GL_SCISSOR_TEST)
+    , Cull(st, GL_CULL_FACE)
+  {}
+  vtkOpenGLState::ScopedglViewport Viewport;
+  vtkOpenGLState::ScopedglDepthFunc DepthFunc;
+  vtkOpenGLState::ScopedglDepthMask DepthMask;
+  vtkOpenGLState::ScopedglClearColor ClearColor;
+  vtkOpenGLState::ScopedglScissor Scissor;
+  vtkOpenGLState::ScopedglEnableDisable DepthTest;
+  vtkOpenGLState::ScopedglEnableDisable Blend;
+  vtkOpenGLState::ScopedglEnableDisable ScissorTest;
+  vtkOpenGLState::ScopedglEnableDisable Cull;
+};
 
 // Complete non-blocking requests, napping between checks instead of spinning.
 void WaitAllSleeping(std::vector<vtkMPICommunicator::Request>& reqs)
@@ -1736,7 +1760,6 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
 
   // (3) one piece for every stripe the brick reaches: its projected rows, covered pixels only
   std::vector<std::vector<std::uint8_t>> out(n);
-  const int fhReach = reach.Size();
   for (int t = 0; t < n && projected; ++t)
   {
     const psl::RowRange pt = psl::ProjectedRows(b, t, zone);
@@ -1789,7 +1812,6 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
       error = "brick piece encoding failed: " + err;
     }
   }
-  (void)fhReach;
 
   // (4) sizes to everyone, then the pieces point to point (waiting is not the brick's work)
   const double waitWall0 = psl::WallSeconds(), waitCpu0 = psl::CpuSeconds();
@@ -1948,14 +1970,7 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
   vtkNew<vtkMatrix4x4> wcdc;
   vtkMatrix4x4::Multiply4x4(vcdc, wcvc, wcdc);
-  vtkOpenGLState::ScopedglViewport savedViewport(st);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(st);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(st);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(st, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(st, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglClearColor savedClearColor(st);
+  SavedGLState savedState(st);
   st->PushFramebufferBindings();
   I.CountFBO->Bind();
   I.CountFBO->ActivateDrawBuffers(1);
@@ -2068,13 +2083,7 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
   {
     return false;
   }
-  vtkOpenGLState::ScopedglViewport savedViewport(st);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(st);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(st);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(st, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglScissor savedScissorBox(st);
+  SavedGLState savedState(st);
   st->vtkglViewport(x0 + cb, y0 + rb, cols, rows);
   st->vtkglScissor(x0 + cb, y0 + rb, cols, rows);
   st->vtkglEnable(GL_SCISSOR_TEST);
@@ -2357,15 +2366,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   ToGL(wcvc, wcvcF);
   ToGL(vcdc, vcdcF);
 
-  vtkOpenGLState::ScopedglViewport savedViewport(st);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(st);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(st);
-  vtkOpenGLState::ScopedglClearColor savedClearColor(st);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(st, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(st, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(st, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglScissor savedScissorBox(st);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(st, GL_CULL_FACE);
+  SavedGLState savedState(st);
 
   // ---- projection stage ----
   I.Tic(this->Measure());
@@ -2669,10 +2670,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
           ++count;
         }
       }
-      if (y >= ob - pb && y < oe - pb)
-      {
-        I.RowCoverage[y - (ob - pb)] = first >= 0 ? count : 0;
-      }
+      I.RowCoverage[y - (ob - pb)] = first >= 0 ? count : 0;
       if (first >= 0)
       {
         bx0 = std::min(bx0, first);

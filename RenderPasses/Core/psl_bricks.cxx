@@ -117,7 +117,7 @@ std::size_t DepthComposite(float* dstDepth, float* dstPayload, int* dstRank, std
   const float* depth, const float* payload, int channels, int rank)
 {
   if (!dstDepth || !dstRank || !depth || channels < 0 ||
-    (channels > 0 && (!payload || !dstPayload)))
+      (channels > 0 && (!payload || !dstPayload)))
   {
     return 0;
   }

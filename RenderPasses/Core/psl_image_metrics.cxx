@@ -66,7 +66,8 @@ ErrorStats CompareImages(const float* a, const float* b, const std::uint8_t* mas
         diffs.push_back(d);
         rowSum[j] += d;
         rowCount[j] += 1;
-        within += d <= tolerance + 1e-6 ? 1 : 0; // slack for float rounding of k/255, far below 1 LSB
+        within +=
+          d <= tolerance + 1e-6 ? 1 : 0; // slack for float rounding of k/255, far below 1 LSB
         st.Max = std::max(st.Max, d);
       }
     }
