@@ -38,7 +38,16 @@ std::uint32_t GetU32(const std::uint8_t* p)
 vtkStandardNewMacro(vtkPSLStripeCompositer);
 
 //------------------------------------------------------------------------------
-vtkPSLStripeCompositer::vtkPSLStripeCompositer() = default;
+struct vtkPSLStripeCompositer::ScratchBuffers
+{
+  std::vector<std::uint8_t> Message, Payload, Gathered, Mask;
+  std::vector<float> Values, Depth;
+  psl::TileScratch Codec;
+};
+
+vtkPSLStripeCompositer::vtkPSLStripeCompositer()
+  : Scratch(new ScratchBuffers)
+{}
 vtkPSLStripeCompositer::~vtkPSLStripeCompositer() = default;
 
 //------------------------------------------------------------------------------
@@ -116,13 +125,16 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
   }
 
   // ---- encode (every rank except the root; the root's stripe is placed directly) ----
-  std::vector<std::uint8_t> msg;
+  ScratchBuffers& sb = *this->Scratch;
+  std::vector<std::uint8_t>& msg = sb.Message;
+  msg.clear();
   std::string localError;
   if (rank != 0)
   {
     const double t0 = psl::WallSeconds();
     const double c0 = psl::CpuSeconds();
-    std::vector<std::uint8_t> payload;
+    std::vector<std::uint8_t>& payload = sb.Payload;
+    payload.clear();
     std::uint32_t kind = KindEmpty;
     try
     {
@@ -142,8 +154,10 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
         const std::size_t r0 = first < 0 ? 0 : static_cast<std::size_t>(first);
         const std::size_t tileRows = first < 0 ? 0 : static_cast<std::size_t>(last - first + 1);
         const std::size_t tpx = tileRows * width;
-        std::vector<float> values(2 * tpx);
-        std::vector<std::uint8_t> mask(tpx);
+        std::vector<float>& values = sb.Values;
+        std::vector<std::uint8_t>& mask = sb.Mask;
+        values.resize(2 * tpx);
+        mask.resize(tpx);
         const std::size_t off = r0 * width;
         for (std::size_t i = 0; i < tpx; ++i)
         {
@@ -158,7 +172,8 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
         th.Height = static_cast<int>(tileRows);
         th.Channels = 2;
         std::string err;
-        if (psl::EncodeTile(th, values.data(), mask.data(), payload, err))
+        if (psl::EncodeTile(
+              th, values.data(), mask.data(), payload, err, psl::TileEncodeOptions(), &sb.Codec))
         {
           kind = KindTile;
         }
@@ -216,7 +231,7 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
   std::vector<vtkIdType> sizes(rank == 0 ? n : 1, 0);
   ctrl->Gather(&mySize, sizes.data(), 1, 0);
   std::vector<vtkIdType> offsets(rank == 0 ? n : 1, 0);
-  std::vector<std::uint8_t> all;
+  std::vector<std::uint8_t>& all = sb.Gathered;
   if (rank == 0)
   {
     vtkIdType total = 0;
@@ -297,7 +312,8 @@ bool vtkPSLStripeCompositer::Place(
       return fail("raw stripe has the wrong size");
     }
     this->RawBytes[rank] = 8.0 * static_cast<double>(px);
-    std::vector<float> d(px);
+    std::vector<float>& d = this->Scratch->Depth;
+    d.resize(px);
     std::memcpy(d.data(), p + 12 + 4 * px, 4 * px);
     this->PlaceRows(static_cast<int>(b), static_cast<int>(e), width, p + 12, d.data());
     return true;
@@ -307,10 +323,11 @@ bool vtkPSLStripeCompositer::Place(
     return fail("unknown stripe payload kind " + std::to_string(kind));
   }
   psl::TileHeader th;
-  std::vector<float> values;
-  std::vector<std::uint8_t> mask;
+  std::vector<float>& values = this->Scratch->Values;
+  std::vector<std::uint8_t>& mask = this->Scratch->Mask;
   std::string err;
-  if (!psl::DecodeTile(p, ps, th, values, mask, err, 1.0f))
+  if (!psl::DecodeTile(
+        p, ps, th, values, mask, err, 1.0f, psl::TileLimits(), &this->Scratch->Codec))
   {
     return fail("stripe rejected: " + err);
   }

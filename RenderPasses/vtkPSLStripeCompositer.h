@@ -34,6 +34,7 @@
 #include "vtkCompositer.h"
 
 #include <cstdint> // for std::uint8_t
+#include <memory>  // for std::unique_ptr
 #include <string>  // for std::string
 #include <vector>  // for std::vector
 
@@ -145,6 +146,9 @@ private:
   std::vector<double> BytesReceived;
   std::vector<double> RawBytes;
   std::string Errors;
+  // working buffers reused from frame to frame (steady-state frames allocate nothing)
+  struct ScratchBuffers;
+  std::unique_ptr<ScratchBuffers> Scratch;
 };
 
 #endif

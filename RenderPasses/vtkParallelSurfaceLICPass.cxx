@@ -30,6 +30,7 @@
 #include "vtkRenderer.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
@@ -57,6 +58,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -357,7 +359,6 @@ public:
   vtkNew<vtkTextureObject> LICTex;      // R32F
   vtkNew<vtkTextureObject> HighPassTex; // R32F
   vtkNew<vtkTextureObject> NoiseTex;    // R8
-  vtkNew<vtkTextureObject> VolumeTex;   // RGB32F 3D
   vtkNew<vtkOpenGLFramebufferObject> ProjectionFBO;
   vtkNew<vtkOpenGLFramebufferObject> LICFBO;
   vtkNew<vtkOpenGLFramebufferObject> HighPassFBO;
@@ -365,14 +366,54 @@ public:
   int NoiseSize[2] = { 0, 0 };
   int NoiseOrigin[2] = { 0, 0 };
   unsigned int NoiseSeed = 0;
-  vtkMTimeType VolumeUploadTime = 0;
-  vtkImageData* UploadedVolume = nullptr;
-  bool VolumeValid = false;
-  double VolumeOrigin[3] = { 0, 0, 0 };
-  double VolumeInvSpacing[3] = { 1, 1, 1 };
-  double VolumeDims[3] = { 1, 1, 1 };
+  // A vector volume uploaded as a 3D texture: VectorVolume, or one of a rank's bricks.
+  struct VolumeTexture
+  {
+    vtkNew<vtkTextureObject> Tex; // RGB32F 3D
+    vtkImageData* Uploaded = nullptr;
+    vtkMTimeType UploadTime = 0;
+    bool Valid = false;
+    double Bytes = 0; // texture bytes when valid
+    double Origin[3] = { 0, 0, 0 };
+    double InvSpacing[3] = { 1, 1, 1 };
+    double Dims[3] = { 1, 1, 1 };
+    double Own[6] = { 0, 0, 0, 0, 0, 0 }; // bricked: the world bounds it owns
+    bool Last[3] = { false, false, false };
+  };
+  std::vector<std::unique_ptr<VolumeTexture>> Volumes; // [0]: VectorVolume, then extra bricks
+  std::vector<vtkSmartPointer<vtkImageData>> ExtraBricks;
+  VolumeTexture& Volume(std::size_t i)
+  {
+    while (this->Volumes.size() <= i)
+    {
+      this->Volumes.emplace_back(new VolumeTexture);
+    }
+    return *this->Volumes[i];
+  }
 
   GLuint VAO = 0;
+
+  /// One glReadPixels of a ReadRows() call: from the read buffer chosen by `Select`.
+  struct ReadRequest
+  {
+    std::function<void()> Select;
+    GLenum Format, Type;
+    void* Destination;
+  };
+
+  /**
+   * Read the rows y0..y0+h of the bound read framebuffer into client memory. (A pixel pack
+   * buffer kept from frame to frame was tried: llvmpipe's path through it is about 40% slower.)
+   */
+  static void ReadRows(int w, int y0, int h, const std::vector<ReadRequest>& reads)
+  {
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (const auto& r : reads)
+    {
+      r.Select();
+      glReadPixels(0, y0, w, h, r.Format, r.Type, r.Destination);
+    }
+  }
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Quads;
 
   vtkNew<vtkFloatArray> CapturedVectors;
@@ -402,17 +443,29 @@ public:
   struct ProjectedField
   {
     FieldMode Mode = FieldMode::Project;
-    double Own[6] = { 0, 0, 0, 0, 0, 0 }; // bricked: the world bounds this rank owns
-    bool Last[3] = { false, false, false };
     std::vector<float> Vectors;        // 2 per pixel
     std::vector<unsigned char> Colors; // RGBA8
     std::vector<float> Depth;
   } Field;
   std::vector<double> ShareCorrection; // root: per-rank correction in pixels (pixel counting)
+  std::vector<double> FixedPixels;     // root: last frame's stripe-independent costs, in pixels
   double BrickBytesSent = 0;           // bricked: bytes of projected-field pieces sent this frame
   std::vector<int> RowCoverage;        // covered pixels per owned row of the last LIC (-1: none)
-  const char* CountPath = "";          // how the last pixel count was rasterised
-  double TotalEstimatedPixels = 0;     // root: the weights of the whole image
+  // Working buffers of a parallel frame, reused from frame to frame: steady-state frames allocate
+  // nothing (fresh multi-megabyte blocks would be page-faulted in again every frame once glibc
+  // serves them with mmap, as it does after a process freed blocks above its mmap threshold).
+  struct ScratchBuffers
+  {
+    std::vector<unsigned char> StripeRGBA;
+    std::vector<float> StripeDepth;
+    std::vector<std::vector<std::uint8_t>> PiecesOut, PiecesIn;
+    std::vector<float> Values, PieceDepth, PiecePayload, Payload, Depth;
+    std::vector<std::uint8_t> Mask;
+    std::vector<int> From;
+    psl::TileScratch Codec;
+  } Scratch;
+  const char* CountPath = "";                           // how the last pixel count was rasterised
+  double TotalEstimatedPixels = 0;                      // root: the weights of the whole image
   std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
   vtkNew<vtkTextureObject> ShadeColorTex;               // RGBA8 stripe output (non-root)
   vtkNew<vtkOpenGLFramebufferObject> ShadeFBO;
@@ -612,7 +665,13 @@ public:
     this->LICTex->ReleaseGraphicsResources(w);
     this->HighPassTex->ReleaseGraphicsResources(w);
     this->NoiseTex->ReleaseGraphicsResources(w);
-    this->VolumeTex->ReleaseGraphicsResources(w);
+    for (auto& v : this->Volumes)
+    {
+      v->Tex->ReleaseGraphicsResources(w);
+      v->Uploaded = nullptr;
+      v->UploadTime = 0;
+      v->Valid = false;
+    }
     this->ProjectionFBO->ReleaseGraphicsResources(w);
     this->LICFBO->ReleaseGraphicsResources(w);
     this->HighPassFBO->ReleaseGraphicsResources(w);
@@ -632,8 +691,6 @@ public:
     }
     this->TexturesAllocated = false;
     this->NoiseSize[0] = this->NoiseSize[1] = 0;
-    this->VolumeUploadTime = 0;
-    this->UploadedVolume = nullptr;
     this->Context = nullptr;
     this->Size[0] = this->Size[1] = 0;
   }
@@ -852,6 +909,65 @@ void vtkParallelSurfaceLICPass::SetVectorVolume(vtkImageData* volume)
 }
 
 //------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::AddVectorBrick(vtkImageData* brick)
+{
+  if (brick)
+  {
+    this->Internals->ExtraBricks.emplace_back(brick);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::RemoveAllVectorBricks()
+{
+  if (!this->Internals->ExtraBricks.empty())
+  {
+    this->Internals->ExtraBricks.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkParallelSurfaceLICPass::GetNumberOfVectorBricks()
+{
+  return static_cast<int>(this->LocalBricks().size());
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkParallelSurfaceLICPass::GetVectorBrick(int index)
+{
+  const std::vector<vtkImageData*> b = this->LocalBricks();
+  return index >= 0 && index < static_cast<int>(b.size()) ? b[index] : nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkImageData*> vtkParallelSurfaceLICPass::LocalBricks()
+{
+  std::vector<vtkImageData*> b;
+  if (this->VectorVolume)
+  {
+    b.push_back(this->VectorVolume);
+  }
+  for (const auto& e : this->Internals->ExtraBricks)
+  {
+    b.push_back(e);
+  }
+  return b;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParallelSurfaceLICPass::UsesVectorVolume()
+{
+  // a bricked rank may hold no brick itself: its stripe's field comes from the others
+  return this->VectorVolume != nullptr ||
+         (this->BrickedVectorField && !this->Internals->ExtraBricks.empty()) ||
+         (this->BrickedVectorField && this->Controller &&
+           this->Controller->GetNumberOfProcesses() > 1 && this->StripeCompositing &&
+           !this->StripeSet);
+}
+
+//------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::AddLICProp(vtkProp* prop)
 {
   if (prop && !this->Internals->LICProps->IsItemPresent(prop))
@@ -993,7 +1109,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   // Split the props: LIC props with usable vectors are ours, the rest go to the delegate.
   std::vector<vtkProp*> others;
   std::vector<vtkActor*> licActors;
-  const bool volumeMode = this->VectorVolume != nullptr;
+  const bool volumeMode = this->UsesVectorVolume();
   for (int k = 0; k < s->GetPropArrayCount(); ++k)
   {
     vtkProp* prop = s->GetPropArray()[k];
@@ -1117,6 +1233,7 @@ enum LayoutSlot
   L_NORMALIZE,
   L_MAX_MAGNITUDE,
   L_HAVE_NEXT,
+  L_BRICKED,
   L_BOUNDARIES // n + 1 values
 };
 
@@ -1205,6 +1322,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     layout[L_COUNT_FACTOR] = this->PixelCountFactor;
     layout[L_NORMALIZE] = this->NormalizeVectors;
     layout[L_MAX_MAGNITUDE] = this->MaxVectorMagnitude;
+    layout[L_BRICKED] = this->BrickedVectorField;
     const bool haveNext = this->LoadBalancing == TIME_BASED &&
                           static_cast<int>(I.NextBoundaries.size()) == n + 1 &&
                           I.NextBoundaries.back() == h;
@@ -1239,7 +1357,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
                       this->MinimumStripeHeight == static_cast<int>(layout[L_MIN_HEIGHT]) &&
                       this->PixelCountFactor == static_cast<int>(layout[L_COUNT_FACTOR]) &&
                       this->NormalizeVectors == (layout[L_NORMALIZE] != 0) &&
-                      this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE];
+                      this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE] &&
+                      this->BrickedVectorField == (layout[L_BRICKED] != 0);
     if (!same)
     {
       vtkWarningMacro(
@@ -1254,6 +1373,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       this->PixelCountFactor = static_cast<int>(layout[L_COUNT_FACTOR]);
       this->NormalizeVectors = layout[L_NORMALIZE] != 0;
       this->MaxVectorMagnitude = layout[L_MAX_MAGNITUDE];
+      this->BrickedVectorField = layout[L_BRICKED] != 0;
     }
     if (W != w || H != h)
     {
@@ -1312,11 +1432,20 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       {
         I.ShareCorrection.assign(n, 0.0);
       }
+      // each rank's share: an equal part of the whole work (counted pixels plus the last frame's
+      // fixed costs in pixels) less its own fixed cost, corrected by the integral controller
+      const bool withFixed = static_cast<int>(I.FixedPixels.size()) == n;
+      double work = fullTotal;
+      for (int r = 0; withFixed && r < n; ++r)
+      {
+        work += I.FixedPixels[r];
+      }
       std::vector<double> shares(n);
       double largest = 0;
       for (int r = 0; r < n; ++r)
       {
-        shares[r] = std::max(0.0, fullTotal / n - I.ShareCorrection[r]);
+        shares[r] =
+          std::max(0.0, work / n - (withFixed ? I.FixedPixels[r] : 0.0) - I.ShareCorrection[r]);
         largest = std::max(largest, std::abs(I.ShareCorrection[r]));
       }
       const std::vector<int> bi = psl::BoundariesFromRowWeights(weights, shares, minH);
@@ -1394,16 +1523,17 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     plan << "delegate: skipped (non-root rank: the root draws the other props)\n";
   }
 
-  // ---- 3b. bricked vector field: project this rank's brick, exchange, depth-composite ----
-  const bool bricked = this->BrickedVectorField && this->VectorVolume != nullptr;
-  if (bricked)
+  // ---- 3b. bricked vector field: project this rank's bricks, exchange, depth-composite ----
+  // (the root's BrickedVectorField decides on every rank; ExchangeBrickPieces is collective and
+  // returns false on every rank when no rank holds a brick)
+  bool bricked = false;
+  if (this->BrickedVectorField)
   {
-    this->ExchangeBrickPieces(ren, b, zone, W, H, proj.Begin, proj.End, error, plan);
+    bricked = this->ExchangeBrickPieces(ren, b, zone, W, H, proj.Begin, proj.End, error, plan);
   }
   else
   {
-    plan << "bricking: skipped ("
-         << (this->BrickedVectorField ? "no vector volume" : "BrickedVectorField off") << ")\n";
+    plan << "bricking: skipped (BrickedVectorField off)\n";
   }
 
   // ---- 4. LIC of this rank's stripe ----
@@ -1446,8 +1576,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   }
 
   // ---- 5. read back the shaded stripe (non-root) ----
-  std::vector<unsigned char> rgba;
-  std::vector<float> depth;
+  std::vector<unsigned char>& rgba = I.Scratch.StripeRGBA;
+  std::vector<float>& depth = I.Scratch.StripeDepth;
+  rgba.clear();
+  depth.clear();
   if (rank != 0 && ran && error.empty() && !this->InjectedFailure("readback", error))
   {
     I.Tic(this->Measure());
@@ -1457,10 +1589,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     vtkOpenGLState* st = I.Context->GetState();
     st->PushReadFramebufferBinding();
     I.ShadeFBO->Bind(GL_READ_FRAMEBUFFER);
-    I.ShadeFBO->ActivateReadBuffer(0);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, own.Begin - proj.Begin, W, rows, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    glReadPixels(0, own.Begin - proj.Begin, W, rows, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    vtkOpenGLFramebufferObject* fbo = I.ShadeFBO;
+    I.ReadRows(W, own.Begin - proj.Begin, rows,
+      { { [fbo]() { fbo->ActivateReadBuffer(0); }, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data() },
+        { []() {}, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data() } });
     st->PopReadFramebufferBinding();
     I.Toc(this->Measure(), "readback");
     plan << "readback: ran (" << W << "x" << rows << " RGBA8 + depth)\n";
@@ -1499,19 +1631,25 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     rep << "\n";
   }
   {
-    // memory: the vector field this rank holds (3D texture and host array) and its peak RSS
-    double volumeBytes = 0;
-    if (this->VectorVolume)
+    // memory: the vector field this rank holds (3D textures and host arrays) and its peak RSS
+    double volumeBytes = 0, textureBytes = 0;
+    for (vtkImageData* v :
+      (this->BrickedVectorField
+          ? this->LocalBricks()
+          : std::vector<vtkImageData*>(this->VectorVolume ? 1 : 0, this->VectorVolume)))
     {
       int dims[3];
-      this->VectorVolume->GetDimensions(dims);
-      volumeBytes = 12.0 * dims[0] * dims[1] * dims[2];
+      v->GetDimensions(dims);
+      volumeBytes += 12.0 * dims[0] * dims[1] * dims[2];
+    }
+    for (const auto& v : I.Volumes)
+    {
+      textureBytes += v->Valid ? v->Bytes : 0.0;
     }
     rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     rep << "brick.bytes=" << (bricked ? I.BrickBytesSent : 0.0)
-        << "\nvolume.texture.bytes=" << (I.VolumeValid ? volumeBytes : 0.0)
-        << "\nvolume.host.bytes=" << volumeBytes
+        << "\nvolume.texture.bytes=" << textureBytes << "\nvolume.host.bytes=" << volumeBytes
         << "\nrss.peak.bytes=" << 1024.0 * static_cast<double>(ru.ru_maxrss) << "\n";
   }
   if (!error.empty())
@@ -1594,6 +1732,15 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       status += I.Compositer->GetErrors();
     }
+    // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
+    // root's pixel count and other props; both balancing modes hand these rows elsewhere
+    std::vector<double> fixed(n, 0.0);
+    for (int r = 0; r < n; ++r)
+    {
+      auto& st = I.RankStats[r];
+      fixed[r] = st["cpu.brick.project"] + st["cpu.brick.pack"] +
+                 (r == 0 ? st["cpu.count"] + st["cpu.delegate"] : 0.0);
+    }
     if (this->LoadBalancing == PIXEL_COUNTING && n > 1)
     {
       // Pixel counting predicts the LIC work; an integral controller on each rank's measured work
@@ -1609,9 +1756,11 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       if (I.TotalEstimatedPixels > 0 && lic > 0 && static_cast<int>(I.ShareCorrection.size()) == n)
       {
         const double secondsPerPixel = lic / I.TotalEstimatedPixels;
+        I.FixedPixels.assign(n, 0.0);
         double sum = 0;
         for (int r = 0; r < n; ++r)
         {
+          I.FixedPixels[r] = fixed[r] / secondsPerPixel;
           I.ShareCorrection[r] += 0.5 * (times[r] - mean) / secondsPerPixel;
           sum += I.ShareCorrection[r];
         }
@@ -1633,7 +1782,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
           v += PixelCountRowCost * W;
         }
       }
-      I.NextBoundaries = I.TimeBalance.Update(b, times, profiles, this->TimeBalanceDamping, minH);
+      I.NextBoundaries = I.TimeBalance.UpdateWithFixedCosts(
+        b, times, profiles, fixed, this->TimeBalanceDamping, minH);
     }
     else
     {
@@ -1667,7 +1817,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std::vector<int>& b,
+bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std::vector<int>& b,
   int zone, int W, int H, int pb, int pe, std::string& error, std::ostream& plan)
 {
   // Every rank reaches every collective below, whatever fails locally.
@@ -1677,30 +1827,104 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   const int rank = ctrl->GetLocalProcessId();
   auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
 
-  // (1) the whole extent (union of the bricks) and this brick's owned world bounds
-  int ext[6] = { 0, -1, 0, -1, 0, -1 };
-  vtkImageData* vol = this->VectorVolume;
-  vol->GetExtent(ext);
-  int mine[6] = { ext[0], -ext[1], ext[2], -ext[3], ext[4], -ext[5] }, all[6];
-  ctrl->AllReduce(mine, all, 6, vtkCommunicator::MIN_OP);
-  psl::Extent e;
-  for (int a = 0; a < 3; ++a)
+  // (1) every rank's bricks (extent, origin, spacing) to everyone; all validate the same list
+  const std::vector<vtkImageData*> mine = this->LocalBricks();
+  const int per = 12;
+  std::vector<double> desc(per * mine.size());
+  for (std::size_t k = 0; k < mine.size(); ++k)
   {
-    e.Lo[a] = ext[2 * a];
-    e.Hi[a] = ext[2 * a + 1];
-    I.Field.Last[a] = ext[2 * a + 1] == -all[2 * a + 1];
+    int ext[6];
+    mine[k]->GetExtent(ext);
+    const double* o = mine[k]->GetOrigin();
+    const double* sp = mine[k]->GetSpacing();
+    for (int a = 0; a < 6; ++a)
+    {
+      desc[per * k + a] = ext[a];
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      desc[per * k + 6 + a] = o[a];
+      desc[per * k + 9 + a] = sp[a];
+    }
   }
-  psl::ExtentBounds(e, vol->GetOrigin(), vol->GetSpacing(), I.Field.Own);
+  vtkIdType myLen = static_cast<vtkIdType>(desc.size());
+  std::vector<vtkIdType> lens(n, 0), offs(n, 0);
+  ctrl->AllGather(&myLen, lens.data(), 1);
+  vtkIdType total = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    offs[r] = total;
+    total += lens[r];
+  }
+  std::vector<double> all(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
+  double dummy = 0;
+  ctrl->AllGatherV(
+    desc.empty() ? &dummy : desc.data(), all.data(), myLen, lens.data(), offs.data());
+  std::vector<psl::BrickGrid> grids;
+  std::size_t firstMine = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    if (r == rank)
+    {
+      firstMine = grids.size();
+    }
+    for (vtkIdType k = 0; k < lens[r] / per; ++k)
+    {
+      const double* d = all.data() + offs[r] + per * k;
+      psl::BrickGrid g;
+      g.Rank = r;
+      for (int a = 0; a < 3; ++a)
+      {
+        g.E.Lo[a] = static_cast<int>(d[2 * a]);
+        g.E.Hi[a] = static_cast<int>(d[2 * a + 1]);
+        g.Origin[a] = d[6 + a];
+        g.Spacing[a] = d[9 + a];
+      }
+      grids.push_back(g);
+    }
+  }
+  if (grids.empty())
+  {
+    plan << "bricking: skipped (no rank holds a vector volume brick)\n";
+    return false;
+  }
+  std::vector<psl::Extent> global;
+  psl::Extent whole;
+  std::string verr;
+  if (!psl::ValidateBricks(grids, global, whole, verr))
+  {
+    // the same message on every rank (they validated the same list)
+    if (error.empty())
+    {
+      error = verr;
+    }
+    if (rank == 0)
+    {
+      vtkErrorMacro(<< verr);
+    }
+    plan << "bricking: failed (" << verr << ")\n";
+    return true;
+  }
+  for (std::size_t k = 0; k < mine.size(); ++k)
+  {
+    vtkInternals::VolumeTexture& vt = I.Volume(k);
+    const psl::Extent& e = global[firstMine + k];
+    for (int a = 0; a < 3; ++a)
+    {
+      vt.Last[a] = e.Hi[a] == whole.Hi[a];
+    }
+    psl::ExtentBounds(grids[firstMine + k].E, mine[k]->GetOrigin(), mine[k]->GetSpacing(), vt.Own);
+  }
 
-  // (2) the rows this brick can reach on screen, and everyone's
+  // (2) the rows this rank's bricks can reach on screen: the rows of the LIC surfaces' chunks
+  // inside each brick (each chunk's world box clipped to the brick), much tighter than the
+  // bricks' own boxes
   vtkCamera* cam = ren->GetActiveCamera();
   vtkNew<vtkMatrix4x4> vcdc, wcdc;
   vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
   vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
-  // reach: the rows of the LIC surfaces' chunks inside the brick (each chunk's world box clipped
-  // to the brick), much tighter than the brick's own box
   psl::RowRange reach;
-  if (error.empty())
+  if (error.empty() && !mine.empty())
   {
     reach.Begin = H;
     reach.End = 0;
@@ -1708,18 +1932,21 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
     {
       PropGeometry& g = I.BuildGeometry(actor, true, this->VectorArrayName);
       const double* m = actor->GetMatrix()->GetData();
-      for (std::size_t k = 0; k < g.ChunkBounds.size(); ++k)
+      for (std::size_t v = 0; v < mine.size(); ++v)
       {
-        double box[6];
-        if (!g.ChunkWorldBox(k, m, I.Field.Own, box))
+        for (std::size_t k = 0; k < g.ChunkBounds.size(); ++k)
         {
-          continue;
-        }
-        const psl::RowRange r = psl::RowsOfBox(box, wcdc->GetData(), H);
-        if (!r.Empty())
-        {
-          reach.Begin = std::min(reach.Begin, r.Begin);
-          reach.End = std::max(reach.End, r.End);
+          double box[6];
+          if (!g.ChunkWorldBox(k, m, I.Volume(v).Own, box))
+          {
+            continue;
+          }
+          const psl::RowRange r = psl::RowsOfBox(box, wcdc->GetData(), H);
+          if (!r.Empty())
+          {
+            reach.Begin = std::min(reach.Begin, r.Begin);
+            reach.End = std::max(reach.End, r.End);
+          }
         }
       }
     }
@@ -1757,9 +1984,16 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
       error = perr;
     }
   }
+  const double brickCpu1 = psl::CpuSeconds();
 
   // (3) one piece for every stripe the brick reaches: its projected rows, covered pixels only
-  std::vector<std::vector<std::uint8_t>> out(n);
+  auto& sb = I.Scratch;
+  std::vector<std::vector<std::uint8_t>>& out = sb.PiecesOut;
+  out.resize(n);
+  for (auto& o : out)
+  {
+    o.clear();
+  }
   for (int t = 0; t < n && projected; ++t)
   {
     const psl::RowRange pt = psl::ProjectedRows(b, t, zone);
@@ -1783,8 +2017,10 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
     }
     const std::size_t px = static_cast<std::size_t>(W) * (r1 - r0);
     const std::size_t off = static_cast<std::size_t>(W) * (r0 - reach.Begin);
-    std::vector<float> values(4 * px);
-    std::vector<std::uint8_t> mask(px);
+    std::vector<float>& values = sb.Values;
+    std::vector<std::uint8_t>& mask = sb.Mask;
+    values.resize(4 * px);
+    mask.resize(px);
     bool any = false;
     for (std::size_t i = 0; i < px; ++i)
     {
@@ -1806,7 +2042,8 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
     th.Height = r1 - r0;
     th.Channels = 4;
     std::string err;
-    if (!psl::EncodeTile(th, values.data(), mask.data(), out[t], err))
+    if (!psl::EncodeTile(
+          th, values.data(), mask.data(), out[t], err, psl::TileEncodeOptions(), &sb.Codec))
     {
       out[t].clear();
       error = "brick piece encoding failed: " + err;
@@ -1815,13 +2052,19 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
 
   // (4) sizes to everyone, then the pieces point to point (waiting is not the brick's work)
   const double waitWall0 = psl::WallSeconds(), waitCpu0 = psl::CpuSeconds();
+  const double packCpu = waitCpu0 - brickCpu1;
   std::vector<vtkIdType> sizes(n), matrix(static_cast<std::size_t>(n) * n);
   for (int t = 0; t < n; ++t)
   {
     sizes[t] = static_cast<vtkIdType>(out[t].size());
   }
   ctrl->AllGather(sizes.data(), matrix.data(), n);
-  std::vector<std::vector<std::uint8_t>> in(n);
+  std::vector<std::vector<std::uint8_t>>& in = sb.PiecesIn;
+  in.resize(n);
+  for (auto& i : in)
+  {
+    i.clear();
+  }
   std::vector<vtkMPICommunicator::Request> reqs;
   reqs.reserve(2 * n);
   const int tag = 0x50534c50; // "PSLP"
@@ -1849,13 +2092,17 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   }
   WaitAllSleeping(reqs);
   const double waitWall = psl::WallSeconds() - waitWall0, waitCpu = psl::CpuSeconds() - waitCpu0;
-  in[rank] = std::move(out[rank]);
+  in[rank].swap(out[rank]);
 
   // (5) depth-composite the pieces into this stripe's projected field
   const int fh = pe - pb;
   const std::size_t px = static_cast<std::size_t>(W) * std::max(fh, 0);
-  std::vector<float> payload(3 * px, 0.0f), depth(px, 1.0f);
-  std::vector<int> from(px, -1);
+  std::vector<float>& payload = sb.Payload;
+  std::vector<float>& depth = sb.Depth;
+  std::vector<int>& from = sb.From;
+  payload.assign(3 * px, 0.0f);
+  depth.assign(px, 1.0f);
+  from.assign(px, -1);
   std::size_t pieces = 0, taken = 0;
   for (int s = 0; s < n; ++s)
   {
@@ -1864,10 +2111,11 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
       continue;
     }
     psl::TileHeader th;
-    std::vector<float> values;
-    std::vector<std::uint8_t> mask;
+    std::vector<float>& values = sb.Values;
+    std::vector<std::uint8_t>& mask = sb.Mask;
     std::string err;
-    if (!psl::DecodeTile(in[s].data(), in[s].size(), th, values, mask, err, 1.0f) ||
+    if (!psl::DecodeTile(
+          in[s].data(), in[s].size(), th, values, mask, err, 1.0f, psl::TileLimits(), &sb.Codec) ||
         th.Channels != 4 || th.Width != W || th.Y0 < pb || th.Y0 + th.Height > pe)
     {
       error += (error.empty() ? "" : "; ") + std::string("piece from rank ") + std::to_string(s) +
@@ -1875,7 +2123,10 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
       continue;
     }
     const std::size_t tpx = static_cast<std::size_t>(W) * th.Height;
-    std::vector<float> pd(tpx), pp(3 * tpx);
+    std::vector<float>& pd = sb.PieceDepth;
+    std::vector<float>& pp = sb.PiecePayload;
+    pd.resize(tpx);
+    pp.resize(3 * tpx);
     for (std::size_t i = 0; i < tpx; ++i)
     {
       pd[i] = mask[i] ? values[4 * i + 3] : 1.0f;
@@ -1888,7 +2139,7 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   }
   I.Field.Vectors.resize(2 * px);
   I.Field.Colors.resize(4 * px);
-  I.Field.Depth = depth;
+  I.Field.Depth.assign(depth.begin(), depth.end()); // a copy: both keep their capacity
   for (std::size_t i = 0; i < px; ++i)
   {
     I.Field.Vectors[2 * i] = payload[3 * i];
@@ -1899,13 +2150,20 @@ void vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   I.Times = savedTimes;
   I.CpuTimes = savedCpuTimes;
   I.Times["brick"] += psl::WallSeconds() - brickWall0 - waitWall;
-  I.CpuTimes["brick"] += psl::CpuSeconds() - brickCpu0 - waitCpu;
+  const double brickCpu = psl::CpuSeconds() - brickCpu0 - waitCpu;
+  I.CpuTimes["brick"] += brickCpu;
+  // its parts: projection and readback, packing of the pieces, unpacking and compositing
+  I.CpuTimes["brick.project"] += brickCpu1 - brickCpu0;
+  I.CpuTimes["brick.pack"] += packCpu;
+  I.CpuTimes["brick.composite"] += brickCpu - (brickCpu1 - brickCpu0) - packCpu;
   I.Times["sync"] += waitWall;
   I.CpuTimes["sync"] += waitCpu;
-  plan << "bricking: ran (brick extent " << ext[0] << ".." << ext[1] << " x " << ext[2] << ".."
-       << ext[3] << " x " << ext[4] << ".." << ext[5] << ", projected rows " << reach.Begin << ".."
+  plan << "bricking: ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
+       << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1] << " x "
+       << whole.Lo[2] << ".." << whole.Hi[2] << ", projected rows " << reach.Begin << ".."
        << reach.End << ", " << pieces << " piece(s) composited into rows " << pb << ".." << pe
        << ", " << taken << " pixels taken, " << bytesSent << " bytes sent)\n";
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -1915,7 +2173,7 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   vtkInternals& I = *this->Internals;
   {
     // small surfaces: rasterise the coverage on the CPU (cheaper than GL's set-up with llvmpipe)
-    const bool volumeMode = this->VectorVolume != nullptr;
+    const bool volumeMode = this->UsesVectorVolume();
     std::size_t triangles = 0;
     bool host = true;
     for (vtkActor* actor : I.FrameActors)
@@ -1988,7 +2246,7 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   }
   glBindVertexArray(I.VAO);
   const GLint locP = glGetAttribLocation(prog->GetHandle(), "vertexMC");
-  const bool volumeMode = this->VectorVolume != nullptr;
+  const bool volumeMode = this->UsesVectorVolume();
   for (vtkActor* actor : I.FrameActors)
   {
     PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
@@ -2244,7 +2502,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   vtkInternals& I = *this->Internals;
   vtkOpenGLRenderWindow* renWin = I.Context;
   const std::vector<vtkActor*>& licActors = I.FrameActors;
-  const bool volumeMode = this->VectorVolume != nullptr;
+  const bool volumeMode = this->UsesVectorVolume();
   int w = 0, h = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
   // Rows of the viewport this renderer projects (pb..pe) and owns (ob..oe).
@@ -2292,13 +2550,33 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
                                 << safe.StepSize << ".");
   }
 
-  // Volume upload.
-  if (volumeMode)
+  // Volume upload: VectorVolume, or (bricked projection) every brick of this rank.
+  // (a composited field needs none; textures of bricks no longer held are released)
+  std::vector<vtkImageData*> frameVolumes;
+  if (I.Field.Mode == FieldMode::ProjectOnly)
   {
-    vtkImageData* vol = this->VectorVolume;
-    if (I.UploadedVolume != vol || I.VolumeUploadTime < vol->GetMTime())
+    frameVolumes = this->LocalBricks();
+  }
+  else if (I.Field.Mode == FieldMode::Project && volumeMode && this->VectorVolume)
+  {
+    frameVolumes.push_back(this->VectorVolume);
+  }
+  for (std::size_t v = std::max<std::size_t>(frameVolumes.size(), 1);
+       I.Field.Mode != FieldMode::FromField && v < I.Volumes.size(); ++v)
+  {
+    I.Volumes[v]->Tex->ReleaseGraphicsResources(renWin);
+    I.Volumes[v]->Uploaded = nullptr;
+    I.Volumes[v]->Valid = false;
+    I.Volumes[v]->Bytes = 0;
+  }
+  for (std::size_t v = 0; v < frameVolumes.size(); ++v)
+  {
+    vtkImageData* vol = frameVolumes[v];
+    vtkInternals::VolumeTexture& vt = I.Volume(v);
+    if (vt.Uploaded != vol || vt.UploadTime < vol->GetMTime())
     {
-      I.VolumeValid = false;
+      vt.Valid = false;
+      vt.Bytes = 0;
       vtkDataArray* arr = this->VolumeArrayName.empty()
                             ? vol->GetPointData()->GetVectors()
                             : vol->GetPointData()->GetArray(this->VolumeArrayName.c_str());
@@ -2307,42 +2585,44 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       if (!arr || arr->GetNumberOfComponents() != 3 ||
           arr->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
       {
-        vtkErrorMacro("The vector volume has no usable 3-component point array"
+        vtkErrorMacro("The vector volume"
+                      << (frameVolumes.size() > 1 ? " brick " + std::to_string(v) : std::string())
+                      << " has no usable 3-component point array"
                       << (this->VolumeArrayName.empty() ? "" : " '" + this->VolumeArrayName + "'")
-                      << "; LIC surfaces are drawn with zero vectors.");
+                      << "; LIC surfaces are drawn with zero vectors there.");
       }
       else
       {
         std::vector<float> data(static_cast<std::size_t>(arr->GetNumberOfTuples()) * 3);
-        for (vtkIdType i = 0; i < arr->GetNumberOfTuples(); ++i)
+        for (vtkIdType k = 0; k < arr->GetNumberOfTuples(); ++k)
         {
           for (int c = 0; c < 3; ++c)
           {
-            data[3 * i + c] = static_cast<float>(arr->GetComponent(i, c));
+            data[3 * k + c] = static_cast<float>(arr->GetComponent(k, c));
           }
         }
-        I.VolumeTex->SetContext(renWin);
-        I.VolumeTex->SetWrapS(vtkTextureObject::ClampToEdge);
-        I.VolumeTex->SetWrapT(vtkTextureObject::ClampToEdge);
-        I.VolumeTex->SetWrapR(vtkTextureObject::ClampToEdge);
-        I.VolumeTex->SetMinificationFilter(vtkTextureObject::Linear);
-        I.VolumeTex->SetMagnificationFilter(vtkTextureObject::Linear);
+        vt.Tex->SetContext(renWin);
+        vt.Tex->SetWrapS(vtkTextureObject::ClampToEdge);
+        vt.Tex->SetWrapT(vtkTextureObject::ClampToEdge);
+        vt.Tex->SetWrapR(vtkTextureObject::ClampToEdge);
+        vt.Tex->SetMinificationFilter(vtkTextureObject::Linear);
+        vt.Tex->SetMagnificationFilter(vtkTextureObject::Linear);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        I.VolumeValid =
-          I.VolumeTex->Create3DFromRaw(dims[0], dims[1], dims[2], 3, VTK_FLOAT, data.data());
+        vt.Valid = vt.Tex->Create3DFromRaw(dims[0], dims[1], dims[2], 3, VTK_FLOAT, data.data());
+        vt.Bytes = vt.Valid ? 12.0 * dims[0] * dims[1] * dims[2] : 0.0;
         double* o = vol->GetOrigin();
         double* sp = vol->GetSpacing();
         int ext[6];
         vol->GetExtent(ext);
         for (int c = 0; c < 3; ++c)
         {
-          I.VolumeOrigin[c] = o[c] + ext[2 * c] * sp[c];
-          I.VolumeInvSpacing[c] = sp[c] != 0 ? 1.0 / sp[c] : 0.0;
-          I.VolumeDims[c] = dims[c];
+          vt.Origin[c] = o[c] + ext[2 * c] * sp[c];
+          vt.InvSpacing[c] = sp[c] != 0 ? 1.0 / sp[c] : 0.0;
+          vt.Dims[c] = dims[c];
         }
       }
-      I.UploadedVolume = vol;
-      I.VolumeUploadTime = vol->GetMTime();
+      vt.Uploaded = vol;
+      vt.UploadTime = vol->GetMTime();
     }
   }
 
@@ -2437,36 +2717,44 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     proj->SetUniform2f("viewportSize", vpSize);
     proj->SetUniform2f("projScale", one2);
     proj->SetUniformf("maxMagnitude", static_cast<float>(this->MaxVectorMagnitude));
-    if (I.Field.Mode == FieldMode::ProjectOnly)
-    {
-      // this rank projects only the fragments of its own brick (half-open bounds)
-      float lo[3], hi[3], last[3];
-      for (int c = 0; c < 3; ++c)
+    // one pass per volume: VectorVolume, or each of this rank's bricks, whose fragments only it
+    // projects (half-open bounds); none with point vectors
+    const bool brickOnly = I.Field.Mode == FieldMode::ProjectOnly;
+    const std::size_t passes = brickOnly ? frameVolumes.size() : 1;
+    auto bindVolume = [&](std::size_t v) {
+      vtkInternals::VolumeTexture* vt = v < frameVolumes.size() ? &I.Volume(v) : nullptr;
+      if (brickOnly)
       {
-        lo[c] = static_cast<float>(I.Field.Own[2 * c]);
-        hi[c] = static_cast<float>(I.Field.Own[2 * c + 1]);
-        last[c] = I.Field.Last[c] ? 1.0f : 0.0f;
+        float lo[3], hi[3], last[3];
+        for (int c = 0; c < 3; ++c)
+        {
+          lo[c] = static_cast<float>(vt->Own[2 * c]);
+          hi[c] = static_cast<float>(vt->Own[2 * c + 1]);
+          last[c] = vt->Last[c] ? 1.0f : 0.0f;
+        }
+        proj->SetUniform3f("ownLo", lo);
+        proj->SetUniform3f("ownHi", hi);
+        proj->SetUniform3f("ownLast", last);
       }
-      proj->SetUniform3f("ownLo", lo);
-      proj->SetUniform3f("ownHi", hi);
-      proj->SetUniform3f("ownLast", last);
-    }
-    if (volumeMode && I.VolumeValid)
-    {
-      I.VolumeTex->Activate();
-      proj->SetUniformi("volumeTex", I.VolumeTex->GetTextureUnit());
-      proj->SetUniform3f("volumeOrigin", I.VolumeOrigin);
-      proj->SetUniform3f("volumeInvSpacing", I.VolumeInvSpacing);
-      proj->SetUniform3f("volumeDims", I.VolumeDims);
-    }
-    else if (volumeMode)
-    {
-      const double far[3] = { 1e30, 1e30, 1e30 };
-      const double one3[3] = { 1, 1, 1 };
-      proj->SetUniform3f("volumeOrigin", far);
-      proj->SetUniform3f("volumeInvSpacing", one3);
-      proj->SetUniform3f("volumeDims", one3);
-    }
+      if (vt && vt->Valid)
+      {
+        vt->Tex->Activate();
+        proj->SetUniformi("volumeTex", vt->Tex->GetTextureUnit());
+        proj->SetUniform3f("volumeOrigin", vt->Origin);
+        proj->SetUniform3f("volumeInvSpacing", vt->InvSpacing);
+        proj->SetUniform3f("volumeDims", vt->Dims);
+      }
+      else if (volumeMode)
+      {
+        // no usable volume: zero vectors (the sample position is outside any volume)
+        const double far[3] = { 1e30, 1e30, 1e30 };
+        const double one3[3] = { 1, 1, 1 };
+        proj->SetUniform3f("volumeOrigin", far);
+        proj->SetUniform3f("volumeInvSpacing", one3);
+        proj->SetUniform3f("volumeDims", one3);
+      }
+      return vt && vt->Valid ? vt : nullptr;
+    };
 
     const GLint locP = glGetAttribLocation(proj->GetHandle(), "vertexMC");
     const GLint locN = glGetAttribLocation(proj->GetHandle(), "normalMC");
@@ -2531,45 +2819,52 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       vtkNew<vtkMatrix4x4> mcdc;
       vtkMatrix4x4::Multiply4x4(vcdc, mcvc, mcdc);
       const std::size_t nc = g.ChunkBounds.size();
-      // bricked: also skip the chunks that lie outside this rank's brick
-      const bool brickOnly = I.Field.Mode == FieldMode::ProjectOnly;
-      auto wanted = [&](std::size_t c) {
-        return g.ChunkVisible(c, mcdc->GetData()) &&
-               (!brickOnly || g.ChunkInBox(c, mcwc->GetData(), I.Field.Own));
-      };
-      std::size_t k = 0;
-      while (k < nc)
+      for (std::size_t v = 0; v < passes; ++v)
       {
-        if (!wanted(k))
+        vtkInternals::VolumeTexture* bound = bindVolume(v);
+        // bricked: also skip the chunks that lie outside the brick
+        const double* own = brickOnly ? I.Volume(v).Own : nullptr;
+        auto wanted = [&](std::size_t c) {
+          return g.ChunkVisible(c, mcdc->GetData()) &&
+                 (!own || g.ChunkInBox(c, mcwc->GetData(), own));
+        };
+        std::size_t k = 0;
+        while (k < nc)
         {
-          ++k;
-          continue;
+          if (!wanted(k))
+          {
+            ++k;
+            continue;
+          }
+          std::size_t e = k + 1;
+          while (e < nc && wanted(e))
+          {
+            ++e;
+          }
+          const std::size_t first = k * 3 * PropGeometry::ChunkTriangles;
+          const std::size_t last =
+            std::min(static_cast<std::size_t>(g.IndexCount), e * 3 * PropGeometry::ChunkTriangles);
+          glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(last - first), GL_UNSIGNED_INT,
+            reinterpret_cast<const void*>(first * sizeof(unsigned int)));
+          drawnTriangles += (last - first) / 3;
+          k = e;
         }
-        std::size_t e = k + 1;
-        while (e < nc && wanted(e))
+        if (bound)
         {
-          ++e;
+          bound->Tex->Deactivate();
         }
-        const std::size_t first = k * 3 * PropGeometry::ChunkTriangles;
-        const std::size_t last =
-          std::min(static_cast<std::size_t>(g.IndexCount), e * 3 * PropGeometry::ChunkTriangles);
-        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(last - first), GL_UNSIGNED_INT,
-          reinterpret_cast<const void*>(first * sizeof(unsigned int)));
-        drawnTriangles += (last - first) / 3;
-        k = e;
       }
       ++this->NumberOfRenderedProps;
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    if (volumeMode && I.VolumeValid)
-    {
-      I.VolumeTex->Deactivate();
-    }
     I.Toc(this->Measure(), "projection");
     plan << "projection: ran (" << licActors.size() << " prop(s), " << drawnTriangles
-         << " triangles, " << (volumeMode ? "vector volume" : "point vectors") << ", " << w << "x"
-         << fh
+         << " triangles, "
+         << (brickOnly     ? std::to_string(passes) + " brick(s)"
+              : volumeMode ? std::string("vector volume")
+                           : std::string("point vectors"))
+         << ", " << w << "x" << fh
          << (fh != h ? " rows " + std::to_string(pb) + ".." + std::to_string(pe) : std::string())
          << ")\n";
   }
@@ -2582,12 +2877,12 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     I.Field.Depth.resize(px);
     st->PushReadFramebufferBinding();
     I.ProjectionFBO->Bind(GL_READ_FRAMEBUFFER);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    I.ProjectionFBO->ActivateReadBuffer(0);
-    glReadPixels(0, 0, w, fh, GL_RG, GL_FLOAT, I.Field.Vectors.data());
-    I.ProjectionFBO->ActivateReadBuffer(1);
-    glReadPixels(0, 0, w, fh, GL_RGBA, GL_UNSIGNED_BYTE, I.Field.Colors.data());
-    glReadPixels(0, 0, w, fh, GL_DEPTH_COMPONENT, GL_FLOAT, I.Field.Depth.data());
+    vtkOpenGLFramebufferObject* fbo = I.ProjectionFBO;
+    I.ReadRows(w, 0, fh,
+      { { [fbo]() { fbo->ActivateReadBuffer(0); }, GL_RG, GL_FLOAT, I.Field.Vectors.data() },
+        { [fbo]() { fbo->ActivateReadBuffer(1); }, GL_RGBA, GL_UNSIGNED_BYTE,
+          I.Field.Colors.data() },
+        { []() {}, GL_DEPTH_COMPONENT, GL_FLOAT, I.Field.Depth.data() } });
     st->PopReadFramebufferBinding();
     st->PopFramebufferBindings();
     return true;

@@ -379,10 +379,31 @@ public:
    * brick over the rows the brick can reach, sends each stripe's piece (covered pixels,
    * compressed) to that stripe's owner, and the owner depth-composites the pieces into its
    * stripe's projected field before the LIC. Default off (every rank holds the whole field).
+   *
+   * The bricks of all ranks must tile one grid (same spacing, origins on one grid, every cell in
+   * exactly one brick, neighbours sharing their face's sample layer: see psl::ValidateBricks);
+   * otherwise every rank's frame fails with the same message naming the offending brick. A rank
+   * may hold no brick, or several (AddVectorBrick()). The root's setting is used on every rank.
    */
   vtkSetMacro(BrickedVectorField, bool);
   vtkGetMacro(BrickedVectorField, bool);
   vtkBooleanMacro(BrickedVectorField, bool);
+  ///@}
+
+  ///@{
+  /**
+   * More bricks than ranks (bricked frames only): bricks this rank holds besides VectorVolume,
+   * each a sub-extent of the same grid with the same vector array. Each is its own 3D texture;
+   * the projection draws the surface inside each brick with that brick's texture, all into this
+   * rank's one projected field. For fields whose piece per rank is larger than a 3D texture may
+   * be, or data that arrives in more pieces than ranks. Ignored when BrickedVectorField is off.
+   * Default: none.
+   */
+  void AddVectorBrick(vtkImageData* brick);
+  void RemoveAllVectorBricks();
+  /// This rank's bricks: VectorVolume (when set) first, then the added ones.
+  int GetNumberOfVectorBricks();
+  vtkImageData* GetVectorBrick(int index);
   ///@}
 
   ///@{
@@ -477,7 +498,9 @@ private:
   void CallReduceRange(double range[2], bool& valid);
   bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();
-  void ExchangeBrickPieces(vtkRenderer* ren, const std::vector<int>& boundaries, int zone, int w,
+  std::vector<vtkImageData*> LocalBricks();
+  bool UsesVectorVolume();
+  bool ExchangeBrickPieces(vtkRenderer* ren, const std::vector<int>& boundaries, int zone, int w,
     int h, int pb, int pe, std::string& error, std::ostream& plan);
   void WaitForAllRanks();
   bool Measure() const;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 namespace psl {
 namespace {
@@ -32,6 +33,138 @@ void Split(const Extent& e, int pieces, std::vector<Extent>& out)
   Split(a, left, out);
   Split(b, pieces - left, out);
 }
+}
+
+namespace {
+std::string ExtentString(const Extent& e)
+{
+  std::ostringstream o;
+  o << e.Lo[0] << ".." << e.Hi[0] << " x " << e.Lo[1] << ".." << e.Hi[1] << " x " << e.Lo[2] << ".."
+    << e.Hi[2];
+  return o.str();
+}
+}
+
+bool ValidateBricks(const std::vector<BrickGrid>& bricks, std::vector<Extent>& global,
+  Extent& whole, std::string& error)
+{
+  global.clear();
+  whole = Extent();
+  error.clear();
+  if (bricks.empty())
+  {
+    error = "no rank holds a brick of the vector field";
+    return false;
+  }
+  const BrickGrid& ref = bricks[0];
+  auto fail = [&](const BrickGrid& g, const std::string& why) {
+    std::ostringstream o;
+    o << "vector field brick of rank " << g.Rank << " (extent " << ExtentString(g.E)
+      << "): " << why;
+    error = o.str();
+    global.clear();
+    return false;
+  };
+  for (const BrickGrid& g : bricks)
+  {
+    Extent e;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (g.E.Hi[a] < g.E.Lo[a])
+      {
+        return fail(g, "empty extent");
+      }
+      if (!std::isfinite(g.Origin[a]) || !std::isfinite(g.Spacing[a]) || !(g.Spacing[a] > 0))
+      {
+        return fail(g, "origin and spacing must be finite, spacing positive");
+      }
+      if (std::abs(g.Spacing[a] - ref.Spacing[a]) > 1e-6 * ref.Spacing[a])
+      {
+        std::ostringstream o;
+        o.precision(9);
+        o << "spacing " << g.Spacing[0] << " " << g.Spacing[1] << " " << g.Spacing[2]
+          << " differs from rank " << ref.Rank << "'s " << ref.Spacing[0] << " " << ref.Spacing[1]
+          << " " << ref.Spacing[2];
+        return fail(g, o.str());
+      }
+      const double shift = (g.Origin[a] - ref.Origin[a]) / ref.Spacing[a];
+      const double k = std::round(shift);
+      if (std::abs(shift - k) > 1e-4 || std::abs(k) > 1e9)
+      {
+        std::ostringstream o;
+        o.precision(9);
+        o << "origin " << g.Origin[0] << " " << g.Origin[1] << " " << g.Origin[2]
+          << " is not on the grid of rank " << ref.Rank << "'s brick (origin " << ref.Origin[0]
+          << " " << ref.Origin[1] << " " << ref.Origin[2] << ")";
+        return fail(g, o.str());
+      }
+      e.Lo[a] = g.E.Lo[a] + static_cast<int>(k);
+      e.Hi[a] = g.E.Hi[a] + static_cast<int>(k);
+    }
+    global.push_back(e);
+  }
+  whole = global[0];
+  for (const Extent& e : global)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      whole.Lo[a] = std::min(whole.Lo[a], e.Lo[a]);
+      whole.Hi[a] = std::max(whole.Hi[a], e.Hi[a]);
+    }
+  }
+  // cells per axis: [Lo, Hi), or the single layer [Lo, Lo + 1) where the whole is one layer
+  auto cells = [&](const Extent& e, int a, long long& lo, long long& hi) {
+    lo = e.Lo[a];
+    hi = whole.Hi[a] > whole.Lo[a] ? e.Hi[a] : e.Lo[a] + 1;
+  };
+  long double covered = 0, total = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    long long lo, hi;
+    cells(whole, a, lo, hi);
+    total *= static_cast<long double>(hi - lo);
+  }
+  for (std::size_t i = 0; i < global.size(); ++i)
+  {
+    long double v = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      long long lo, hi;
+      cells(global[i], a, lo, hi);
+      v *= static_cast<long double>(hi - lo);
+    }
+    covered += v;
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      bool overlap = true;
+      for (int a = 0; a < 3 && overlap; ++a)
+      {
+        long long l1, h1, l2, h2;
+        cells(global[i], a, l1, h1);
+        cells(global[j], a, l2, h2);
+        overlap = std::min(h1, h2) > std::max(l1, l2);
+      }
+      if (overlap)
+      {
+        std::ostringstream o;
+        o << "overlaps the brick of rank " << bricks[j].Rank << " (extent "
+          << ExtentString(bricks[j].E) << "); neighbouring bricks may share only their face's "
+          << "sample layer";
+        return fail(bricks[i], o.str());
+      }
+    }
+  }
+  if (covered < total)
+  {
+    std::ostringstream o;
+    o << "the bricks leave " << static_cast<long long>(total - covered) << " of "
+      << static_cast<long long>(total) << " cells of the whole extent " << ExtentString(whole)
+      << " uncovered (a gap between bricks, or a missing brick)";
+    error = o.str();
+    global.clear();
+    return false;
+  }
+  return true;
 }
 
 std::vector<Extent> SplitExtent(const Extent& whole, int pieces)

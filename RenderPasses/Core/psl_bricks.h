@@ -19,6 +19,7 @@
 #include "psl_stripes.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace psl {
@@ -40,6 +41,30 @@ struct Extent
  * one brick.
  */
 std::vector<Extent> SplitExtent(const Extent& whole, int pieces);
+
+/// A brick as a rank declares it: its extent on its own origin/spacing grid, and the rank.
+struct BrickGrid
+{
+  Extent E;
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing[3] = { 1, 1, 1 };
+  int Rank = 0;
+};
+
+/**
+ * Check that `bricks` (every brick of every rank) tile one grid. Bricks may carry their own
+ * origin (a brick read from its own file often starts at index 0), so each is first moved into the
+ * index space of the first brick: the spacings must agree (relative 1e-6) and every origin must lie
+ * on the first brick's grid (within 1e-4 of a sample). Then the bricks must cover their union box
+ * exactly once: no two bricks share a cell, and no cell is in no brick (an axis on which the
+ * whole is a single sample layer counts as one cell thick). A brick with no cells on an axis (a
+ * single shared layer) is allowed. The whole is the union, so a brick missing at the volume's
+ * edge is indistinguishable from a smaller volume. On success returns true and fills `global` (each
+ * brick's extent in the first brick's index space) and `whole` (their union). Otherwise returns
+ * false and `error` says which rank's brick is wrong and how.
+ */
+bool ValidateBricks(const std::vector<BrickGrid>& bricks, std::vector<Extent>& global,
+  Extent& whole, std::string& error);
 
 /// World bounds (xmin, xmax, ymin, ymax, zmin, zmax) of an extent on an origin/spacing grid.
 void ExtentBounds(const Extent& e, const double origin[3], const double spacing[3], double b[6]);

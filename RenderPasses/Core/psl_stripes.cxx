@@ -269,10 +269,37 @@ std::vector<int> TimeBalancer::Update(
 std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vector<double>& times,
   const std::vector<std::vector<double>>& profiles, double rate, int minHeight)
 {
+  return this->UpdateWithFixedCosts(b, times, profiles, {}, rate, minHeight);
+}
+
+std::vector<int> TimeBalancer::UpdateWithFixedCosts(const std::vector<int>& b,
+  const std::vector<double>& rankTimes, const std::vector<std::vector<double>>& profiles,
+  const std::vector<double>& fixed, double rate, int minHeight)
+{
   const int n = static_cast<int>(b.size()) - 1;
-  if (n < 1 || static_cast<int>(times.size()) != n || b.back() <= 0)
+  if (n < 1 || static_cast<int>(rankTimes.size()) != n || b.back() <= 0)
   {
     return b;
+  }
+  // the fixed part of each rank's time, blended over frames; the rest is the stripe's row cost
+  const bool withFixed = static_cast<int>(fixed.size()) == n;
+  std::vector<double> times(rankTimes);
+  if (withFixed)
+  {
+    this->Fixed.assign(n, 0.0);
+    for (int k = 0; k < n; ++k)
+    {
+      const double f = fixed[k] >= 0 && std::isfinite(fixed[k]) ? fixed[k] : 0.0;
+      if (std::isfinite(times[k]) && times[k] >= 0)
+      {
+        times[k] = std::max(times[k] - f, 0.0);
+      }
+      this->Fixed[k] = f;
+    }
+  }
+  else
+  {
+    this->Fixed.clear();
   }
   const int height = b.back();
   if (static_cast<int>(this->RowDensity.size()) != height)
@@ -334,7 +361,26 @@ std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vect
     // onto the busy rows
     density[y] = (this->Seen[y] ? this->RowDensity[y] : mean) + 1e-3 * mean;
   }
-  return QuantiseBoundaries(InvertCumulative(density, n), height, minHeight);
+  if (!withFixed)
+  {
+    return QuantiseBoundaries(InvertCumulative(density, n), height, minHeight);
+  }
+  // rows worth (total / n - fixed) to each rank
+  double total = 0;
+  for (double v : density)
+  {
+    total += v;
+  }
+  for (double v : this->Fixed)
+  {
+    total += v;
+  }
+  std::vector<double> shares(n);
+  for (int k = 0; k < n; ++k)
+  {
+    shares[k] = std::max(total / n - this->Fixed[k], 0.0);
+  }
+  return BoundariesFromRowWeights(density, shares, minHeight);
 }
 
 std::vector<int> AlignBoundaries(const std::vector<int>& b, int g)

@@ -113,12 +113,28 @@ public:
    */
   std::vector<int> Update(const std::vector<int>& boundaries, const std::vector<double>& times,
     const std::vector<std::vector<double>>& profiles, double rate = 0.5, int minHeight = 1);
+  /**
+   * As above, where part of each rank's time does not depend on its stripe: fixed[r] seconds of
+   * times[r] (for example projecting the rank's own brick of a bricked field, or the root's other
+   * props) stay with rank r wherever its stripe is. Only the rest is learned as per-row cost, and
+   * the next boundaries give each rank rows worth (total / ranks - its fixed cost), so that fixed
+   * plus row cost is equal across ranks (a rank whose fixed cost alone exceeds the mean gets a
+   * stripe of minHeight). The fixed costs are measured, not learned: the last frame's are the
+   * prediction (blending them over frames made them trail a rotating scene). An empty or
+   * mis-sized `fixed` means none.
+   */
+  std::vector<int> UpdateWithFixedCosts(const std::vector<int>& boundaries,
+    const std::vector<double>& times, const std::vector<std::vector<double>>& profiles,
+    const std::vector<double>& fixed, double rate = 0.5, int minHeight = 1);
   /// The learned cost per row (seconds), empty before the first Update().
   const std::vector<double>& Density() const { return this->RowDensity; }
+  /// The fixed cost per rank (seconds) of the last UpdateWithFixedCosts(), else empty.
+  const std::vector<double>& FixedCosts() const { return this->Fixed; }
 
 private:
   std::vector<double> RowDensity;
   std::vector<unsigned char> Seen;
+  std::vector<double> Fixed;
 };
 
 /**

@@ -279,13 +279,15 @@ std::uint64_t RawTileBytes(const TileHeader& h)
   return r;
 }
 
-std::vector<std::uint8_t> WrapTilePayload(const TileHeader& header, std::uint64_t coveredCount,
-  std::uint16_t flags, const std::uint8_t* payload, std::size_t payloadSize)
+namespace {
+// Wrap a raw payload into `out` (replaced, capacity kept); false if LZ4 fails or it is too large.
+bool WrapInto(const TileHeader& header, std::uint64_t coveredCount, std::uint16_t flags,
+  const std::uint8_t* payload, std::size_t payloadSize, std::vector<std::uint8_t>& out)
 {
-  std::vector<std::uint8_t> out;
+  out.clear();
   if (payloadSize > static_cast<std::size_t>(LZ4_MAX_INPUT_SIZE) || (!payload && payloadSize))
   {
-    return out;
+    return false;
   }
   const int srcSize = static_cast<int>(payloadSize);
   const int bound = LZ4_compressBound(srcSize);
@@ -296,16 +298,26 @@ std::vector<std::uint8_t> WrapTilePayload(const TileHeader& header, std::uint64_
   if (n <= 0)
   {
     out.clear();
-    return out;
+    return false;
   }
   out.resize(TileMessageHeaderSize + static_cast<std::size_t>(n));
   WriteHeader(out.data(), header, flags, coveredCount, payloadSize, static_cast<std::uint64_t>(n));
   Put32(out.data() + CrcOffset, Crc32(out.data(), out.size()));
+  return true;
+}
+}
+
+std::vector<std::uint8_t> WrapTilePayload(const TileHeader& header, std::uint64_t coveredCount,
+  std::uint16_t flags, const std::uint8_t* payload, std::size_t payloadSize)
+{
+  std::vector<std::uint8_t> out;
+  WrapInto(header, coveredCount, flags, payload, payloadSize, out);
   return out;
 }
 
 bool EncodeTile(const TileHeader& h, const float* values, const std::uint8_t* mask,
-  std::vector<std::uint8_t>& out, std::string& error, const TileEncodeOptions& options)
+  std::vector<std::uint8_t>& out, std::string& error, const TileEncodeOptions& options,
+  TileScratch* scratch)
 {
   out.clear();
   std::uint64_t pixels = 0, decodedBytes = 0;
@@ -317,7 +329,9 @@ bool EncodeTile(const TileHeader& h, const float* values, const std::uint8_t* ma
   const std::size_t channels = static_cast<std::size_t>(h.Channels);
 
   // Mask runs, starting with an uncovered run (possibly empty).
-  std::vector<std::uint8_t> payload;
+  TileScratch local;
+  std::vector<std::uint8_t>& payload = (scratch ? scratch : &local)->Payload;
+  payload.clear();
   std::size_t covered = 0;
   {
     bool state = false;
@@ -383,9 +397,8 @@ bool EncodeTile(const TileHeader& h, const float* values, const std::uint8_t* ma
     }
   }
 
-  out = WrapTilePayload(
-    h, covered, options.ByteShuffle ? TileFlagByteShuffle : 0, payload.data(), payload.size());
-  if (out.empty())
+  if (!WrapInto(h, covered, options.ByteShuffle ? TileFlagByteShuffle : 0, payload.data(),
+        payload.size(), out))
   {
     error = "LZ4 compression failed";
     return false;
@@ -405,7 +418,7 @@ std::vector<std::uint8_t> EncodeTile(
 namespace {
 bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
   std::vector<float>& values, std::vector<std::uint8_t>& mask, std::string& error, float fill,
-  const TileLimits& limits)
+  const TileLimits& limits, TileScratch* scratch)
 {
   if (!data && size > 0)
   {
@@ -516,7 +529,9 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
   }
 
   // Allocation bounded by min(limits, 255 * received bytes).
-  std::vector<std::uint8_t> payload(static_cast<std::size_t>(rawSize));
+  TileScratch local;
+  std::vector<std::uint8_t>& payload = (scratch ? scratch : &local)->Payload;
+  payload.resize(static_cast<std::size_t>(rawSize));
   std::uint8_t dummy = 0;
   std::uint8_t* raw = rawSize ? payload.data() : &dummy;
   const int got = LZ4_decompress_safe(reinterpret_cast<const char*>(data + TileMessageHeaderSize),
@@ -588,7 +603,7 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
 
 bool DecodeTile(const std::uint8_t* data, std::size_t size, TileHeader& header,
   std::vector<float>& values, std::vector<std::uint8_t>& mask, std::string& error, float fill,
-  const TileLimits& limits) noexcept
+  const TileLimits& limits, TileScratch* scratch) noexcept
 {
   header = TileHeader();
   values.clear();
@@ -596,7 +611,7 @@ bool DecodeTile(const std::uint8_t* data, std::size_t size, TileHeader& header,
   bool ok = false;
   try
   {
-    ok = DecodeImpl(data, size, header, values, mask, error, fill, limits);
+    ok = DecodeImpl(data, size, header, values, mask, error, fill, limits, scratch);
   }
   catch (const std::bad_alloc&)
   {

@@ -85,6 +85,17 @@ struct TileEncodeOptions
   TileLimits Limits; ///< the encoder refuses tiles the decoder would refuse with these
 };
 
+/**
+ * Working memory of the encoder and decoder (the raw payload). Passing the same scratch to
+ * every call of a frame loop keeps its capacity, so steady-state encoding and decoding allocate
+ * nothing: large per-call allocations would otherwise come from fresh mmap'd pages (page faults
+ * on every frame) once a process has freed blocks above glibc's mmap threshold.
+ */
+struct TileScratch
+{
+  std::vector<std::uint8_t> Payload;
+};
+
 /// Size of the message header in bytes.
 constexpr std::size_t TileMessageHeaderSize = 56;
 /// Current format version.
@@ -100,7 +111,7 @@ constexpr std::uint16_t TileFlagByteShuffle = 1;
  */
 bool EncodeTile(const TileHeader& header, const float* values, const std::uint8_t* mask,
   std::vector<std::uint8_t>& out, std::string& error,
-  const TileEncodeOptions& options = TileEncodeOptions());
+  const TileEncodeOptions& options = TileEncodeOptions(), TileScratch* scratch = nullptr);
 
 /// Convenience form of EncodeTile(): returns the message, or an empty vector on invalid input.
 std::vector<std::uint8_t> EncodeTile(
@@ -113,10 +124,12 @@ std::vector<std::uint8_t> EncodeTile(
  * truncated or trailing bytes, sizes out of `limits` or overflowing, LZ4 failure, mask runs that do
  * not sum to Width*Height, covered/value counts that disagree, checksum mismatch, out of memory)
  * returns false, sets `error` to a description, and leaves header default, values and mask empty.
+ * `values` and `mask` keep their capacity, and so does `scratch` when given (see TileScratch).
  */
 bool DecodeTile(const std::uint8_t* data, std::size_t size, TileHeader& header,
   std::vector<float>& values, std::vector<std::uint8_t>& mask, std::string& error,
-  float fill = 0.0f, const TileLimits& limits = TileLimits()) noexcept;
+  float fill = 0.0f, const TileLimits& limits = TileLimits(),
+  TileScratch* scratch = nullptr) noexcept;
 
 /**
  * Size of the tile before encoding, for reports: Width*Height*Channels*4 value bytes plus

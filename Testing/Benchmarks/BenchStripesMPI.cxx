@@ -28,6 +28,7 @@
 #include "vtkMPIController.h"
 #include "vtkPSLFlowSource.h"
 #include "vtkPSLStripeCompositer.h"
+#include "vtkSmartPointer.h"
 
 #include <fstream>
 #include <iostream>
@@ -84,7 +85,8 @@ int main(int argc, char* argv[])
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
     const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "lic", "shade",
-      "readback", "encode", "decode", "composite" };
+      "readback", "encode", "decode", "composite", "brick.project", "brick.pack",
+      "brick.composite" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height
@@ -92,6 +94,70 @@ int main(int argc, char* argv[])
        << ", \"frames\": " << frames << ", \"degrees\": " << degrees << ", \"warmup\": " << warmup
        << ", \"steps\": " << pass->GetNumberOfSteps() << ", \"step_size\": " << pass->GetStepSize()
        << ", \"modes\": {";
+    // the last frame of a mode and its comparison with the same frame rendered by the root alone
+    // (bricked: from the whole field, which the root generates for this check only)
+    struct LastFrame
+    {
+      std::string Mode;
+      std::vector<float> Image;
+      int Width = 0, Height = 0;
+      double Orientation[3] = { 0, 0, 0 };
+    };
+    std::vector<LastFrame> lastFrames;
+    vtkSmartPointer<vtkImageData> wholeField;
+    auto compare = [&](const LastFrame& lf) {
+      vtkSmartPointer<vtkImageData> brick = pass->GetVectorVolume();
+      if (bricked)
+      {
+        if (!wholeField)
+        {
+          vtkNew<vtkPSLFlowSource> wholeFlow;
+          wholeFlow->SetFieldType(0);
+          wholeFlow->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
+          wholeFlow->SetOrigin(-1, -1, -1);
+          const double sp = 2.0 / (fieldN - 1);
+          wholeFlow->SetSpacing(sp, sp, sp);
+          wholeFlow->Update();
+          wholeField = wholeFlow->GetOutput();
+        }
+        pass->SetVectorVolume(wholeField);
+        pass->BrickedVectorFieldOff();
+      }
+      double saved[3];
+      sc.Actor->GetOrientation(saved);
+      sc.Actor->SetOrientation(lf.Orientation[0], lf.Orientation[1], lf.Orientation[2]);
+      pass->StripeCompositingOff();
+      pass->CaptureIntermediatesOn();
+      sc.Window->Render();
+      int w1, h1;
+      const std::vector<float> single = ReadRGB(sc.Window, w1, h1);
+      vtkFloatArray* depth = pass->GetCapturedDepth();
+      const int w = lf.Width, h = lf.Height;
+      std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
+      for (std::size_t k = 0;
+           k < mask.size() && static_cast<vtkIdType>(k) < depth->GetNumberOfTuples(); ++k)
+      {
+        mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+      }
+      const psl::ErrorStats st =
+        psl::CompareImages(lf.Image.data(), single.data(), mask.data(), w, h, 3);
+      std::ostringstream o;
+      o << ", \"" << lf.Mode << "_seam\": {\"fraction_within_1\": " << st.FractionWithin
+        << ", \"max\": " << st.Max * 255 << ", \"worst_band_mean\": " << st.WorstBandMean * 255
+        << "}";
+      pass->CaptureIntermediatesOff();
+      pass->StripeCompositingOn();
+      sc.Actor->SetOrientation(saved);
+      if (bricked)
+      {
+        pass->SetVectorVolume(brick);
+        pass->BrickedVectorFieldOn();
+      }
+      std::cerr << "np " << n << " " << lf.Mode
+                << ": last frame against one rank: " << st.ToString() << "\nlast plan:\n"
+                << pass->GetLastStagePlan();
+      return o.str();
+    };
     std::istringstream ms(modes);
     std::string mode;
     bool firstMode = true;
@@ -154,52 +220,27 @@ int main(int argc, char* argv[])
       }
       js << "]";
       // seam check of the last frame: the root renders it alone and compares
-      std::vector<float> parallelImage;
-      int w = 0, h = 0;
-      // (bricked: the root generates the whole field for the check, up to 256^3)
-      if (rank == 0 && (!bricked || fieldN <= 256))
+      if (rank == 0)
       {
-        parallelImage = ReadRGB(sc.Window, w, h);
-        vtkSmartPointer<vtkImageData> brick = pass->GetVectorVolume();
-        vtkNew<vtkPSLFlowSource> wholeFlow;
-        if (bricked)
+        LastFrame lf;
+        lf.Mode = mode;
+        lf.Image = ReadRGB(sc.Window, lf.Width, lf.Height);
+        sc.Actor->GetOrientation(lf.Orientation);
+        lastFrames.push_back(lf);
+        // bricked above 256^3: after the last mode (the whole field is generated only then, so it
+        // never counts in the timed frames' memory)
+        if (!bricked || fieldN <= 256)
         {
-          wholeFlow->SetFieldType(0);
-          wholeFlow->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
-          wholeFlow->SetOrigin(-1, -1, -1);
-          const double sp = 2.0 / (fieldN - 1);
-          wholeFlow->SetSpacing(sp, sp, sp);
-          wholeFlow->Update();
-          pass->SetVectorVolume(wholeFlow->GetOutput());
-          pass->BrickedVectorFieldOff();
+          js << compare(lastFrames.back());
+          lastFrames.clear();
         }
-        pass->StripeCompositingOff();
-        pass->CaptureIntermediatesOn();
-        sc.Window->Render();
-        int w1, h1;
-        const std::vector<float> single = ReadRGB(sc.Window, w1, h1);
-        vtkFloatArray* depth = pass->GetCapturedDepth();
-        std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
-        for (std::size_t k = 0;
-             k < mask.size() && static_cast<vtkIdType>(k) < depth->GetNumberOfTuples(); ++k)
-        {
-          mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
-        }
-        const psl::ErrorStats st =
-          psl::CompareImages(parallelImage.data(), single.data(), mask.data(), w, h, 3);
-        js << ", \"" << mode << "_seam\": {\"fraction_within_1\": " << st.FractionWithin
-           << ", \"max\": " << st.Max * 255 << ", \"worst_band_mean\": " << st.WorstBandMean * 255
-           << "}";
-        pass->CaptureIntermediatesOff();
-        pass->StripeCompositingOn();
-        if (bricked)
-        {
-          pass->SetVectorVolume(brick);
-          pass->BrickedVectorFieldOn();
-        }
-        std::cerr << "np " << n << " " << mode << ": last frame against one rank: " << st.ToString()
-                  << "\nlast plan:\n"
-                  << pass->GetLastStagePlan();
+      }
+    }
+    if (rank == 0)
+    {
+      for (const LastFrame& lf : lastFrames)
+      {
+        js << compare(lf);
       }
     }
     js << "}}\n";

@@ -216,3 +216,112 @@ TEST_CASE("depth compositing of projected-field pieces", "[bricks]")
   std::memcpy(&back, pp.data(), 4);
   REQUIRE(back == bits);
 }
+
+TEST_CASE("validation of the bricks of all ranks", "[bricks]")
+{
+  Extent whole;
+  whole.Hi[0] = whole.Hi[1] = whole.Hi[2] = 63;
+  const double origin[3] = { -1, -1, -1 }, sp = 2.0 / 63;
+  auto grids = [&](const std::vector<Extent>& es) {
+    std::vector<BrickGrid> g(es.size());
+    for (std::size_t i = 0; i < es.size(); ++i)
+    {
+      g[i].E = es[i];
+      g[i].Rank = static_cast<int>(i);
+      for (int a = 0; a < 3; ++a)
+      {
+        g[i].Origin[a] = origin[a];
+        g[i].Spacing[a] = sp;
+      }
+    }
+    return g;
+  };
+  std::vector<Extent> global;
+  Extent u;
+  std::string error;
+  // SplitExtent's bricks tile the whole, for any number, including more bricks than cells
+  for (int pieces : { 1, 2, 3, 8, 16, 200 })
+  {
+    auto g = grids(SplitExtent(whole, pieces));
+    INFO(pieces << " bricks: " << error);
+    REQUIRE(ValidateBricks(g, global, u, error));
+    REQUIRE(global.size() == g.size());
+    for (int a = 0; a < 3; ++a)
+    {
+      REQUIRE(u.Lo[a] == 0);
+      REQUIRE(u.Hi[a] == 63);
+    }
+  }
+  // a brick with its own origin (index 0 at its corner) lands at the same place
+  {
+    auto g = grids(SplitExtent(whole, 4));
+    const Extent e = g[3].E;
+    for (int a = 0; a < 3; ++a)
+    {
+      g[3].Origin[a] = origin[a] + e.Lo[a] * sp;
+      g[3].E.Lo[a] = 0;
+      g[3].E.Hi[a] = e.Hi[a] - e.Lo[a];
+    }
+    REQUIRE(ValidateBricks(g, global, u, error));
+    for (int a = 0; a < 3; ++a)
+    {
+      REQUIRE(global[3].Lo[a] == e.Lo[a]);
+      REQUIRE(global[3].Hi[a] == e.Hi[a]);
+    }
+  }
+  // a 2D field (one sample layer thick) tiles too
+  {
+    Extent flat = whole;
+    flat.Hi[2] = 0;
+    REQUIRE(ValidateBricks(grids(SplitExtent(flat, 6)), global, u, error));
+  }
+  // overlap: two ranks both hold a layer of cells
+  {
+    auto es = SplitExtent(whole, 2);
+    es[1].Lo[0] -= 1;
+    REQUIRE_FALSE(ValidateBricks(grids(es), global, u, error));
+    INFO(error);
+    REQUIRE(error.find("rank 1") != std::string::npos);
+    REQUIRE(error.find("overlaps the brick of rank 0") != std::string::npos);
+    REQUIRE(global.empty());
+  }
+  // gap: a layer of cells in no brick
+  {
+    auto es = SplitExtent(whole, 2);
+    es[1].Lo[0] += 1;
+    REQUIRE_FALSE(ValidateBricks(grids(es), global, u, error));
+    REQUIRE(error.find("uncovered") != std::string::npos);
+  }
+  // a missing brick
+  {
+    auto es = SplitExtent(whole, 4);
+    es.pop_back();
+    REQUIRE_FALSE(ValidateBricks(grids(es), global, u, error));
+    REQUIRE(error.find("uncovered") != std::string::npos);
+  }
+  // different spacing, an origin off the grid, bad numbers, an empty extent
+  {
+    auto g = grids(SplitExtent(whole, 3));
+    g[2].Spacing[1] *= 1.01;
+    REQUIRE_FALSE(ValidateBricks(g, global, u, error));
+    REQUIRE(error.find("rank 2") != std::string::npos);
+    REQUIRE(error.find("spacing") != std::string::npos);
+  }
+  {
+    auto g = grids(SplitExtent(whole, 3));
+    g[1].Origin[0] += 0.3 * sp;
+    REQUIRE_FALSE(ValidateBricks(g, global, u, error));
+    REQUIRE(error.find("not on the grid") != std::string::npos);
+  }
+  {
+    auto g = grids(SplitExtent(whole, 3));
+    g[1].Spacing[2] = std::nan("");
+    REQUIRE_FALSE(ValidateBricks(g, global, u, error));
+    g = grids(SplitExtent(whole, 3));
+    g[0].E.Hi[1] = g[0].E.Lo[1] - 1;
+    REQUIRE_FALSE(ValidateBricks(g, global, u, error));
+    REQUIRE(error.find("empty extent") != std::string::npos);
+  }
+  REQUIRE_FALSE(ValidateBricks({}, global, u, error));
+  REQUIRE(error.find("no rank") != std::string::npos);
+}

@@ -265,6 +265,68 @@ TEST_CASE("learned time-based balancing: converges, settles, follows a moving lo
   REQUIRE(bad.Update(s, { std::nan(""), -1.0 }) == s);
 }
 
+TEST_CASE("learned time-based balancing with fixed per-rank costs", "[stripes]")
+{
+  // each rank pays a cost that does not move with its stripe (its brick's projection): the
+  // plain update mistakes it for row cost, the fixed-cost update balances the sum
+  const int height = 800, ranks = 8;
+  const auto cost = BumpCost(height);
+  const double rowTotal = std::accumulate(cost.begin(), cost.end(), 0.0);
+  std::vector<double> fixed(ranks);
+  for (int r = 0; r < ranks; ++r)
+  {
+    fixed[r] = (r % 3 == 0 ? 0.6 : 0.1) * rowTotal / ranks; // unequal bricks
+  }
+  auto withFixed = [&](const std::vector<int>& b) {
+    auto t = StripeCosts(b, cost);
+    for (int r = 0; r < ranks; ++r)
+    {
+      t[r] += fixed[r];
+    }
+    return t;
+  };
+  TimeBalancer plain, tf;
+  auto bp = StaticBoundaries(height, ranks), bf = bp;
+  std::vector<double> effPlain, effFixed;
+  for (int it = 0; it < 30; ++it)
+  {
+    const auto tp = withFixed(bp), tff = withFixed(bf);
+    effPlain.push_back(BalanceEfficiency(tp));
+    effFixed.push_back(BalanceEfficiency(tff));
+    bp = plain.Update(bp, tp, 0.5);
+    bf = tf.UpdateWithFixedCosts(bf, tff, {}, fixed, 0.5);
+    RequireValid(bf, height, ranks, 1);
+  }
+  // the plain update learns the fixed costs as row costs of wherever the stripes were, which
+  // takes many frames to undo (at the time of writing 0.79 against 0.95 after 3 frames)
+  INFO("efficiency after 3 frames: plain " << effPlain[3] << ", with fixed costs " << effFixed[3]
+                                           << "; after 30: " << effPlain.back() << ", "
+                                           << effFixed.back());
+  REQUIRE(effFixed[3] > 0.93);
+  REQUIRE(effFixed[3] > effPlain[3] + 0.1);
+  REQUIRE(effFixed.back() > 0.97);
+  REQUIRE(tf.FixedCosts().size() == static_cast<std::size_t>(ranks));
+  // a rank whose fixed cost alone exceeds the mean gets the minimum height
+  {
+    TimeBalancer big;
+    std::vector<double> huge(ranks, 0.0);
+    huge[2] = 2.0 * rowTotal;
+    auto b = StaticBoundaries(height, ranks);
+    for (int it = 0; it < 5; ++it)
+    {
+      auto t = StripeCosts(b, cost);
+      t[2] += huge[2];
+      b = big.UpdateWithFixedCosts(b, t, {}, huge, 1.0, 4);
+    }
+    REQUIRE(b[3] - b[2] == 4);
+  }
+  // a mis-sized fixed list is ignored (same as the plain update)
+  TimeBalancer a, c;
+  const auto s = StaticBoundaries(height, ranks);
+  const auto t = StripeCosts(s, cost);
+  REQUIRE(a.UpdateWithFixedCosts(s, t, {}, { 1.0 }, 0.5) == c.Update(s, t, 0.5));
+}
+
 TEST_CASE("block-aligned boundaries", "[stripes]")
 {
   REQUIRE(AlignBoundaries({ 0, 13, 45, 46, 101 }, 4) == std::vector<int>({ 0, 12, 44, 48, 101 }));

@@ -16,7 +16,10 @@
 //  - traffic: the compressed stripes are smaller than raw RGBA8 + depth.
 // With --bricked every rank keeps only its brick of the vector volume (psl::SplitExtent, one
 // shared sample layer per face) and the images must equal the one-rank image of the whole volume
-// within the same bounds, including a camera looking along brick faces (azimuth 90).
+// within the same bounds, including a camera looking along brick faces (azimuth 90); so must
+// 2n+1 bricks on n ranks (several per rank, one rank with none, a brick with its own origin);
+// bricks that overlap, leave a gap or have another spacing fail the frame on every rank with
+// the same message, and a valid split renders cleanly again.
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
 
@@ -335,9 +338,13 @@ int main(int argc, char* argv[])
     // Injected failures: every rank finishes the frame and reports the failed rank.
     for (const char* stage : { "lic", "exception", "count" })
     {
-      // the pixel count runs on the root only
-      const int bad = std::strcmp(stage, "count") == 0 ? 0 : n - 1;
-      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
+      // the pixel count runs on the root only; the other stages need rows on the failing rank,
+      // which static stripes guarantee (balancing may leave a rank whose brick alone costs more
+      // than the mean without rows)
+      const bool count = std::strcmp(stage, "count") == 0;
+      const int bad = count ? 0 : n - 1;
+      pass->SetLoadBalancing(count ? vtkParallelSurfaceLICPass::PIXEL_COUNTING
+                                   : vtkParallelSurfaceLICPass::STATIC_STRIPES);
       pass->SetDebugFailStage(stage);
       pass->SetDebugFailRank(bad);
       sc.Window->Render();
@@ -363,6 +370,160 @@ int main(int argc, char* argv[])
       std::cout << "frame after the failures: " << (clean ? "no error  PASS" : "error  FAIL")
                 << std::endl;
       failures += clean ? 0 : 1;
+    }
+    // Bricked: more bricks than ranks (one rank holding none, one brick with its own origin), then
+    // bricks that do not tile the field (overlap, gap, other spacing): the same clear error on
+    // every rank, no hang, and a clean frame afterwards.
+    if (bricked && n > 1)
+    {
+      int we[6];
+      WholeVolume->GetExtent(we);
+      psl::Extent whole;
+      for (int a = 0; a < 3; ++a)
+      {
+        whole.Lo[a] = we[2 * a];
+        whole.Hi[a] = we[2 * a + 1];
+      }
+      auto extract = [&](const psl::Extent& e) {
+        vtkNew<vtkExtractVOI> voi;
+        voi->SetInputData(WholeVolume);
+        voi->SetVOI(e.Lo[0], e.Hi[0], e.Lo[1], e.Hi[1], e.Lo[2], e.Hi[2]);
+        voi->Update();
+        vtkSmartPointer<vtkImageData> out = voi->GetOutput();
+        return out;
+      };
+      // 2n+1 bricks dealt round-robin, the last rank's given to rank 0
+      const int pieces = 2 * n + 1;
+      const std::vector<psl::Extent> bricks = psl::SplitExtent(whole, pieces);
+      std::vector<vtkSmartPointer<vtkImageData>> held;
+      for (int k = 0; k < pieces; ++k)
+      {
+        const int owner = k % n == n - 1 ? 0 : k % n;
+        if (owner == rank)
+        {
+          held.push_back(extract(bricks[k]));
+        }
+      }
+      if (!held.empty())
+      {
+        // the last brick of this rank with its own origin (index 0 at its corner)
+        vtkImageData* last = held.back();
+        int e[6];
+        last->GetExtent(e);
+        double o[3], sp[3];
+        last->GetOrigin(o);
+        last->GetSpacing(sp);
+        for (int a = 0; a < 3; ++a)
+        {
+          o[a] += e[2 * a] * sp[a];
+        }
+        last->SetExtent(0, e[1] - e[0], 0, e[3] - e[2], 0, e[5] - e[4]);
+        last->SetOrigin(o);
+      }
+      Brick = held.empty() ? nullptr : held[0];
+      pass->SetVectorVolume(Brick);
+      pass->RemoveAllVectorBricks();
+      for (std::size_t k = 1; k < held.size(); ++k)
+      {
+        pass->AddVectorBrick(held[k]);
+      }
+      for (double az : { 30.0, 60.0 })
+      {
+        sc.Renderer->GetActiveCamera()->Azimuth(az);
+        sc.Renderer->ResetCameraClippingRange();
+        Reference ref;
+        if (rank == 0)
+        {
+          ref = RenderReference(sc);
+        }
+        for (int mode :
+          { vtkParallelSurfaceLICPass::STATIC_STRIPES, vtkParallelSurfaceLICPass::PIXEL_COUNTING })
+        {
+          pass->SetLoadBalancing(mode);
+          sc.Window->Render();
+          check(ref,
+            std::to_string(pieces) + " bricks on " + std::to_string(n) + " ranks (rank " +
+              std::to_string(n - 1) + " holds none), azimuth +" + std::to_string(int(az)) + " " +
+              modeName[mode],
+            false);
+        }
+      }
+      const std::string plan = pass->GetLastStagePlan();
+      const bool ran = plan.find("bricking: ran (" + std::to_string(held.size()) + " of " +
+                                 std::to_string(pieces) + " brick(s)") != std::string::npos;
+      int okAll = ran ? 1 : 0, okMin = 0;
+      ctrl->AllReduce(&okAll, &okMin, 1, vtkCommunicator::MIN_OP);
+      if (rank == 0)
+      {
+        std::cout << "every rank's plan counts its bricks: " << (okMin ? "yes  PASS" : "no  FAIL")
+                  << std::endl;
+        failures += okMin ? 0 : 1;
+      }
+
+      // bricks that do not tile the field
+      const std::vector<psl::Extent> mineSplit = psl::SplitExtent(whole, n);
+      struct Bad
+      {
+        const char* What;
+        const char* Expect;
+      };
+      for (const Bad& bad : { Bad{ "overlap", "overlaps the brick of rank" },
+             Bad{ "gap", "uncovered" }, Bad{ "spacing", "spacing" } })
+      {
+        psl::Extent e = mineSplit[rank];
+        vtkSmartPointer<vtkImageData> b;
+        if (std::strcmp(bad.What, "overlap") == 0 && rank == n - 1)
+        {
+          // the last rank also takes a layer of cells of its neighbour
+          for (int a = 0; a < 3; ++a)
+          {
+            e.Lo[a] = std::max(whole.Lo[a], e.Lo[a] - 1);
+          }
+        }
+        if (std::strcmp(bad.What, "gap") == 0 && rank == n - 1)
+        {
+          // the last rank's brick gives up its shared layer and one layer of cells (a brick
+          // missing at the volume's edge shrinks the whole instead: nothing can tell)
+          for (int a = 0; a < 3; ++a)
+          {
+            e.Lo[a] = e.Lo[a] > whole.Lo[a] ? e.Lo[a] + 1 : e.Lo[a];
+          }
+        }
+        b = extract(e);
+        if (b && std::strcmp(bad.What, "spacing") == 0 && rank == 1)
+        {
+          double sp[3];
+          b->GetSpacing(sp);
+          b->SetSpacing(sp[0] * 1.5, sp[1], sp[2]);
+        }
+        pass->RemoveAllVectorBricks();
+        pass->SetVectorVolume(b);
+        sc.Window->Render();
+        const std::string err = pass->GetLastError();
+        const bool local = err.find(bad.Expect) != std::string::npos;
+        int ok1 = local ? 1 : 0, okM = 0;
+        ctrl->AllReduce(&ok1, &okM, 1, vtkCommunicator::MIN_OP);
+        if (rank == 0)
+        {
+          std::cout << "mismatched bricks (" << bad.What
+                    << "): the error on every rank: " << (okM ? "yes" : "no") << " (\""
+                    << err.substr(0, err.find('\n')) << "\")" << (okM ? "  PASS" : "  FAIL")
+                    << std::endl;
+          failures += okM ? 0 : 1;
+        }
+      }
+      // and a valid split renders cleanly again
+      Brick = extract(mineSplit[rank]);
+      pass->SetVectorVolume(Brick);
+      sc.Window->Render();
+      const bool clean = std::strlen(pass->GetLastError()) == 0;
+      int c1 = clean ? 1 : 0, cM = 0;
+      ctrl->AllReduce(&c1, &cM, 1, vtkCommunicator::MIN_OP);
+      if (rank == 0)
+      {
+        std::cout << "valid bricks again: " << (cM ? "no error  PASS" : "error  FAIL") << std::endl;
+        failures += cM ? 0 : 1;
+      }
     }
   }
   int all = 0;
