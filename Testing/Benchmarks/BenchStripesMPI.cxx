@@ -64,20 +64,34 @@ int main(int argc, char* argv[])
     Scene sc;
     MakeScene(Arg(argc, argv, "--scene", "teapot"), opt, sc);
     vtkParallelSurfaceLICPass* pass = sc.Pass;
-    vtkNew<vtkPSLFlowSource> flow;
     if (bricked)
     {
+      // --bricks-per-rank K: the field in n*K bricks, rank r holding K neighbouring ones
+      const int k = std::max(1, std::stoi(Arg(argc, argv, "--bricks-per-rank", "1")));
       psl::Extent whole;
       whole.Hi[0] = whole.Hi[1] = whole.Hi[2] = fieldN - 1;
-      const psl::Extent mine = psl::SplitExtent(whole, n)[rank];
-      flow->SetFieldType(0); // tornado
-      flow->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
-      flow->SetOrigin(-1, -1, -1);
-      const double sp = 2.0 / (fieldN - 1);
-      flow->SetSpacing(sp, sp, sp);
-      int ue[6] = { mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2] };
-      flow->UpdateExtent(ue);
-      pass->SetVectorVolume(flow->GetOutput());
+      const std::vector<psl::Extent> all = psl::SplitExtent(whole, n * k);
+      for (int j = 0; j < k; ++j)
+      {
+        const psl::Extent& mine = all[rank * k + j];
+        vtkNew<vtkPSLFlowSource> src;
+        src->SetFieldType(0); // tornado
+        src->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
+        src->SetOrigin(-1, -1, -1);
+        const double sp = 2.0 / (fieldN - 1);
+        src->SetSpacing(sp, sp, sp);
+        int ue[6] = { mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2] };
+        src->UpdateExtent(ue);
+        vtkSmartPointer<vtkImageData> brick = src->GetOutput();
+        if (j == 0)
+        {
+          pass->SetVectorVolume(brick);
+        }
+        else
+        {
+          pass->AddVectorBrick(brick);
+        }
+      }
       pass->BrickedVectorFieldOn();
     }
     pass->MeasureStageTimesOn();

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""Bricking benchmark report: DIR/{replicated_128,bricked_128,bricked_512}.json from
-psl_bench_stripes. Modelled frame time per frame = the root's pixel count + max over ranks of its
+"""Bricking benchmark report: DIR/<config>_rep<k>.json (or DIR/<config>.json) from
+psl_bench_stripes, configs replicated_128, bricked_128, bricked_128_k2 (two bricks a rank) and
+bricked_512. Modelled frame time per frame = the root's pixel count + max over ranks of its
 stage CPU times (the brick stage included) + the root's assembly + the stripe bytes over 800 MB/s
-+ the largest per-rank bytes of brick pieces over 800 MB/s; the mean over frames. Writes
++ the largest per-rank bytes of brick pieces over 800 MB/s; the mean over frames of a run, the
+median over repetitions. Writes
 DIR/summary.json and DIR/table.md and prints the table."""
 import json
 import os
@@ -25,25 +27,42 @@ def model(fr):
     return t, stripes, sum(r.get("brick.bytes", 0) for r in pr)
 
 
+CONFIGS = ("replicated_128", "bricked_128", "bricked_128_k2", "bricked_512")
+LABELS = {"replicated_128": "replicated 128^3", "bricked_128": "bricked 128^3",
+          "bricked_128_k2": "bricked 128^3, 2 bricks a rank", "bricked_512": "bricked 512^3"}
+
+
+def runs(out, name):
+    """The JSON documents of one configuration: NAME.json, or NAME_rep<k>.json for repetitions."""
+    single = os.path.join(out, name + ".json")
+    reps = sorted(f for f in os.listdir(out) if f.startswith(name + "_rep") and f.endswith(".json"))
+    docs = [json.load(open(os.path.join(out, f))) for f in reps]
+    if not docs and os.path.exists(single):
+        docs = [json.load(open(single))]
+    return docs
+
+
 def main():
     out = sys.argv[1]
     rows = []
-    for name in ("replicated_128", "bricked_128", "bricked_512"):
-        p = os.path.join(out, name + ".json")
-        if not os.path.exists(p):
+    for name in CONFIGS:
+        docs = runs(out, name)
+        if not docs:
             continue
-        d = json.load(open(p))
         for m in ("time", "pixel"):
-            frames = d["modes"].get(m, [])
-            if not frames:
+            per_rep = [d for d in docs if d["modes"].get(m)]
+            if not per_rep:
                 continue
-            t = statistics.mean(model(f)[0] for f in frames)
-            last = frames[-1]["per_rank"]
-            seam = d["modes"].get(m + "_seam", {})
+            rep_times = [statistics.mean(model(f)[0] for f in d["modes"][m]) for d in per_rep]
+            frames = [f for d in per_rep for f in d["modes"][m]]
+            last = per_rep[-1]["modes"][m][-1]["per_rank"]
+            seams = [d["modes"].get(m + "_seam") for d in per_rep if d["modes"].get(m + "_seam")]
+            worst = max(seams, key=lambda x: (x["max"], x["worst_band_mean"])) if seams else {}
             rows.append({
-                "seam_max_255": seam.get("max"), "seam_worst_band_255": seam.get("worst_band_mean"),
-                "seam_fraction_within_1": seam.get("fraction_within_1"),
-                "config": name, "mode": m, "ranks": d["ranks"], "model_frame_s": t,
+                "seam_max_255": worst.get("max"), "seam_worst_band_255": worst.get("worst_band_mean"),
+                "seam_fraction_within_1": worst.get("fraction_within_1"),
+                "config": name, "mode": m, "ranks": per_rep[0]["ranks"],
+                "model_frame_s": statistics.median(rep_times), "model_frame_s_reps": rep_times,
                 "stripe_bytes_per_frame": statistics.mean(model(f)[1] for f in frames),
                 "brick_bytes_per_frame": statistics.mean(model(f)[2] for f in frames),
                 "brick_stage_mean_s": statistics.mean(
@@ -51,20 +70,21 @@ def main():
                 "field_texture_bytes_max": max(r["volume.texture.bytes"] for r in last),
                 "field_host_bytes_max": max(r["volume.host.bytes"] for r in last),
                 "rss_peak_bytes_max": max(r["rss.peak.bytes"] for r in last),
-                "field_bytes_total": 12.0 * d["volume"] ** 3,
+                "field_bytes_total": 12.0 * per_rep[0]["volume"] ** 3,
             })
     json.dump(rows, open(os.path.join(out, "summary.json"), "w"), indent=1)
     base = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "replicated_128"}
     b128 = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "bricked_128"}
-    lines = ["| field | mode | modelled frame (ms) | vs replicated 128^3 | vs bricked 128^3 | brick stage (ms, mean) | pieces KB/frame | stripes KB/frame | field texture / rank (MB) | of the whole field | peak RSS / rank (MB) | last frame vs one rank: max, worst band (1/255) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| field | mode | modelled frame (ms), median | per repetition | vs replicated 128^3 | vs bricked 128^3 | brick stage (ms, mean) | pieces KB/frame | stripes KB/frame | field texture / rank (MB) | of the whole field | peak RSS / rank (MB) | last frame vs one rank: max, worst band (1/255) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         rel = r["model_frame_s"] / base[r["mode"]] if r["mode"] in base else float("nan")
         relb = r["model_frame_s"] / b128[r["mode"]] if r["mode"] in b128 else float("nan")
         seam = ("%.0f, %.3f" % (r["seam_max_255"], r["seam_worst_band_255"])
-                if r["seam_max_255"] is not None else "not checked (root lacks the field)")
-        lines.append("| %s | %s | %.1f | %.2fx | %.2fx | %.1f | %.0f | %.0f | %.1f | 1/%.1f | %.0f | %s |" % (
-            r["config"].replace("_", " ") + "^3", r["mode"], 1e3 * r["model_frame_s"], rel, relb,
+                if r["seam_max_255"] is not None else "not checked")
+        lines.append("| %s | %s | %.1f | %s | %.2fx | %.2fx | %.1f | %.0f | %.0f | %.1f | 1/%.1f | %.0f | %s |" % (
+            LABELS[r["config"]], r["mode"], 1e3 * r["model_frame_s"],
+            ", ".join("%.1f" % (1e3 * t) for t in r["model_frame_s_reps"]), rel, relb,
             1e3 * r["brick_stage_mean_s"], r["brick_bytes_per_frame"] / 1e3,
             r["stripe_bytes_per_frame"] / 1e3, r["field_texture_bytes_max"] / 1e6,
             r["field_bytes_total"] / max(r["field_texture_bytes_max"], 1), r["rss_peak_bytes_max"] / 1e6,
@@ -77,7 +97,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(6, 3.6))
-        names = [r["config"].replace("_", " ") + "^3\n" + r["mode"] for r in rows]
+        names = [LABELS[r["config"]].replace(", ", "\n") + "\n" + r["mode"] for r in rows]
         ax.bar(range(len(rows)), [1e3 * r["model_frame_s"] for r in rows],
                color=["tab:gray" if r["config"].startswith("rep") else "tab:blue" for r in rows])
         ax.set_xticks(range(len(rows)))
