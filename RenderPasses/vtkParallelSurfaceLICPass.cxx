@@ -31,6 +31,9 @@
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkAppendPolyData.h"
 #include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
@@ -443,6 +446,7 @@ public:
   struct ProjectedField
   {
     FieldMode Mode = FieldMode::Project;
+    bool ClipToBricks = true; // ProjectOnly: only the fragments inside this rank's bricks
     std::vector<float> Vectors;        // 2 per pixel
     std::vector<unsigned char> Colors; // RGBA8
     std::vector<float> Depth;
@@ -530,10 +534,60 @@ public:
   }
 
   /// Upload (or reuse) the GPU geometry of a LIC actor: points, normals, vectors, colours.
+  // The surface an actor's mapper draws: its vtkPolyData input, or the polydata leaves of a
+  // composite input (ParaView's vtkCompositePolyDataMapper2) appended into one, cached until the
+  // input changes. Null if the mapper draws neither.
+  struct FlatSurface
+  {
+    vtkSmartPointer<vtkPolyData> Data;
+    vtkDataObject* Source = nullptr;
+    vtkMTimeType Time = 0;
+  };
+  std::map<vtkActor*, FlatSurface> Flat;
+  vtkPolyData* SurfaceOf(vtkActor* actor)
+  {
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+    vtkDataObject* in = mapper ? mapper->GetInputDataObject(0, 0) : nullptr;
+    if (auto* pd = vtkPolyData::SafeDownCast(in))
+    {
+      return pd;
+    }
+    auto* cd = vtkCompositeDataSet::SafeDownCast(in);
+    if (!cd)
+    {
+      return nullptr;
+    }
+    FlatSurface& f = this->Flat[actor];
+    if (!f.Data || f.Source != in || f.Time < in->GetMTime())
+    {
+      vtkNew<vtkAppendPolyData> append;
+      vtkSmartPointer<vtkCompositeDataIterator> it;
+      it.TakeReference(cd->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+        if (leaf && leaf->GetNumberOfPoints() > 0)
+        {
+          append->AddInputData(leaf);
+        }
+      }
+      f.Data = vtkSmartPointer<vtkPolyData>::New();
+      if (append->GetNumberOfInputConnections(0) > 0)
+      {
+        append->Update();
+        f.Data->ShallowCopy(append->GetOutput());
+      }
+      f.Source = in;
+      f.Time = in->GetMTime();
+    }
+    return f.Data;
+  }
+
   PropGeometry& BuildGeometry(vtkActor* actor, bool volumeMode, const std::string& vectorArrayName)
   {
     auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-    auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+    vtkPolyData* pd = this->SurfaceOf(actor);
+    const bool composite = pd != mapper->GetInputDataObject(0, 0);
     PropGeometry& g = this->Geometry[actor];
     const vtkMTimeType t =
       std::max<vtkMTimeType>({ pd->GetMTime(), mapper->GetMTime(), actor->GetProperty()->GetMTime(),
@@ -590,8 +644,17 @@ public:
         }
       }
       std::vector<unsigned char> colors(4 * np);
-      vtkUnsignedCharArray* mapped =
-        mapper->GetScalarVisibility() ? mapper->MapScalars(1.0) : nullptr;
+      // a composite mapper maps its blocks' scalars block by block: map the appended surface's
+      // with a mapper of the same colouring settings
+      vtkNew<vtkPolyDataMapper> flatMapper;
+      if (composite)
+      {
+        flatMapper->ShallowCopy(mapper);
+        flatMapper->SetInputData(pd);
+      }
+      vtkUnsignedCharArray* mapped = mapper->GetScalarVisibility()
+        ? (composite ? flatMapper->MapScalars(1.0) : mapper->MapScalars(1.0))
+        : nullptr;
       if (mapped && mapped->GetNumberOfTuples() == np && mapped->GetNumberOfComponents() == 4)
       {
         std::copy(mapped->GetPointer(0), mapped->GetPointer(0) + 4 * np, colors.begin());
@@ -654,6 +717,7 @@ public:
       g.second.Release();
     }
     this->Geometry.clear();
+    this->Flat.clear();
     for (auto& q : this->Quads)
     {
       q.second->ReleaseGraphicsResources(w);
@@ -1128,10 +1192,17 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     else
     {
       mapper->Update();
-      auto* pd = vtkPolyData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+      vtkPolyData* pd = I.SurfaceOf(actor);
       if (!pd)
       {
-        why = "its mapper has no vtkPolyData input";
+        why = "its mapper has no vtkPolyData (or composite of vtkPolyData) input";
+      }
+      else if (pd->GetNumberOfPoints() == 0)
+      {
+        // (a rank's piece of distributed data may be empty: not worth a warning)
+        plan << "prop skipped: its surface is empty on this rank\n";
+        others.push_back(prop);
+        continue;
       }
       else if (!volumeMode)
       {
@@ -1234,6 +1305,7 @@ enum LayoutSlot
   L_MAX_MAGNITUDE,
   L_HAVE_NEXT,
   L_BRICKED,
+  L_DISTRIBUTED,
   L_BOUNDARIES // n + 1 values
 };
 
@@ -1323,6 +1395,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     layout[L_NORMALIZE] = this->NormalizeVectors;
     layout[L_MAX_MAGNITUDE] = this->MaxVectorMagnitude;
     layout[L_BRICKED] = this->BrickedVectorField;
+    layout[L_DISTRIBUTED] = this->DistributedSurfaces;
     const bool haveNext = this->LoadBalancing == TIME_BASED &&
                           static_cast<int>(I.NextBoundaries.size()) == n + 1 &&
                           I.NextBoundaries.back() == h;
@@ -1358,7 +1431,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
                       this->PixelCountFactor == static_cast<int>(layout[L_COUNT_FACTOR]) &&
                       this->NormalizeVectors == (layout[L_NORMALIZE] != 0) &&
                       this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE] &&
-                      this->BrickedVectorField == (layout[L_BRICKED] != 0);
+                      this->BrickedVectorField == (layout[L_BRICKED] != 0) &&
+                      this->DistributedSurfaces == (layout[L_DISTRIBUTED] != 0);
     if (!same)
     {
       vtkWarningMacro(
@@ -1374,6 +1448,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       this->NormalizeVectors = layout[L_NORMALIZE] != 0;
       this->MaxVectorMagnitude = layout[L_MAX_MAGNITUDE];
       this->BrickedVectorField = layout[L_BRICKED] != 0;
+      this->DistributedSurfaces = layout[L_DISTRIBUTED] != 0;
     }
     if (W != w || H != h)
     {
@@ -1391,22 +1466,36 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   const int minH = std::max(1, this->MinimumStripeHeight);
   if (this->LoadBalancing == PIXEL_COUNTING)
   {
-    // Every rank holds the whole scene, so the root alone renders the down-sampled count and
-    // broadcasts the boundaries (the other ranks skip the count).
+    // Replicated surfaces: the root alone renders the down-sampled count and broadcasts the
+    // boundaries (the other ranks skip the count). Distributed surfaces: every rank counts its
+    // own pieces and the root sums the counts (a reduction every rank joins, failed or not).
+    const bool distributed = this->DistributedSurfaces;
     const int f = std::max(1, this->PixelCountFactor);
     const int cw = std::max(1, (W + f - 1) / f);
     const int ch = std::max(1, (H + f - 1) / f);
     std::vector<double> bb(n + 1, 0.0);
     std::ostringstream how;
-    if (rank == 0)
+    std::vector<double> rows(ch, 0.0);
+    if (rank == 0 || distributed)
     {
-      std::vector<double> rows(ch, 0.0);
       I.Tic(this->Measure());
       if (error.empty() && !this->InjectedFailure("count", error))
       {
         this->CountCoveredRows(ren, cw, ch, rows, error);
       }
       I.Toc(this->Measure(), "count");
+    }
+    if (distributed)
+    {
+      std::vector<double> sum(ch, 0.0);
+      I.Tic(false);
+      this->WaitForAllRanks();
+      ctrl->Reduce(rows.data(), sum.data(), ch, vtkCommunicator::SUM_OP, 0);
+      I.Toc(false, "sync");
+      rows.swap(sum);
+    }
+    if (rank == 0)
+    {
       double total = 0;
       for (double v : rows)
       {
@@ -1451,11 +1540,12 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       const std::vector<int> bi = psl::BoundariesFromRowWeights(weights, shares, minH);
       I.TotalEstimatedPixels = fullTotal;
       std::copy(bi.begin(), bi.end(), bb.begin());
-      how << "balance: pixel counting (root: " << cw << "x" << ch << " unshaded " << I.CountPath
+      how << "balance: pixel counting (" << (distributed ? "every rank its pieces, summed" : "root")
+          << ": " << cw << "x" << ch << " unshaded " << I.CountPath
           << " render, 1/" << f << " per dimension, " << total
           << " covered; measured correction up to " << largest << " px a rank)\n";
     }
-    else
+    else if (!distributed)
     {
       how << "count: skipped (the root counts; every rank holds the whole scene)\n";
     }
@@ -1509,14 +1599,16 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   plan << "stripe: rows " << own.Begin << ".." << own.End << ", projected " << proj.Begin << ".."
        << proj.End << " (buffer zone " << zone << " rows where a neighbour exists)\n";
 
-  // ---- 3. the root draws the other props of the whole frame ----
-  if (rank == 0)
+  // ---- 3. the root draws the other props of the whole frame (or every rank its own) ----
+  if (rank == 0 || this->OtherPropsOnEveryRank)
   {
     I.Tic(this->Measure());
     this->DelegatePass->Render(s2);
     this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
     I.Toc(this->Measure(), "delegate");
-    plan << "delegate: ran (root: the other props of the whole frame)\n";
+    plan << (this->OtherPropsOnEveryRank
+               ? "delegate: ran (this rank's other props; an image compositor merges the ranks)\n"
+               : "delegate: ran (root: the other props of the whole frame)\n");
   }
   else
   {
@@ -1527,13 +1619,13 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   // (the root's BrickedVectorField decides on every rank; ExchangeBrickPieces is collective and
   // returns false on every rank when no rank holds a brick)
   bool bricked = false;
-  if (this->BrickedVectorField)
+  if (this->BrickedVectorField || this->DistributedSurfaces)
   {
     bricked = this->ExchangeBrickPieces(ren, b, zone, W, H, proj.Begin, proj.End, error, plan);
   }
   else
   {
-    plan << "bricking: skipped (BrickedVectorField off)\n";
+    plan << "bricking: skipped (BrickedVectorField and DistributedSurfaces off)\n";
   }
 
   // ---- 4. LIC of this rank's stripe ----
@@ -1827,8 +1919,19 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   const int rank = ctrl->GetLocalProcessId();
   auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
 
+  // Distributed surfaces: each rank projects its own pieces of the LIC surfaces, all of them
+  // (with the whole vector volume, or point vectors), and the pieces are composited as below.
+  const bool distributed = this->DistributedSurfaces;
+  if (distributed && this->BrickedVectorField && rank == 0)
+  {
+    vtkWarningMacro("BrickedVectorField is ignored with DistributedSurfaces (a rank's surface "
+                    "pieces need not lie inside one brick); every rank uses its whole VectorVolume.");
+  }
+  I.Field.ClipToBricks = !distributed;
+
   // (1) every rank's bricks (extent, origin, spacing) to everyone; all validate the same list
-  const std::vector<vtkImageData*> mine = this->LocalBricks();
+  const std::vector<vtkImageData*> mine =
+    distributed ? std::vector<vtkImageData*>() : this->LocalBricks();
   const int per = 12;
   std::vector<double> desc(per * mine.size());
   for (std::size_t k = 0; k < mine.size(); ++k)
@@ -1883,7 +1986,7 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
       grids.push_back(g);
     }
   }
-  if (grids.empty())
+  if (grids.empty() && !distributed)
   {
     plan << "bricking: skipped (no rank holds a vector volume brick)\n";
     return false;
@@ -1891,7 +1994,7 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   std::vector<psl::Extent> global;
   psl::Extent whole;
   std::string verr;
-  if (!psl::ValidateBricks(grids, global, whole, verr))
+  if (!distributed && !psl::ValidateBricks(grids, global, whole, verr))
   {
     // the same message on every rank (they validated the same list)
     if (error.empty())
@@ -1924,20 +2027,22 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
   vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
   psl::RowRange reach;
-  if (error.empty() && !mine.empty())
+  if (error.empty() && (!mine.empty() || distributed))
   {
     reach.Begin = H;
     reach.End = 0;
+    const bool volumeMode = this->UsesVectorVolume();
+    const double everywhere[6] = { -1e300, 1e300, -1e300, 1e300, -1e300, 1e300 };
     for (vtkActor* actor : I.FrameActors)
     {
-      PropGeometry& g = I.BuildGeometry(actor, true, this->VectorArrayName);
+      PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
       const double* m = actor->GetMatrix()->GetData();
-      for (std::size_t v = 0; v < mine.size(); ++v)
+      for (std::size_t v = 0; v < (distributed ? 1 : mine.size()); ++v)
       {
         for (std::size_t k = 0; k < g.ChunkBounds.size(); ++k)
         {
           double box[6];
-          if (!g.ChunkWorldBox(k, m, I.Volume(v).Own, box))
+          if (!g.ChunkWorldBox(k, m, distributed ? everywhere : I.Volume(v).Own, box))
           {
             continue;
           }
@@ -2158,11 +2263,19 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   I.CpuTimes["brick.composite"] += brickCpu - (brickCpu1 - brickCpu0) - packCpu;
   I.Times["sync"] += waitWall;
   I.CpuTimes["sync"] += waitCpu;
-  plan << "bricking: ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
-       << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1] << " x "
-       << whole.Lo[2] << ".." << whole.Hi[2] << ", projected rows " << reach.Begin << ".."
-       << reach.End << ", " << pieces << " piece(s) composited into rows " << pb << ".." << pe
-       << ", " << taken << " pixels taken, " << bytesSent << " bytes sent)\n";
+  if (distributed)
+  {
+    plan << "bricking: ran (distributed surfaces: this rank's pieces";
+  }
+  else
+  {
+    plan << "bricking: ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
+         << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1]
+         << " x " << whole.Lo[2] << ".." << whole.Hi[2];
+  }
+  plan << ", projected rows " << reach.Begin << ".." << reach.End << ", " << pieces
+       << " piece(s) composited into rows " << pb << ".." << pe << ", " << taken
+       << " pixels taken, " << bytesSent << " bytes sent)\n";
   return true;
 }
 
@@ -2511,9 +2624,10 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   pb = std::min(std::max(pb, 0), ob);
   pe = std::min(std::max(pe, oe), h);
   const int fh = pe - pb;
-  if (licActors.empty() || w < 1 || h < 1 || oe <= ob)
+  const bool noProps = licActors.empty() && I.Field.Mode != FieldMode::FromField;
+  if (noProps || w < 1 || h < 1 || oe <= ob)
   {
-    const char* why = licActors.empty()  ? "no LIC prop"
+    const char* why = noProps            ? "no LIC prop"
                       : (w < 1 || h < 1) ? "empty viewport"
                                          : "empty stripe";
     plan << "projection: skipped (" << why << ")\nlic: skipped (" << why << ")\nshade: skipped ("
@@ -2553,11 +2667,12 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   // Volume upload: VectorVolume, or (bricked projection) every brick of this rank.
   // (a composited field needs none; textures of bricks no longer held are released)
   std::vector<vtkImageData*> frameVolumes;
-  if (I.Field.Mode == FieldMode::ProjectOnly)
+  const bool clipToBricks = I.Field.Mode == FieldMode::ProjectOnly && I.Field.ClipToBricks;
+  if (clipToBricks)
   {
     frameVolumes = this->LocalBricks();
   }
-  else if (I.Field.Mode == FieldMode::Project && volumeMode && this->VectorVolume)
+  else if (I.Field.Mode != FieldMode::FromField && volumeMode && this->VectorVolume)
   {
     frameVolumes.push_back(this->VectorVolume);
   }
@@ -2694,7 +2809,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     std::string projDefines = std::string("#define PSL_VECTOR_VOLUME ") + (volumeMode ? "1" : "0") +
                               "\n#define PSL_NORMALIZE " + (this->NormalizeVectors ? "1" : "0") +
                               "\n" + "#define PSL_BRICKED " +
-                              (I.Field.Mode == FieldMode::ProjectOnly ? "1" : "0") + "\n";
+                              (clipToBricks ? "1" : "0") + "\n";
     vtkShaderProgram* proj = renWin->GetShaderCache()->ReadyShaderProgram(
       psl_projection_vs, WithDefines(psl_projection_fs, projDefines).c_str(), "");
     if (!proj)
@@ -2719,7 +2834,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     proj->SetUniformf("maxMagnitude", static_cast<float>(this->MaxVectorMagnitude));
     // one pass per volume: VectorVolume, or each of this rank's bricks, whose fragments only it
     // projects (half-open bounds); none with point vectors
-    const bool brickOnly = I.Field.Mode == FieldMode::ProjectOnly;
+    const bool brickOnly = clipToBricks;
     const std::size_t passes = brickOnly ? frameVolumes.size() : 1;
     auto bindVolume = [&](std::size_t v) {
       vtkInternals::VolumeTexture* vt = v < frameVolumes.size() ? &I.Volume(v) : nullptr;
@@ -3178,6 +3293,9 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompressStripes: " << this->GetCompressStripes() << "\n";
   os << indent << "SleepWhileWaiting: " << this->SleepWhileWaiting << "\n";
   os << indent << "BrickedVectorField: " << this->BrickedVectorField << "\n";
+  os << indent << "DistributedSurfaces: " << this->DistributedSurfaces << "\n";
+  os << indent << "OtherPropsOnEveryRank: " << this->OtherPropsOnEveryRank << "\n";
+  os << indent << "Extra vector bricks: " << this->Internals->ExtraBricks.size() << "\n";
   os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
      << ")\n";
   os << indent << "Stripe: "

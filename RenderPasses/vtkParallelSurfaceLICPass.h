@@ -392,6 +392,35 @@ public:
 
   ///@{
   /**
+   * Distributed surfaces (ParaView's distributed data): each rank's LIC props hold only its own
+   * piece of the surfaces. Each rank projects its pieces (with the whole VectorVolume, or the
+   * point vectors) over the rows they reach and sends each stripe's part (covered pixels,
+   * compressed) to the stripe's owner, which depth-composites the parts before the LIC, as for
+   * bricks; pixel counting sums every rank's count of its own pieces. Seam-free across the data
+   * partitions. BrickedVectorField is ignored in this mode. Default off (every rank holds the
+   * whole surfaces, and projects them within its stripe only). The root's setting is used on
+   * every rank.
+   */
+  vtkSetMacro(DistributedSurfaces, bool);
+  vtkGetMacro(DistributedSurfaces, bool);
+  vtkBooleanMacro(DistributedSurfaces, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Who draws the props that are not LIC props, in parallel frames. Off (the default): the root
+   * draws them for the whole frame and the other ranks skip them (every rank holds the same
+   * scene; the root's image is the result). On: every rank draws its own, for an image
+   * compositor that merges the ranks' images by depth afterwards (ParaView's IceT), the LIC
+   * surfaces then being in the root's image only.
+   */
+  vtkSetMacro(OtherPropsOnEveryRank, bool);
+  vtkGetMacro(OtherPropsOnEveryRank, bool);
+  vtkBooleanMacro(OtherPropsOnEveryRank, bool);
+  ///@}
+
+  ///@{
+  /**
    * More bricks than ranks (bricked frames only): bricks this rank holds besides VectorVolume,
    * each a sub-extent of the same grid with the same vector array. Each is its own 3D texture;
    * the projection draws the surface inside each brick with that brick's texture, all into this
@@ -464,6 +493,8 @@ protected:
   int DebugFailRank = -1;
   int SleepWhileWaiting = -1;
   bool BrickedVectorField = false;
+  bool DistributedSurfaces = false;
+  bool OtherPropsOnEveryRank = false;
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;
