@@ -2,9 +2,12 @@
 #include "vtkParallelSurfaceLICPass.h"
 
 #include "vtkActor.h"
+#include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCommunicator.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -31,11 +34,9 @@
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
-#include "vtkCompositeDataSet.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkAppendPolyData.h"
 #include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
 #include "psl_bricks.h"
@@ -353,7 +354,7 @@ public:
   vtkNew<vtkPropCollection> LICProps;
   std::map<vtkProp*, PropGeometry> Geometry;
 
-  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context; // weak: the window may go first
   int Size[2] = { 0, 0 };
 
   vtkNew<vtkTextureObject> VectorTex;   // RG32F
@@ -446,7 +447,7 @@ public:
   struct ProjectedField
   {
     FieldMode Mode = FieldMode::Project;
-    bool ClipToBricks = true; // ProjectOnly: only the fragments inside this rank's bricks
+    bool ClipToBricks = true;          // ProjectOnly: only the fragments inside this rank's bricks
     std::vector<float> Vectors;        // 2 per pixel
     std::vector<unsigned char> Colors; // RGBA8
     std::vector<float> Depth;
@@ -652,9 +653,10 @@ public:
         flatMapper->ShallowCopy(mapper);
         flatMapper->SetInputData(pd);
       }
-      vtkUnsignedCharArray* mapped = mapper->GetScalarVisibility()
-        ? (composite ? flatMapper->MapScalars(1.0) : mapper->MapScalars(1.0))
-        : nullptr;
+      vtkUnsignedCharArray* mapped =
+        mapper->GetScalarVisibility()
+          ? (composite ? flatMapper->MapScalars(1.0) : mapper->MapScalars(1.0))
+          : nullptr;
       if (mapped && mapped->GetNumberOfTuples() == np && mapped->GetNumberOfComponents() == 4)
       {
         std::copy(mapped->GetPointer(0), mapped->GetPointer(0) + 4 * np, colors.begin());
@@ -712,6 +714,23 @@ public:
 
   void Release(vtkWindow* w)
   {
+    // A window whose X display is already closed (ParaView tearing down its views at exit)
+    // cannot be made current: drop the GL handles without GL calls, and leave the quad helpers,
+    // whose release would make the dead context current, to the process's exit.
+    if (w && !w->GetGenericDisplayId() && !(this->Context && this->Context->IsCurrent()))
+    {
+      for (auto& q : this->Quads)
+      {
+        q.second.release();
+      }
+      this->Quads.clear();
+      this->Geometry.clear();
+      this->Flat.clear();
+      this->VAO = 0;
+      this->TexturesAllocated = false;
+      this->Context = nullptr;
+      return;
+    }
     for (auto& g : this->Geometry)
     {
       g.second.Release();
@@ -887,6 +906,7 @@ vtkParallelSurfaceLICPass::~vtkParallelSurfaceLICPass()
 {
   if (this->Internals->Context)
   {
+    this->Internals->Context->MakeCurrent();
     this->ReleaseGraphicsResources(this->Internals->Context);
   }
   this->SetDelegatePass(nullptr);
@@ -1541,9 +1561,9 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       I.TotalEstimatedPixels = fullTotal;
       std::copy(bi.begin(), bi.end(), bb.begin());
       how << "balance: pixel counting (" << (distributed ? "every rank its pieces, summed" : "root")
-          << ": " << cw << "x" << ch << " unshaded " << I.CountPath
-          << " render, 1/" << f << " per dimension, " << total
-          << " covered; measured correction up to " << largest << " px a rank)\n";
+          << ": " << cw << "x" << ch << " unshaded " << I.CountPath << " render, 1/" << f
+          << " per dimension, " << total << " covered; measured correction up to " << largest
+          << " px a rank)\n";
     }
     else if (!distributed)
     {
@@ -1924,8 +1944,9 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   const bool distributed = this->DistributedSurfaces;
   if (distributed && this->BrickedVectorField && rank == 0)
   {
-    vtkWarningMacro("BrickedVectorField is ignored with DistributedSurfaces (a rank's surface "
-                    "pieces need not lie inside one brick); every rank uses its whole VectorVolume.");
+    vtkWarningMacro(
+      "BrickedVectorField is ignored with DistributedSurfaces (a rank's surface "
+      "pieces need not lie inside one brick); every rank uses its whole VectorVolume.");
   }
   I.Field.ClipToBricks = !distributed;
 
@@ -2808,8 +2829,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
 
     std::string projDefines = std::string("#define PSL_VECTOR_VOLUME ") + (volumeMode ? "1" : "0") +
                               "\n#define PSL_NORMALIZE " + (this->NormalizeVectors ? "1" : "0") +
-                              "\n" + "#define PSL_BRICKED " +
-                              (clipToBricks ? "1" : "0") + "\n";
+                              "\n" + "#define PSL_BRICKED " + (clipToBricks ? "1" : "0") + "\n";
     vtkShaderProgram* proj = renWin->GetShaderCache()->ReadyShaderProgram(
       psl_projection_vs, WithDefines(psl_projection_fs, projDefines).c_str(), "");
     if (!proj)

@@ -125,6 +125,58 @@ if (PSL_PARAVIEW)
     ENVIRONMENT "PSL_PLUGIN=${psl_plugin_file};PSL_OUTPUT=${psl_gui_png}")
 endif ()
 
+# ---- the "Parallel Surface LIC" representation in ParaView (issue: ParaView integration) ----
+# pvbatch on 1 rank (Python property names and defaults, baseline), on 3 ranks with distributed
+# and with replicated surfaces (against the one-rank LIC of the same session, the baselines),
+# client/server (mpirun -np 3 pvserver + pvpython), and the GUI. The verdict of a ParaView
+# script is a file (OUT.png.ok): sys.exit() in pvbatch crashes ParaView 5.11's teardown. A run
+# that failed only because a rank lost the race for the X display is repeated (retry_x_race.sh).
+# pvbatch runs --symmetric on several ranks: ParaView 5.11's satellites sometimes miss the first
+# render's start in the default mode on this machine (a hang in IceT's set-up, plain ParaView
+# too: seen in about 1 of 4 runs of a sphere on 3 ranks).
+find_program(PSL_PVPYTHON pvpython)
+find_program(PSL_PVSERVER pvserver)
+set(psl_pv_dir "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+set(psl_baselines "${PROJECT_SOURCE_DIR}/Data/Baselines")
+function (psl_pv_test name out)
+  add_test(NAME ${name}
+    COMMAND sh "${psl_pv_dir}/retry_x_race.sh" "${out}.ok" ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction ()
+if (PSL_PVBATCH)
+  set(psl_pv1 "${psl_test_output}/pv_lic_np1.png")
+  psl_pv_test(psl.pv.pvbatch.np1 "${psl_pv1}"
+    "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pv1}"
+    --baseline "${psl_baselines}/pv_lic_teapot_np1.png")
+  if (PSL_MPIEXEC)
+    foreach (delivery IN ITEMS Distributed Replicated)
+      string(TOLOWER "${delivery}" d)
+      set(psl_pv3 "${psl_test_output}/pv_lic_np3_${d}.png")
+      psl_pv_test(psl.pv.pvbatch.np3.${d} "${psl_pv3}"
+        "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -x DISPLAY -np 3 "${PSL_PVBATCH}"
+        --symmetric "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pv3}"
+        --delivery ${delivery} --self-reference
+        --baseline "${psl_baselines}/pv_lic_teapot_np3.png"
+        --reference "${psl_baselines}/pv_lic_teapot_np1.png")
+    endforeach ()
+  endif ()
+endif ()
+if (PSL_MPIEXEC AND PSL_PVSERVER AND PSL_PVPYTHON)
+  set(psl_cs "${psl_test_output}/pv_lic_clientserver.png")
+  add_test(NAME psl.pv.clientserver
+    COMMAND sh "${psl_pv_dir}/run_client_server.sh" "${PSL_MPIEXEC}" "${PSL_PVSERVER}"
+            "${PSL_PVPYTHON}" "${psl_plugin_file}" "${psl_cs}"
+            "${psl_baselines}/pv_lic_teapot_np3.png")
+  set_tests_properties(psl.pv.clientserver PROPERTIES TIMEOUT 300)
+endif ()
+if (PSL_PARAVIEW)
+  set(psl_gui_lic "${psl_test_output}/pv_lic_gui.png")
+  psl_pv_test(psl.pv.gui "${psl_gui_lic}"
+    "${PSL_PARAVIEW}" "--script=${psl_pv_dir}/TestGUILIC.py" --exit)
+  set_tests_properties(psl.pv.gui PROPERTIES
+    ENVIRONMENT "PSL_PLUGIN=${psl_plugin_file};PSL_OUTPUT=${psl_gui_lic};PSL_TEST_DIR=${psl_pv_dir};PSL_BASELINE=${psl_baselines}/pv_lic_teapot_np1.png")
+endif ()
+
 # ---- libFuzzer target for the tile decoder (clang only, off by default) ----
 option(PSL_BUILD_FUZZERS "Build libFuzzer targets (clang)" OFF)
 if (PSL_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")

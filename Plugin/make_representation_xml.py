@@ -1,0 +1,167 @@
+#!/usr/bin/python3
+"""Writes Plugin/Representation.xml: the "Parallel Surface LIC" representation proxy and its
+extensions of ParaView's geometry, unstructured-grid, uniform-grid and structured-grid
+representations (one template, so the four stay identical). Run after editing the tables below:
+  /usr/bin/python3 Plugin/make_representation_xml.py"""
+import os
+
+# (xml type, name, command, default, domain, label, documentation); names shared with the
+# built-in Surface LIC representation are linked to its properties (same value, same Python name).
+SHARED = ["SelectInputVectors", "NumberOfSteps", "StepSize", "NormalizeVectors", "ColorMode",
+          "LICIntensity"]
+
+PROPS = [
+    ("Int", "NumberOfSteps", "SetNumberOfSteps", "40", '<IntRangeDomain name="range" min="0" max="1000" />',
+     "Number Of Steps", "Integration steps in each direction along a streamline (0 to 1000). More steps give longer streaks, a wider buffer zone between stripes, and cost LIC time in proportion. Default 40."),
+    ("Double", "StepSize", "SetStepSize", "0.25", '<DoubleRangeDomain name="range" min="0.01" max="10" />',
+     "Step Size", "Integration step in pixels (with normalised vectors). Default 0.25."),
+    ("Int", "NormalizeVectors", "SetNormalizeVectors", "1", '<BooleanDomain name="bool" />',
+     "Normalize Vectors", "Integrate the unit image-space direction (streak length independent of the flow's speed). Off: the projected velocity, clamped to Max Vector Magnitude. Default on."),
+    ("Int", "ColorMode", "SetLICColorMode", "0", '<EnumerationDomain name="enum"><Entry text="Blend" value="0" /><Entry text="Multiply" value="1" /></EnumerationDomain>',
+     "Color Mode", "How the LIC is combined with the surface colour: Blend mixes the colour with the LIC grey by LIC Intensity; Multiply scales the colour by the LIC. Default Blend."),
+    ("Double", "LICIntensity", "SetLICIntensity", "0.8", '<DoubleRangeDomain name="range" min="0" max="1" />',
+     "LIC Intensity", "Weight of the LIC against the surface colour (0 to 1). Default 0.8."),
+    ("Int", "LICIntegrator", "SetIntegrator", "2", '<EnumerationDomain name="enum"><Entry text="Euler" value="0" /><Entry text="RK2" value="1" /><Entry text="RK4" value="2" /></EnumerationDomain>',
+     "Integrator", "Streamline integrator. RK4 is the most accurate per step; Euler the cheapest. Default RK4."),
+    ("Int", "LICKernel", "SetKernel", "0", '<EnumerationDomain name="enum"><Entry text="Box" value="0" /><Entry text="Hann" value="1" /></EnumerationDomain>',
+     "Convolution Kernel", "Weights of the noise samples along a streamline. Default Box."),
+    ("Double", "MaxVectorMagnitude", "SetMaxVectorMagnitude", "10000", '<DoubleRangeDomain name="range" min="0" />',
+     "Max Vector Magnitude", "Clamp of the projected velocity (pixels per unit time) when Normalize Vectors is off; it also sizes the buffer zones then. Default 10000."),
+    ("Int", "PSLEnhanceContrast", "SetEnhanceContrast", "1", '<BooleanDomain name="bool" />',
+     "Enhance Contrast", "Stretch the LIC to the full grey range, with the range reduced over all ranks (the same on every stripe). Default on."),
+    ("Int", "PSLEnhancedLIC", "SetEnhancedLIC", "0", '<BooleanDomain name="bool" />',
+     "Enhanced (2-Pass) LIC", "A second LIC pass over the high-pass filtered first one, for crisper streaks. Not yet seam-free across stripes on several ranks. Default off."),
+    ("Int", "NoiseSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
+     "Noise Seed", "Seed of the white noise that the LIC convolves. Default 1."),
+    ("Int", "LoadBalancing", "SetLoadBalancing", "2", '<EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>',
+     "Load Balancing", "How the horizontal stripes of the ranks are sized: equal heights; from the last frame's measured per-rank times; or from a down-sampled count of covered pixels per row (each rank counts its own pieces, the root sums). Default Pixel counting."),
+    ("Double", "BufferZoneScale", "SetBufferZoneScale", "1", '<DoubleRangeDomain name="range" min="0" max="16" />',
+     "Buffer Zone Scale", "Scale of the rows each rank projects beyond its stripe (Number Of Steps x Step Size x scale + 1), so that streaks cross stripe borders without a seam. 0 shows the seams. Default 1."),
+    ("Int", "PixelCountFactor", "SetPixelCountFactor", "5", '<IntRangeDomain name="range" min="1" max="64" />',
+     "Pixel Count Down-sampling", "Pixel counting renders the coverage at 1/factor of the viewport per dimension. Default 5."),
+    ("Int", "MinimumStripeHeight", "SetMinimumStripeHeight", "8", '<IntRangeDomain name="range" min="1" max="4096" />',
+     "Minimum Stripe Height", "Smallest stripe a rank gets, in rows. Default 8."),
+    ("Double", "TimeBalanceDamping", "SetTimeBalanceDamping", "0.5", '<DoubleRangeDomain name="range" min="0.05" max="1" />',
+     "Time Balance Damping", "Time-based balancing: weight of the last frame in the learned per-row cost (1: the last frame only). Default 0.5."),
+    ("Int", "CompressStripes", "SetCompressStripes", "1", '<BooleanDomain name="bool" />',
+     "Compress Stripes", "Send only covered pixels, LZ4-compressed and checksummed, between ranks. Default on."),
+    ("Int", "StripeCompositing", "SetStripeCompositing", "1", '<BooleanDomain name="bool" />',
+     "Stripe Compositing", "Off: no stripes; every rank renders the LIC of the surface it holds over the whole view (with Replicated delivery, the one-rank image on every rank: a reference to compare with). Default on."),
+    ("Int", "SurfaceDelivery", "SetDelivery", "0", '<EnumerationDomain name="enum"><Entry text="Distributed" value="0" /><Entry text="Replicated" value="1" /></EnumerationDomain>',
+     "Surface Delivery", "Distributed: every rank keeps its own piece of the surface; the projected vectors are depth-composited into the stripes (seam-free across data partitions). Replicated: every rank receives the whole surface and projects only its stripe (cheaper for small surfaces). Default Distributed."),
+    ("Int", "LogFrames", "SetLogFrames", "0", '<BooleanDomain name="bool" />',
+     "Log Frames", "Log each frame's stage plan (the balancing chosen, which stages ran and why) and every rank's work, on the root (ParaView's log, level INFO). Default off."),
+]
+
+GROUPS = [
+    ("Parallel Surface LIC: Integrator", ["SelectInputVectors", "NumberOfSteps", "StepSize",
+      "NormalizeVectors", "LICIntegrator", "LICKernel", "MaxVectorMagnitude"]),
+    ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "PSLEnhanceContrast",
+      "PSLEnhancedLIC", "NoiseSeed"]),
+    ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
+      "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",
+      "StripeCompositing"]),
+    ("Parallel Surface LIC: Diagnostics", ["LogFrames", "LastStagePlan", "LastFrameSummary"]),
+]
+ADVANCED = {"LICKernel", "MaxVectorMagnitude", "NoiseSeed", "PixelCountFactor",
+            "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes", "PSLEnhancedLIC",
+            "StripeCompositing"}
+
+
+def prop_xml(p):
+    kind, name, cmd, default, domain, label, doc = p
+    adv = ' panel_visibility="advanced"' if name in ADVANCED else ""
+    return f'''      <{kind}VectorProperty name="{name}" label="{label}" command="{cmd}"
+        number_of_elements="1" default_values="{default}"{adv}>
+        {domain}
+        <Documentation>{doc}</Documentation>
+      </{kind}VectorProperty>
+'''
+
+
+def exposed_name(name):
+    # shared names are exposed by the built-in Surface LIC already: ours get a prefix in the
+    # panel (the Python name of the built-in one sets both)
+    return "PSL" + name if name in SHARED else name
+
+
+def extension(base):
+    groups = ""
+    for label, names in GROUPS:
+        props = "".join(f'          <Property name="{n}" exposed_name="{exposed_name(n)}" />\n'
+                        if n in SHARED else f'          <Property name="{n}" />\n' for n in names)
+        groups += f'''        <PropertyGroup label="{label}">
+{props}          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
+'''
+    return f'''    <Extension name="{base}">
+      <RepresentationType subproxy="ParallelSurfaceLICRepresentation" subtype="Surface"
+        text="Parallel Surface LIC" />
+      <SubProxy>
+        <Proxy name="ParallelSurfaceLICRepresentation" proxygroup="representations"
+          proxyname="ParallelSurfaceLICRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ShareProperties subproxy="SurfaceLICRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ExposedProperties>
+{groups}        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+'''
+
+
+def main():
+    vectors = '''      <StringVectorProperty name="SelectInputVectors" label="Vectors" command="SelectInputVectors"
+        number_of_elements="5" element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array_point_3">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point vector array (3 components) whose flow the LIC shows. For a surface inside a 3D vector volume, first resample the volume's vectors onto the surface (Resample With Dataset).</Documentation>
+      </StringVectorProperty>
+'''
+    info = '''      <StringVectorProperty name="LastStagePlan" label="Last Stage Plan" command="GetLastStagePlan"
+        information_only="1" panel_visibility="advanced">
+        <SimpleStringInformationHelper />
+        <Documentation>The last frame's stage plan on the root: the balancing chosen, and every stage, ran or skipped and why.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastFrameSummary" label="Last Frame Summary" command="GetLastFrameSummary"
+        information_only="1" panel_visibility="advanced">
+        <SimpleStringInformationHelper />
+        <Documentation>The last parallel frame: ranks, each rank's work in ms, the frame's error if any.</Documentation>
+      </StringVectorProperty>
+'''
+    body = "".join(prop_xml(p) for p in PROPS)
+    xml = f'''<!-- Generated by Plugin/make_representation_xml.py: edit that, not this. -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="ParallelSurfaceLICRepresentation" class="vtkPSLRepresentation"
+      processes="client|dataserver|renderserver" base_proxygroup="representations"
+      base_proxyname="SurfaceRepresentation">
+      <Documentation short_help="Surface LIC in parallel, seam-free across ranks.">
+        Line integral convolution of a surface's point vectors, rendered by the plugin's
+        vtkParallelSurfaceLICPass: sort-first stripes with buffer zones across the rendering
+        ranks, the projected vectors of distributed pieces depth-composited into the stripes.
+      </Documentation>
+{vectors}{body}{info}    </RepresentationProxy>
+'''
+    for base in ("GeometryRepresentation", "UnstructuredGridRepresentation",
+                 "UniformGridRepresentation", "StructuredGridRepresentation"):
+        xml += extension(base)
+    xml += "  </ProxyGroup>\n</ServerManagerConfiguration>\n"
+    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "Representation.xml")
+    open(out, "w").write(xml)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,122 @@
+"""pvbatch test of the "Parallel Surface LIC" representation on ParaView's distributed data.
+
+    [mpirun -np N] pvbatch TestPVBatchLIC.py PLUGIN OUT.png [--reference REF.png] [--baseline B.png]
+                   [--delivery Distributed|Replicated] [--representation NAME]
+
+Renders the shared test scene (psl_pv_scene.py: a slice of a distributed Wavelet, whose pieces
+meet along the data partitions across the view), saves OUT.png and, on request, compares it with
+the 1-rank image REF.png (the stripes issue's bounds) and with a stored baseline. Also checks the
+stage plan (every rank ran the distributed exchange) and, on one rank, the Python property names
+and defaults. Writes OUT.png.ok only if every check passes (see the end).
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+
+import psl_image_compare as pic
+import psl_pv_scene
+
+ap = argparse.ArgumentParser()
+ap.add_argument("plugin")
+ap.add_argument("out")
+ap.add_argument("--reference")
+ap.add_argument("--self-reference", action="store_true",
+                help="in the same session first render the one-rank LIC (Replicated delivery, "
+                     "Stripe Compositing off: every rank renders the whole image alone) and "
+                     "compare the parallel image with it")
+ap.add_argument("--baseline")
+ap.add_argument("--delivery", default="Distributed")
+ap.add_argument("--representation", default="Parallel Surface LIC")
+args = ap.parse_args()
+
+LoadPlugin(args.plugin, remote=False)
+pm = servermanager.vtkProcessModule.GetProcessModule()
+ranks = pm.GetNumberOfLocalPartitions()
+# with pvbatch --symmetric every rank runs this script: all render, the root alone checks
+root = pm.GetPartitionId() == 0
+view = CreateView("RenderView")
+sl, disp = psl_pv_scene.build_scene(view, args.representation)
+failures = []
+if args.representation == "Parallel Surface LIC":
+    disp.SurfaceDelivery = args.delivery
+    if ranks == 1:
+        # Python names and defaults (the shared ones are also the built-in Surface LIC's)
+        expect = {"NumberOfSteps": 40, "StepSize": 0.25, "LICIntensity": 0.8, "LoadBalancing": "Pixel counting",
+                  "BufferZoneScale": 1.0, "PixelCountFactor": 5, "MinimumStripeHeight": 8,
+                  "TimeBalanceDamping": 0.5, "CompressStripes": 1, "LICIntegrator": "RK4",
+                  "PSLEnhancedLIC": 0, "PSLEnhanceContrast": 1, "LogFrames": 0}
+        probe = Show(sl, CreateView("RenderView"))
+        probe.Representation = "Parallel Surface LIC"
+        for name, value in expect.items():
+            got = probe.GetPropertyValue(name)
+            if got != value and not (isinstance(value, float) and abs(got - value) < 1e-12):
+                failures.append("property %s: %r, expected default %r" % (name, got, value))
+        print("property defaults checked: %d" % len(expect))
+selfref = None
+if args.self_reference and args.representation == "Parallel Surface LIC":
+    disp.SurfaceDelivery = "Replicated"
+    disp.StripeCompositing = 0
+    Render(view)
+    selfref = args.out.replace(".png", "_onerank.png")
+    SaveScreenshot(selfref, view, ImageResolution=psl_pv_scene.SIZE)
+    disp.StripeCompositing = 1
+    disp.SurfaceDelivery = args.delivery
+Render(view)
+SaveScreenshot(args.out, view, ImageResolution=psl_pv_scene.SIZE)
+if args.representation == "Parallel Surface LIC":
+    disp.UpdatePropertyInformation()
+    plan = disp.GetPropertyValue("LastStagePlan")
+    print("stage plan (root):\n" + str(plan))
+    if ranks > 1:
+        want = "distributed surfaces" if args.delivery == "Distributed" else "bricking: skipped"
+        if want not in str(plan):
+            failures.append("the root's plan lacks '%s'" % want)
+        if "sort-first: on" not in str(plan):
+            failures.append("the root's plan lacks 'sort-first: on'")
+
+
+def check():
+    img = pic.read_png(args.out)
+    if selfref:
+        st = pic.compare(img, pic.read_png(selfref))
+        ok = pic.pieces_bounds_ok(st)
+        print("against the one-rank LIC of this session: %s %s" % (st, "PASS" if ok else "FAIL"))
+        if not ok:
+            failures.append("differs from the one-rank LIC beyond the stripes bounds")
+    if args.reference:
+        # a separate 1-rank pvbatch run: ParaView's serial and parallel (IceT) rendering of the same
+        # geometry already differ at silhouettes and by a sub-pixel shift (plain Surface too), so
+        # this comparison is reported, and checked only loosely
+        st = pic.compare(img, pic.read_png(args.reference))
+        ok = st.get("ok_shape") and st["covered"] > 0 and st["mean"] <= 8
+        print("against the separate 1-rank run: %s %s" % (st, "PASS" if ok else "FAIL"))
+        if not ok:
+            failures.append("differs from the separate 1-rank run by more than ParaView's own rendering")
+    if args.baseline:
+        st = pic.compare(img, pic.read_png(args.baseline))
+        ok = pic.baseline_ok(st)
+        print("against the baseline %s: %s %s" % (args.baseline, st, "PASS" if ok else "FAIL"))
+        if not ok:
+            failures.append("differs from the baseline")
+    covered = int((img.max(axis=2) > 0).sum())
+    print("covered pixels: %d of %d" % (covered, img.shape[0] * img.shape[1]))
+    if covered < 0.1 * img.shape[0] * img.shape[1]:
+        failures.append("the teapot covers too little of the image")
+    for f in failures:
+        print("FAIL: " + f)
+    # the verdict is a file (OUT.ok): a sys.exit() from a pvbatch script crashes ParaView 5.11's
+    # teardown of the views, so the script ends normally and ctest checks the file
+    if os.path.exists(args.out + ".ok"):
+        os.remove(args.out + ".ok")
+    if not failures:
+        with open(args.out + ".ok", "w") as f:
+            f.write("ok\n")
+    print("RESULT: " + ("PASS" if not failures else "FAIL"))
+
+
+if root:
+    check()

@@ -1,0 +1,61 @@
+"""Image comparisons of the ParaView tests (numpy on PNG screenshots).
+
+covered: pixels that are not background (black) in either image. Statistics as the C++ tests'
+(psl_image_metrics): fraction of covered pixels within 1/255 on every channel, the maximum, and
+the worst mean over 8-row bands (in 1/255)."""
+import numpy as np
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+
+def read_png(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    w, h, _ = img.GetDimensions()
+    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
+    return a.astype(np.int32)
+
+
+def compare(a, b):
+    """Statistics of |a - b| over the covered pixels of either image."""
+    if a.shape != b.shape:
+        return {"ok_shape": False}
+    covered = (a.max(axis=2) > 0) | (b.max(axis=2) > 0)
+    d = np.abs(a - b).max(axis=2)
+    n = int(covered.sum())
+    if n == 0:
+        return {"ok_shape": True, "covered": 0, "within1": 0.0, "max": 0, "band": 0.0}
+    within = float((d[covered] <= 1).sum()) / n
+    worst = 0.0
+    for y in range(0, d.shape[0], 8):
+        c = covered[y:y + 8]
+        if c.sum() > 0:
+            worst = max(worst, float(d[y:y + 8][c].mean()))
+    return {"ok_shape": True, "covered": n, "within1": within, "max": int(d[covered].max()),
+            "band": worst, "mean": float(d[covered].mean())}
+
+
+def stripes_bounds_ok(st):
+    """The stripes issue's bounds: 99.99% within 1/255, none worse than 16/255, no 8-row band
+    with a mean above 0.25/255."""
+    return (st.get("ok_shape") and st["covered"] > 0 and st["within1"] >= 0.9999 and
+            st["max"] <= 16 and st["band"] <= 0.25)
+
+
+def pieces_bounds_ok(st):
+    """The stripes bounds for surfaces in pieces (ParaView's data partitions): none worse than
+    16/255, no 8-row band above 0.25/255 mean, but 99.9% (not 99.99%) within 1/255: where the
+    pieces of different ranks meet, their coincident seam triangles tie in depth, and a stripe's
+    or a piece's depth comes from its own restricted projection, so a few seam pixels (7 of 26271
+    at 3 ranks) take the other piece's triangle."""
+    return (st.get("ok_shape") and st["covered"] > 0 and st["within1"] >= 0.999 and
+            st["max"] <= 16 and st["band"] <= 0.25)
+
+
+def baseline_ok(st):
+    """Against a stored baseline (another llvmpipe build may round differently): 99% within
+    1/255 and a mean under 0.5/255."""
+    return (st.get("ok_shape") and st["covered"] > 0 and st["within1"] >= 0.99 and
+            st["mean"] <= 0.5)

@@ -1,0 +1,43 @@
+"""The ParaView test scene of the "Parallel Surface LIC" representation, shared by the pvbatch,
+client/server and GUI tests and the comparison with the built-in Surface LIC.
+
+The plugin's teapot (its patches split among the ranks: the data partitions cross the view) with
+a swirling point vector field from a Calculator. The surface is the same on any number of ranks,
+so a parallel image can be compared with the 1-rank one. (A slice of a distributed Wavelet was
+tried first: ParaView 5.11 cuts image data differently in serial and in parallel, so the 1-rank
+surface is not the same surface.)
+"""
+from paraview.simple import *  # noqa: F401,F403
+
+SIZE = [400, 400]
+
+
+def build_scene(view, representation="Parallel Surface LIC", steps=40):
+    # the plugin's teapot: its 32 Bezier patches are split among the ranks in contiguous blocks
+    # (body, handle, spout, lid...), the same surface on any number of ranks
+    import paraview.simple as pvs  # LoadPlugin() without ns= adds the sources there
+    teapot = pvs.TeapotPSL(Resolution=12)
+    calc = Calculator(Input=teapot, ResultArrayName="V", AttributeType="Point Data")
+    # a swirl about the teapot's axis with an up-draft that varies with height
+    calc.Function = "-coordsY*iHat + coordsX*jHat + (0.6 + 0.3*sin(3*coordsZ))*kHat"
+    disp = Show(calc, view)
+    disp.Representation = representation
+    disp.ColorArrayName = ["POINTS", ""]
+    disp.AmbientColor = [0.75, 0.8, 0.9]
+    disp.DiffuseColor = [0.75, 0.8, 0.9]
+    # (a property name shared with the built-in Surface LIC: it sets both)
+    disp.SelectInputVectors = ["POINTS", "V"]
+    disp.NumberOfSteps = steps
+    view.ViewSize = SIZE
+    view.Background = [0, 0, 0]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    view.OrientationAxesVisibility = 0
+    view.CameraPosition = [5.5, -7.5, 4.5]
+    view.CameraFocalPoint = [0, 0, 1.4]
+    view.CameraViewUp = [0, 0, 1]
+    view.CameraViewAngle = 30
+    view.CameraParallelProjection = 0
+    return calc, disp
