@@ -12,7 +12,10 @@ from paraview.simple import *  # noqa: F401,F403
 SIZE = [400, 400]
 
 
-def build_scene(view, representation="Parallel Surface LIC", steps=40):
+def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_rank=False):
+    """Show the scene in `view`; on_one_rank moves the whole surface to one rank first (Redistribute
+    DataSet into 1 partition): the 1-rank image of any representation under the same parallel
+    rendering as the distributed one."""
     # the plugin's teapot: its 32 Bezier patches are split among the ranks in contiguous blocks
     # (body, handle, spout, lid...), the same surface on any number of ranks
     import paraview.simple as pvs  # LoadPlugin() without ns= adds the sources there
@@ -20,7 +23,11 @@ def build_scene(view, representation="Parallel Surface LIC", steps=40):
     calc = Calculator(Input=teapot, ResultArrayName="V", AttributeType="Point Data")
     # a swirl about the teapot's axis with an up-draft that varies with height
     calc.Function = "-coordsY*iHat + coordsX*jHat + (0.6 + 0.3*sin(3*coordsZ))*kHat"
-    disp = Show(calc, view)
+    shown = calc
+    if on_one_rank:
+        shown = pvs.RedistributeDataSet(Input=calc)
+        shown.NumberOfPartitions = 1
+    disp = Show(shown, view)
     disp.Representation = representation
     disp.ColorArrayName = ["POINTS", ""]
     disp.AmbientColor = [0.75, 0.8, 0.9]
@@ -40,4 +47,4 @@ def build_scene(view, representation="Parallel Surface LIC", steps=40):
     view.CameraViewUp = [0, 0, 1]
     view.CameraViewAngle = 30
     view.CameraParallelProjection = 0
-    return calc, disp
+    return shown, disp
