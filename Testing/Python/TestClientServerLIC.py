@@ -2,7 +2,7 @@
 
     pvpython TestClientServerLIC.py PLUGIN PORT OUT.png BASELINE.png
 
-Connects to a pvserver on localhost:PORT (started by run_client_server.sh with mpirun -np 3),
+Connects to a pvserver on 127.0.0.1:PORT (started by run_client_server.sh with mpirun -np 3),
 loads the plugin on both sides, shows the shared test scene with the representation, renders on
 the server (remote rendering, the server root logging each frame's stage plan, which the driver
 checks), saves a screenshot, compares it with the baseline, and disconnects. Writes OUT.png.ok only if every check passes.
@@ -22,7 +22,7 @@ if os.path.exists(out + ".ok"):
     os.remove(out + ".ok")
 for attempt in range(60):
     try:
-        Connect("localhost", port)
+        Connect("127.0.0.1", port)  # (not "localhost": a minimal /etc/hosts may lack it)
         break
     except Exception:
         time.sleep(1)
