@@ -58,7 +58,7 @@ if ranks > 1:
     configs.append((label + "_onerank", rep_name, True))
 for name, rep, one in configs:
     view = CreateView("RenderView")
-    src, disp = psl_pv_scene.build_scene(view, rep, steps=40, on_one_rank=one)
+    src, disp = psl_pv_scene.build_scene(view, rep, steps=40, on_one_rank=one, with_sphere=False)
     disp.NormalizeVectors = 1
     if name.startswith("ours"):
         disp.StepSize = 0.25

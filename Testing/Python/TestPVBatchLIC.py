@@ -56,15 +56,32 @@ if args.representation == "Parallel Surface LIC":
             if got != value and not (isinstance(value, float) and abs(got - value) < 1e-12):
                 failures.append("property %s: %r, expected default %r" % (name, got, value))
         print("property defaults checked: %d" % len(expect))
-selfref = None
-if args.self_reference and args.representation == "Parallel Surface LIC":
+def one_rank_reference(path):
+    """The one-rank LIC of the current camera in this session: the whole surface on every rank
+    (Replicated), no stripes (each rank renders the whole image alone)."""
     disp.SurfaceDelivery = "Replicated"
     disp.StripeCompositing = 0
     Render(view)
-    selfref = args.out.replace(".png", "_onerank.png")
-    SaveScreenshot(selfref, view, ImageResolution=psl_pv_scene.SIZE)
+    SaveScreenshot(path, view, ImageResolution=psl_pv_scene.SIZE)
     disp.StripeCompositing = 1
     disp.SurfaceDelivery = args.delivery
+
+
+selfref = None
+moved = None
+if args.self_reference and args.representation == "Parallel Surface LIC":
+    selfref = args.out.replace(".png", "_onerank.png")
+    one_rank_reference(selfref)
+    # a camera drag: parallel frames while the camera turns (balancing adapts, stripes move),
+    # then the image of the last position against its own one-rank reference: no stale stripes
+    cam = view.GetActiveCamera()
+    for k in range(4):
+        cam.Azimuth(10)
+        Render(view)
+    moved = (args.out.replace(".png", "_moved.png"), args.out.replace(".png", "_moved_onerank.png"))
+    SaveScreenshot(moved[0], view, ImageResolution=psl_pv_scene.SIZE)
+    one_rank_reference(moved[1])
+    cam.Azimuth(-40)
 Render(view)
 SaveScreenshot(args.out, view, ImageResolution=psl_pv_scene.SIZE)
 if args.representation == "Parallel Surface LIC":
@@ -87,6 +104,12 @@ def check():
         print("against the one-rank LIC of this session: %s %s" % (st, "PASS" if ok else "FAIL"))
         if not ok:
             failures.append("differs from the one-rank LIC beyond the stripes bounds")
+    if moved:
+        st = pic.compare(pic.read_png(moved[0]), pic.read_png(moved[1]))
+        ok = pic.pieces_bounds_ok(st)
+        print("after a camera drag, against its one-rank LIC: %s %s" % (st, "PASS" if ok else "FAIL"))
+        if not ok:
+            failures.append("after a camera drag the image differs from its one-rank LIC")
     if args.reference:
         # a separate 1-rank pvbatch run: ParaView's serial and parallel (IceT) rendering of the same
         # geometry already differ at silhouettes and by a sub-pixel shift (plain Surface too), so

@@ -12,10 +12,13 @@ from paraview.simple import *  # noqa: F401,F403
 SIZE = [400, 400]
 
 
-def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_rank=False):
+def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_rank=False,
+                with_sphere=True):
     """Show the scene in `view`; on_one_rank moves the whole surface to one rank first (Redistribute
     DataSet into 1 partition): the 1-rank image of any representation under the same parallel
-    rendering as the distributed one."""
+    rendering as the distributed one. with_sphere adds an opaque sphere (Surface representation,
+    its pieces on every rank) that cuts into the teapot: depth compositing with another
+    representation through IceT."""
     # the plugin's teapot: its 32 Bezier patches are split among the ranks in contiguous blocks
     # (body, handle, spout, lid...), the same surface on any number of ranks
     import paraview.simple as pvs  # LoadPlugin() without ns= adds the sources there
@@ -35,6 +38,14 @@ def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_ra
     # (a property name shared with the built-in Surface LIC: it sets both)
     disp.SelectInputVectors = ["POINTS", "V"]
     disp.NumberOfSteps = steps
+    if with_sphere:
+        sphere = pvs.Sphere(Center=[1.3, -1.1, 1.7], Radius=0.75, ThetaResolution=48,
+                            PhiResolution=48)
+        sdisp = Show(sphere, view)
+        sdisp.Representation = "Surface"
+        sdisp.ColorArrayName = ["POINTS", ""]
+        sdisp.DiffuseColor = [0.9, 0.45, 0.2]
+        sdisp.AmbientColor = [0.9, 0.45, 0.2]
     view.ViewSize = SIZE
     view.Background = [0, 0, 0]
     try:
