@@ -159,6 +159,12 @@ if (PSL_PVBATCH)
         --baseline "${psl_baselines}/pv_lic_teapot_np3.png"
         --reference "${psl_baselines}/pv_lic_teapot_np1.png")
     endforeach ()
+    # the seed's scene: a surface inside a 3D vector volume, through Resample With Dataset
+    set(psl_pvv "${psl_test_output}/pv_lic_np3_volume.png")
+    psl_pv_test(psl.pv.pvbatch.np3.volume "${psl_pvv}"
+      "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -x DISPLAY -np 3 "${PSL_PVBATCH}"
+      --symmetric "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pvv}"
+      --volume --self-reference)
   endif ()
 endif ()
 if (PSL_MPIEXEC AND PSL_PVSERVER AND PSL_PVPYTHON)

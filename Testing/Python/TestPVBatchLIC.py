@@ -31,6 +31,8 @@ ap.add_argument("--self-reference", action="store_true",
 ap.add_argument("--baseline")
 ap.add_argument("--delivery", default="Distributed")
 ap.add_argument("--representation", default="Parallel Surface LIC")
+ap.add_argument("--volume", action="store_true",
+                help="vectors from a 3D vector volume resampled onto the surface (the seed's scene)")
 args = ap.parse_args()
 
 LoadPlugin(args.plugin, remote=False)
@@ -39,7 +41,7 @@ ranks = pm.GetNumberOfLocalPartitions()
 # with pvbatch --symmetric every rank runs this script: all render, the root alone checks
 root = pm.GetPartitionId() == 0
 view = CreateView("RenderView")
-sl, disp = psl_pv_scene.build_scene(view, args.representation)
+sl, disp = psl_pv_scene.build_scene(view, args.representation, from_volume=args.volume)
 failures = []
 if args.representation == "Parallel Surface LIC":
     disp.SurfaceDelivery = args.delivery
@@ -125,6 +127,15 @@ def check():
         print("against the baseline %s: %s %s" % (args.baseline, st, "PASS" if ok else "FAIL"))
         if not ok:
             failures.append("differs from the baseline")
+    if args.representation == "Parallel Surface LIC":
+        # streaks, not a plainly shaded surface: LIC has a strong pixel-to-pixel contrast
+        # (a shaded surface changes by about 1/255 between neighbours)
+        g = img.mean(axis=2)
+        inner = (img.max(axis=2) > 0)[:, 1:] & (img.max(axis=2) > 0)[:, :-1]
+        contrast = float(abs(g[:, 1:] - g[:, :-1])[inner].mean()) if inner.any() else 0.0
+        print("mean neighbour contrast on the surface: %.1f/255" % contrast)
+        if contrast < 4:
+            failures.append("no LIC streaks on the surface (neighbour contrast %.1f/255)" % contrast)
     covered = int((img.max(axis=2) > 0).sum())
     print("covered pixels: %d of %d" % (covered, img.shape[0] * img.shape[1]))
     if covered < 0.1 * img.shape[0] * img.shape[1]:

@@ -13,19 +13,27 @@ SIZE = [400, 400]
 
 
 def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_rank=False,
-                with_sphere=True):
+                with_sphere=True, from_volume=False):
     """Show the scene in `view`; on_one_rank moves the whole surface to one rank first (Redistribute
     DataSet into 1 partition): the 1-rank image of any representation under the same parallel
     rendering as the distributed one. with_sphere adds an opaque sphere (Surface representation,
     its pieces on every rank) that cuts into the teapot: depth compositing with another
-    representation through IceT."""
+    representation through IceT. from_volume takes the vectors from a 3D vector volume (the
+    plugin's analytic tornado, 48^3) resampled onto the surface (Resample With Dataset): the
+    seed's scene, a surface inside a vector volume, through the documented filter chain."""
     # the plugin's teapot: its 32 Bezier patches are split among the ranks in contiguous blocks
     # (body, handle, spout, lid...), the same surface on any number of ranks
     import paraview.simple as pvs  # LoadPlugin() without ns= adds the sources there
     teapot = pvs.TeapotPSL(Resolution=12)
-    calc = Calculator(Input=teapot, ResultArrayName="V", AttributeType="Point Data")
-    # a swirl about the teapot's axis with an up-draft that varies with height
-    calc.Function = "-coordsY*iHat + coordsX*jHat + (0.6 + 0.3*sin(3*coordsZ))*kHat"
+    if from_volume:
+        volume = pvs.AnalyticFlowPSL(FieldType="Tornado", WholeExtent=[0, 47, 0, 47, 0, 47],
+                                     Origin=[-3.2, -3.2, -0.1], Spacing=[6.4 / 47, 6.4 / 47, 3.4 / 47],
+                                     VectorArrayName="V")
+        calc = ResampleWithDataset(SourceDataArrays=volume, DestinationMesh=teapot)
+    else:
+        calc = Calculator(Input=teapot, ResultArrayName="V", AttributeType="Point Data")
+        # a swirl about the teapot's axis with an up-draft that varies with height
+        calc.Function = "-coordsY*iHat + coordsX*jHat + (0.6 + 0.3*sin(3*coordsZ))*kHat"
     shown = calc
     if on_one_rank:
         shown = pvs.RedistributeDataSet(Input=calc)
