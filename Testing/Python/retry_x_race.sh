@@ -1,12 +1,12 @@
 #!/bin/sh
 # Runs a ParaView test command; if it fails only because a process could not open the X display
 # ("bad X server connection": several ranks connecting to one Xvfb at the same moment sometimes
-# lose that race on this machine), runs it again, at most 3 times in all. Any other failure is
+# lose that race on this machine), runs it again, at most 5 times in all. Any other failure is
 # final. The verdict is the file OK (written by the test script).
 #   retry_x_race.sh OK COMMAND ARGS...
 OK=$1
 shift
-for attempt in 1 2 3; do
+for attempt in 1 2 3 4 5; do
   rm -f "$OK"
   LOG=$(mktemp)
   "$@" >"$LOG" 2>&1
