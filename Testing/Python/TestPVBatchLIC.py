@@ -51,13 +51,15 @@ if args.representation == "Parallel Surface LIC":
                   "BufferZoneScale": 1.0, "PixelCountFactor": 5, "MinimumStripeHeight": 8,
                   "TimeBalanceDamping": 0.5, "CompressStripes": 1, "LICIntegrator": "RK4",
                   "PSLEnhancedLIC": 0, "PSLEnhanceContrast": 1, "LogFrames": 0}
-        probe = Show(sl, CreateView("RenderView"))
+        probe_view = CreateView("RenderView")
+        probe = Show(sl, probe_view)
         probe.Representation = "Parallel Surface LIC"
         for name, value in expect.items():
             got = probe.GetPropertyValue(name)
             if got != value and not (isinstance(value, float) and abs(got - value) < 1e-12):
                 failures.append("property %s: %r, expected default %r" % (name, got, value))
         print("property defaults checked: %d" % len(expect))
+
 def one_rank_reference(path):
     """The one-rank LIC of the current camera in this session: the whole surface on every rank
     (Replicated), no stripes (each rank renders the whole image alone)."""
@@ -86,6 +88,17 @@ if args.self_reference and args.representation == "Parallel Surface LIC":
     cam.Azimuth(-40)
 Render(view)
 SaveScreenshot(args.out, view, ImageResolution=psl_pv_scene.SIZE)
+if args.representation == "Parallel Surface LIC" and ranks == 1:
+    # a name shared with the built-in Surface LIC reaches our pass (on the probe, after the
+    # screenshot)
+    probe.NumberOfSteps = 12
+    Render(probe_view)
+    probe.UpdatePropertyInformation()
+    lic = [l for l in str(probe.GetPropertyValue("LastStagePlan")).split("\n")
+           if l.startswith("lic:")]
+    print("with NumberOfSteps = 12: %s" % lic)
+    if not lic or "12 steps" not in lic[0]:
+        failures.append("disp.NumberOfSteps did not reach the pass: %s" % lic)
 if args.representation == "Parallel Surface LIC":
     disp.UpdatePropertyInformation()
     plan = disp.GetPropertyValue("LastStagePlan")
