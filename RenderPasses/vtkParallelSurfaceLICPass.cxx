@@ -2787,17 +2787,17 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   // ---- projection stage ----
   I.Tic(this->Measure());
   st->PushFramebufferBindings();
+  I.ProjectionFBO->Bind();
+  I.ProjectionFBO->ActivateDrawBuffers(2);
+  st->vtkglViewport(0, 0, w, fh);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_BLEND);
+  st->vtkglDisable(GL_CULL_FACE);
+  st->vtkglEnable(GL_DEPTH_TEST);
   if (I.Field.Mode == FieldMode::FromField)
   {
-    // bricked: the projected field was composited from the ranks' pieces; upload it, and set the
-    // state the projection would have left for the stages below
-    I.ProjectionFBO->Bind();
-    I.ProjectionFBO->ActivateDrawBuffers(2);
-    st->vtkglViewport(0, 0, w, fh);
-    st->vtkglDisable(GL_SCISSOR_TEST);
-    st->vtkglDisable(GL_BLEND);
-    st->vtkglDisable(GL_CULL_FACE);
-    st->vtkglEnable(GL_DEPTH_TEST);
+    // bricked: the projected field was composited from the ranks' pieces; upload it (the state
+    // above is what the projection leaves for the stages below)
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     I.VectorTex->Bind();
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, fh, GL_RG, GL_FLOAT, I.Field.Vectors.data());
@@ -2814,13 +2814,6 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   }
   else
   {
-    I.ProjectionFBO->Bind();
-    I.ProjectionFBO->ActivateDrawBuffers(2);
-    st->vtkglViewport(0, 0, w, fh);
-    st->vtkglDisable(GL_SCISSOR_TEST);
-    st->vtkglDisable(GL_BLEND);
-    st->vtkglDisable(GL_CULL_FACE);
-    st->vtkglEnable(GL_DEPTH_TEST);
     st->vtkglDepthFunc(GL_LESS);
     st->vtkglDepthMask(GL_TRUE);
     st->vtkglClearColor(0, 0, 0, 0);

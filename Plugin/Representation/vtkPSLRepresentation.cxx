@@ -251,17 +251,14 @@ int vtkPSLRepresentation::ProcessViewRequest(
 //------------------------------------------------------------------------------
 void vtkPSLRepresentation::ConfigurePass()
 {
-  vtkParallelSurfaceLICPass* pass = this->GetPass();
-  if (!pass)
+  auto* rv = vtkPVRenderView::SafeDownCast(this->PassView);
+  auto it = rv ? ViewPasses().find(rv) : ViewPasses().end();
+  if (it == ViewPasses().end())
   {
     return;
   }
-  auto* rv = vtkPVRenderView::SafeDownCast(this->PassView);
-  auto it = ViewPasses().find(rv);
-  if (it != ViewPasses().end())
-  {
-    it->second.Bounds->SetBox(ViewAccess::GlobalBounds(rv));
-  }
+  it->second.Bounds->SetBox(ViewAccess::GlobalBounds(rv));
+  vtkParallelSurfaceLICPass* pass = it->second.Pass;
   pass->SetVectorArrayName(this->VectorArrayName.c_str());
   pass->SetNumberOfSteps(this->NumberOfSteps);
   pass->SetStepSize(this->StepSize);

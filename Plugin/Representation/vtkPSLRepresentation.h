@@ -40,6 +40,9 @@ public:
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
     vtkInformation* outInfo) override;
 
+  /// Shown: the view's pass draws this representation's actor (installed with the first).
+  void SetVisibility(bool visible) override;
+
   /// How the surface reaches the rendering ranks.
   enum DeliveryType
   {
@@ -138,11 +141,6 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
-public:
-  /// Shown: the view's pass draws this representation's actor (installed with the first).
-  void SetVisibility(bool visible) override;
-
-protected:
   void InstallPass();
   void UninstallPass();
   bool PassInstalled = false;
