@@ -5,6 +5,7 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
@@ -65,6 +66,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <new>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -429,7 +431,10 @@ public:
   std::string Plan;
   std::map<std::string, double> Times;    // wall seconds per stage
   std::map<std::string, double> CpuTimes; // process CPU seconds per stage
-  std::string LastWarning;
+  std::string LastWarning;       // the last warning printed (a repeated one is printed once)
+  std::string FrameWarnings;     // this rank's problems with the frame's input (one per line)
+  std::string Warning;           // the frame's warnings (every rank's, in parallel frames)
+  int EmptyLICProps = 0;         // LIC props whose surface is empty on this rank, this frame
   std::string Error;             // the last frame's error (every rank, parallel frames)
   std::string LastReportedError; // to report a repeated error once
   std::vector<vtkActor*> FrameActors;
@@ -1191,6 +1196,8 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   }
 
   // Split the props: LIC props with usable vectors are ours, the rest go to the delegate.
+  I.FrameWarnings.clear();
+  I.EmptyLICProps = 0;
   std::vector<vtkProp*> others;
   std::vector<vtkActor*> licActors;
   const bool volumeMode = this->UsesVectorVolume();
@@ -1234,6 +1241,15 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
           why = this->VectorArrayName.empty()
                   ? std::string("it has no active point vectors")
                   : "it has no point array '" + this->VectorArrayName + "'";
+          const bool cellArray =
+            this->VectorArrayName.empty()
+              ? pd->GetCellData()->GetVectors() != nullptr
+              : pd->GetCellData()->GetArray(this->VectorArrayName.c_str()) != nullptr;
+          if (cellArray)
+          {
+            why += " (it is cell data: surface LIC needs point vectors, e.g. through Cell Data "
+                   "to Point Data)";
+          }
         }
         else if (vec->GetNumberOfComponents() != 3)
         {
@@ -1244,12 +1260,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     }
     if (!why.empty())
     {
-      const std::string msg = "Surface LIC skipped for a prop (drawn without LIC): " + why + ".";
-      if (msg != I.LastWarning)
-      {
-        vtkWarningMacro(<< msg);
-        I.LastWarning = msg;
-      }
+      I.FrameWarnings += "Surface LIC skipped for a prop (drawn without LIC): " + why + ".\n";
       plan << "prop skipped: " << why << "\n";
       others.push_back(prop);
       continue;
@@ -1258,6 +1269,22 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   }
 
   I.FrameActors = licActors;
+  // visible LIC props with an empty surface (the renderer leaves a prop without bounds out of
+  // the prop list)
+  {
+    vtkCollectionSimpleIterator cit;
+    I.LICProps->InitTraversal(cit);
+    while (vtkProp* prop = I.LICProps->GetNextProp(cit))
+    {
+      auto* actor = vtkActor::SafeDownCast(prop);
+      if (actor && actor->GetVisibility() &&
+          std::find(licActors.begin(), licActors.end(), actor) == licActors.end())
+      {
+        vtkPolyData* pd = I.SurfaceOf(actor);
+        I.EmptyLICProps += (!pd || pd->GetNumberOfPoints() == 0) ? 1 : 0;
+      }
+    }
+  }
 
   vtkMultiProcessController* ctrl = this->Controller;
   const int ranks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
@@ -1273,9 +1300,16 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   if (parallel)
   {
     this->RenderParallel(s, &s2, plan);
+    this->ReportWarnings();
     I.Plan = plan.str();
     return;
   }
+  I.Warning = I.FrameWarnings;
+  if (licActors.empty() && I.EmptyLICProps > 0 && I.Warning.empty())
+  {
+    I.Warning = "Surface LIC: every LIC surface is empty (nothing to draw with LIC).\n";
+  }
+  this->ReportWarnings();
   plan << "sort-first: off ("
        << (!ctrl              ? "no controller"
             : ranks <= 1      ? "one rank: no compositing, no MPI traffic"
@@ -1299,9 +1333,93 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     pe = this->StripeRows[3];
   }
   std::string error;
-  this->RenderLICStages(ren, ob, oe, pb, pe, false, plan, error);
+  try
+  {
+    if (this->InjectedFailure("exception", error))
+    {
+      throw std::runtime_error(error);
+    }
+    this->RenderLICStages(ren, ob, oe, pb, pe, false, plan, error);
+  }
+  catch (const std::exception& e)
+  {
+    error = std::string("exception: ") + e.what();
+  }
   I.Error = error;
+  if (!error.empty())
+  {
+    if (error != I.LastReportedError)
+    {
+      vtkErrorMacro("Surface LIC frame failed: " << error);
+    }
+    this->DrawPlainSurfaces(ren, { { ob, oe } }, plan);
+  }
+  I.LastReportedError = error;
   I.Plan = plan.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ReportWarnings()
+{
+  vtkInternals& I = *this->Internals;
+  if (I.Warning != I.LastWarning && !I.Warning.empty())
+  {
+    std::string text = I.Warning;
+    while (!text.empty() && text.back() == '\n')
+    {
+      text.pop_back();
+    }
+    vtkWarningMacro(<< text);
+  }
+  I.LastWarning = I.Warning;
+}
+
+const char* vtkParallelSurfaceLICPass::GetLastWarning()
+{
+  return this->Internals->Warning.c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
+  vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, std::ostream& plan)
+{
+  // A failed frame still shows the LIC surfaces, drawn by their own mappers without LIC, in the
+  // rows whose LIC failed (the other rows keep their LIC).
+  vtkInternals& I = *this->Internals;
+  if (I.FrameActors.empty() || rows.empty() || !I.Context)
+  {
+    return;
+  }
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  vtkOpenGLState* st = I.Context->GetState();
+  vtkOpenGLState::ScopedglEnableDisable scissorSaver(st, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglScissor scissorBoxSaver(st);
+  vtkOpenGLState::ScopedglViewport viewportSaver(st);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(st);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(st);
+  st->vtkglViewport(x0, y0, w, h);
+  st->vtkglEnable(GL_SCISSOR_TEST);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDepthFunc(GL_LEQUAL);
+  st->vtkglDepthMask(GL_TRUE);
+  std::ostringstream which;
+  for (const auto& r : rows)
+  {
+    const int b = std::max(0, r.first), e = std::min(h, r.second);
+    if (e <= b)
+    {
+      continue;
+    }
+    which << (which.tellp() > 0 ? ", " : "") << b << ".." << e;
+    st->vtkglScissor(x0, y0 + b, w, e - b);
+    for (vtkActor* actor : I.FrameActors)
+    {
+      actor->RenderOpaqueGeometry(ren);
+    }
+  }
+  plan << "fallback: the LIC surfaces drawn without LIC in rows " << which.str()
+       << " (the frame failed there)\n";
 }
 
 //------------------------------------------------------------------------------
@@ -1339,8 +1457,8 @@ constexpr int BlockRows = 2;
 // (llvmpipe, 800x800: ~4 ns against ~1.6 us).
 constexpr double PixelCountRowCost = 0.0025;
 
-std::map<std::string, double> ParseReport(
-  const std::string& text, std::string& error, std::vector<double>* profile = nullptr)
+std::map<std::string, double> ParseReport(const std::string& text, std::string& error,
+  std::vector<double>* profile = nullptr, std::vector<std::string>* warnings = nullptr)
 {
   std::map<std::string, double> out;
   std::istringstream in(text);
@@ -1356,6 +1474,14 @@ std::map<std::string, double> ParseReport(
     if (key == "error")
     {
       error += (error.empty() ? "" : "; ") + line.substr(eq + 1);
+      continue;
+    }
+    if (key == "warning")
+    {
+      if (warnings)
+      {
+        warnings->push_back(line.substr(eq + 1));
+      }
       continue;
     }
     if (key == "profile")
@@ -1768,6 +1894,15 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   {
     rep << "error=" << error << "\n";
   }
+  {
+    std::istringstream warnings(I.FrameWarnings);
+    std::string line;
+    while (std::getline(warnings, line))
+    {
+      rep << "warning=" << line << "\n";
+    }
+    rep << "lic.props=" << I.FrameActors.size() << "\nlic.empty=" << I.EmptyLICProps << "\n";
+  }
   I.Compositer->SetController(ctrl);
   const bool send = rank != 0 && !rgba.empty();
   I.Tic(false);
@@ -1786,6 +1921,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
 
   // ---- 7. root: composite the stripes, collect the statistics, plan the next frame ----
   std::string status;
+  std::string notes;           // every rank's warnings
+  std::vector<int> failedRows; // row ranges (begin, end) whose LIC failed
   if (rank == 0)
   {
     I.Tic(this->Measure());
@@ -1798,6 +1935,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       // reported to every rank with the frame's status below, never thrown past a collective
       status += std::string("rank 0: composite failed: ") + e.what() + "\n";
+      failedRows = { 0, H };
     }
     I.Toc(this->Measure(), "composite");
     plan << "composite: " << (drawn ? "ran" : "skipped (no covered pixel from other ranks)")
@@ -1809,12 +1947,18 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     if (!error.empty())
     {
       status += "rank 0: " + error + "\n";
+      failedRows.insert(failedRows.end(), { own.Begin, own.End });
     }
     for (int r = 0; r < n; ++r)
     {
       std::string rankError;
       profiles[r].clear();
-      I.RankStats[r] = ParseReport(I.Compositer->GetReport(r), rankError, &profiles[r]);
+      std::vector<std::string> warnings;
+      I.RankStats[r] = ParseReport(I.Compositer->GetReport(r), rankError, &profiles[r], &warnings);
+      for (const std::string& wline : warnings)
+      {
+        notes += "rank " + std::to_string(r) + ": " + wline + "\n";
+      }
       I.RankStats[r]["bytes"] = I.Compositer->GetBytesReceivedFrom(r);
       // what the stripe would take raw (RGBA8 + float depth of every owned pixel)
       I.RankStats[r]["raw"] =
@@ -1822,6 +1966,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       if (r > 0 && !rankError.empty())
       {
         status += "rank " + std::to_string(r) + ": " + rankError + "\n";
+        const psl::RowRange rr = psl::StripeRows(b, r);
+        failedRows.insert(failedRows.end(), { rr.Begin, rr.End });
       }
     }
     I.RankStats[0]["cpu.composite"] = I.CpuTimes["composite"];
@@ -1843,6 +1989,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     if (!gathered)
     {
       status += I.Compositer->GetErrors();
+      failedRows = { 0, H }; // a stripe that could not be received or decoded
     }
     // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
     // root's pixel count and other props; both balancing modes hand these rows elsewhere
@@ -1903,14 +2050,28 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     }
   }
 
-  // ---- 8. every rank learns whether the frame failed anywhere (collective) ----
-  std::vector<char> msg(2048, 0);
+  // ---- 8. every rank learns whether the frame failed anywhere, and its warnings (collective) ----
+  // (the status in the first half of the message, the warnings in the second)
+  const std::size_t half = 2048;
+  std::vector<char> msg(2 * half, 0);
   if (rank == 0)
   {
-    std::copy_n(status.begin(), std::min<std::size_t>(status.size(), msg.size() - 1), msg.begin());
+    double props = 0, empty = 0;
+    for (int r = 0; r < n; ++r)
+    {
+      props += I.RankStats[r]["lic.props"];
+      empty += I.RankStats[r]["lic.empty"];
+    }
+    if (props == 0 && empty > 0 && notes.empty())
+    {
+      notes = "Surface LIC: every LIC surface is empty on every rank (nothing to draw with LIC).\n";
+    }
+    std::copy_n(status.begin(), std::min<std::size_t>(status.size(), half - 1), msg.begin());
+    std::copy_n(notes.begin(), std::min<std::size_t>(notes.size(), half - 1), msg.begin() + half);
   }
   this->WaitForAllRanks();
   ctrl->Broadcast(msg.data(), static_cast<vtkIdType>(msg.size()), 0);
+  I.Warning = msg.data() + half;
   I.Error = msg.data();
   while (!I.Error.empty() && I.Error.back() == '\n')
   {
@@ -1918,6 +2079,28 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   }
   if (!I.Error.empty())
   {
+    // the rows whose LIC failed (only on failed frames: every rank knows from the status), drawn
+    // without LIC by the root, and by every rank where every rank draws its own props
+    if (rank == 0 && failedRows.size() > static_cast<std::size_t>(2 * n + 2))
+    {
+      failedRows = { 0, H };
+    }
+    int count = static_cast<int>(failedRows.size());
+    ctrl->Broadcast(&count, 1, 0);
+    failedRows.resize(std::max(0, std::min(count, 2 * n + 2)));
+    if (!failedRows.empty())
+    {
+      ctrl->Broadcast(failedRows.data(), static_cast<vtkIdType>(failedRows.size()), 0);
+    }
+    if (rank == 0 || this->OtherPropsOnEveryRank)
+    {
+      std::vector<std::pair<int, int>> rows;
+      for (std::size_t k = 0; k + 1 < failedRows.size(); k += 2)
+      {
+        rows.emplace_back(failedRows[k], failedRows[k + 1]);
+      }
+      this->DrawPlainSurfaces(ren, rows, plan);
+    }
     plan << "frame: failed on some rank(s): " << I.Error << "\n";
     if (I.Error != I.LastReportedError)
     {
@@ -2625,8 +2808,46 @@ bool vtkParallelSurfaceLICPass::InjectedFailure(const char* stage, std::string& 
   {
     return false;
   }
+  if (this->DebugFailStage == "glerror")
+  {
+    // a real OpenGL error (GL_INVALID_ENUM), which the stage's error check must catch
+    glEnable(0x7FFF);
+    return false;
+  }
+  if (this->DebugFailStage == "alloc")
+  {
+    // what a failed allocation of a working buffer throws
+    throw std::bad_alloc();
+  }
   error = "injected failure in stage '" + this->DebugFailStage + "'";
   return true;
+}
+
+//------------------------------------------------------------------------------
+namespace {
+// Clears the OpenGL error flags (earlier errors are not this stage's).
+void ClearGLErrors()
+{
+  for (int k = 0; k < 16 && glGetError() != GL_NO_ERROR; ++k)
+  {}
+}
+
+// The OpenGL errors raised since ClearGLErrors() as a frame error; false when there was none.
+bool CheckGLErrors(const char* stage, std::string& error)
+{
+  std::ostringstream os;
+  int count = 0;
+  for (GLenum e = glGetError(); e != GL_NO_ERROR && count < 16; e = glGetError(), ++count)
+  {
+    os << (count ? ", " : "") << "0x" << std::hex << e;
+  }
+  if (count == 0)
+  {
+    return false;
+  }
+  error = std::string("OpenGL error ") + os.str() + " in stage '" + stage + "'";
+  return true;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -2655,6 +2876,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
          << why << ")\n";
     return false;
   }
+  ClearGLErrors();
   if (this->InjectedFailure("projection", error))
   {
     plan << "projection: failed (" << error << ")\n";
@@ -3015,7 +3237,8 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     st->PopFramebufferBindings();
     return true;
   }
-  if (this->InjectedFailure("lic", error))
+  if (this->InjectedFailure("lic", error) || this->InjectedFailure("glerror", error) ||
+      CheckGLErrors("projection", error))
   {
     st->PopFramebufferBindings();
     plan << "lic: failed (" << error << ")\n";
@@ -3202,7 +3425,8 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   st->PopFramebufferBindings();
 
   // ---- shading stage ----
-  if (this->InjectedFailure("shade", error))
+  if (this->InjectedFailure("shade", error) || this->InjectedFailure("alloc", error) ||
+      CheckGLErrors("lic", error))
   {
     plan << "shade: failed (" << error << ")\n";
     return false;
@@ -3271,6 +3495,11 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     st->PopFramebufferBindings();
   }
   I.Toc(this->Measure(), "shade");
+  if (q && CheckGLErrors("shade", error))
+  {
+    plan << "shade: failed (" << error << ")\n";
+    return false;
+  }
   return q != nullptr;
 }
 

@@ -50,7 +50,10 @@
  * per-rank stage times, damped) or PIXEL_COUNTING (a down-sampled unshaded render of the LIC
  * surfaces gives the covered pixels per row). All ranks reach every collective on every path: a
  * rank that fails (or has an empty stripe) still joins them, and the frame's errors are reported
- * on every rank (GetLastError()). All ranks must call Render() for the same frames.
+ * on every rank (GetLastError()); the rows of a failed rank's stripe show the LIC surfaces drawn
+ * by their own mappers, without LIC. Problems with the input (missing, cell-data or wrongly sized
+ * vectors: the prop is drawn without LIC) are reported on every rank (GetLastWarning()). All
+ * ranks must call Render() for the same frames.
  *
  * Limitations: LIC props must use a vtkPolyDataMapper (vtkPolyData input; polygons and strips are
  * drawn, lines and vertices are not); the vector volume must be axis aligned; LIC surfaces are
@@ -63,10 +66,11 @@
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkRenderPass.h"
 
-#include <iosfwd> // for std::ostream
-#include <memory> // for std::unique_ptr
-#include <string> // for std::string
-#include <vector> // for std::vector
+#include <iosfwd>  // for std::ostream
+#include <memory>  // for std::unique_ptr
+#include <string>  // for std::string
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
 
 class vtkFloatArray;
 class vtkImageData;
@@ -367,6 +371,13 @@ public:
    */
   void GetLastStripeBoundaries(vtkIntArray* out);
   const char* GetLastError();
+  /**
+   * The last frame's warnings about its input, one per line, on every rank (in parallel the
+   * warnings of every rank, each line naming its rank): LIC props drawn without LIC because their
+   * vectors are missing, cell data or not 3 components; every LIC surface empty. Printed once
+   * (vtkWarningMacro) while they stay the same.
+   */
+  const char* GetLastWarning();
   int GetLastNumberOfRanks();
   double GetLastRankValue(int rank, const char* key);
   ///@}
@@ -450,8 +461,11 @@ public:
   ///@{
   /**
    * For tests: make rank DebugFailRank (-1: every rank) fail in a stage ("count", "projection",
-   * "lic", "shade", "readback", or "exception" to throw from the LIC stages), as a GL or allocation
-   * failure would. Default: no failure.
+   * "lic", "shade", "readback"), throw from the LIC stages ("exception"), raise a real OpenGL error
+   * that the stages' error check must catch ("glerror"), or throw std::bad_alloc as a failed
+   * allocation would ("alloc"). Default: no failure. A failed frame completes on every rank with
+   * the error in GetLastError(); the rows of the failed ranks show the LIC surfaces drawn without
+   * LIC.
    */
   vtkSetStdStringFromCharMacro(DebugFailStage);
   vtkGetCharFromStdStringMacro(DebugFailStage);
@@ -526,6 +540,9 @@ private:
   bool CountCoveredRows(
     vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error);
   bool DrawAssembled(vtkRenderer* ren, int w, int h);
+  void ReportWarnings();
+  void DrawPlainSurfaces(
+    vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, std::ostream& plan);
   void CallReduceRange(double range[2], bool& valid);
   bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();

@@ -80,6 +80,18 @@ if (PSL_MPIEXEC)
   endforeach ()
 endif ()
 
+# ---- faults and bad input on 1-3 ranks: every stage failing on one rank, bad vectors on one rank,
+# empty ranks (issue: error against run time, stability, bad input, no hangs) ----
+add_executable(TestSurfaceLICFaults Cxx/TestSurfaceLICFaults.cxx)
+target_link_libraries(TestSurfaceLICFaults PRIVATE psl_test_scenes VTK::ParallelMPI)
+if (PSL_MPIEXEC)
+  foreach (np IN ITEMS 1 2 3)
+    add_test(NAME psl.mpi.faults.np${np}
+      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestSurfaceLICFaults>)
+    set_tests_properties(psl.mpi.faults.np${np} PROPERTIES TIMEOUT 180)
+  endforeach ()
+endif ()
+
 # ---- bricked vector field: each rank holds only its brick; sort-last compositing into stripes ----
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 2 3 4)
@@ -97,6 +109,9 @@ add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
 target_link_libraries(psl_bench PRIVATE psl_test_scenes)
 add_executable(psl_bench_stripes Benchmarks/BenchStripesMPI.cxx)
 target_link_libraries(psl_bench_stripes PRIVATE psl_test_scenes VTK::ParallelMPI)
+add_executable(psl_accuracy_report Benchmarks/AccuracyReport.cxx)
+target_include_directories(psl_accuracy_report PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(psl_accuracy_report PRIVATE psl_test_scenes)
 add_executable(psl_demo Benchmarks/DemoTeapot.cxx)
 target_link_libraries(psl_demo PRIVATE psl_test_scenes)
 

@@ -2,6 +2,7 @@
 #include "PSLTestScenes.h"
 
 #include "vtkCamera.h"
+#include "vtkFloatArray.h"
 #include "vtkImageDifference.h"
 #include "vtkLookupTable.h"
 #include "vtkPNGReader.h"
@@ -24,6 +25,19 @@
 #include <sys/stat.h>
 
 namespace psltest {
+namespace {
+// the scene's renderer, with the pass, in a window of the options' size
+void AttachWindow(const SceneOptions& opt, Scene& sc)
+{
+  sc.Renderer->SetPass(sc.Pass);
+  sc.Window = vtkSmartPointer<vtkRenderWindow>::New();
+  sc.Window->SetOffScreenRendering(opt.Offscreen ? 1 : 0);
+  sc.Window->SetMultiSamples(0);
+  sc.Window->SetSize(opt.Width, opt.Height);
+  sc.Window->AddRenderer(sc.Renderer);
+}
+}
+
 vtkSmartPointer<vtkPolyData> MakeTeapot(int resolution)
 {
   vtkNew<vtkPSLTeapotSource> teapot;
@@ -152,14 +166,55 @@ bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& sc)
     sa->GetProperty()->SetColor(0.9, 0.3, 0.2);
     sc.Renderer->AddActor(sa);
   }
-  sc.Renderer->SetPass(sc.Pass);
-  sc.Window = vtkSmartPointer<vtkRenderWindow>::New();
-  sc.Window->SetOffScreenRendering(opt.Offscreen ? 1 : 0);
-  sc.Window->SetMultiSamples(0);
-  sc.Window->SetSize(opt.Width, opt.Height);
-  sc.Window->AddRenderer(sc.Renderer);
+  AttachWindow(opt, sc);
   SetDefaultCamera(sc.Renderer);
   return true;
+}
+
+void MakePlaneScene(const PlaneField& field, const SceneOptions& opt, Scene& sc, int resolution)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-1, -1, 0);
+  plane->SetPoint1(1, -1, 0);
+  plane->SetPoint2(-1, 1, 0);
+  plane->SetResolution(resolution, resolution);
+  plane->Update();
+  sc.Surface = plane->GetOutput();
+  vtkNew<vtkFloatArray> v;
+  v->SetName("V");
+  v->SetNumberOfComponents(3);
+  v->SetNumberOfTuples(sc.Surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < sc.Surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3], f[3];
+    sc.Surface->GetPoint(i, p);
+    field(p, f);
+    v->SetTuple(i, f);
+  }
+  sc.Surface->GetPointData()->AddArray(v);
+  sc.Pass = vtkSmartPointer<vtkParallelSurfaceLICPass>::New();
+  sc.Pass->SetVectorArrayName("V");
+  sc.Pass->SetNormalizeVectors(false);
+  sc.Pass->SetMaxVectorMagnitude(1e6);
+  sc.Pass->SetEnhanceContrast(false);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(sc.Surface);
+  mapper->ScalarVisibilityOff();
+  sc.Actor = vtkSmartPointer<vtkActor>::New();
+  sc.Actor->SetMapper(mapper);
+  sc.Actor->GetProperty()->SetColor(0.9, 0.9, 0.9);
+  sc.Renderer = vtkSmartPointer<vtkRenderer>::New();
+  sc.Renderer->SetBackground(0.1, 0.1, 0.15);
+  sc.Renderer->AddActor(sc.Actor);
+  sc.Pass->AddLICProp(sc.Actor);
+  AttachWindow(opt, sc);
+  vtkCamera* cam = sc.Renderer->GetActiveCamera();
+  cam->ParallelProjectionOn();
+  cam->SetPosition(0, 0, 4);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetParallelScale(1.0);
+  cam->SetClippingRange(1, 10);
 }
 
 std::vector<float> ReadRGB(vtkRenderWindow* win, int& w, int& h)

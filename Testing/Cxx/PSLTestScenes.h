@@ -22,6 +22,7 @@
 #include "vtkSmartPointer.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,21 @@ vtkSmartPointer<vtkPolyData> Probe(vtkPolyData* surface, vtkImageData* volume);
 
 /// Build a scene by name ("teapot", "teapot-points", "slice"); returns false for unknown names.
 bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& scene);
+
+/// A field on the plane: world position p (z = 0) to a 3D vector v.
+using PlaneField = std::function<void(const double p[3], double v[3])>;
+
+/**
+ * The analytic-field scene of the accuracy report and the stability tests: the square [-1,1]^2
+ * (z = 0, `resolution` x `resolution` quads, normals +z) with point vectors "V" = field(p), seen
+ * by a parallel camera along -z that maps it exactly onto a square viewport (Width == Height):
+ * pixel (i, j) has its centre at world x = -1 + (i + 0.5) 2 / W, y = -1 + (j + 0.5) 2 / H, so a
+ * linear field v = A (p - c) in world units is v = A (q - c_px) in pixels (q in pixels), with the
+ * same A. Vectors are not normalised and not clamped (MaxVectorMagnitude 1e6 px per unit time),
+ * contrast enhancement off, so the LIC stage integrates exactly the field. No other props.
+ */
+void MakePlaneScene(
+  const PlaneField& field, const SceneOptions& opt, Scene& scene, int resolution = 64);
 
 /// The default camera of the scenes (teapot seen from the front-left, slightly above).
 void SetDefaultCamera(vtkRenderer* ren);

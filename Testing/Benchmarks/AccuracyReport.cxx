@@ -1,0 +1,432 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The error-against-run-time report (one process; the MPI parts are psl_bench_stripes runs, see
+// scripts/report). Writes one JSON document; Testing/Benchmarks/accuracy_report.py makes the
+// tables and plots.
+//
+//   psl_accuracy_report --json out.json [--parts integration,scene,decomposition] [--size 256]
+//                       [--reps 3]
+//
+// integration: analytic linear fields with exact flow maps (rigid rotation, saddle, spiral sink,
+//   psl_flowfields.h) on a plane that a parallel camera maps exactly onto the viewport
+//   (psltest::MakePlaneScene), vectors not normalised, so the LIC stage integrates dp/dt = A (p -
+//   c) in pixels, with the rate chosen so that the kernel's time T = 32 turns a rotation by 1
+//   radian. For Euler, RK2 and RK4 and step sizes h = 4 .. 1/16 (NumberOfSteps = T / h):
+//   - end-point error in pixels after the kernel length, both directions, of the integrator the LIC
+//     stage runs (psl::Advance, the CPU specification of the shader's step, on the field the
+//     projection stage produced), against the exact flow map, over a grid of start pixels whose
+//     exact streamline stays inside the image;
+//   - image error of the GPU LIC against a converged reference (CPU, double precision, RK4,
+//     1000 steps of T / 1000);
+//   - the GPU LIC stage's time (median of `reps` frames after one warm-up).
+// scene: the same for the teapot in the tornado volume (normalised vectors, kernel length 10 px,
+//   as the defaults 40 x 0.25), image error against RK4 with 1000 steps of 0.01 px.
+// decomposition: the teapot (and the slice) rendered in 4 sort-first stripes in one process (what
+//   each rank renders, see TestSurfaceLICStripes) with buffer-zone scales 0 .. 1.5: difference of
+//   the assembled image from the one-rank image and the extra rows projected.
+#include "PSLTestScenes.h"
+
+#include "psl_flowfields.h"
+#include "psl_image_metrics.h"
+#include "psl_lic_reference.h"
+#include "psl_noise.h"
+#include "psl_stripes.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+using namespace psltest;
+
+namespace {
+const char* MethodName(int m)
+{
+  return m == 0 ? "Euler" : (m == 1 ? "RK2" : "RK4");
+}
+
+std::string Num(double v)
+{
+  if (!std::isfinite(v))
+  {
+    return "null";
+  }
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+/// Render `reps` timed frames after one warm-up; returns the median LIC-stage time (s).
+double TimedRender(Scene& sc, int reps)
+{
+  sc.Window->Render();
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r)
+  {
+    sc.Window->Render();
+    t.push_back(sc.Pass->GetLastStageTime("lic"));
+  }
+  return Median(t);
+}
+
+/// The captured image-space field and coverage of the last frame.
+psl::VectorImage CapturedField(Scene& sc)
+{
+  int size[2];
+  sc.Pass->GetCapturedSize(size);
+  psl::VectorImage f;
+  f.Width = size[0];
+  f.Height = size[1];
+  vtkFloatArray* vec = sc.Pass->GetCapturedVectors();
+  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+  f.Vectors.assign(vec->GetPointer(0), vec->GetPointer(0) + 2 * f.Width * f.Height);
+  f.Covered.resize(static_cast<std::size_t>(f.Width) * f.Height);
+  for (std::size_t k = 0; k < f.Covered.size(); ++k)
+  {
+    f.Covered[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+  }
+  return f;
+}
+
+std::vector<float> Noise(Scene& sc, int w, int h)
+{
+  std::vector<std::uint8_t> bytes;
+  psl::FillNoise(bytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
+  return psl::NoiseToFloat(bytes);
+}
+
+/// The converged reference: CPU, double precision, RK4, 1000 steps over the kernel length.
+std::vector<float> Converged(
+  const psl::VectorImage& field, const std::vector<float>& noise, double length)
+{
+  psl::LICParams rp;
+  rp.Steps = 1000;
+  rp.StepSize = length / 1000;
+  rp.Method = psl::Integrator::RK4;
+  std::vector<float> ref;
+  psl::ReferenceLIC(field, noise.data(), rp, ref);
+  return ref;
+}
+
+std::string StatsJSON(const psl::ErrorStats& st)
+{
+  std::ostringstream os;
+  os << "{\"mean\": " << Num(st.Mean * 255) << ", \"p999\": " << Num(st.P999 * 255)
+     << ", \"max\": " << Num(st.Max * 255) << ", \"within_1\": " << Num(st.FractionWithin)
+     << ", \"worst_band\": " << Num(st.WorstBandMean * 255) << ", \"pixels\": " << st.Count << "}";
+  return os.str();
+}
+
+struct EndPointStats
+{
+  double Mean = 0, P99 = 0, Max = 0;
+  std::size_t Count = 0, Stopped = 0;
+};
+
+/// End-point error of `method` with step h over n steps each way against the exact flow map.
+EndPointStats EndPoints(
+  const psl::VectorImage& field, psl::FlowField ff, double rate, int method, double h, int n)
+{
+  const int w = field.Width;
+  const double half = 0.5 * w;
+  const double T = h * n;
+  std::vector<double> err;
+  EndPointStats st;
+  for (int j = 4; j < field.Height - 4; j += 4)
+  {
+    for (int i = 4; i < w - 4; i += 4)
+    {
+      const double p0[2] = { i + 0.5, j + 0.5 };
+      const double q0[3] = { p0[0] / half - 1, p0[1] / half - 1, 0 };
+      // the exact streamline must stay inside the image (3 px margin) over [-T, T]
+      bool inside = true;
+      double ends[2][2];
+      for (int k = -16; k <= 16 && inside; ++k)
+      {
+        double q[3];
+        psl::ExactFlowMap(ff, q0, rate * T * k / 16.0, q);
+        const double px = (q[0] + 1) * half, py = (q[1] + 1) * half;
+        inside = px > 3 && py > 3 && px < w - 3 && py < field.Height - 3;
+        if (k == -16 || k == 16)
+        {
+          ends[k > 0][0] = px;
+          ends[k > 0][1] = py;
+        }
+      }
+      if (!inside)
+      {
+        continue;
+      }
+      for (int dir = 0; dir < 2; ++dir)
+      {
+        double p[2] = { p0[0], p0[1] };
+        bool ok = true;
+        for (int s = 0; s < n && ok; ++s)
+        {
+          ok = psl::Advance(field, static_cast<psl::Integrator>(method), dir ? h : -h, p);
+        }
+        if (!ok)
+        {
+          ++st.Stopped;
+          continue;
+        }
+        err.push_back(std::hypot(p[0] - ends[dir][0], p[1] - ends[dir][1]));
+      }
+    }
+  }
+  st.Count = err.size();
+  if (!err.empty())
+  {
+    double sum = 0;
+    for (double e : err)
+    {
+      sum += e;
+      st.Max = std::max(st.Max, e);
+    }
+    st.Mean = sum / err.size();
+    st.P99 = psl::Percentile(err, 99.0);
+  }
+  return st;
+}
+
+void IntegrationPart(std::ostream& js, int size, int reps)
+{
+  const double T = 32.0, rate = 1.0 / 32.0;
+  const double steps[] = { 4, 2, 1, 0.5, 0.25, 0.125, 0.0625 };
+  js << "\"integration\": {\"size\": " << size << ", \"kernel_time\": " << T
+     << ", \"rate\": " << rate << ", \"fields\": [";
+  const psl::FlowField fields[] = { psl::FlowField::RigidRotation, psl::FlowField::Saddle,
+    psl::FlowField::SpiralSink };
+  bool firstField = true;
+  for (psl::FlowField ff : fields)
+  {
+    SceneOptions opt;
+    opt.Width = opt.Height = size;
+    Scene sc;
+    MakePlaneScene(
+      [ff, rate](const double p[3], double v[3]) {
+        psl::EvaluateFlow(ff, p, v);
+        for (int a = 0; a < 3; ++a)
+        {
+          v[a] *= rate;
+        }
+      },
+      opt, sc);
+    sc.Pass->CaptureIntermediatesOn();
+    sc.Pass->MeasureStageTimesOn();
+    sc.Pass->SetNumberOfSteps(8);
+    sc.Pass->SetStepSize(4);
+    sc.Window->Render();
+    const psl::VectorImage field = CapturedField(sc);
+    // the projection stage's field against the analytic one (pixels per unit time)
+    double fieldErr = 0;
+    const double half = 0.5 * size;
+    for (int j = 0; j < size; ++j)
+    {
+      for (int i = 0; i < size; ++i)
+      {
+        const double q[3] = { (i + 0.5) / half - 1, (j + 0.5) / half - 1, 0 };
+        double v[3];
+        psl::EvaluateFlow(ff, q, v);
+        const std::size_t k = static_cast<std::size_t>(j) * size + i;
+        fieldErr = std::max(fieldErr, std::hypot(field.Vectors[2 * k] - v[0] * rate * half,
+                                        field.Vectors[2 * k + 1] - v[1] * rate * half));
+      }
+    }
+    const std::vector<float> noise = Noise(sc, size, size);
+    const std::vector<float> ref = Converged(field, noise, T);
+    js << (firstField ? "" : ", ") << "{\"field\": \"" << psl::FlowFieldName(ff)
+       << "\", \"max_field_error_px\": " << Num(fieldErr) << ", \"runs\": [";
+    firstField = false;
+    bool first = true;
+    for (int m = 0; m < 3; ++m)
+    {
+      for (double h : steps)
+      {
+        const int n = static_cast<int>(std::lround(T / h));
+        sc.Pass->SetIntegrator(m);
+        sc.Pass->SetStepSize(h);
+        sc.Pass->SetNumberOfSteps(n);
+        const double t = TimedRender(sc, reps);
+        const EndPointStats ep = EndPoints(field, ff, rate, m, h, n);
+        vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+        const psl::ErrorStats st =
+          psl::CompareImages(lic->GetPointer(0), ref.data(), field.Covered.data(), size, size);
+        js << (first ? "" : ", ") << "{\"method\": \"" << MethodName(m) << "\", \"step\": " << h
+           << ", \"steps\": " << n << ", \"lic_ms\": " << Num(t * 1e3)
+           << ", \"endpoint\": {\"mean\": " << Num(ep.Mean) << ", \"p99\": " << Num(ep.P99)
+           << ", \"max\": " << Num(ep.Max) << ", \"count\": " << ep.Count
+           << ", \"stopped\": " << ep.Stopped << "}, \"image\": " << StatsJSON(st) << "}";
+        first = false;
+        std::cerr << psl::FlowFieldName(ff) << " " << MethodName(m) << " h=" << h << " n=" << n
+                  << ": lic " << t * 1e3 << " ms, end-point mean " << ep.Mean << " px (max "
+                  << ep.Max << ", " << ep.Count << " ends), image mean " << st.Mean * 255
+                  << "/255, p99.9 " << st.P999 * 255 << "/255\n";
+      }
+    }
+    js << "]}";
+  }
+  js << "]}";
+}
+
+void ScenePart(std::ostream& js, int reps)
+{
+  SceneOptions opt;
+  opt.Width = opt.Height = 400;
+  Scene sc;
+  MakeScene("teapot", opt, sc);
+  sc.Pass->CaptureIntermediatesOn();
+  sc.Pass->MeasureStageTimesOn();
+  sc.Pass->SetEnhanceContrast(false);
+  sc.Window->Render();
+  const psl::VectorImage field = CapturedField(sc);
+  const std::vector<float> noise = Noise(sc, field.Width, field.Height);
+  const double L = 10.0;
+  const std::vector<float> ref = Converged(field, noise, L);
+  js << "\"scene\": {\"name\": \"teapot in the tornado volume\", \"size\": 400, "
+        "\"kernel_length_px\": "
+     << L << ", \"runs\": [";
+  bool first = true;
+  for (int m = 0; m < 3; ++m)
+  {
+    for (double h : { 2.0, 1.0, 0.5, 0.25, 0.125 })
+    {
+      const int n = static_cast<int>(std::lround(L / h));
+      sc.Pass->SetIntegrator(m);
+      sc.Pass->SetStepSize(h);
+      sc.Pass->SetNumberOfSteps(n);
+      const double t = TimedRender(sc, reps);
+      vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+      const psl::ErrorStats st = psl::CompareImages(
+        lic->GetPointer(0), ref.data(), field.Covered.data(), field.Width, field.Height);
+      js << (first ? "" : ", ") << "{\"method\": \"" << MethodName(m) << "\", \"step\": " << h
+         << ", \"steps\": " << n << ", \"lic_ms\": " << Num(t * 1e3)
+         << ", \"image\": " << StatsJSON(st) << "}";
+      first = false;
+      std::cerr << "teapot " << MethodName(m) << " h=" << h << ": lic " << t * 1e3
+                << " ms, image mean " << st.Mean * 255 << "/255, p99.9 " << st.P999 * 255
+                << "/255\n";
+    }
+  }
+  js << "]}";
+}
+
+void DecompositionPart(std::ostream& js, int reps)
+{
+  js << "\"decomposition\": {\"stripes\": 4, \"scenes\": [";
+  bool firstScene = true;
+  for (const char* name : { "teapot", "slice" })
+  {
+    SceneOptions opt;
+    opt.Width = opt.Height = 400;
+    Scene sc;
+    MakeScene(name, opt, sc);
+    sc.Pass->SetEnhanceContrast(false); // a global min/max needs the MPI reduction
+    sc.Pass->CaptureIntermediatesOn();
+    sc.Pass->MeasureStageTimesOn();
+    sc.Window->Render();
+    sc.Window->Render();
+    int w, h;
+    const std::vector<float> full = ReadRGB(sc.Window, w, h);
+    const double projFull = sc.Pass->GetLastStageTime("projection");
+    std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h);
+    vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+    for (std::size_t k = 0; k < mask.size(); ++k)
+    {
+      mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+    }
+    js << (firstScene ? "" : ", ") << "{\"scene\": \"" << name << "\", \"height\": " << h
+       << ", \"projection_ms_one_rank\": " << Num(projFull * 1e3) << ", \"runs\": [";
+    firstScene = false;
+    bool first = true;
+    const int ranks = 4;
+    const std::vector<int> b = psl::StaticBoundaries(h, ranks);
+    for (double scale : { 0.0, 0.25, 0.5, 1.0, 1.5 })
+    {
+      // as the pass: rounded up to llvmpipe's 2-row blocks
+      const int zone = psl::AlignUp(
+        psl::BufferZoneRows(sc.Pass->GetNumberOfSteps(), sc.Pass->GetStepSize(), 1.0, scale), 2);
+      std::vector<float> assembled(full.size(), 0.0f);
+      int projected = 0;
+      double projTime = 0;
+      for (int r = 0; r < ranks; ++r)
+      {
+        const psl::RowRange own = psl::StripeRows(b, r);
+        const psl::RowRange proj = psl::ProjectedRows(b, r, zone);
+        projected += proj.Size();
+        sc.Pass->SetStripe(own.Begin, own.End, proj.Begin, proj.End);
+        std::vector<double> t;
+        for (int k = 0; k < reps; ++k)
+        {
+          sc.Window->Render();
+          t.push_back(sc.Pass->GetLastStageTime("projection"));
+        }
+        projTime += Median(t);
+        int w2, h2;
+        const std::vector<float> img = ReadRGB(sc.Window, w2, h2);
+        std::copy(img.begin() + 3 * static_cast<std::size_t>(own.Begin) * w,
+          img.begin() + 3 * static_cast<std::size_t>(own.End) * w,
+          assembled.begin() + 3 * static_cast<std::size_t>(own.Begin) * w);
+      }
+      sc.Pass->ClearStripe();
+      const psl::ErrorStats st =
+        psl::CompareImages(assembled.data(), full.data(), mask.data(), w, h, 3);
+      js << (first ? "" : ", ") << "{\"scale\": " << scale << ", \"zone_rows\": " << zone
+         << ", \"rows_projected\": " << projected << ", \"extra_rows\": " << projected - h
+         << ", \"projection_ms_sum\": " << Num(projTime * 1e3) << ", \"image\": " << StatsJSON(st)
+         << "}";
+      first = false;
+      std::cerr << name << " zone scale " << scale << " (" << zone << " rows): extra rows "
+                << projected - h << ", " << st.ToString() << "\n";
+    }
+    js << "]}";
+  }
+  js << "]}";
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string parts = Arg(argc, argv, "--parts", "integration,scene,decomposition");
+  const int size = std::stoi(Arg(argc, argv, "--size", "256"));
+  const int reps = std::max(1, std::stoi(Arg(argc, argv, "--reps", "3")));
+  const std::string path = Arg(argc, argv, "--json", "accuracy.json");
+  std::ostringstream js;
+  js << "{";
+  bool first = true;
+  auto sep = [&]() {
+    js << (first ? "" : ", ");
+    first = false;
+  };
+  if (parts.find("integration") != std::string::npos)
+  {
+    sep();
+    IntegrationPart(js, size, reps);
+  }
+  if (parts.find("scene") != std::string::npos)
+  {
+    sep();
+    ScenePart(js, reps);
+  }
+  if (parts.find("decomposition") != std::string::npos)
+  {
+    sep();
+    DecompositionPart(js, reps);
+  }
+  js << "}\n";
+  std::ofstream f(path);
+  f << js.str();
+  std::cerr << "wrote " << path << "\n";
+  return f.good() ? 0 : 1;
+}
