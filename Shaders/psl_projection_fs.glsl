@@ -89,17 +89,26 @@ void main()
   {
     v = vec3(0.0);
   }
-  // Scale down huge vectors before any product to avoid overflow (1e30 * 1e30).
+  // The tangential part is computed on the vector scaled to components in [-1, 1] (u = v / vm),
+  // so that no product over- or underflows whatever the magnitude (1e-30 .. 1e30); the
+  // image-space velocity is linear in it, so the magnitude vm is applied at the end.
   float vm = max(max(abs(v.x), abs(v.y)), abs(v.z));
-  if (vm > 1e10)
+  vec3 ut = vec3(0.0);
+  if (vm > 0.0)
   {
-    v *= 1e10 / vm;
+    vec3 u = v / vm;
+    ut = u - dot(u, n) * n;
+    // A vector along the normal leaves rounding noise as its tangential part, which normalisation
+    // would turn into streaks: a tangential part below 1e-4 of the vector is zero.
+    if (dot(ut, ut) <= 1e-8 * dot(u, u))
+    {
+      ut = vec3(0.0);
+    }
   }
-  vec3 vt = v - dot(v, n) * n;
 
-  // Image-space velocity: d/dt of the window coordinates of posVC + t vt.
+  // Image-space velocity of the scaled vector: d/dt of the window coordinates of posVC + t ut.
   vec4 c = VCDC * vec4(posVC, 1.0);
-  vec4 dc = VCDC * vec4(vt, 0.0);
+  vec4 dc = VCDC * vec4(ut, 0.0);
   vec2 d = (dc.xy * c.w - c.xy * dc.w) / (c.w * c.w);
   d *= 0.5 * viewportSize * projScale;
   if (any(isnan(d)) || any(isinf(d)))
@@ -114,10 +123,11 @@ void main()
     d /= length(d);
   }
 #else
+  // the magnitude, clamped to maxMagnitude pixels per unit time
   float dl = length(d);
-  if (dl > maxMagnitude)
+  if (dl > 0.0)
   {
-    d *= maxMagnitude / dl;
+    d *= min(vm, maxMagnitude / dl);
   }
 #endif
   gl_FragData[0] = vec4(d, 0.0, 1.0);

@@ -63,6 +63,11 @@ add_executable(TestSurfaceLICBadInput Cxx/TestSurfaceLICBadInput.cxx)
 target_link_libraries(TestSurfaceLICBadInput PRIVATE psl_test_scenes)
 add_test(NAME psl.badinput COMMAND TestSurfaceLICBadInput)
 
+add_executable(TestSurfaceLICStability Cxx/TestSurfaceLICStability.cxx)
+target_include_directories(TestSurfaceLICStability PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(TestSurfaceLICStability PRIVATE psl_test_scenes)
+add_test(NAME psl.stability COMMAND TestSurfaceLICStability)
+
 # ---- sort-first stripes across MPI ranks ----
 find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
 add_executable(TestSurfaceLICMPI Cxx/TestSurfaceLICMPI.cxx)
@@ -205,6 +210,10 @@ if (PSL_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     "${PROJECT_SOURCE_DIR}/RenderPasses/Core/psl_tile_codec.cxx")
   target_include_directories(fuzz_tile_decoder PRIVATE "${PROJECT_SOURCE_DIR}/RenderPasses/Core")
   target_link_libraries(fuzz_tile_decoder PRIVATE "${PSL_LZ4_LIBRARY}" ZLIB::ZLIB)
-  target_compile_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+  # -fno-sanitize-recover: a UBSan report aborts, so that libFuzzer stops and saves the input
+  # (otherwise UBSan only prints and fuzzing goes on); the same flags as scripts/fuzz.
+  target_compile_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=undefined)
 endif ()

@@ -80,32 +80,6 @@ double TimedRender(Scene& sc, int reps)
   return Median(t);
 }
 
-/// The captured image-space field and coverage of the last frame.
-psl::VectorImage CapturedField(Scene& sc)
-{
-  int size[2];
-  sc.Pass->GetCapturedSize(size);
-  psl::VectorImage f;
-  f.Width = size[0];
-  f.Height = size[1];
-  vtkFloatArray* vec = sc.Pass->GetCapturedVectors();
-  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
-  f.Vectors.assign(vec->GetPointer(0), vec->GetPointer(0) + 2 * f.Width * f.Height);
-  f.Covered.resize(static_cast<std::size_t>(f.Width) * f.Height);
-  for (std::size_t k = 0; k < f.Covered.size(); ++k)
-  {
-    f.Covered[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
-  }
-  return f;
-}
-
-std::vector<float> Noise(Scene& sc, int w, int h)
-{
-  std::vector<std::uint8_t> bytes;
-  psl::FillNoise(bytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
-  return psl::NoiseToFloat(bytes);
-}
-
 /// The converged reference: CPU, double precision, RK4, 1000 steps over the kernel length.
 std::vector<float> Converged(
   const psl::VectorImage& field, const std::vector<float>& noise, double length)
@@ -244,7 +218,7 @@ void IntegrationPart(std::ostream& js, int size, int reps)
                                         field.Vectors[2 * k + 1] - v[1] * rate * half));
       }
     }
-    const std::vector<float> noise = Noise(sc, size, size);
+    const std::vector<float> noise = ScreenNoise(sc, size, size);
     const std::vector<float> ref = Converged(field, noise, T);
     js << (firstField ? "" : ", ") << "{\"field\": \"" << psl::FlowFieldName(ff)
        << "\", \"max_field_error_px\": " << Num(fieldErr) << ", \"runs\": [";
@@ -291,7 +265,7 @@ void ScenePart(std::ostream& js, int reps)
   sc.Pass->SetEnhanceContrast(false);
   sc.Window->Render();
   const psl::VectorImage field = CapturedField(sc);
-  const std::vector<float> noise = Noise(sc, field.Width, field.Height);
+  const std::vector<float> noise = ScreenNoise(sc, field.Width, field.Height);
   const double L = 10.0;
   const std::vector<float> ref = Converged(field, noise, L);
   js << "\"scene\": {\"name\": \"teapot in the tornado volume\", \"size\": 400, "

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PSLTestScenes.h"
 
+#include "psl_noise.h"
+
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageDifference.h"
@@ -215,6 +217,38 @@ void MakePlaneScene(const PlaneField& field, const SceneOptions& opt, Scene& sc,
   cam->SetViewUp(0, 1, 0);
   cam->SetParallelScale(1.0);
   cam->SetClippingRange(1, 10);
+}
+
+psl::VectorImage CapturedField(Scene& sc)
+{
+  int size[2];
+  sc.Pass->GetCapturedSize(size);
+  psl::VectorImage f;
+  f.Width = size[0];
+  f.Height = size[1];
+  vtkFloatArray* vec = sc.Pass->GetCapturedVectors();
+  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+  const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
+  if (vec->GetNumberOfValues() < static_cast<vtkIdType>(2 * n) ||
+      depth->GetNumberOfValues() < static_cast<vtkIdType>(n))
+  {
+    f.Width = f.Height = 0;
+    return f;
+  }
+  f.Vectors.assign(vec->GetPointer(0), vec->GetPointer(0) + 2 * n);
+  f.Covered.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    f.Covered[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+  }
+  return f;
+}
+
+std::vector<float> ScreenNoise(Scene& sc, int w, int h)
+{
+  std::vector<std::uint8_t> bytes;
+  psl::FillNoise(bytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
+  return psl::NoiseToFloat(bytes);
 }
 
 std::vector<float> ReadRGB(vtkRenderWindow* win, int& w, int& h)

@@ -13,6 +13,8 @@
 #ifndef PSLTestScenes_h
 #define PSLTestScenes_h
 
+#include "psl_lic_reference.h"
+
 #include "vtkActor.h"
 #include "vtkImageData.h"
 #include "vtkParallelSurfaceLICPass.h"
@@ -73,6 +75,13 @@ void MakePlaneScene(
 
 /// The default camera of the scenes (teapot seen from the front-left, slightly above).
 void SetDefaultCamera(vtkRenderer* ren);
+
+/// The image-space vector field and coverage the last frame's projection stage produced
+/// (CaptureIntermediatesOn() before the frame).
+psl::VectorImage CapturedField(Scene& scene);
+
+/// The pass's screen-anchored noise for a w x h viewport, as floats in [0, 1].
+std::vector<float> ScreenNoise(Scene& scene, int w, int h);
 
 /// Read back the window's RGB image (row 0 at the bottom) as floats in [0,1], 3 per pixel.
 std::vector<float> ReadRGB(vtkRenderWindow* win, int& w, int& h);
