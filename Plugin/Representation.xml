@@ -44,9 +44,9 @@
         <Documentation>Weight of the LIC against the surface colour (0 to 1). Default 0.8.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="LICIntegrator" label="Integrator" command="SetIntegrator"
-        number_of_elements="1" default_values="2">
+        number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum"><Entry text="Euler" value="0" /><Entry text="RK2" value="1" /><Entry text="RK4" value="2" /></EnumerationDomain>
-        <Documentation>Streamline integrator. RK4 is the most accurate per step; Euler the cheapest. Default RK4.</Documentation>
+        <Documentation>Streamline integrator. Default RK2: at the default step size as close to a converged LIC as RK4, at 2/3 of its time; Euler is the cheapest, RK4 the most accurate per step.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LICKernel" label="Convolution Kernel" command="SetKernel"
         number_of_elements="1" default_values="0" panel_visibility="advanced">

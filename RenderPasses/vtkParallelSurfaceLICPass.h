@@ -176,7 +176,9 @@ public:
 
   ///@{
   /**
-   * Integrator: EULER, RK2 (midpoint) or RK4. Default RK4.
+   * Integrator: EULER, RK2 (midpoint) or RK4. Default RK2: at the default 0.25 px steps its
+   * image is as close to a converged LIC as RK4's (the LIC's quadrature of the noise, not the
+   * streamline, limits the image) at 0.63x of RK4's LIC-stage time; see scripts/report-accuracy.
    */
   vtkSetClampMacro(Integrator, int, EULER, RK4);
   vtkGetMacro(Integrator, int);
@@ -516,7 +518,7 @@ protected:
   std::string VolumeArrayName;
   int NumberOfSteps = 40;
   double StepSize = 0.25;
-  int Integrator = RK4;
+  int Integrator = RK2;
   int Kernel = BOX;
   bool NormalizeVectors = true;
   double MaxVectorMagnitude = 1e4;

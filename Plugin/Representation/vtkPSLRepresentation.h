@@ -151,7 +151,7 @@ protected:
   std::string VectorArrayName;
   int NumberOfSteps = 40;
   double StepSize = 0.25;
-  int Integrator = 2;
+  int Integrator = 1;
   int Kernel = 0;
   int NormalizeVectors = 1;
   double MaxVectorMagnitude = 1e4;

@@ -97,15 +97,17 @@ def decomposition_table(acc, lines, summary):
 
 
 def load_balance(d):
+    """name -> list of documents, one per repetition (balance/rep*/NAME.json)."""
     docs = {}
-    for p in sorted(glob.glob(os.path.join(d, "balance", "*.json"))):
+    paths = sorted(glob.glob(os.path.join(d, "balance", "rep*", "*.json")))
+    for p in paths or sorted(glob.glob(os.path.join(d, "balance", "*.json"))):
         with open(p) as f:
-            docs[os.path.splitext(os.path.basename(p))[0]] = json.load(f)
+            docs.setdefault(os.path.splitext(os.path.basename(p))[0], []).append(json.load(f))
     return docs
 
 
-def run_stats(doc, mode, first=0):
-    frames = doc["modes"][mode][first:]
+def one_run(doc, mode, first=0, last=None):
+    frames = doc["modes"][mode][first:last]
     n = doc["ranks"]
     model = [frame_model(fr, n, IB)[0] for fr in frames]
     pr = [fr["per_rank"] for fr in frames]
@@ -121,10 +123,20 @@ def run_stats(doc, mode, first=0):
     }
 
 
+def run_stats(docs, mode, first=0, last=None):
+    """Each number: the median over the repetitions of its mean over the frames."""
+    runs = [one_run(doc, mode, first, last) for doc in docs]
+    out = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
+    out["repetitions"] = len(runs)
+    out["efficiency_per_repetition"] = [r["efficiency"] for r in runs]
+    return out
+
+
 def balancing_tables(docs, lines, summary):
-    ranks = next(iter(docs.values()))["ranks"] if docs else 0
+    ranks = next(iter(docs.values()))[0]["ranks"] if docs else 0
+    reps = len(next(iter(docs.values()))) if docs else 0
     lines.append("### Pixel counting against its down-sampling factor (%d ranks, 800x800, 36 "
-                 "rotating frames)\n" % ranks)
+                 "rotating frames; medians of %d repetitions)\n" % (ranks, reps))
     lines.append("| count at 1/F | balance eff. | root's count (ms) | count / modelled frame | "
                  "modelled frame (ms) |")
     lines.append("|---|---|---|---|---|")
@@ -139,8 +151,8 @@ def balancing_tables(docs, lines, summary):
             f, s["efficiency"], s["count_ms"], 100 * s["count_ms"] / s["modelled_ms"],
             s["modelled_ms"]))
     lines.append("")
-    lines.append("### Time-based balancing against its damping (%d ranks, from static stripes)\n"
-                 % ranks)
+    lines.append("### Time-based balancing against its damping (%d ranks, from static stripes; "
+                 "medians of %d repetitions)\n" % (ranks, reps))
     lines.append("| damping | eff. frames 1-5 | eff. frames 6.. | modelled frame, frames 6.. (ms) |")
     lines.append("|---|---|---|---|")
     summary["damping"] = {}
@@ -148,9 +160,8 @@ def balancing_tables(docs, lines, summary):
         doc = docs.get("time_d" + d)
         if not doc:
             continue
-        conv = doc["modes"]["time"][1:6]
         steady = run_stats(doc, "time", 6)
-        ce = statistics.mean(efficiency(fr) for fr in conv)
+        ce = run_stats(doc, "time", 1, 6)["efficiency"]
         summary["damping"][d] = {"convergence_efficiency": ce, "steady": steady}
         lines.append("| %s | %.3f | %.3f | %.1f |" % (d, ce, steady["efficiency"],
                                                       steady["modelled_ms"]))

@@ -62,6 +62,7 @@ for name, rep, one in configs:
     disp.NormalizeVectors = 1
     if name.startswith("ours"):
         disp.StepSize = 0.25
+        disp.LICIntegrator = "RK4"  # the integrator of the recorded table (the default is RK2)
         if not one:
             disp.SurfaceDelivery = args.delivery
         disp.PSLEnhanceContrast = 0

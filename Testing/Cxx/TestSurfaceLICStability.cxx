@@ -416,10 +416,16 @@ int main(int, char*[])
       },
       Size(160, 160), sc, 64);
     sc.Pass->CaptureIntermediatesOn();
+    // where the field drops to zero within a pixel (at the blocks' edges) float and double
+    // streamlines can stop a step apart: bounded in the mean and for 99% of the pixels
+    Bound edge;
+    edge.P999 = 1.0;
+    edge.Within = 0.99;
     for (bool normalize : { false, true })
     {
       sc.Pass->SetNormalizeVectors(normalize);
-      Sane(sc, std::string("NaN, Inf and denormal components") + (normalize ? ", normalised" : ""));
+      Sane(sc, std::string("NaN, Inf and denormal components") + (normalize ? ", normalised" : ""),
+        edge);
     }
   }
 
