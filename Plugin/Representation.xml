@@ -84,9 +84,9 @@
         <Documentation>Scale of the rows each rank projects beyond its stripe (Number Of Steps x Step Size x scale + 1), so that streaks cross stripe borders without a seam. 0 shows the seams. Default 1.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="PixelCountFactor" label="Pixel Count Down-sampling" command="SetPixelCountFactor"
-        number_of_elements="1" default_values="5" panel_visibility="advanced">
+        number_of_elements="1" default_values="8" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="64" />
-        <Documentation>Pixel counting renders the coverage at 1/factor of the viewport per dimension. Default 5.</Documentation>
+        <Documentation>Pixel counting renders the coverage at 1/factor of the viewport per dimension. Default 8 (the balance does not depend on it from 2 to 10; its cost falls with it).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MinimumStripeHeight" label="Minimum Stripe Height" command="SetMinimumStripeHeight"
         number_of_elements="1" default_values="8" panel_visibility="advanced">
@@ -94,9 +94,9 @@
         <Documentation>Smallest stripe a rank gets, in rows. Default 8.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimeBalanceDamping" label="Time Balance Damping" command="SetTimeBalanceDamping"
-        number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        number_of_elements="1" default_values="0.75" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="1" />
-        <Documentation>Time-based balancing: weight of the last frame in the learned per-row cost (1: the last frame only). Default 0.5.</Documentation>
+        <Documentation>Time-based balancing: weight of the last frame in the learned per-row cost (1: the last frame only). Default 0.75 (converges faster than 0.5 and balances better).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CompressStripes" label="Compress Stripes" command="SetCompressStripes"
         number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -331,8 +331,11 @@ public:
 
   ///@{
   /**
-   * Pixel counting renders at 1/PixelCountFactor of the viewport per dimension. Default 5,
-   * clamped to [1, 64].
+   * Pixel counting renders at 1/PixelCountFactor of the viewport per dimension. Default 8,
+   * clamped to [1, 64]: the balance efficiency does not depend on it from 2 to 10 (the measured
+   * shares are corrected by each rank's measured work), the count's cost falls with it (8 ranks,
+   * 800x800: 1.7 ms at 1/2, 0.57 at 1/5, 0.35 at 1/8); beyond 8 a surface a few pixels wide
+   * drops out of the count (scripts/report-accuracy).
    */
   vtkSetClampMacro(PixelCountFactor, int, 1, 64);
   vtkGetMacro(PixelCountFactor, int);
@@ -341,8 +344,10 @@ public:
   ///@{
   /**
    * Time-based balancing learns a per-row cost from the stripes' measured times
-   * (psl::TimeBalancer); each frame's measurement is blended in with this weight. Default 0.5,
-   * clamped to [0.05, 1].
+   * (psl::TimeBalancer); each frame's measurement is blended in with this weight. Default 0.75,
+   * clamped to [0.05, 1]: on the rotating teapot (8 ranks) it converges from static stripes faster
+   * than 0.5 and balances better in the steady state (efficiency 0.91 against 0.88); 1 (no
+   * memory) converges fastest but follows every frame's jitter (scripts/report-accuracy).
    */
   vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
   vtkGetMacro(TimeBalanceDamping, double);
@@ -503,8 +508,8 @@ protected:
   int LoadBalancing = PIXEL_COUNTING;
   double BufferZoneScale = 1.0;
   int MinimumStripeHeight = 8;
-  int PixelCountFactor = 5;
-  double TimeBalanceDamping = 0.5;
+  int PixelCountFactor = 8;
+  double TimeBalanceDamping = 0.75;
   std::string DebugFailStage;
   int DebugFailRank = -1;
   int SleepWhileWaiting = -1;

@@ -162,9 +162,9 @@ protected:
   int NoiseSeed = 1;
   int LoadBalancing = 2;
   double BufferZoneScale = 1.0;
-  int PixelCountFactor = 5;
+  int PixelCountFactor = 8;
   int MinimumStripeHeight = 8;
-  double TimeBalanceDamping = 0.5;
+  double TimeBalanceDamping = 0.75;
   int CompressStripes = 1;
   int StripeCompositing = 1;
   int Delivery = DISTRIBUTED;

@@ -98,6 +98,7 @@ int main(int argc, char* argv[])
     pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
     // RK4, the integrator of the reference and of the recorded tables (the pass's default is RK2)
     pass->SetIntegrator(vtkParallelSurfaceLICPass::RK4);
+    // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
     const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "lic", "shade",

@@ -62,7 +62,9 @@ for name, rep, one in configs:
     disp.NormalizeVectors = 1
     if name.startswith("ours"):
         disp.StepSize = 0.25
-        disp.LICIntegrator = "RK4"  # the integrator of the recorded table (the default is RK2)
+        # the settings of the recorded table (the defaults are now RK2 and 8)
+        disp.LICIntegrator = "RK4"
+        disp.PixelCountFactor = 5
         if not one:
             disp.SurfaceDelivery = args.delivery
         disp.PSLEnhanceContrast = 0

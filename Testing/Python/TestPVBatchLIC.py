@@ -48,8 +48,8 @@ if args.representation == "Parallel Surface LIC":
     if ranks == 1:
         # Python names and defaults (the shared ones are also the built-in Surface LIC's)
         expect = {"NumberOfSteps": 40, "StepSize": 0.25, "LICIntensity": 0.8, "LoadBalancing": "Pixel counting",
-                  "BufferZoneScale": 1.0, "PixelCountFactor": 5, "MinimumStripeHeight": 8,
-                  "TimeBalanceDamping": 0.5, "CompressStripes": 1, "LICIntegrator": "RK2",
+                  "BufferZoneScale": 1.0, "PixelCountFactor": 8, "MinimumStripeHeight": 8,
+                  "TimeBalanceDamping": 0.75, "CompressStripes": 1, "LICIntegrator": "RK2",
                   "PSLEnhancedLIC": 0, "PSLEnhanceContrast": 1, "LogFrames": 0}
         probe_view = CreateView("RenderView")
         probe = Show(sl, probe_view)
