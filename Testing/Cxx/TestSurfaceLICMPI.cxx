@@ -276,7 +276,9 @@ int main(int argc, char* argv[])
       {
         ref = RenderReference(sc);
       }
-      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
+      // static stripes: every rank has rows to send (a balancer may leave a rank whose brick
+      // alone costs more than the mean without rows, as under the sanitizers' slow-down)
+      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
       sc.Window->Render();
       double bytes = 0, raw = 0;
       for (int r = 1; rank == 0 && r < n; ++r)
