@@ -19,7 +19,7 @@
 // within the same bounds, including a camera looking along brick faces (azimuth 90); so must
 // 2n+1 bricks on n ranks (several per rank, one rank with none, a brick with its own origin);
 // bricks that overlap, leave a gap or have another spacing fail the frame on every rank with
-// the same message, and a valid split renders cleanly again.
+// the same message and draw the surfaces without LIC, and a valid split renders cleanly again.
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
 
@@ -512,6 +512,20 @@ int main(int argc, char* argv[])
                     << err.substr(0, err.find('\n')) << "\")" << (okM ? "  PASS" : "  FAIL")
                     << std::endl;
           failures += okM ? 0 : 1;
+          // a sane image: the surfaces drawn without LIC
+          int w, h;
+          const std::vector<float> img = ReadRGB(sc.Window, w, h);
+          std::size_t drawn = 0;
+          for (std::size_t k = 0; k < img.size() / 3; ++k)
+          {
+            drawn += std::fabs(img[3 * k] - 0.1f) + std::fabs(img[3 * k + 2] - 0.15f) > 0.02f;
+          }
+          const bool plain =
+            drawn > 1000 &&
+            std::string(pass->GetLastStagePlan()).find("fallback:") != std::string::npos;
+          std::cout << "mismatched bricks (" << bad.What << "): the surface drawn without LIC ("
+                    << drawn << " pixels)" << (plain ? "  PASS" : "  FAIL") << std::endl;
+          failures += plain ? 0 : 1;
         }
       }
       // and a valid split renders cleanly again
