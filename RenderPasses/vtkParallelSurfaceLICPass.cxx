@@ -1765,9 +1765,12 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   // (the root's BrickedVectorField decides on every rank; ExchangeBrickPieces is collective and
   // returns false on every rank when no rank holds a brick)
   bool bricked = false;
+  bool errorEverywhere = false; // a failure in the exchange leaves pieces missing in any stripe
   if (this->BrickedVectorField || this->DistributedSurfaces)
   {
+    const bool before = error.empty();
     bricked = this->ExchangeBrickPieces(ren, b, zone, W, H, proj.Begin, proj.End, error, plan);
+    errorEverywhere = before && !error.empty();
   }
   else
   {
@@ -1892,7 +1895,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   }
   if (!error.empty())
   {
-    rep << "error=" << error << "\n";
+    rep << "error=" << error << "\nerror.everywhere=" << (errorEverywhere ? 1 : 0) << "\n";
   }
   {
     std::istringstream warnings(I.FrameWarnings);
@@ -1948,6 +1951,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       status += "rank 0: " + error + "\n";
       failedRows.insert(failedRows.end(), { own.Begin, own.End });
+      if (errorEverywhere)
+      {
+        failedRows = { 0, H };
+      }
     }
     for (int r = 0; r < n; ++r)
     {
@@ -1968,6 +1975,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
         status += "rank " + std::to_string(r) + ": " + rankError + "\n";
         const psl::RowRange rr = psl::StripeRows(b, r);
         failedRows.insert(failedRows.end(), { rr.Begin, rr.End });
+        if (I.RankStats[r]["error.everywhere"] > 0)
+        {
+          failedRows = { 0, H }; // its pieces are missing from every stripe they reach
+        }
       }
     }
     I.RankStats[0]["cpu.composite"] = I.CpuTimes["composite"];

@@ -8,7 +8,9 @@
 //    background); the next frame is clean.
 //  - Distributed surfaces (each rank holds a piece of the teapot, other props drawn on every rank,
 //    as in ParaView): a clean frame equals the one-rank image of the whole surface (>= 99.9% of
-//    covered pixels within 1/255, none above 16/255, no 8-row band above 0.25/255); one rank's
+//    covered pixels within 1/255, none above 16/255, no 8-row band above 0.25/255); a failure in
+//    one rank's projection of its pieces: every rank draws its piece without LIC over the whole
+//    image (its pieces are missing from every stripe); one rank's
 //    piece without the vector array, with 2-component vectors, or with the vectors as cell data:
 //    the warning naming that rank reaches every rank, no error, and that rank draws its piece
 //    without LIC; one rank with an empty piece: no error, no warning; every rank empty: the warning
@@ -233,6 +235,31 @@ int main(int argc, char* argv[])
       }
       Verdict(ok, "distributed pieces against the one-rank image: " + detail);
     }
+
+    // a failure in one rank's projection of its pieces: they are missing from every stripe, so
+    // every rank draws its pieces without LIC over the whole image
+    {
+      const int bad = Ranks - 1;
+      pass->SetDebugFailStage("projection");
+      pass->SetDebugFailRank(bad);
+      sc.Window->Render();
+      pass->SetDebugFailStage("");
+      const std::string err = pass->GetLastError();
+      const std::string plan = pass->GetLastStagePlan();
+      const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";
+      int w2, h2;
+      const std::size_t drawn = SurfacePixels(ReadRGB(sc.Window, w2, h2));
+      const bool ok = !err.empty() && err.find(tag) != std::string::npos &&
+                      plan.find("fallback: the LIC surfaces drawn without LIC in rows 0.." +
+                                std::to_string(h2)) != std::string::npos &&
+                      drawn > 300;
+      Verdict(
+        ok, "distributed pieces, failure 'projection' on rank " + std::to_string(bad) +
+              ": every rank reports it and draws its piece without LIC over the whole image (" +
+              std::to_string(drawn) + " pixels here)");
+    }
+    sc.Window->Render();
+    Verdict(std::strlen(pass->GetLastError()) == 0, "the next distributed frame is clean");
 
     // one rank's piece with bad vectors
     struct Bad
