@@ -1304,12 +1304,6 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     I.Plan = plan.str();
     return;
   }
-  I.Warning = I.FrameWarnings;
-  if (licActors.empty() && I.EmptyLICProps > 0 && I.Warning.empty())
-  {
-    I.Warning = "Surface LIC: every LIC surface is empty (nothing to draw with LIC).\n";
-  }
-  this->ReportWarnings();
   plan << "sort-first: off ("
        << (!ctrl              ? "no controller"
             : ranks <= 1      ? "one rank: no compositing, no MPI traffic"
@@ -1346,6 +1340,12 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     error = std::string("exception: ") + e.what();
   }
   I.Error = error;
+  I.Warning = I.FrameWarnings;
+  if (licActors.empty() && I.EmptyLICProps > 0 && I.Warning.empty())
+  {
+    I.Warning = "Surface LIC: every LIC surface is empty (nothing to draw with LIC).\n";
+  }
+  this->ReportWarnings();
   if (!error.empty())
   {
     if (error != I.LastReportedError)
@@ -2912,10 +2912,12 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   params.Steps = this->NumberOfSteps;
   params.StepSize = this->StepSize;
   const psl::LICParams safe = psl::SanitizeParams(params, 0.25);
-  if (safe.StepSize != params.StepSize)
+  if (safe.StepSize != params.StepSize && I.FrameWarnings.find("StepSize") == std::string::npos)
   {
-    vtkWarningMacro("StepSize " << this->StepSize << " is not a positive finite number; using "
-                                << safe.StepSize << ".");
+    std::ostringstream w;
+    w << "StepSize " << this->StepSize << " is not a positive finite number; using "
+      << safe.StepSize << ".\n";
+    I.FrameWarnings += w.str();
   }
 
   // Volume upload: VectorVolume, or (bricked projection) every brick of this rank.

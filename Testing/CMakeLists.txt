@@ -181,6 +181,12 @@ if (PSL_PVBATCH)
         --baseline "${psl_baselines}/pv_lic_teapot_np3.png"
         --reference "${psl_baselines}/pv_lic_teapot_np1.png")
     endforeach ()
+    # bad input never crashes or hangs the ranks: missing, cell-data and NaN/Inf vectors, absurd
+    # parameters, a 7x3 view, an input empty on every rank
+    set(psl_pvbad "${psl_test_output}/pv_lic_np3_badinput.png")
+    psl_pv_test(psl.pv.pvbatch.np3.badinput "${psl_pvbad}"
+      "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -x DISPLAY -np 3 "${PSL_PVBATCH}"
+      --symmetric "${psl_pv_dir}/TestPVBatchBadInput.py" "${psl_plugin_file}" "${psl_pvbad}")
     # the seed's scene: a surface inside a 3D vector volume, through Resample With Dataset
     set(psl_pvv "${psl_test_output}/pv_lic_np3_volume.png")
     psl_pv_test(psl.pv.pvbatch.np3.volume "${psl_pvv}"
