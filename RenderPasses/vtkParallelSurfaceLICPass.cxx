@@ -3268,7 +3268,9 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   st->vtkglDepthMask(GL_FALSE);
   st->vtkglDepthFunc(GL_GREATER); // a quad at depth 1 shades covered pixels only
   const std::string licDefines = "#define PSL_INTEGRATOR " + std::to_string(this->Integrator) +
-                                 "\n#define PSL_KERNEL " + std::to_string(this->Kernel) + "\n";
+                                 "\n#define PSL_KERNEL " + std::to_string(this->Kernel) +
+                                 "\n#define PSL_ENDPOINT " + std::to_string(this->DebugLICOutput) +
+                                 "\n";
   auto runLIC = [&](vtkTextureObject* noise) -> bool {
     I.LICFBO->Bind();
     I.LICFBO->ActivateDrawBuffers(1);
@@ -3553,6 +3555,7 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Extra vector bricks: " << this->Internals->ExtraBricks.size() << "\n";
   os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
      << ")\n";
+  os << indent << "DebugLICOutput: " << this->DebugLICOutput << "\n";
   os << indent << "Stripe: "
      << (this->StripeSet
             ? "own rows " + std::to_string(this->StripeRows[0]) + ".." +

@@ -480,6 +480,18 @@ public:
   vtkGetMacro(DebugFailRank, int);
   ///@}
 
+  ///@{
+  /**
+   * For the error report: what the LIC stage writes into its target (GetCapturedLIC()). 0 (the
+   * default) the LIC; 1 or 2 the x or y displacement in pixels of each pixel's forward streamline
+   * after NumberOfSteps steps (or where it stopped), so that the GPU integrator's end points can
+   * be compared with an exact flow map. The image is meaningless while it is not 0. Local to
+   * this process (not sent to other ranks).
+   */
+  vtkSetClampMacro(DebugLICOutput, int, 0, 2);
+  vtkGetMacro(DebugLICOutput, int);
+  ///@}
+
   /**
    * Process CPU time of a stage in the last frame (see GetLastStageTime()).
    */
@@ -512,6 +524,7 @@ protected:
   double TimeBalanceDamping = 0.75;
   std::string DebugFailStage;
   int DebugFailRank = -1;
+  int DebugLICOutput = 0;
   int SleepWhileWaiting = -1;
   bool BrickedVectorField = false;
   bool DistributedSurfaces = false;

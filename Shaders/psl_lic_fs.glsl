@@ -5,6 +5,11 @@
 // integrators, kernel and termination rules.
 //PSL::Defines
 // PSL_INTEGRATOR: 0 Euler, 1 RK2 (midpoint), 2 RK4.  PSL_KERNEL: 0 box, 1 Hann.
+// PSL_ENDPOINT: 0 the LIC; 1 or 2 (for the error report) the x or y displacement in pixels of the
+// forward streamline's last position (after `steps` steps, or where it stopped).
+#ifndef PSL_ENDPOINT
+#define PSL_ENDPOINT 0
+#endif
 uniform sampler2D vectorTex;  // RG32F, GL_LINEAR, clamp to edge
 uniform sampler2D noiseTex;   // R8 or R32F, GL_LINEAR, clamp to edge
 uniform vec2 fieldSize;       // rows and columns of the vector field in use (w, stripe rows)
@@ -73,6 +78,7 @@ void main()
   float w0 = W(0);
   float acc = w0 * N(p0);
   float wsum = w0;
+  vec2 forwardEnd = p0;
   for (int dir = 0; dir < 2; ++dir)
   {
     vec2 p = p0;
@@ -87,6 +93,13 @@ void main()
       acc += w * N(p);
       wsum += w;
     }
+    forwardEnd = p;
   }
+#if PSL_ENDPOINT == 1
+  gl_FragData[0] = vec4(forwardEnd.x - p0.x, 0.0, 0.0, 1.0);
+#elif PSL_ENDPOINT == 2
+  gl_FragData[0] = vec4(forwardEnd.y - p0.y, 0.0, 0.0, 1.0);
+#else
   gl_FragData[0] = vec4(acc / wsum, 0.0, 0.0, 1.0);
+#endif
 }

@@ -108,15 +108,41 @@ struct EndPointStats
   std::size_t Count = 0, Stopped = 0;
 };
 
-/// End-point error of `method` with step h over n steps each way against the exact flow map.
-EndPointStats EndPoints(
-  const psl::VectorImage& field, psl::FlowField ff, double rate, int method, double h, int n)
+EndPointStats Summarise(std::vector<double>& err, std::size_t stopped)
+{
+  EndPointStats st;
+  st.Count = err.size();
+  st.Stopped = stopped;
+  if (!err.empty())
+  {
+    double sum = 0;
+    for (double e : err)
+    {
+      sum += e;
+      st.Max = std::max(st.Max, e);
+    }
+    st.Mean = sum / err.size();
+    st.P99 = psl::Percentile(err, 99.0);
+  }
+  return st;
+}
+
+/**
+ * End-point errors after n steps of h against the exact flow map, over a grid of start pixels
+ * whose exact streamline stays inside the image: `gpu` of the GPU's forward end points (the
+ * displacements dx, dy the LIC stage wrote with DebugLICOutput 1 and 2), `spec` of both
+ * directions of the specification's integrator (psl::Advance, double precision) on the same
+ * image-space field.
+ */
+void EndPoints(const psl::VectorImage& field, psl::FlowField ff, double rate, int method, double h,
+  int n, const std::vector<float>& dx, const std::vector<float>& dy, EndPointStats& gpu,
+  EndPointStats& spec)
 {
   const int w = field.Width;
   const double half = 0.5 * w;
   const double T = h * n;
-  std::vector<double> err;
-  EndPointStats st;
+  std::vector<double> errGPU, errSpec;
+  std::size_t stoppedGPU = 0, stoppedSpec = 0;
   for (int j = 4; j < field.Height - 4; j += 4)
   {
     for (int i = 4; i < w - 4; i += 4)
@@ -142,6 +168,15 @@ EndPointStats EndPoints(
       {
         continue;
       }
+      const std::size_t pix = static_cast<std::size_t>(j) * w + i;
+      if (pix < dx.size() && pix < dy.size() && std::isfinite(dx[pix]) && std::isfinite(dy[pix]))
+      {
+        errGPU.push_back(std::hypot(p0[0] + dx[pix] - ends[1][0], p0[1] + dy[pix] - ends[1][1]));
+      }
+      else
+      {
+        ++stoppedGPU;
+      }
       for (int dir = 0; dir < 2; ++dir)
       {
         double p[2] = { p0[0], p0[1] };
@@ -152,26 +187,34 @@ EndPointStats EndPoints(
         }
         if (!ok)
         {
-          ++st.Stopped;
+          ++stoppedSpec;
           continue;
         }
-        err.push_back(std::hypot(p[0] - ends[dir][0], p[1] - ends[dir][1]));
+        errSpec.push_back(std::hypot(p[0] - ends[dir][0], p[1] - ends[dir][1]));
       }
     }
   }
-  st.Count = err.size();
-  if (!err.empty())
-  {
-    double sum = 0;
-    for (double e : err)
-    {
-      sum += e;
-      st.Max = std::max(st.Max, e);
-    }
-    st.Mean = sum / err.size();
-    st.P99 = psl::Percentile(err, 99.0);
-  }
-  return st;
+  gpu = Summarise(errGPU, stoppedGPU);
+  spec = Summarise(errSpec, stoppedSpec);
+}
+
+std::string EndPointJSON(const EndPointStats& ep)
+{
+  std::ostringstream os;
+  os << "{\"mean\": " << Num(ep.Mean) << ", \"p99\": " << Num(ep.P99)
+     << ", \"max\": " << Num(ep.Max) << ", \"count\": " << ep.Count
+     << ", \"stopped\": " << ep.Stopped << "}";
+  return os.str();
+}
+
+/// The LIC stage's output for DebugLICOutput `mode` (re-rendered, not timed).
+std::vector<float> DebugOutput(Scene& sc, int mode)
+{
+  sc.Pass->SetDebugLICOutput(mode);
+  sc.Window->Render();
+  sc.Pass->SetDebugLICOutput(0);
+  vtkFloatArray* a = sc.Pass->GetCapturedLIC();
+  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
 }
 
 void IntegrationPart(std::ostream& js, int size, int reps)
@@ -233,20 +276,23 @@ void IntegrationPart(std::ostream& js, int size, int reps)
         sc.Pass->SetStepSize(h);
         sc.Pass->SetNumberOfSteps(n);
         const double t = TimedRender(sc, reps);
-        const EndPointStats ep = EndPoints(field, ff, rate, m, h, n);
         vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
         const psl::ErrorStats st =
           psl::CompareImages(lic->GetPointer(0), ref.data(), field.Covered.data(), size, size);
+        const std::vector<float> dx = DebugOutput(sc, 1), dy = DebugOutput(sc, 2);
+        EndPointStats ep, spec;
+        EndPoints(field, ff, rate, m, h, n, dx, dy, ep, spec);
         js << (first ? "" : ", ") << "{\"method\": \"" << MethodName(m) << "\", \"step\": " << h
            << ", \"steps\": " << n << ", \"lic_ms\": " << Num(t * 1e3)
-           << ", \"endpoint\": {\"mean\": " << Num(ep.Mean) << ", \"p99\": " << Num(ep.P99)
-           << ", \"max\": " << Num(ep.Max) << ", \"count\": " << ep.Count
-           << ", \"stopped\": " << ep.Stopped << "}, \"image\": " << StatsJSON(st) << "}";
+           << ", \"endpoint\": " << EndPointJSON(ep)
+           << ", \"endpoint_spec\": " << EndPointJSON(spec) << ", \"image\": " << StatsJSON(st)
+           << "}";
         first = false;
         std::cerr << psl::FlowFieldName(ff) << " " << MethodName(m) << " h=" << h << " n=" << n
-                  << ": lic " << t * 1e3 << " ms, end-point mean " << ep.Mean << " px (max "
-                  << ep.Max << ", " << ep.Count << " ends), image mean " << st.Mean * 255
-                  << "/255, p99.9 " << st.P999 * 255 << "/255\n";
+                  << ": lic " << t * 1e3 << " ms, GPU end-point mean " << ep.Mean << " px (max "
+                  << ep.Max << ", " << ep.Count << " ends; specification " << spec.Mean
+                  << "), image mean " << st.Mean * 255 << "/255, p99.9 " << st.P999 * 255
+                  << "/255\n";
       }
     }
     js << "]}";

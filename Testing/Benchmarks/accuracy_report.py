@@ -39,18 +39,21 @@ def integration_tables(acc, lines, summary):
         "### Integration error: analytic fields on a plane (%dx%d, kernel time T = %g, %g rad of "
         "rotation), vectors not normalised\n" % (integ["size"], integ["size"], integ["kernel_time"],
                                                  integ["kernel_time"] * integ["rate"]))
-    lines.append("| field | method | step h | steps | LIC stage (ms) | end-point error px: mean / "
-                 "p99 / max | image error /255: mean / p99.9 | Pareto (image mean) |")
-    lines.append("|---|---|---|---|---|---|---|---|")
+    lines.append("| field | method | step h | steps | LIC stage (ms) | GPU end-point error px: mean / "
+                 "p99 / max | specification (double): mean | image error /255: mean / p99.9 | "
+                 "Pareto (image mean) |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
     summary["integration"] = {}
     for f in integ["fields"]:
         runs = f["runs"]
         front = set(pareto([(r["lic_ms"], r["image"]["mean"]) for r in runs]))
         for i, r in enumerate(runs):
             ep = r["endpoint"]
-            lines.append("| %s | %s | %g | %d | %.1f | %.2g / %.2g / %.2g | %.3f / %.2f | %s |" % (
-                f["field"], r["method"], r["step"], r["steps"], r["lic_ms"], ep["mean"], ep["p99"],
-                ep["max"], r["image"]["mean"], r["image"]["p999"], "yes" if i in front else ""))
+            spec = r.get("endpoint_spec", {}).get("mean", float("nan"))
+            lines.append("| %s | %s | %g | %d | %.1f | %.2g / %.2g / %.2g | %.2g | %.3f / %.2f | %s |"
+                         % (f["field"], r["method"], r["step"], r["steps"], r["lic_ms"], ep["mean"],
+                            ep["p99"], ep["max"], spec, r["image"]["mean"], r["image"]["p999"],
+                            "yes" if i in front else ""))
         summary["integration"][f["field"]] = {
             "max_field_error_px": f["max_field_error_px"],
             "pareto_front": ["%s h=%g" % (runs[i]["method"], runs[i]["step"]) for i in sorted(front)]}
@@ -218,7 +221,7 @@ def plots(d, acc, summary):
                       label="Pareto front")
             ax.set_title(title, fontsize=9)
             ax.set_xlabel("LIC stage (ms, llvmpipe, 1 thread)")
-            ax.set_ylabel("end-point error (px, mean)" if key == "endpoint"
+            ax.set_ylabel("GPU end-point error (px, mean)" if key == "endpoint"
                           else "image error (1/255, mean)")
             ax.grid(True, which="both", lw=0.3)
             ax.legend(fontsize=7)

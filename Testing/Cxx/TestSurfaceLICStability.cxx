@@ -138,6 +138,48 @@ void FlowPlane(Scene& sc, psl::FlowField f, double rate, const psl::FlowParams& 
   sc.Pass->CaptureIntermediatesOn();
 }
 
+/// Max distance (pixels) of the GPU's forward end points (DebugLICOutput, the pass's current
+/// integrator, steps and step size) from the exact flow map, where the exact streamline stays in.
+double GPUEndPointError(Scene& sc, psl::FlowField f, double rate)
+{
+  std::vector<float> d[2];
+  for (int c = 0; c < 2; ++c)
+  {
+    sc.Pass->SetDebugLICOutput(c + 1);
+    sc.Window->Render();
+    vtkFloatArray* a = sc.Pass->GetCapturedLIC();
+    d[c].assign(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
+  }
+  sc.Pass->SetDebugLICOutput(0);
+  int size[2];
+  sc.Pass->GetCapturedSize(size);
+  const double half = 0.5 * size[0];
+  const double T = sc.Pass->GetStepSize() * sc.Pass->GetNumberOfSteps();
+  double worst = 0;
+  for (int j = 8; j < size[1] - 8; j += 8)
+  {
+    for (int i = 8; i < size[0] - 8; i += 8)
+    {
+      const double q0[3] = { (i + 0.5) / half - 1, (j + 0.5) / half - 1, 0 };
+      double q[3], ex = 0, ey = 0;
+      bool inside = true;
+      for (int k = 1; k <= 16 && inside; ++k)
+      {
+        psl::ExactFlowMap(f, q0, rate * T * k / 16.0, q);
+        ex = (q[0] + 1) * half;
+        ey = (q[1] + 1) * half;
+        inside = ex > 3 && ey > 3 && ex < size[0] - 3 && ey < size[1] - 3;
+      }
+      if (inside)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * size[0] + i;
+        worst = std::max(worst, std::hypot(i + 0.5 + d[0][k] - ex, j + 0.5 + d[1][k] - ey));
+      }
+    }
+  }
+  return worst;
+}
+
 /// Max end-point distance (pixels) of n steps of h with `method` from the exact flow map.
 double EndPointError(Scene& sc, psl::FlowField f, double rate, int method, double h, int n)
 {
@@ -197,6 +239,10 @@ int main(int, char*[])
     Sane(sc, fl.Name);
     const double rk4 = EndPointError(sc, fl.F, rate, 2, 0.5, 64);
     const double euler = EndPointError(sc, fl.F, rate, 0, 0.25, 128);
+    const double gpu = GPUEndPointError(sc, fl.F, rate);
+    Check(gpu <= 1e-3, std::string(fl.Name) +
+                         ": the GPU's RK4 end points (h=0.5, 64 steps) against the exact flow " +
+                         "map: " + std::to_string(gpu) + " px (<= 1e-3)");
     Check(rk4 <= 1e-3 && euler <= 0.5,
       std::string(fl.Name) +
         ": end points after the kernel time 32 against the exact flow map: RK4 " + "h=0.5 " +
