@@ -1932,6 +1932,11 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     bool drawn = false;
     try
     {
+      std::string injected;
+      if (this->InjectedFailure("composite", injected))
+      {
+        throw std::runtime_error(injected);
+      }
       drawn = this->DrawAssembled(ren, W, H);
     }
     catch (const std::exception& e)

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Faults and bad input on 1..N MPI ranks (mpirun -np N TestSurfaceLICFaults). Every rank builds
 // the same scene (the teapot with point vectors); the root renders the one-rank reference.
-//  - A rank-local failure in every stage ("projection", "lic", "shade", "readback", "count" on the
-//    root, a thrown exception, a real OpenGL error, std::bad_alloc): every rank finishes the frame
+//  - A rank-local failure in every stage ("projection", "lic", "shade", "readback", "count" and
+//    "composite" on the root, a thrown exception, a real OpenGL error, std::bad_alloc): every rank
+//    finishes the frame
 //    within 30 s with the error naming the failed rank; on the root the failed rank's rows show
 //    the surface drawn without LIC (>= 95% of the reference's covered pixels there are not
 //    background); the next frame is clean.
@@ -164,7 +165,8 @@ int main(int argc, char* argv[])
     };
     const Fault faults[] = { { "projection", false, false }, { "lic", false, false },
       { "shade", false, false }, { "readback", false, true }, { "exception", false, false },
-      { "glerror", false, false }, { "alloc", false, false }, { "count", true, false } };
+      { "glerror", false, false }, { "alloc", false, false }, { "count", true, false },
+      { "composite", true, false } };
     for (const Fault& f : faults)
     {
       if ((f.NonRoot || f.RootOnly) && Ranks == 1)
@@ -193,7 +195,9 @@ int main(int argc, char* argv[])
         vtkNew<vtkIntArray> b;
         pass->GetLastStripeBoundaries(b);
         int rb = 0, re = h;
-        if (Ranks > 1 && b->GetNumberOfTuples() == Ranks + 1)
+        // (a failed composite loses every stripe: the whole image falls back)
+        if (Ranks > 1 && b->GetNumberOfTuples() == Ranks + 1 &&
+            std::strcmp(f.Stage, "composite") != 0)
         {
           rb = b->GetValue(bad);
           re = b->GetValue(bad + 1);
