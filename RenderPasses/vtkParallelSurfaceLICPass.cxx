@@ -2009,6 +2009,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     }
     // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
     // root's pixel count and other props; both balancing modes hand these rows elsewhere
+    // the balancer's own cost: the model update below ("cpu.balance" / "wall.balance" of the root)
+    const double balanceWall0 = psl::WallSeconds(), balanceCpu0 = psl::CpuSeconds();
     std::vector<double> fixed(n, 0.0);
     for (int r = 0; r < n; ++r)
     {
@@ -2064,6 +2066,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       I.NextBoundaries.clear();
     }
+    I.RankStats[0]["cpu.balance"] = psl::CpuSeconds() - balanceCpu0;
+    I.RankStats[0]["wall.balance"] = psl::WallSeconds() - balanceWall0;
   }
 
   // ---- 8. every rank learns whether the frame failed anywhere, and its warnings (collective) ----

@@ -103,7 +103,7 @@ int main(int argc, char* argv[])
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
     const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "lic", "shade",
       "readback", "encode", "decode", "composite", "brick.project", "brick.pack",
-      "brick.composite" };
+      "brick.composite", "balance" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height

@@ -119,6 +119,7 @@ def one_run(doc, mode, first=0, last=None):
         "efficiency": statistics.mean(efficiency(fr) for fr in frames),
         "modelled_ms": 1e3 * statistics.mean(model),
         "count_ms": 1e3 * statistics.mean(p[0]["count"] for p in pr),
+        "balance_ms": 1e3 * statistics.mean(p[0].get("balance", float("nan")) for p in pr),
         "bytes_per_frame": statistics.mean(sum(r["bytes"] for r in p[1:]) for p in pr),
         "raw_per_frame": statistics.mean(sum(r["raw"] for r in p[1:]) for p in pr),
         "encode_ms": 1e3 * statistics.mean(statistics.mean(r["encode"] for r in p[1:]) for p in pr),
@@ -141,8 +142,8 @@ def balancing_tables(docs, lines, summary):
     lines.append("### Pixel counting against its down-sampling factor (%d ranks, 800x800, 36 "
                  "rotating frames; medians of %d repetitions)\n" % (ranks, reps))
     lines.append("| count at 1/F | balance eff. | root's count (ms) | count / modelled frame | "
-                 "modelled frame (ms) |")
-    lines.append("|---|---|---|---|---|")
+                 "balancer update (ms) | modelled frame (ms) |")
+    lines.append("|---|---|---|---|---|---|")
     summary["pixel_factor"] = {}
     for f in (2, 3, 4, 5, 6, 8, 10):
         doc = docs.get("pixel_f%d" % f)
@@ -150,14 +151,15 @@ def balancing_tables(docs, lines, summary):
             continue
         s = run_stats(doc, "pixel")
         summary["pixel_factor"][f] = s
-        lines.append("| 1/%d | %.3f | %.2f | %.1f%% | %.1f |" % (
+        lines.append("| 1/%d | %.3f | %.2f | %.1f%% | %.3f | %.1f |" % (
             f, s["efficiency"], s["count_ms"], 100 * s["count_ms"] / s["modelled_ms"],
-            s["modelled_ms"]))
+            s["balance_ms"], s["modelled_ms"]))
     lines.append("")
     lines.append("### Time-based balancing against its damping (%d ranks, from static stripes; "
                  "medians of %d repetitions)\n" % (ranks, reps))
-    lines.append("| damping | eff. frames 1-5 | eff. frames 6.. | modelled frame, frames 6.. (ms) |")
-    lines.append("|---|---|---|---|")
+    lines.append("| damping | eff. frames 1-5 | eff. frames 6.. | balancer update (ms) | "
+                 "modelled frame, frames 6.. (ms) |")
+    lines.append("|---|---|---|---|---|")
     summary["damping"] = {}
     for d in ("0.05", "0.25", "0.5", "0.75", "1.0"):
         doc = docs.get("time_d" + d)
@@ -166,8 +168,8 @@ def balancing_tables(docs, lines, summary):
         steady = run_stats(doc, "time", 6)
         ce = run_stats(doc, "time", 1, 6)["efficiency"]
         summary["damping"][d] = {"convergence_efficiency": ce, "steady": steady}
-        lines.append("| %s | %.3f | %.3f | %.1f |" % (d, ce, steady["efficiency"],
-                                                      steady["modelled_ms"]))
+        lines.append("| %s | %.3f | %.3f | %.3f | %.1f |" % (
+            d, ce, steady["efficiency"], steady["balance_ms"], steady["modelled_ms"]))
     lines.append("")
     comp, raw = docs.get("pixel_f5"), docs.get("pixel_raw")
     if comp and raw:
