@@ -96,7 +96,7 @@
       <DoubleVectorProperty name="TimeBalanceDamping" label="Time Balance Damping" command="SetTimeBalanceDamping"
         number_of_elements="1" default_values="0.75" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="1" />
-        <Documentation>Time-based balancing: weight of the last frame in the learned per-row cost (1: the last frame only). Default 0.75 (converges faster than 0.5 and balances better).</Documentation>
+        <Documentation>Time-based balancing: weight of the last frame in the learned per-row cost (1: the last frame only). Default 0.75 (converges faster than 0.5, balances at least as well).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CompressStripes" label="Compress Stripes" command="SetCompressStripes"
         number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -42,7 +42,7 @@ PROPS = [
     ("Int", "MinimumStripeHeight", "SetMinimumStripeHeight", "8", '<IntRangeDomain name="range" min="1" max="4096" />',
      "Minimum Stripe Height", "Smallest stripe a rank gets, in rows. Default 8."),
     ("Double", "TimeBalanceDamping", "SetTimeBalanceDamping", "0.75", '<DoubleRangeDomain name="range" min="0.05" max="1" />',
-     "Time Balance Damping", "Time-based balancing: weight of the last frame in the learned per-row cost (1: the last frame only). Default 0.75 (converges faster than 0.5 and balances better)."),
+     "Time Balance Damping", "Time-based balancing: weight of the last frame in the learned per-row cost (1: the last frame only). Default 0.75 (converges faster than 0.5, balances at least as well)."),
     ("Int", "CompressStripes", "SetCompressStripes", "1", '<BooleanDomain name="bool" />',
      "Compress Stripes", "Send only covered pixels, LZ4-compressed and checksummed, between ranks. Default on."),
     ("Int", "StripeCompositing", "SetStripeCompositing", "1", '<BooleanDomain name="bool" />',

@@ -346,8 +346,9 @@ public:
    * Time-based balancing learns a per-row cost from the stripes' measured times
    * (psl::TimeBalancer); each frame's measurement is blended in with this weight. Default 0.75,
    * clamped to [0.05, 1]: on the rotating teapot (8 ranks) it converges from static stripes faster
-   * than 0.5 and balances better in the steady state (efficiency 0.91 against 0.88); 1 (no
-   * memory) converges fastest but follows every frame's jitter (scripts/report-accuracy).
+   * than 0.5 (efficiency over the first 5 frames 0.81 against 0.74) and balances at least as well
+   * afterwards; 1 (no memory) converges fastest but follows every frame's jitter
+   * (scripts/report-accuracy).
    */
   vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
   vtkGetMacro(TimeBalanceDamping, double);
