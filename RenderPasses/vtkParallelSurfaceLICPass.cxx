@@ -1926,6 +1926,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   std::string status;
   std::string notes;           // every rank's warnings
   std::vector<int> failedRows; // row ranges (begin, end) whose LIC failed
+  bool allRowsFailed = false;  // ... or every row (a piece or a stripe lost on the way)
   if (rank == 0)
   {
     I.Tic(this->Measure());
@@ -1943,7 +1944,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       // reported to every rank with the frame's status below, never thrown past a collective
       status += std::string("rank 0: composite failed: ") + e.what() + "\n";
-      failedRows = { 0, H };
+      allRowsFailed = true;
     }
     I.Toc(this->Measure(), "composite");
     plan << "composite: " << (drawn ? "ran" : "skipped (no covered pixel from other ranks)")
@@ -1956,10 +1957,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       status += "rank 0: " + error + "\n";
       failedRows.insert(failedRows.end(), { own.Begin, own.End });
-      if (errorEverywhere)
-      {
-        failedRows = { 0, H };
-      }
+      allRowsFailed = allRowsFailed || errorEverywhere;
     }
     for (int r = 0; r < n; ++r)
     {
@@ -1980,10 +1978,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
         status += "rank " + std::to_string(r) + ": " + rankError + "\n";
         const psl::RowRange rr = psl::StripeRows(b, r);
         failedRows.insert(failedRows.end(), { rr.Begin, rr.End });
-        if (I.RankStats[r]["error.everywhere"] > 0)
-        {
-          failedRows = { 0, H }; // its pieces are missing from every stripe they reach
-        }
+        // (a failed exchange: its pieces are missing from every stripe they reach)
+        allRowsFailed = allRowsFailed || I.RankStats[r]["error.everywhere"] > 0;
       }
     }
     I.RankStats[0]["cpu.composite"] = I.CpuTimes["composite"];
@@ -2005,12 +2001,16 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     if (!gathered)
     {
       status += I.Compositer->GetErrors();
-      failedRows = { 0, H }; // a stripe that could not be received or decoded
+      allRowsFailed = true; // a stripe that could not be received or decoded
     }
-    // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
-    // root's pixel count and other props; both balancing modes hand these rows elsewhere
+    if (allRowsFailed)
+    {
+      failedRows = { 0, H };
+    }
     // the balancer's own cost: the model update below ("cpu.balance" / "wall.balance" of the root)
     const double balanceWall0 = psl::WallSeconds(), balanceCpu0 = psl::CpuSeconds();
+    // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
+    // root's pixel count and other props; both balancing modes hand these rows elsewhere
     std::vector<double> fixed(n, 0.0);
     for (int r = 0; r < n; ++r)
     {
@@ -2101,13 +2101,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   {
     // the rows whose LIC failed (only on failed frames: every rank knows from the status), drawn
     // without LIC by the root, and by every rank where every rank draws its own props
-    if (rank == 0 && failedRows.size() > static_cast<std::size_t>(2 * n + 2))
-    {
-      failedRows = { 0, H };
-    }
+    // (the root's list has one range per failed rank at most)
     int count = static_cast<int>(failedRows.size());
     ctrl->Broadcast(&count, 1, 0);
-    failedRows.resize(std::max(0, std::min(count, 2 * n + 2)));
+    failedRows.resize(std::max(0, std::min(count, 2 * n)));
     if (!failedRows.empty())
     {
       ctrl->Broadcast(failedRows.data(), static_cast<vtkIdType>(failedRows.size()), 0);

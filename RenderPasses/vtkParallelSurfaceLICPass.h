@@ -470,11 +470,11 @@ public:
   ///@{
   /**
    * For tests: make rank DebugFailRank (-1: every rank) fail in a stage ("count", "projection",
-   * "lic", "shade", "readback", the root's "composite"), throw from the LIC stages ("exception"), raise a real OpenGL error
-   * that the stages' error check must catch ("glerror"), or throw std::bad_alloc as a failed
-   * allocation would ("alloc"). Default: no failure. A failed frame completes on every rank with
-   * the error in GetLastError(); the rows of the failed ranks show the LIC surfaces drawn without
-   * LIC.
+   * "lic", "shade", "readback", the root's "composite"), throw from the LIC stages ("exception"),
+   * raise a real OpenGL error that the stages' error check must catch ("glerror"), or throw
+   * std::bad_alloc as a failed allocation would ("alloc"). Default: no failure. A failed frame
+   * completes on every rank with the error in GetLastError(); the rows of the failed ranks show the
+   * LIC surfaces drawn without LIC.
    */
   vtkSetStdStringFromCharMacro(DebugFailStage);
   vtkGetCharFromStdStringMacro(DebugFailStage);

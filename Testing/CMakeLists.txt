@@ -27,7 +27,8 @@ add_test(NAME psl.unit COMMAND psl_unit_tests)
 
 # ---- GPU tests ----
 add_library(psl_test_scenes STATIC Cxx/PSLTestScenes.cxx)
-target_include_directories(psl_test_scenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+target_include_directories(psl_test_scenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx"
+  PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(psl_test_scenes
   PUBLIC ParallelSurfaceLIC::RenderPasses ParallelSurfaceLIC::Filters psl_core
          ${psl_vtk_test_modules})

@@ -139,7 +139,6 @@ void EndPoints(const psl::VectorImage& field, psl::FlowField ff, double rate, in
   EndPointStats& spec)
 {
   const int w = field.Width;
-  const double half = 0.5 * w;
   const double T = h * n;
   std::vector<double> errGPU, errSpec;
   std::size_t stoppedGPU = 0, stoppedSpec = 0;
@@ -148,23 +147,9 @@ void EndPoints(const psl::VectorImage& field, psl::FlowField ff, double rate, in
     for (int i = 4; i < w - 4; i += 4)
     {
       const double p0[2] = { i + 0.5, j + 0.5 };
-      const double q0[3] = { p0[0] / half - 1, p0[1] / half - 1, 0 };
-      // the exact streamline must stay inside the image (3 px margin) over [-T, T]
-      bool inside = true;
-      double ends[2][2];
-      for (int k = -16; k <= 16 && inside; ++k)
-      {
-        double q[3];
-        psl::ExactFlowMap(ff, q0, rate * T * k / 16.0, q);
-        const double px = (q[0] + 1) * half, py = (q[1] + 1) * half;
-        inside = px > 3 && py > 3 && px < w - 3 && py < field.Height - 3;
-        if (k == -16 || k == 16)
-        {
-          ends[k > 0][0] = px;
-          ends[k > 0][1] = py;
-        }
-      }
-      if (!inside)
+      double ends[2][2]; // backward, forward
+      if (!ExactPlaneEnd(static_cast<int>(ff), rate, p0, -T, w, field.Height, ends[0]) ||
+          !ExactPlaneEnd(static_cast<int>(ff), rate, p0, T, w, field.Height, ends[1]))
       {
         continue;
       }

@@ -102,8 +102,8 @@ int main(int argc, char* argv[])
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
     const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "lic", "shade",
-      "readback", "encode", "decode", "composite", "brick.project", "brick.pack",
-      "brick.composite", "balance" };
+      "readback", "encode", "decode", "composite", "brick.project", "brick.pack", "brick.composite",
+      "balance" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height

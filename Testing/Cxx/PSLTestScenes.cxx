@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PSLTestScenes.h"
 
+#include "psl_flowfields.h"
 #include "psl_noise.h"
 
 #include "vtkCamera.h"
@@ -217,6 +218,28 @@ void MakePlaneScene(const PlaneField& field, const SceneOptions& opt, Scene& sc,
   cam->SetViewUp(0, 1, 0);
   cam->SetParallelScale(1.0);
   cam->SetClippingRange(1, 10);
+}
+
+bool ExactPlaneEnd(
+  int field, double rate, const double p0[2], double t, int w, int h, double end[2])
+{
+  const double half = 0.5 * w;
+  const double q0[3] = { p0[0] / half - 1, p0[1] / half - 1, 0 };
+  for (int k = 1; k <= 16; ++k)
+  {
+    double q[3];
+    if (!psl::ExactFlowMap(static_cast<psl::FlowField>(field), q0, rate * t * k / 16.0, q))
+    {
+      return false;
+    }
+    end[0] = (q[0] + 1) * half;
+    end[1] = (q[1] + 1) * half;
+    if (end[0] <= 3 || end[1] <= 3 || end[0] >= w - 3 || end[1] >= h - 3)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 psl::VectorImage CapturedField(Scene& sc)

@@ -73,6 +73,16 @@ using PlaneField = std::function<void(const double p[3], double v[3])>;
 void MakePlaneScene(
   const PlaneField& field, const SceneOptions& opt, Scene& scene, int resolution = 64);
 
+/**
+ * The exact flow map on the plane scene: the end point in pixels, after time t (may be negative),
+ * of the streamline from pixel position p0 of a w x h viewport, for the analytic field `field`
+ * (a psl::FlowField with a closed-form flow map; natural coordinates = world coordinates) times
+ * `rate`. Returns false if the exact streamline comes within 3 px of the image edge on the way
+ * (checked at 16 points), or if the field has no closed form.
+ */
+bool ExactPlaneEnd(
+  int field, double rate, const double p0[2], double t, int w, int h, double end[2]);
+
 /// The default camera of the scenes (teapot seen from the front-left, slightly above).
 void SetDefaultCamera(vtkRenderer* ren);
 

@@ -153,27 +153,18 @@ double GPUEndPointError(Scene& sc, psl::FlowField f, double rate)
   sc.Pass->SetDebugLICOutput(0);
   int size[2];
   sc.Pass->GetCapturedSize(size);
-  const double half = 0.5 * size[0];
   const double T = sc.Pass->GetStepSize() * sc.Pass->GetNumberOfSteps();
   double worst = 0;
   for (int j = 8; j < size[1] - 8; j += 8)
   {
     for (int i = 8; i < size[0] - 8; i += 8)
     {
-      const double q0[3] = { (i + 0.5) / half - 1, (j + 0.5) / half - 1, 0 };
-      double q[3], ex = 0, ey = 0;
-      bool inside = true;
-      for (int k = 1; k <= 16 && inside; ++k)
-      {
-        psl::ExactFlowMap(f, q0, rate * T * k / 16.0, q);
-        ex = (q[0] + 1) * half;
-        ey = (q[1] + 1) * half;
-        inside = ex > 3 && ey > 3 && ex < size[0] - 3 && ey < size[1] - 3;
-      }
-      if (inside)
+      const double p0[2] = { i + 0.5, j + 0.5 };
+      double e[2];
+      if (ExactPlaneEnd(static_cast<int>(f), rate, p0, T, size[0], size[1], e))
       {
         const std::size_t k = static_cast<std::size_t>(j) * size[0] + i;
-        worst = std::max(worst, std::hypot(i + 0.5 + d[0][k] - ex, j + 0.5 + d[1][k] - ey));
+        worst = std::max(worst, std::hypot(p0[0] + d[0][k] - e[0], p0[1] + d[1][k] - e[1]));
       }
     }
   }
@@ -184,34 +175,22 @@ double GPUEndPointError(Scene& sc, psl::FlowField f, double rate)
 double EndPointError(Scene& sc, psl::FlowField f, double rate, int method, double h, int n)
 {
   const psl::VectorImage field = CapturedField(sc);
-  const double half = 0.5 * field.Width;
   double worst = 0;
   for (int j = 8; j < field.Height - 8; j += 8)
   {
     for (int i = 8; i < field.Width - 8; i += 8)
     {
-      const double q0[3] = { (i + 0.5) / half - 1, (j + 0.5) / half - 1, 0 };
-      // the exact streamline must stay inside the image (3 px margin)
-      double q[3], ex = 0, ey = 0;
-      bool inside = true;
-      for (int k = 1; k <= 16 && inside; ++k)
+      double p[2] = { i + 0.5, j + 0.5 }, e[2];
+      if (!ExactPlaneEnd(static_cast<int>(f), rate, p, h * n, field.Width, field.Height, e))
       {
-        psl::ExactFlowMap(f, q0, rate * h * n * k / 16.0, q);
-        ex = (q[0] + 1) * half;
-        ey = (q[1] + 1) * half;
-        inside = ex > 3 && ey > 3 && ex < field.Width - 3 && ey < field.Height - 3;
+        continue; // the exact streamline leaves the image
       }
-      if (!inside)
-      {
-        continue;
-      }
-      double p[2] = { i + 0.5, j + 0.5 };
       bool ok = true;
       for (int s = 0; s < n && ok; ++s)
       {
         ok = psl::Advance(field, static_cast<psl::Integrator>(method), h, p);
       }
-      worst = ok ? std::max(worst, std::hypot(p[0] - ex, p[1] - ey)) : std::max(worst, 1e9);
+      worst = ok ? std::max(worst, std::hypot(p[0] - e[0], p[1] - e[1])) : std::max(worst, 1e9);
     }
   }
   return worst;
