@@ -20,7 +20,8 @@ add_executable(psl_unit_tests
   Cxx/TestCoreFilters.cxx
   Cxx/TestStripes.cxx
   Cxx/TestTileCodec.cxx
-  Cxx/TestBricks.cxx)
+  Cxx/TestBricks.cxx
+  Cxx/TestContrast.cxx)
 target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSurfaceLIC::Filters)
 add_test(NAME psl.unit COMMAND psl_unit_tests)
@@ -74,6 +75,8 @@ find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
 add_executable(TestSurfaceLICMPI Cxx/TestSurfaceLICMPI.cxx)
 target_link_libraries(TestSurfaceLICMPI PRIVATE psl_test_scenes VTK::ParallelMPI)
 set(psl_mpi_flags --allow-run-as-root --oversubscribe)
+# mpirun for the ParaView tests: the display travels to every rank
+set(PSL_MPIEXEC_LAUNCH "${PSL_MPIEXEC}" ${psl_mpi_flags} -x DISPLAY)
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 1 2 3 4)
     foreach (scene IN ITEMS teapot slice)
@@ -167,21 +170,47 @@ function (psl_pv_test name out)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction ()
 if (PSL_PVBATCH)
-  set(psl_pv1 "${psl_test_output}/pv_lic_np1.png")
-  psl_pv_test(psl.pv.pvbatch.np1 "${psl_pv1}"
-    "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pv1}"
-    --baseline "${psl_baselines}/pv_lic_teapot_np1.png")
+  # The image must not depend on the number of ranks: every parallel run is compared with a
+  # separate 1-rank run of the same scene (the np1 tests' images, a fixture), within the stripes
+  # bounds, for both scenes (the teapot with a sphere, and a slice of a Wavelet), Distributed and
+  # Replicated, on 2, 3 and 4 ranks.
+  foreach (scene IN ITEMS teapot slice)
+    if (scene STREQUAL "teapot")
+      set(psl_pv1 "${psl_test_output}/pv_lic_np1.png")
+      set(psl_np1_name psl.pv.pvbatch.np1)
+      set(psl_np1_extra --baseline "${psl_baselines}/pv_lic_teapot_np1.png")
+    else ()
+      set(psl_pv1 "${psl_test_output}/pv_lic_${scene}_np1.png")
+      set(psl_np1_name psl.pv.pvbatch.np1.${scene})
+      set(psl_np1_extra)
+    endif ()
+    psl_pv_test(${psl_np1_name} "${psl_pv1}"
+      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pv1}"
+      --scene ${scene} ${psl_np1_extra})
+    set_tests_properties(${psl_np1_name} PROPERTIES FIXTURES_SETUP psl_pv1_${scene})
+    if (PSL_MPIEXEC)
+      foreach (np IN ITEMS 2 3 4)
+        foreach (delivery IN ITEMS Distributed Replicated)
+          string(TOLOWER "${delivery}" d)
+          set(psl_pvn "${psl_test_output}/pv_lic_${scene}_np${np}_${d}.png")
+          set(psl_extra)
+          set(psl_name psl.pv.pvbatch.np${np}.${scene}.${d})
+          if (scene STREQUAL "teapot" AND np EQUAL 3)
+            # (the names of the tests before the slice scene was added)
+            set(psl_name psl.pv.pvbatch.np3.${d})
+            set(psl_pvn "${psl_test_output}/pv_lic_np3_${d}.png")
+            set(psl_extra --self-reference --baseline "${psl_baselines}/pv_lic_teapot_np1.png")
+          endif ()
+          psl_pv_test(${psl_name} "${psl_pvn}"
+            ${PSL_MPIEXEC_LAUNCH} -np ${np} "${PSL_PVBATCH}" --symmetric
+            "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pvn}"
+            --scene ${scene} --delivery ${delivery} --reference "${psl_pv1}" ${psl_extra})
+          set_tests_properties(${psl_name} PROPERTIES FIXTURES_REQUIRED psl_pv1_${scene})
+        endforeach ()
+      endforeach ()
+    endif ()
+  endforeach ()
   if (PSL_MPIEXEC)
-    foreach (delivery IN ITEMS Distributed Replicated)
-      string(TOLOWER "${delivery}" d)
-      set(psl_pv3 "${psl_test_output}/pv_lic_np3_${d}.png")
-      psl_pv_test(psl.pv.pvbatch.np3.${d} "${psl_pv3}"
-        "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -x DISPLAY -np 3 "${PSL_PVBATCH}"
-        --symmetric "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pv3}"
-        --delivery ${delivery} --self-reference
-        --baseline "${psl_baselines}/pv_lic_teapot_np3.png"
-        --reference "${psl_baselines}/pv_lic_teapot_np1.png")
-    endforeach ()
     # bad input never crashes or hangs the ranks: missing, cell-data and NaN/Inf vectors, absurd
     # parameters, a 7x3 view, an input empty on every rank
     set(psl_pvbad "${psl_test_output}/pv_lic_np3_badinput.png")
@@ -201,7 +230,7 @@ if (PSL_MPIEXEC AND PSL_PVSERVER AND PSL_PVPYTHON)
   add_test(NAME psl.pv.clientserver
     COMMAND sh "${psl_pv_dir}/run_client_server.sh" "${PSL_MPIEXEC}" "${PSL_PVSERVER}"
             "${PSL_PVPYTHON}" "${psl_plugin_file}" "${psl_cs}"
-            "${psl_baselines}/pv_lic_teapot_np3.png")
+            "${psl_baselines}/pv_lic_teapot_np1.png")
   set_tests_properties(psl.pv.clientserver PROPERTIES TIMEOUT 300)
 endif ()
 if (PSL_PARAVIEW)
