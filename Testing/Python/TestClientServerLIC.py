@@ -1,6 +1,7 @@
 """Client/server test of the "Parallel Surface LIC" representation (run by pvpython).
 
-    pvpython TestClientServerLIC.py PLUGIN PORT OUT.png BASELINE.png
+    pvpython TestClientServerLIC.py PLUGIN PORT OUT.png BASELINE.png [BUILTIN.png]
+    pvpython TestClientServerLIC.py PLUGIN builtin OUT.png BASELINE.png
 
 Connects to a pvserver on 127.0.0.1:PORT (started by run_client_server.sh with mpirun -np 3),
 loads the plugin on both sides, shows the shared test scene with the representation, renders on
@@ -17,19 +18,24 @@ from paraview.simple import *  # noqa: F401,F403
 import psl_image_compare as pic
 import psl_pv_scene
 
-plugin, port, out, baseline = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
+plugin, port, out, baseline = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+builtin_ref = sys.argv[5] if len(sys.argv) > 5 else None
+builtin = port == "builtin"
+port = 0 if builtin else int(port)
 if os.path.exists(out + ".ok"):
     os.remove(out + ".ok")
-for attempt in range(60):
+for attempt in range(0 if builtin else 60):
     try:
         Connect("127.0.0.1", port)  # (not "localhost": a minimal /etc/hosts may lack it)
         break
     except Exception:
         time.sleep(1)
 else:
-    raise SystemExit("could not connect to the pvserver on port %d" % port)
+    if not builtin:
+        raise SystemExit("could not connect to the pvserver on port %d" % port)
 failures = []
-LoadPlugin(plugin, remote=True)
+if not builtin:
+    LoadPlugin(plugin, remote=True)
 LoadPlugin(plugin, remote=False)
 # remote rendering on the server ranks (IceT), the image shipped to the client, from the first
 # frame on (the view's threshold alone left the first frames to the client now and then)
@@ -44,7 +50,7 @@ Render(view)
 cso = view.GetClientSideObject()
 print("client view: remote rendering available %s, distributed rendering used %s" % (
     cso.GetRemoteRenderingAvailable(), cso.GetUseDistributedRenderingForRender()))
-if not cso.GetRemoteRenderingAvailable():
+if not builtin and not cso.GetRemoteRenderingAvailable():
     # the server ranks could not open the X display (several processes racing for one Xvfb):
     # ParaView then renders on the client; the driver runs the test again
     print("REMOTE_RENDERING_UNAVAILABLE")
@@ -54,7 +60,14 @@ ok = pic.baseline_ok(st)
 print("against the baseline %s: %s %s" % (baseline, st, "PASS" if ok else "FAIL"))
 if not ok:
     failures.append("differs from the baseline")
-Disconnect()
+if builtin_ref:
+    st = pic.compare(pic.read_png(out), pic.read_png(builtin_ref))
+    ok = pic.stripes_bounds_ok(st)
+    print("against the builtin session's image %s: %s %s" % (builtin_ref, st, "PASS" if ok else "FAIL"))
+    if not ok:
+        failures.append("the 3-rank server image differs from the builtin session's")
+if not builtin:
+    Disconnect()
 for f in failures:
     print("FAIL: " + f)
 if not failures:

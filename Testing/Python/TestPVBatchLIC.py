@@ -31,6 +31,9 @@ ap.add_argument("--self-reference", action="store_true",
 ap.add_argument("--baseline")
 ap.add_argument("--delivery", default="Distributed")
 ap.add_argument("--representation", default="Parallel Surface LIC")
+ap.add_argument("--scene", default="teapot", choices=["teapot", "slice"],
+                help="teapot: the plugin's teapot and a sphere; slice: a tilted slice of a "
+                     "distributed Wavelet with a Calculator vector field (full coverage)")
 ap.add_argument("--volume", action="store_true",
                 help="vectors from a 3D vector volume resampled onto the surface (the seed's scene)")
 args = ap.parse_args()
@@ -41,7 +44,10 @@ ranks = pm.GetNumberOfLocalPartitions()
 # with pvbatch --symmetric every rank runs this script: all render, the root alone checks
 root = pm.GetPartitionId() == 0
 view = CreateView("RenderView")
-sl, disp = psl_pv_scene.build_scene(view, args.representation, from_volume=args.volume)
+if args.scene == "slice":
+    sl, disp = psl_pv_scene.build_slice_scene(view, args.representation)
+else:
+    sl, disp = psl_pv_scene.build_scene(view, args.representation, from_volume=args.volume)
 failures = []
 if args.representation == "Parallel Surface LIC":
     disp.SurfaceDelivery = args.delivery
@@ -126,14 +132,14 @@ def check():
         if not ok:
             failures.append("after a camera drag the image differs from its one-rank LIC")
     if args.reference:
-        # a separate 1-rank pvbatch run: ParaView's serial and parallel (IceT) rendering of the same
-        # geometry already differ at silhouettes and by a sub-pixel shift (plain Surface too), so
-        # this comparison is reported, and checked only loosely
+        # a separate 1-rank pvbatch run (another process, another session): the image must not
+        # depend on the number of ranks (the stripes bounds: 99.99% within 1/255, none above 16,
+        # no 8-row band above 0.25/255)
         st = pic.compare(img, pic.read_png(args.reference))
-        ok = st.get("ok_shape") and st["covered"] > 0 and st["mean"] <= 8
+        ok = pic.stripes_bounds_ok(st)
         print("against the separate 1-rank run: %s %s" % (st, "PASS" if ok else "FAIL"))
         if not ok:
-            failures.append("differs from the separate 1-rank run by more than ParaView's own rendering")
+            failures.append("differs from the separate 1-rank run beyond the stripes bounds")
     if args.baseline:
         st = pic.compare(img, pic.read_png(args.baseline))
         ok = pic.baseline_ok(st)
@@ -152,7 +158,7 @@ def check():
     covered = int((img.max(axis=2) > 0).sum())
     print("covered pixels: %d of %d" % (covered, img.shape[0] * img.shape[1]))
     if covered < 0.1 * img.shape[0] * img.shape[1]:
-        failures.append("the teapot covers too little of the image")
+        failures.append("the surface covers too little of the image")
     for f in failures:
         print("FAIL: " + f)
     # the verdict is a file (OUT.ok): a sys.exit() from a pvbatch script crashes ParaView 5.11's

@@ -54,6 +54,13 @@ def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_ra
         sdisp.ColorArrayName = ["POINTS", ""]
         sdisp.DiffuseColor = [0.9, 0.45, 0.2]
         sdisp.AmbientColor = [0.9, 0.45, 0.2]
+    setup_view(view, [5.5, -7.5, 4.5], [0, 0, 1.4], [0, 0, 1])
+    return shown, disp
+
+
+def setup_view(view, position, focal_point, view_up):
+    """The tests' view: SIZE, a black background without the palette, no orientation axes, a
+    30-degree perspective camera."""
     view.ViewSize = SIZE
     view.Background = [0, 0, 0]
     try:
@@ -61,9 +68,25 @@ def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_ra
     except AttributeError:
         pass
     view.OrientationAxesVisibility = 0
-    view.CameraPosition = [5.5, -7.5, 4.5]
-    view.CameraFocalPoint = [0, 0, 1.4]
-    view.CameraViewUp = [0, 0, 1]
+    view.CameraPosition = position
+    view.CameraFocalPoint = focal_point
+    view.CameraViewUp = view_up
     view.CameraViewAngle = 30
     view.CameraParallelProjection = 0
-    return shown, disp
+
+
+def build_slice_scene(view, representation="Parallel Surface LIC"):
+    """A tilted slice through a distributed Wavelet (81^3) with a Calculator vector field (a swirl
+    with an up-draft), filling most of the view: the data partition crosses the view, and the
+    surface is cut the same way on any number of ranks."""
+    wavelet = Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40])
+    calc = Calculator(Input=wavelet, ResultArrayName="V", AttributeType="Point Data")
+    calc.Function = "-coordsY*iHat + coordsX*jHat + 0.3*coordsZ*kHat"
+    sl = Slice(Input=calc)
+    sl.SliceType.Normal = [0.2, 0.1, 1]
+    disp = Show(sl, view)
+    disp.Representation = representation
+    disp.ColorArrayName = ["POINTS", ""]
+    disp.SelectInputVectors = ["POINTS", "V"]
+    setup_view(view, [0, 0, 150], [0, 0, 0], [0, 1, 0])
+    return sl, disp

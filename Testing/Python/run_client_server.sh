@@ -5,6 +5,14 @@
 set -u
 MPIEXEC=$1 PVSERVER=$2 PVPYTHON=$3 PLUGIN=$4 OUT=$5 BASELINE=$6
 HERE=$(cd "$(dirname "$0")" && pwd)
+# the same client in a builtin session (no server): the reference of the 3-rank image
+BUILTIN=${OUT%.png}_builtin.png
+rm -f "$BUILTIN.ok"
+"$PVPYTHON" --force-offscreen-rendering "$HERE/TestClientServerLIC.py" "$PLUGIN" builtin \
+  "$BUILTIN" "$BASELINE" >"$BUILTIN.log" 2>&1
+if [ ! -f "$BUILTIN.ok" ]; then
+  echo "FAIL: the builtin session's run failed"; cat "$BUILTIN.log"; exit 1
+fi
 attempt=1
 while :; do
 PORT=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
@@ -13,7 +21,7 @@ rm -f "$OUT.ok"
   --server-port="$PORT" >"$OUT.server.log" 2>&1 &
 SERVER=$!
 "$PVPYTHON" --force-offscreen-rendering "$HERE/TestClientServerLIC.py" "$PLUGIN" "$PORT" "$OUT" \
-  "$BASELINE" >"$OUT.client.log" 2>&1
+  "$BASELINE" "$BUILTIN" >"$OUT.client.log" 2>&1
 CLIENT=$?
 cat "$OUT.client.log"
 # the server exits when the client disconnects
