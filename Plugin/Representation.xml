@@ -60,9 +60,29 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="PSLEnhanceContrast" label="Enhance Contrast" command="SetEnhanceContrast"
         number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool" />
-        <Documentation>Stretch the LIC to the full grey range, with the range reduced over all ranks (the same on every stripe). Default on.</Documentation>
+        <EnumerationDomain name="enum"><Entry text="Off" value="0" /><Entry text="LIC Only" value="1" /><Entry text="Color Only" value="3" /><Entry text="LIC and Color" value="4" /></EnumerationDomain>
+        <Documentation>Stretch the LIC (LIC Only), the HSL lightness of the final colour (Color Only), or both, to the full range: the robust range (0.5% to 99.5% quantiles) of a histogram of every rank's covered pixels, trimmed by the Low/High factors. The built-in's modes and values; our default is LIC Only (the built-in's is Off). Default LIC Only.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="LowLICContrastEnhancementFactor" label="Low LIC Contrast Enhancement Factor" command="SetLowLICContrastEnhancementFactor"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Fraction of the LIC's robust range trimmed from its bottom before the stretch (0 to 1). Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HighLICContrastEnhancementFactor" label="High LIC Contrast Enhancement Factor" command="SetHighLICContrastEnhancementFactor"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Fraction of the LIC's robust range trimmed from its top before the stretch (0 to 1). Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LowColorContrastEnhancementFactor" label="Low Color Contrast Enhancement Factor" command="SetLowColorContrastEnhancementFactor"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Fraction of the lightness's robust range trimmed from its bottom before the colour stretch (0 to 1). Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HighColorContrastEnhancementFactor" label="High Color Contrast Enhancement Factor" command="SetHighColorContrastEnhancementFactor"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Fraction of the lightness's robust range trimmed from its top before the colour stretch (0 to 1). Default 0.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="PSLEnhancedLIC" label="Enhanced (2-Pass) LIC" command="SetEnhancedLIC"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
@@ -161,6 +181,10 @@
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
           <Property name="PSLEnhanceContrast" />
+          <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
+          <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
+          <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
+          <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="PSLEnhancedLIC" />
           <Property name="NoiseSeed" />
           <Hints>
@@ -226,6 +250,10 @@
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
           <Property name="PSLEnhanceContrast" />
+          <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
+          <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
+          <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
+          <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="PSLEnhancedLIC" />
           <Property name="NoiseSeed" />
           <Hints>
@@ -291,6 +319,10 @@
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
           <Property name="PSLEnhanceContrast" />
+          <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
+          <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
+          <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
+          <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="PSLEnhancedLIC" />
           <Property name="NoiseSeed" />
           <Hints>
@@ -356,6 +388,10 @@
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
           <Property name="PSLEnhanceContrast" />
+          <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
+          <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
+          <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
+          <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="PSLEnhancedLIC" />
           <Property name="NoiseSeed" />
           <Hints>

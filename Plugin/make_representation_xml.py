@@ -8,7 +8,8 @@ import os
 # (xml type, name, command, default, domain, label, documentation); names shared with the
 # built-in Surface LIC representation are linked to its properties (same value, same Python name).
 SHARED = ["SelectInputVectors", "NumberOfSteps", "StepSize", "NormalizeVectors", "ColorMode",
-          "LICIntensity"]
+          "LICIntensity", "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
+          "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor"]
 
 PROPS = [
     ("Int", "NumberOfSteps", "SetNumberOfSteps", "40", '<IntRangeDomain name="range" min="0" max="1000" />',
@@ -27,8 +28,16 @@ PROPS = [
      "Convolution Kernel", "Weights of the noise samples along a streamline. Default Box."),
     ("Double", "MaxVectorMagnitude", "SetMaxVectorMagnitude", "10000", '<DoubleRangeDomain name="range" min="0" />',
      "Max Vector Magnitude", "Clamp of the projected velocity (pixels per unit time) when Normalize Vectors is off; it also sizes the buffer zones then. Default 10000."),
-    ("Int", "PSLEnhanceContrast", "SetEnhanceContrast", "1", '<BooleanDomain name="bool" />',
-     "Enhance Contrast", "Stretch the LIC to the full grey range, with the range reduced over all ranks (the same on every stripe). Default on."),
+    ("Int", "PSLEnhanceContrast", "SetEnhanceContrast", "1", '<EnumerationDomain name="enum"><Entry text="Off" value="0" /><Entry text="LIC Only" value="1" /><Entry text="Color Only" value="3" /><Entry text="LIC and Color" value="4" /></EnumerationDomain>',
+     "Enhance Contrast", "Stretch the LIC (LIC Only), the HSL lightness of the final colour (Color Only), or both, to the full range: the robust range (0.5% to 99.5% quantiles) of a histogram of every rank's covered pixels, trimmed by the Low/High factors. The built-in's modes and values; our default is LIC Only (the built-in's is Off). Default LIC Only."),
+    ("Double", "LowLICContrastEnhancementFactor", "SetLowLICContrastEnhancementFactor", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
+     "Low LIC Contrast Enhancement Factor", "Fraction of the LIC's robust range trimmed from its bottom before the stretch (0 to 1). Default 0."),
+    ("Double", "HighLICContrastEnhancementFactor", "SetHighLICContrastEnhancementFactor", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
+     "High LIC Contrast Enhancement Factor", "Fraction of the LIC's robust range trimmed from its top before the stretch (0 to 1). Default 0."),
+    ("Double", "LowColorContrastEnhancementFactor", "SetLowColorContrastEnhancementFactor", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
+     "Low Color Contrast Enhancement Factor", "Fraction of the lightness's robust range trimmed from its bottom before the colour stretch (0 to 1). Default 0."),
+    ("Double", "HighColorContrastEnhancementFactor", "SetHighColorContrastEnhancementFactor", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
+     "High Color Contrast Enhancement Factor", "Fraction of the lightness's robust range trimmed from its top before the colour stretch (0 to 1). Default 0."),
     ("Int", "PSLEnhancedLIC", "SetEnhancedLIC", "0", '<BooleanDomain name="bool" />',
      "Enhanced (2-Pass) LIC", "A second LIC pass over the high-pass filtered first one, for crisper streaks. Not yet seam-free across stripes on several ranks. Default off."),
     ("Int", "NoiseSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
@@ -57,6 +66,8 @@ GROUPS = [
     ("Parallel Surface LIC: Integrator", ["SelectInputVectors", "NumberOfSteps", "StepSize",
       "NormalizeVectors", "LICIntegrator", "LICKernel", "MaxVectorMagnitude"]),
     ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "PSLEnhanceContrast",
+      "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
+      "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor",
       "PSLEnhancedLIC", "NoiseSeed"]),
     ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
       "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",

@@ -42,6 +42,7 @@
 
 #include "psl_bricks.h"
 #include "psl_clock.h"
+#include "psl_contrast.h"
 #include "psl_coverage.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
@@ -159,7 +160,7 @@ enum class FieldMode
 // GPU geometry of one LIC prop.
 struct PropGeometry
 {
-  GLuint Buffers[4] = { 0, 0, 0, 0 }; // points, normals, vectors, colours
+  GLuint Buffers[3] = { 0, 0, 0 }; // points, normals, vectors
   GLuint Indices = 0;
   GLsizei IndexCount = 0;
   vtkMTimeType BuildTime = 0;
@@ -259,7 +260,7 @@ struct PropGeometry
   {
     if (this->Buffers[0])
     {
-      glDeleteBuffers(4, this->Buffers);
+      glDeleteBuffers(3, this->Buffers);
       glDeleteBuffers(1, &this->Indices);
     }
     std::fill(this->Buffers, this->Buffers + 4, 0u);
@@ -366,6 +367,8 @@ public:
   vtkNew<vtkTextureObject> HighPassTex; // R32F
   vtkNew<vtkTextureObject> NoiseTex;    // R8
   vtkNew<vtkOpenGLFramebufferObject> ProjectionFBO;
+  vtkNew<vtkTextureObject> ColorDepthTex; // depth 32F of the surface-colour pass
+  vtkNew<vtkOpenGLFramebufferObject> ColorFBO;
   vtkNew<vtkOpenGLFramebufferObject> LICFBO;
   vtkNew<vtkOpenGLFramebufferObject> HighPassFBO;
   bool TexturesAllocated = false;
@@ -593,7 +596,6 @@ public:
   {
     auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
     vtkPolyData* pd = this->SurfaceOf(actor);
-    const bool composite = pd != mapper->GetInputDataObject(0, 0);
     PropGeometry& g = this->Geometry[actor];
     const vtkMTimeType t =
       std::max<vtkMTimeType>({ pd->GetMTime(), mapper->GetMTime(), actor->GetProperty()->GetMTime(),
@@ -602,7 +604,7 @@ public:
     if (!g.Buffers[0] || g.BuildTime < t || g.ArrayKey != arrayKey)
     {
       g.Release();
-      glGenBuffers(4, g.Buffers);
+      glGenBuffers(3, g.Buffers);
       glGenBuffers(1, &g.Indices);
       const vtkIdType np = pd->GetNumberOfPoints();
       std::vector<float> pts(3 * np), nrm, vec(3 * np, 0.0f);
@@ -649,40 +651,9 @@ public:
           }
         }
       }
-      std::vector<unsigned char> colors(4 * np);
-      // a composite mapper maps its blocks' scalars block by block: map the appended surface's
-      // with a mapper of the same colouring settings
-      vtkNew<vtkPolyDataMapper> flatMapper;
-      if (composite)
-      {
-        flatMapper->ShallowCopy(mapper);
-        flatMapper->SetInputData(pd);
-      }
-      vtkUnsignedCharArray* mapped =
-        mapper->GetScalarVisibility()
-          ? (composite ? flatMapper->MapScalars(1.0) : mapper->MapScalars(1.0))
-          : nullptr;
-      if (mapped && mapped->GetNumberOfTuples() == np && mapped->GetNumberOfComponents() == 4)
-      {
-        std::copy(mapped->GetPointer(0), mapped->GetPointer(0) + 4 * np, colors.begin());
-      }
-      else
-      {
-        double rgb[3];
-        actor->GetProperty()->GetColor(rgb);
-        for (vtkIdType i = 0; i < np; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            colors[4 * i + c] = static_cast<unsigned char>(std::lround(255 * rgb[c]));
-          }
-          colors[4 * i + 3] = 255;
-        }
-      }
       Upload(g.Buffers[0], GL_ARRAY_BUFFER, pts.data(), pts.size() * sizeof(float));
       Upload(g.Buffers[1], GL_ARRAY_BUFFER, nrm.data(), nrm.size() * sizeof(float));
       Upload(g.Buffers[2], GL_ARRAY_BUFFER, vec.data(), vec.size() * sizeof(float));
-      Upload(g.Buffers[3], GL_ARRAY_BUFFER, colors.data(), colors.size());
       Upload(g.Indices, GL_ELEMENT_ARRAY_BUFFER, tris.data(), tris.size() * sizeof(unsigned int));
       g.IndexCount = static_cast<GLsizei>(tris.size());
       g.ComputeChunks(pts, tris);
@@ -761,6 +732,8 @@ public:
       v->Valid = false;
     }
     this->ProjectionFBO->ReleaseGraphicsResources(w);
+    this->ColorDepthTex->ReleaseGraphicsResources(w);
+    this->ColorFBO->ReleaseGraphicsResources(w);
     this->LICFBO->ReleaseGraphicsResources(w);
     this->HighPassFBO->ReleaseGraphicsResources(w);
     this->ShadeColorTex->ReleaseGraphicsResources(w);
@@ -811,6 +784,8 @@ public:
     bool ok = this->VectorTex->Allocate2D(w, h, 2, VTK_FLOAT);
     ok = ok && this->ColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
     ok = ok && this->DepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
+    setup(this->ColorDepthTex, false);
+    ok = ok && this->ColorDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
     ok = ok && this->LICTex->Allocate2D(w, h, 1, VTK_FLOAT);
     ok = ok && this->HighPassTex->Allocate2D(w, h, 1, VTK_FLOAT);
     setup(this->ShadeColorTex, false);
@@ -820,6 +795,7 @@ public:
       return false;
     }
     this->ProjectionFBO->SetContext(this->Context);
+    this->ColorFBO->SetContext(this->Context);
     this->LICFBO->SetContext(this->Context);
     this->HighPassFBO->SetContext(this->Context);
     this->ShadeFBO->SetContext(this->Context);
@@ -831,6 +807,11 @@ public:
     this->ProjectionFBO->AddDepthAttachment(this->DepthTex);
     this->ProjectionFBO->ActivateDrawBuffers(2);
     ok = this->ProjectionFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    this->ColorFBO->Bind();
+    this->ColorFBO->AddColorAttachment(0, this->ColorTex);
+    this->ColorFBO->AddDepthAttachment(this->ColorDepthTex);
+    this->ColorFBO->ActivateDrawBuffers(1);
+    ok = ok && this->ColorFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
     this->LICFBO->Bind();
     this->LICFBO->AddColorAttachment(0, this->LICTex);
     this->LICFBO->AddDepthAttachment(this->DepthTex);
@@ -876,6 +857,81 @@ public:
     this->NoiseSize[1] = h;
     this->NoiseSeed = seed;
     return true;
+  }
+
+  /**
+   * The surface colours of the projected rows pb..pb+fh of a w x h viewport, drawn by the LIC
+   * props' own mappers (actor->RenderOpaqueGeometry) into ColorTex: exactly the colours and the
+   * lighting that the Surface representation shows (scalar colouring through the lookup table or
+   * its colour texture, cell and point data, direct RGB, NaN colour, the light kit, Ambient,
+   * Diffuse and Specular). The viewport is shifted down by pb rows, so the target holds the
+   * stripe's rows of the full-viewport image; the mapper's own depth buffer decides visibility
+   * among the LIC props. Returns the number of props drawn.
+   */
+  int RenderSurfaceColors(
+    vtkRenderer* ren, const std::vector<vtkActor*>& actors, int w, int h, int pb, int fh)
+  {
+    vtkOpenGLState* st = this->Context->GetState();
+    vtkOpenGLState::ScopedglViewport viewportSaver(st);
+    st->PushFramebufferBindings();
+    this->ColorFBO->Bind();
+    this->ColorFBO->ActivateDrawBuffers(1);
+    st->vtkglDisable(GL_SCISSOR_TEST);
+    st->vtkglClearColor(0, 0, 0, 0);
+    st->vtkglClearDepth(1.0);
+    st->vtkglDepthMask(GL_TRUE);
+    st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    st->vtkglViewport(0, -pb, w, h);
+    st->vtkglScissor(0, 0, w, fh);
+    st->vtkglEnable(GL_SCISSOR_TEST);
+    st->vtkglEnable(GL_DEPTH_TEST);
+    st->vtkglDepthFunc(GL_LEQUAL);
+    st->vtkglDisable(GL_BLEND);
+    int drawn = 0;
+    for (vtkActor* actor : actors)
+    {
+      drawn += actor->RenderOpaqueGeometry(ren) > 0 ? 1 : 0;
+    }
+    st->PopFramebufferBindings();
+    return drawn;
+  }
+
+  /**
+   * The histogram of the HSL lightness of the blended colour (what the shading stage writes) of
+   * the covered pixels in `rows` rows from row y0 of the projection targets: the surface colours
+   * are read back, blended with the stretched LIC values `lic` (-1: uncovered) as the shading
+   * shader does. The colour contrast stretch is taken from it.
+   */
+  void LightnessHistogram(const float* lic, int w, int y0, int rows,
+    const psl::ContrastBounds& licStretch, int colorMode, double intensity,
+    psl::ContrastHistogram& hist)
+  {
+    std::vector<unsigned char> rgba(static_cast<std::size_t>(4) * w * rows);
+    vtkOpenGLState* st = this->Context->GetState();
+    st->PushReadFramebufferBinding();
+    this->ProjectionFBO->Bind(GL_READ_FRAMEBUFFER);
+    vtkOpenGLFramebufferObject* fbo = this->ProjectionFBO;
+    ReadRows(w, y0, rows,
+      { { [fbo]() { fbo->ActivateReadBuffer(1); }, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data() } });
+    st->PopReadFramebufferBinding();
+    const float k = static_cast<float>(intensity);
+    for (std::size_t i = 0, n = static_cast<std::size_t>(w) * rows; i < n; ++i)
+    {
+      if (!(lic[i] >= 0))
+      {
+        continue;
+      }
+      const float L = psl::Stretch(lic[i], licStretch);
+      float o[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        const float col = rgba[4 * i + c] / 255.0f;
+        const float v = colorMode == 1 ? col * (1.0f + k * (2.0f * L - 1.0f)) : col + k * (L - col);
+        o[c] = std::min(1.0f, std::max(0.0f, v));
+      }
+      hist.Add(psl::Lightness(o));
+    }
   }
 
   void ReadBack(vtkOpenGLFramebufferObject* fbo, int attachment, GLenum format, int comps, int w,
@@ -1444,7 +1500,8 @@ enum LayoutSlot
   L_HAVE_NEXT,
   L_BRICKED,
   L_DISTRIBUTED,
-  L_BOUNDARIES // n + 1 values
+  L_CONTRAST_FACTORS,                   // 4 values: Low/High LIC, Low/High colour
+  L_BOUNDARIES = L_CONTRAST_FACTORS + 4 // n + 1 values
 };
 
 // Rows of the blocks a rasteriser shades together (llvmpipe: 4x4 stamps, run as 4x2 halves).
@@ -1542,6 +1599,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     layout[L_MAX_MAGNITUDE] = this->MaxVectorMagnitude;
     layout[L_BRICKED] = this->BrickedVectorField;
     layout[L_DISTRIBUTED] = this->DistributedSurfaces;
+    layout[L_CONTRAST_FACTORS] = this->LowLICContrastEnhancementFactor;
+    layout[L_CONTRAST_FACTORS + 1] = this->HighLICContrastEnhancementFactor;
+    layout[L_CONTRAST_FACTORS + 2] = this->LowColorContrastEnhancementFactor;
+    layout[L_CONTRAST_FACTORS + 3] = this->HighColorContrastEnhancementFactor;
     const bool haveNext = this->LoadBalancing == TIME_BASED &&
                           static_cast<int>(I.NextBoundaries.size()) == n + 1 &&
                           I.NextBoundaries.back() == h;
@@ -1570,7 +1631,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     const bool same = this->NumberOfSteps == static_cast<int>(layout[L_STEPS]) &&
                       this->StepSize == layout[L_STEP_SIZE] &&
                       this->EnhancedLIC == (layout[L_ENHANCED] != 0) &&
-                      this->EnhanceContrast == (layout[L_CONTRAST] != 0) &&
+                      this->EnhanceContrast == static_cast<int>(layout[L_CONTRAST]) &&
                       this->LoadBalancing == static_cast<int>(layout[L_BALANCING]) &&
                       this->BufferZoneScale == layout[L_ZONE_SCALE] &&
                       this->MinimumStripeHeight == static_cast<int>(layout[L_MIN_HEIGHT]) &&
@@ -1578,7 +1639,11 @@ void vtkParallelSurfaceLICPass::RenderParallel(
                       this->NormalizeVectors == (layout[L_NORMALIZE] != 0) &&
                       this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE] &&
                       this->BrickedVectorField == (layout[L_BRICKED] != 0) &&
-                      this->DistributedSurfaces == (layout[L_DISTRIBUTED] != 0);
+                      this->DistributedSurfaces == (layout[L_DISTRIBUTED] != 0) &&
+                      this->LowLICContrastEnhancementFactor == layout[L_CONTRAST_FACTORS] &&
+                      this->HighLICContrastEnhancementFactor == layout[L_CONTRAST_FACTORS + 1] &&
+                      this->LowColorContrastEnhancementFactor == layout[L_CONTRAST_FACTORS + 2] &&
+                      this->HighColorContrastEnhancementFactor == layout[L_CONTRAST_FACTORS + 3];
     if (!same)
     {
       vtkWarningMacro(
@@ -1586,7 +1651,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       this->NumberOfSteps = static_cast<int>(layout[L_STEPS]);
       this->StepSize = layout[L_STEP_SIZE];
       this->EnhancedLIC = layout[L_ENHANCED] != 0;
-      this->EnhanceContrast = layout[L_CONTRAST] != 0;
+      this->EnhanceContrast = static_cast<int>(layout[L_CONTRAST]);
       this->LoadBalancing = static_cast<int>(layout[L_BALANCING]);
       this->BufferZoneScale = layout[L_ZONE_SCALE];
       this->MinimumStripeHeight = static_cast<int>(layout[L_MIN_HEIGHT]);
@@ -1595,6 +1660,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       this->MaxVectorMagnitude = layout[L_MAX_MAGNITUDE];
       this->BrickedVectorField = layout[L_BRICKED] != 0;
       this->DistributedSurfaces = layout[L_DISTRIBUTED] != 0;
+      this->LowLICContrastEnhancementFactor = layout[L_CONTRAST_FACTORS];
+      this->HighLICContrastEnhancementFactor = layout[L_CONTRAST_FACTORS + 1];
+      this->LowColorContrastEnhancementFactor = layout[L_CONTRAST_FACTORS + 2];
+      this->HighColorContrastEnhancementFactor = layout[L_CONTRAST_FACTORS + 3];
     }
     if (W != w || H != h)
     {
@@ -1604,7 +1673,11 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   }
   I.ParallelActive = true;
   I.ReductionsDone = 0;
-  const int expectedReductions = (this->EnhancedLIC ? 1 : 0) + (this->EnhanceContrast ? 1 : 0);
+  // one histogram reduction per stretch: the enhanced LIC's first pass, the LIC, the colour
+  const int expectedReductions =
+    (this->EnhancedLIC ? 1 : 0) +
+    (this->EnhanceContrast == CONTRAST_LIC || this->EnhanceContrast == CONTRAST_LIC_AND_COLOR) +
+    (this->EnhanceContrast == CONTRAST_COLOR || this->EnhanceContrast == CONTRAST_LIC_AND_COLOR);
   plan << "sort-first: on (rank " << rank << " of " << n << ", " << W << "x" << H << ")\n";
 
   // ---- 2. stripe boundaries ----
@@ -1811,9 +1884,8 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   while (I.ReductionsDone < expectedReductions)
   {
     // collectives this rank did not reach (failure or empty stripe): join them with no data
-    double range[2] = { 0, 1 };
-    bool valid = false;
-    this->CallReduceRange(range, valid);
+    std::vector<unsigned long long> none(psl::ContrastHistogram::Bins, 0);
+    this->CallReduceHistogram(none.data(), static_cast<int>(none.size()));
   }
 
   // ---- 5. read back the shaded stripe (non-root) ----
@@ -2718,32 +2790,27 @@ bool vtkParallelSurfaceLICPass::DrawAssembled(vtkRenderer* ren, int W, int H)
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::CallReduceRange(double range[2], bool& valid)
+void vtkParallelSurfaceLICPass::CallReduceHistogram(unsigned long long* counts, int n)
 {
   vtkInternals& I = *this->Internals;
   const double w0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
-  this->ReduceRange(range, valid);
+  this->ReduceHistogram(counts, n);
   ++I.ReductionsDone;
   I.ReduceWall += psl::WallSeconds() - w0;
   I.ReduceCpu += psl::CpuSeconds() - c0;
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::ReduceRange(double range[2], bool& valid)
+void vtkParallelSurfaceLICPass::ReduceHistogram(unsigned long long* counts, int n)
 {
   vtkInternals& I = *this->Internals;
   if (!I.ParallelActive || !this->Controller)
   {
     return;
   }
-  const double big = std::numeric_limits<double>::max();
-  double in[2] = { valid ? range[0] : big, valid ? -range[1] : big };
-  double out[2] = { big, big };
+  std::vector<unsigned long long> in(counts, counts + n);
   this->WaitForAllRanks();
-  this->Controller->AllReduce(in, out, 2, vtkCommunicator::MIN_OP);
-  range[0] = out[0];
-  range[1] = -out[1];
-  valid = range[1] >= range[0];
+  this->Controller->AllReduce(in.data(), counts, n, vtkCommunicator::SUM_OP);
 }
 
 //------------------------------------------------------------------------------
@@ -3029,7 +3096,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   I.Tic(this->Measure());
   st->PushFramebufferBindings();
   I.ProjectionFBO->Bind();
-  I.ProjectionFBO->ActivateDrawBuffers(2);
+  I.ProjectionFBO->ActivateDrawBuffers(1); // the vectors (the colours: RenderSurfaceColors)
   st->vtkglViewport(0, 0, w, fh);
   st->vtkglDisable(GL_SCISSOR_TEST);
   st->vtkglDisable(GL_BLEND);
@@ -3128,7 +3195,6 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     const GLint locP = glGetAttribLocation(proj->GetHandle(), "vertexMC");
     const GLint locN = glGetAttribLocation(proj->GetHandle(), "normalMC");
     const GLint locV = glGetAttribLocation(proj->GetHandle(), "vectorMC");
-    const GLint locC = glGetAttribLocation(proj->GetHandle(), "colorMC");
     std::size_t drawnTriangles = 0;
     for (vtkActor* actor : licActors)
     {
@@ -3163,12 +3229,6 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       }
       proj->SetUniformMatrix4x4("MCWC", mcwcF);
       proj->SetUniformMatrix3x3("normalMCVC", nmF);
-      vtkProperty* prop = actor->GetProperty();
-      proj->SetUniformf("ambient", static_cast<float>(prop->GetAmbient()));
-      proj->SetUniformf("diffuse", static_cast<float>(prop->GetDiffuse()));
-      proj->SetUniformf("specular", static_cast<float>(prop->GetSpecular()));
-      proj->SetUniformf("specularPower", static_cast<float>(prop->GetSpecularPower()));
-      proj->SetUniform3f("specularColor", prop->GetSpecularColor());
 
       auto bindAttr = [&](GLint loc, GLuint buffer, int comps, GLenum type, GLboolean norm) {
         if (loc < 0)
@@ -3182,7 +3242,6 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       bindAttr(locP, g.Buffers[0], 3, GL_FLOAT, GL_FALSE);
       bindAttr(locN, g.Buffers[1], 3, GL_FLOAT, GL_FALSE);
       bindAttr(locV, g.Buffers[2], 3, GL_FLOAT, GL_FALSE);
-      bindAttr(locC, g.Buffers[3], 4, GL_UNSIGNED_BYTE, GL_TRUE);
       glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
       // draw the runs of chunks that can reach the projected rows
       vtkNew<vtkMatrix4x4> mcdc;
@@ -3228,6 +3287,14 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     I.Toc(this->Measure(), "projection");
+    I.Tic(this->Measure());
+    // the mappers light with the renderer's lights (ParaView's light kit), which the delegate's
+    // lights pass sets up only where the delegate runs
+    this->UpdateLightGeometry(ren);
+    this->UpdateLights(ren);
+    const int coloured = I.RenderSurfaceColors(ren, licActors, w, h, pb, fh);
+    I.Toc(this->Measure(), "colors");
+    plan << "colors: ran (" << coloured << " prop(s) drawn by their own mappers)\n";
     plan << "projection: ran (" << licActors.size() << " prop(s), " << drawnTriangles
          << " triangles, "
          << (brickOnly     ? std::to_string(passes) + " brick(s)"
@@ -3315,12 +3382,13 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   // the LIC has been read back for the contrast range; the shading is scissored to it
   int covered[4] = { 0, ob - pb, w, oe - pb };
   I.RowCoverage.assign(oe - ob, -1); // -1: not measured
-  auto localRange = [&](double range[2]) -> bool {
-    vtkNew<vtkFloatArray> buf;
-    // only the owned rows hold LIC values (the buffer zones are read, not computed)
-    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, oe - ob, buf, ob - pb);
-    double lo = 1e300, hi = -1e300;
-    const float* v = buf->GetPointer(0);
+  // The LIC values of the owned rows (the buffer zones are read, not computed), read back once
+  // per stretch: the covered pixels per row (time-based balancing), their bounding box (the
+  // shading is scissored to it) and the histogram a stretch is taken from.
+  vtkNew<vtkFloatArray> licRows;
+  auto readLIC = [&]() {
+    I.ReadBack(I.LICFBO, 0, GL_RED, 1, w, oe - ob, licRows, ob - pb);
+    const float* v = licRows->GetPointer(0);
     int bx0 = w, by0 = fh, bx1 = 0, by1 = 0;
     for (int y = ob - pb; y < oe - pb; ++y)
     {
@@ -3330,8 +3398,6 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       {
         if (row[x] >= 0)
         {
-          lo = std::min(lo, static_cast<double>(row[x]));
-          hi = std::max(hi, static_cast<double>(row[x]));
           first = first < 0 ? x : first;
           last = x;
           ++count;
@@ -3346,33 +3412,29 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
         by1 = y + 1;
       }
     }
-    if (bx1 > bx0)
-    {
-      covered[0] = bx0;
-      covered[1] = by0;
-      covered[2] = bx1;
-      covered[3] = by1;
-    }
-    else
-    {
-      covered[0] = covered[1] = covered[2] = covered[3] = 0;
-    }
-    range[0] = lo;
-    range[1] = hi;
-    return hi >= lo;
+    const bool any = bx1 > bx0;
+    covered[0] = any ? bx0 : 0;
+    covered[1] = any ? by0 : 0;
+    covered[2] = any ? bx1 : 0;
+    covered[3] = any ? by1 : 0;
   };
-  auto stretchOf = [](const double range[2], bool valid, float out[2]) {
-    const double d = range[1] - range[0];
-    if (valid && d >= 1e-6)
-    {
-      out[0] = static_cast<float>(range[0]);
-      out[1] = static_cast<float>(1.0 / d);
-    }
-    else
-    {
-      out[0] = 0.0f;
-      out[1] = 1.0f;
-    }
+  // the robust bounds of a histogram summed over the ranks
+  auto globalBounds = [&](psl::ContrastHistogram& hist, double low, double high) {
+    std::vector<unsigned long long> counts(hist.Count.begin(), hist.Count.end());
+    this->CallReduceHistogram(counts.data(), static_cast<int>(counts.size()));
+    std::copy(counts.begin(), counts.end(), hist.Count.begin());
+    hist.RecountTotal();
+    return psl::RobustBounds(hist, low, high);
+  };
+  auto licBounds = [&](double low, double high) {
+    readLIC();
+    psl::ContrastHistogram hist;
+    psl::LICHistogramOf(licRows->GetPointer(0), static_cast<std::size_t>(w) * (oe - ob), hist);
+    return globalBounds(hist, low, high);
+  };
+  auto stretchOf = [](const psl::ContrastBounds& b, float out[2]) {
+    out[0] = b.Valid ? static_cast<float>(b.Lo) : 0.0f;
+    out[1] = b.Valid ? static_cast<float>(1.0 / (b.Hi - b.Lo)) : 1.0f;
   };
   bool ok = runLIC(I.NoiseTex);
   plan << "lic: " << (ok ? "ran" : "failed (shader)") << " ("
@@ -3383,11 +3445,9 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
        << (this->Kernel == HANN ? "Hann" : "box") << " kernel)\n";
   if (ok && this->EnhancedLIC)
   {
-    double range[2];
-    bool valid = localRange(range);
-    this->CallReduceRange(range, valid);
+    // the first pass is stretched to its full robust range (no factors), as the built-in does
     float stretch[2];
-    stretchOf(range, valid, stretch);
+    stretchOf(licBounds(0.0, 0.0), stretch);
     I.HighPassFBO->Bind();
     I.HighPassFBO->ActivateDrawBuffers(1);
     st->vtkglDisable(GL_SCISSOR_TEST);
@@ -3413,27 +3473,53 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   {
     plan << "enhanced lic: skipped (EnhancedLIC off)\n";
   }
-  double range[2] = { 0, 1 };
-  bool rangeValid = false;
-  if (ok && this->EnhanceContrast)
+  const bool licContrast =
+    this->EnhanceContrast == CONTRAST_LIC || this->EnhanceContrast == CONTRAST_LIC_AND_COLOR;
+  const bool colorContrast =
+    this->EnhanceContrast == CONTRAST_COLOR || this->EnhanceContrast == CONTRAST_LIC_AND_COLOR;
+  psl::ContrastBounds licStretch;
+  if (ok && licContrast)
   {
-    rangeValid = localRange(range);
-    this->CallReduceRange(range, rangeValid);
-    plan << "contrast: ran (range " << range[0] << " .. " << range[1] << ")\n";
+    licStretch =
+      licBounds(this->LowLICContrastEnhancementFactor, this->HighLICContrastEnhancementFactor);
+    plan << "contrast: ran (LIC: robust range of the covered pixels over all ranks, "
+         << (licStretch.Valid
+                ? "bounds " + std::to_string(licStretch.Lo) + " .. " + std::to_string(licStretch.Hi)
+                : std::string("too narrow: not stretched"))
+         << ")\n";
   }
   else
   {
-    plan << "contrast: skipped (EnhanceContrast off)\n";
-    if (ok && I.ParallelActive && this->LoadBalancing == TIME_BASED)
+    plan << "contrast: skipped (EnhanceContrast "
+         << (this->EnhanceContrast == CONTRAST_OFF ? "off" : "Color Only") << ")\n";
+    if (ok && (colorContrast || (I.ParallelActive && this->LoadBalancing == TIME_BASED)))
     {
-      double unused[2];
-      localRange(unused); // the covered pixels per row, for time-based balancing
+      readLIC(); // the covered pixels per row, for time-based balancing and the colour stretch
     }
   }
   float stretch[2];
-  stretchOf(range, rangeValid, stretch);
+  stretchOf(licStretch, stretch);
   I.ContrastRange[0] = stretch[0];
   I.ContrastRange[1] = stretch[0] + 1.0 / stretch[1];
+  psl::ContrastBounds colorStretch;
+  if (ok && colorContrast)
+  {
+    psl::ContrastHistogram hist;
+    I.LightnessHistogram(licRows->GetPointer(0), w, ob - pb, oe - ob, licStretch, this->ColorMode,
+      this->LICIntensity, hist);
+    colorStretch = globalBounds(
+      hist, this->LowColorContrastEnhancementFactor, this->HighColorContrastEnhancementFactor);
+    plan << "color contrast: ran (HSL lightness of the blended colour over all ranks, "
+         << (colorStretch.Valid ? "bounds " + std::to_string(colorStretch.Lo) + " .. " +
+                                    std::to_string(colorStretch.Hi)
+                                : std::string("too narrow: not stretched"))
+         << ")\n";
+  }
+  else
+  {
+    plan << "color contrast: skipped (EnhanceContrast "
+         << (this->EnhanceContrast == CONTRAST_LIC ? "LIC Only" : "off") << ")\n";
+  }
   I.Toc(this->Measure(), "lic");
   if (this->CaptureIntermediates)
   {
@@ -3483,9 +3569,11 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   st->vtkglEnable(GL_DEPTH_TEST);
   st->vtkglDepthFunc(toShadeTarget ? GL_GREATER : GL_LEQUAL);
   st->vtkglDepthMask(toShadeTarget ? GL_FALSE : GL_TRUE);
+  const bool stretchLightness = colorStretch.Valid;
   const std::string shadeDefines = "#define PSL_COLOR_MODE " + std::to_string(this->ColorMode) +
                                    "\n#define PSL_WRITE_DEPTH " + (toShadeTarget ? "0" : "1") +
-                                   "\n";
+                                   "\n#define PSL_COLOR_CONTRAST " +
+                                   (stretchLightness ? "1" : "0") + "\n";
   vtkOpenGLQuadHelper* q =
     ok ? I.Quad("shade" + shadeDefines, WithDefines(psl_shade_fs, shadeDefines)) : nullptr;
   if (q)
@@ -3499,6 +3587,12 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     q->Program->SetUniform2f("fragOffset", offset);
     q->Program->SetUniform2f("stretch", stretch);
     q->Program->SetUniformf("licIntensity", static_cast<float>(this->LICIntensity));
+    if (stretchLightness)
+    {
+      float light[2];
+      stretchOf(colorStretch, light);
+      q->Program->SetUniform2f("lightStretch", light);
+    }
     q->Program->SetUniformf("quadDepth", toShadeTarget ? 1.0f : 0.0f);
     q->Render();
     I.DepthTex->Deactivate();
@@ -3541,6 +3635,10 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxVectorMagnitude: " << this->MaxVectorMagnitude << "\n";
   os << indent << "EnhancedLIC: " << this->EnhancedLIC << "\n";
   os << indent << "EnhanceContrast: " << this->EnhanceContrast << "\n";
+  os << indent << "LIC contrast factors (low, high): " << this->LowLICContrastEnhancementFactor
+     << " " << this->HighLICContrastEnhancementFactor << "\n";
+  os << indent << "Color contrast factors (low, high): " << this->LowColorContrastEnhancementFactor
+     << " " << this->HighColorContrastEnhancementFactor << "\n";
   os << indent << "ColorMode: " << this->ColorMode << "\n";
   os << indent << "LICIntensity: " << this->LICIntensity << "\n";
   os << indent << "NoiseSeed: " << this->NoiseSeed << "\n";

@@ -21,10 +21,11 @@
  *    deterministic, screen-anchored white noise (psl::NoiseByte of the global pixel, so every rank
  *    sees the same value for a pixel) with a box or Hann kernel. Uncovered pixels are rejected by
  * an early depth test and cost almost nothing. Optionally a second "enhanced" pass convolves the
- *    high-pass filtered result of the first, and the result is contrast-stretched with the min/max
- *    over covered pixels (ReduceRange() is the hook through which a parallel subclass makes that
- *    reduction global).
- * 3. **Shading.** The LIC intensity is blended with (or multiplied into) the lit surface colour and
+ *    high-pass filtered result of the first, and the result is contrast-stretched to the robust
+ *    range of the covered pixels (a histogram; ReduceHistogram() is the hook through which a
+ *    parallel subclass makes it global).
+ * 3. **Shading.** The LIC intensity is blended with (or multiplied into) the lit surface colour
+ * (drawn by the prop's own mapper), optionally with the colour's HSL lightness stretched, and
  *    written to the renderer's framebuffer together with the projection depth, so the LIC surface
  *    composites with the other geometry through the ordinary depth test.
  *
@@ -214,14 +215,40 @@ public:
   vtkBooleanMacro(EnhancedLIC, bool);
   ///@}
 
+  /// Contrast enhancement modes (ParaView's built-in Surface LIC has the same four).
+  enum ContrastModes
+  {
+    CONTRAST_OFF = 0,          ///< no stretch
+    CONTRAST_LIC = 1,          ///< stretch the LIC intensities (before the colour blend)
+    CONTRAST_COLOR = 2,        ///< stretch the HSL lightness of the final colour
+    CONTRAST_LIC_AND_COLOR = 3 ///< both
+  };
+
   ///@{
   /**
-   * Stretch the LIC intensities of the covered pixels to [0, 1] (min/max reduction, made global by
-   * ReduceRange()). Default on.
+   * Contrast enhancement (ContrastModes). The LIC stretch maps the robust range of the covered
+   * pixels' LIC intensities to [0, 1]; the colour stretch does the same to the HSL lightness of
+   * the blended colour. The robust range is taken from a histogram of every rank's covered pixels
+   * (1024 bins, summed over the ranks by ReduceHistogram(), one small collective): from its 0.5%
+   * to its 99.5% quantile, so that no single pixel decides it; the Low/High factors then trim a
+   * fraction of it as the built-in's do: lo + Low (hi - lo) .. hi - High (hi - lo). Default
+   * CONTRAST_LIC (true: CONTRAST_LIC, false: CONTRAST_OFF).
    */
-  vtkSetMacro(EnhanceContrast, bool);
-  vtkGetMacro(EnhanceContrast, bool);
-  vtkBooleanMacro(EnhanceContrast, bool);
+  vtkSetClampMacro(EnhanceContrast, int, CONTRAST_OFF, CONTRAST_LIC_AND_COLOR);
+  vtkGetMacro(EnhanceContrast, int);
+  vtkBooleanMacro(EnhanceContrast, int);
+  ///@}
+
+  ///@{
+  /// The Low/High factors of the LIC and of the colour stretch, each in [0, 1]. Default 0.
+  vtkSetClampMacro(LowLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(LowLICContrastEnhancementFactor, double);
+  vtkSetClampMacro(HighLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(HighLICContrastEnhancementFactor, double);
+  vtkSetClampMacro(LowColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(LowColorContrastEnhancementFactor, double);
+  vtkSetClampMacro(HighColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(HighColorContrastEnhancementFactor, double);
   ///@}
 
   ///@{
@@ -511,11 +538,12 @@ protected:
   ~vtkParallelSurfaceLICPass() override;
 
   /**
-   * Combine the local min/max of the LIC intensities into the range used for the contrast stretch.
-   * The default keeps the local range; a parallel pass reduces it over all ranks. `valid` is false
-   * when this renderer has no covered pixel.
+   * Combine this renderer's histogram of the values a contrast stretch is taken from (`n` bin
+   * counts; all zero when it has no covered pixel) with the other ranks': in a parallel frame
+   * the counts are summed over all ranks (every rank calls it the same number of times); on one
+   * rank they are kept.
    */
-  virtual void ReduceRange(double range[2], bool& valid);
+  virtual void ReduceHistogram(unsigned long long* counts, int n);
 
   vtkMultiProcessController* Controller = nullptr;
   bool StripeCompositing = true;
@@ -543,7 +571,11 @@ protected:
   bool NormalizeVectors = true;
   double MaxVectorMagnitude = 1e4;
   bool EnhancedLIC = false;
-  bool EnhanceContrast = true;
+  int EnhanceContrast = CONTRAST_LIC;
+  double LowLICContrastEnhancementFactor = 0.0;
+  double HighLICContrastEnhancementFactor = 0.0;
+  double LowColorContrastEnhancementFactor = 0.0;
+  double HighColorContrastEnhancementFactor = 0.0;
   int ColorMode = BLEND;
   double LICIntensity = 0.8;
   unsigned int NoiseSeed = 1;
@@ -565,7 +597,7 @@ private:
   void ReportWarnings();
   void DrawPlainSurfaces(
     vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, std::ostream& plan);
-  void CallReduceRange(double range[2], bool& valid);
+  void CallReduceHistogram(unsigned long long* counts, int n);
   bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();
   std::vector<vtkImageData*> LocalBricks();

@@ -6,14 +6,13 @@
 //  2. its projection onto the tangent plane (v - (v.n) n);
 //  3. its image-space velocity in pixels: the derivative of the window coordinates along v;
 //  4. optional normalisation to unit length; non-finite values become zero.
-// Outputs (gl_FragData, declared by VTK's shader cache): [0].xy the image-space vector (RG32F),
-// [1] the lit surface colour.
+// Output (gl_FragData, declared by VTK's shader cache): [0].xy the image-space vector (RG32F).
+// (The lit surface colours are drawn by the props' own mappers: RenderSurfaceColors.)
 //PSL::Defines
 in vec3 posVC;
 in vec3 posWC;
 in vec3 normalVC;
 in vec3 vectorVC;
-in vec4 colorVSOut;
 
 uniform mat4 WCVC;
 uniform mat4 VCDC;
@@ -28,11 +27,6 @@ uniform vec3 volumeInvSpacing;
 uniform vec3 volumeDims;
 #endif
 
-uniform float ambient;
-uniform float diffuse;
-uniform float specular;
-uniform float specularPower;
-uniform vec3 specularColor;
 
 bool finite3(vec3 v)
 {
@@ -131,15 +125,4 @@ void main()
   }
 #endif
   gl_FragData[0] = vec4(d, 0.0, 1.0);
-
-  // Headlight shading (light at the camera), two-sided.
-  vec3 viewDir = normalize(-posVC);
-  if (dot(n, viewDir) < 0.0)
-  {
-    n = -n;
-  }
-  float ndl = max(dot(n, viewDir), 0.0);
-  float spec = specular > 0.0 ? specular * pow(ndl, specularPower) : 0.0;
-  vec3 lit = colorVSOut.rgb * (ambient + diffuse * ndl) + spec * specularColor;
-  gl_FragData[1] = vec4(clamp(lit, 0.0, 1.0), 1.0);
 }

@@ -1,11 +1,10 @@
 //VTK::System::Dec
 // Projection stage, vertex shader: transforms the LIC surface into view and clip space and passes
-// the per-vertex vector (point-vector mode), the world position (volume mode), the normal and the
-// colour on to the fragment shader.
+// the per-vertex vector (point-vector mode), the world position (volume mode) and the normal on
+// to the fragment shader. (The surface colours are drawn by the props' own mappers.)
 in vec3 vertexMC;
 in vec3 normalMC;
 in vec3 vectorMC;
-in vec4 colorMC;
 
 uniform mat4 MCWC;      // model (actor) to world
 uniform mat4 WCVC;      // world to view (camera)
@@ -16,7 +15,6 @@ out vec3 posVC;
 out vec3 posWC;
 out vec3 normalVC;
 out vec3 vectorVC;
-out vec4 colorVSOut;
 
 void main()
 {
@@ -26,6 +24,5 @@ void main()
   posVC = pVC.xyz / pVC.w;
   normalVC = normalMCVC * normalMC;
   vectorVC = (WCVC * (MCWC * vec4(vectorMC, 0.0))).xyz;
-  colorVSOut = colorMC;
   gl_Position = VCDC * pVC;
 }

@@ -3,7 +3,8 @@
 // Shading stage: blends the LIC intensity with the lit surface colour and writes the projection
 // depth, so the LIC surface composites with the other geometry through the depth test.
 //PSL::Defines
-// PSL_COLOR_MODE: 0 blend, 1 multiply. PSL_WRITE_DEPTH: 1 writes the projection depth (into the
+// PSL_COLOR_MODE: 0 blend, 1 multiply. PSL_COLOR_CONTRAST: 1 stretches the HSL lightness of the
+// result (EnhanceContrast Color Only / LIC and Color). PSL_WRITE_DEPTH: 1 writes the projection depth (into the
 // renderer's framebuffer); 0 into a target that already shares the projection depth (keeps the
 // early depth test, so uncovered pixels cost nothing).
 uniform sampler2D licTex;     // R32F
@@ -12,6 +13,46 @@ uniform sampler2D depthTex;   // projection depth
 uniform vec2 fragOffset;      // texel = gl_FragCoord.xy + fragOffset
 uniform vec2 stretch;         // (lo, 1 / (hi - lo)) or (0, 1)
 uniform float licIntensity;   // 0: plain surface, 1: LIC only
+#if PSL_COLOR_CONTRAST
+uniform vec2 lightStretch;    // HSL lightness (lo, 1 / (hi - lo)): psl::StretchLightness
+
+vec3 rgb2hsl(vec3 c)
+{
+  float mx = max(c.r, max(c.g, c.b));
+  float mn = min(c.r, min(c.g, c.b));
+  float l = 0.5 * (mx + mn);
+  float d = mx - mn;
+  if (d <= 0.0)
+  {
+    return vec3(0.0, 0.0, l);
+  }
+  float s = l > 0.5 ? d / (2.0 - mx - mn) : d / (mx + mn);
+  float h = mx == c.r ? (c.g - c.b) / d + (c.g < c.b ? 6.0 : 0.0)
+          : mx == c.g ? (c.b - c.r) / d + 2.0
+                      : (c.r - c.g) / d + 4.0;
+  return vec3(h / 6.0, s, l);
+}
+
+float hue2rgb(float p, float q, float t)
+{
+  t = fract(t);
+  if (t < 1.0 / 6.0) return p + (q - p) * 6.0 * t;
+  if (t < 0.5) return q;
+  if (t < 2.0 / 3.0) return p + (q - p) * (2.0 / 3.0 - t) * 6.0;
+  return p;
+}
+
+vec3 hsl2rgb(vec3 hsl)
+{
+  if (hsl.y <= 0.0)
+  {
+    return vec3(hsl.z);
+  }
+  float q = hsl.z < 0.5 ? hsl.z * (1.0 + hsl.y) : hsl.z + hsl.y - hsl.z * hsl.y;
+  float p = 2.0 * hsl.z - q;
+  return vec3(hue2rgb(p, q, hsl.x + 1.0 / 3.0), hue2rgb(p, q, hsl.x), hue2rgb(p, q, hsl.x - 1.0 / 3.0));
+}
+#endif
 
 void main()
 {
@@ -28,7 +69,13 @@ void main()
 #else
   vec3 o = mix(c, vec3(L), licIntensity);
 #endif
-  gl_FragData[0] = vec4(clamp(o, 0.0, 1.0), 1.0);
+  o = clamp(o, 0.0, 1.0);
+#if PSL_COLOR_CONTRAST
+  vec3 hsl = rgb2hsl(o);
+  hsl.z = clamp((hsl.z - lightStretch.x) * lightStretch.y, 0.0, 1.0);
+  o = clamp(hsl2rgb(hsl), 0.0, 1.0);
+#endif
+  gl_FragData[0] = vec4(o, 1.0);
 #if PSL_WRITE_DEPTH
   gl_FragDepth = d;
 #endif

@@ -77,6 +77,8 @@ target_link_libraries(TestSurfaceLICMPI PRIVATE psl_test_scenes VTK::ParallelMPI
 set(psl_mpi_flags --allow-run-as-root --oversubscribe)
 # mpirun for the ParaView tests: the display travels to every rank
 set(PSL_MPIEXEC_LAUNCH "${PSL_MPIEXEC}" ${psl_mpi_flags} -x DISPLAY)
+# each rank of a ParaView test opens the X display a little after the previous one
+set(PSL_STAGGER sh "${CMAKE_CURRENT_SOURCE_DIR}/Python/stagger.sh")
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 1 2 3 4)
     foreach (scene IN ITEMS teapot slice)
@@ -202,7 +204,7 @@ if (PSL_PVBATCH)
             set(psl_extra --self-reference --baseline "${psl_baselines}/pv_lic_teapot_np1.png")
           endif ()
           psl_pv_test(${psl_name} "${psl_pvn}"
-            ${PSL_MPIEXEC_LAUNCH} -np ${np} "${PSL_PVBATCH}" --symmetric
+            ${PSL_MPIEXEC_LAUNCH} -np ${np} ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
             "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pvn}"
             --scene ${scene} --delivery ${delivery} --reference "${psl_pv1}" ${psl_extra})
           set_tests_properties(${psl_name} PROPERTIES FIXTURES_REQUIRED psl_pv1_${scene})
@@ -211,19 +213,46 @@ if (PSL_PVBATCH)
     endif ()
   endforeach ()
   if (PSL_MPIEXEC)
+    # ParaView's colours and lighting under the LIC: every colouring against the Surface
+    # representation of the same display, 1 and 3 ranks
+    foreach (np IN ITEMS 1 3)
+      set(psl_colors "${psl_test_output}/pv_colors_np${np}")
+      if (np EQUAL 1)
+        set(psl_launch)
+      else ()
+        set(psl_launch ${PSL_MPIEXEC_LAUNCH} -np ${np} ${PSL_STAGGER})
+      endif ()
+      psl_pv_test(psl.pv.pvbatch.colors.np${np} "${psl_colors}/colors"
+        ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchColors.py"
+        "${psl_plugin_file}" "${psl_colors}")
+      # ParaView behaviours: two LIC representations in a view, a split layout, switching
+      # representations, Hide/Show, screenshots at 2x and transparent, a time series, a state file
+      set(psl_beh "${psl_test_output}/pv_behaviours_np${np}")
+      psl_pv_test(psl.pv.pvbatch.behaviours.np${np} "${psl_beh}/behaviours"
+        ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchBehaviours.py"
+        "${psl_plugin_file}" "${psl_beh}")
+    endforeach ()
     # bad input never crashes or hangs the ranks: missing, cell-data and NaN/Inf vectors, absurd
     # parameters, a 7x3 view, an input empty on every rank
     set(psl_pvbad "${psl_test_output}/pv_lic_np3_badinput.png")
     psl_pv_test(psl.pv.pvbatch.np3.badinput "${psl_pvbad}"
-      "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -x DISPLAY -np 3 "${PSL_PVBATCH}"
+      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}"
       --symmetric "${psl_pv_dir}/TestPVBatchBadInput.py" "${psl_plugin_file}" "${psl_pvbad}")
     # the seed's scene: a surface inside a 3D vector volume, through Resample With Dataset
     set(psl_pvv "${psl_test_output}/pv_lic_np3_volume.png")
     psl_pv_test(psl.pv.pvbatch.np3.volume "${psl_pvv}"
-      "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -x DISPLAY -np 3 "${PSL_PVBATCH}"
+      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}"
       --symmetric "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pvv}"
       --volume --self-reference)
   endif ()
+endif ()
+# installing for users: `cmake --install` into a fresh prefix, then pvbatch finds the plugin
+# without LoadPlugin through PV_PLUGIN_PATH and through PV_PLUGIN_CONFIG_FILE
+if (PSL_PVBATCH)
+  add_test(NAME psl.install
+    COMMAND sh "${psl_pv_dir}/install_test.sh" "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}"
+            "${PSL_PVBATCH}" "${psl_test_output}/install")
+  set_tests_properties(psl.install PROPERTIES TIMEOUT 300)
 endif ()
 if (PSL_MPIEXEC AND PSL_PVSERVER AND PSL_PVPYTHON)
   set(psl_cs "${psl_test_output}/pv_lic_clientserver.png")

@@ -293,7 +293,13 @@ void vtkPSLRepresentation::ConfigurePass()
   pass->SetNormalizeVectors(this->NormalizeVectors != 0);
   pass->SetMaxVectorMagnitude(this->MaxVectorMagnitude);
   pass->SetEnhancedLIC(this->EnhancedLIC != 0);
-  pass->SetEnhanceContrast(this->EnhanceContrast != 0);
+  // ParaView's values (0, 1, 3, 4) to the pass's modes (0 .. 3)
+  const int contrast = this->EnhanceContrast;
+  pass->SetEnhanceContrast(contrast >= 3 ? contrast - 1 : (contrast > 0 ? 1 : 0));
+  pass->SetLowLICContrastEnhancementFactor(this->LowLICContrastEnhancementFactor);
+  pass->SetHighLICContrastEnhancementFactor(this->HighLICContrastEnhancementFactor);
+  pass->SetLowColorContrastEnhancementFactor(this->LowColorContrastEnhancementFactor);
+  pass->SetHighColorContrastEnhancementFactor(this->HighColorContrastEnhancementFactor);
   pass->SetColorMode(this->LICColorMode);
   pass->SetLICIntensity(this->LICIntensity);
   pass->SetNoiseSeed(static_cast<unsigned int>(this->NoiseSeed));
@@ -358,6 +364,10 @@ void vtkPSLRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxVectorMagnitude: " << this->MaxVectorMagnitude << "\n";
   os << indent << "EnhancedLIC: " << this->EnhancedLIC << "\n";
   os << indent << "EnhanceContrast: " << this->EnhanceContrast << "\n";
+  os << indent << "LIC contrast factors: " << this->LowLICContrastEnhancementFactor << " "
+     << this->HighLICContrastEnhancementFactor << "\n";
+  os << indent << "Color contrast factors: " << this->LowColorContrastEnhancementFactor << " "
+     << this->HighColorContrastEnhancementFactor << "\n";
   os << indent << "LICColorMode: " << this->LICColorMode << "\n";
   os << indent << "LICIntensity: " << this->LICIntensity << "\n";
   os << indent << "NoiseSeed: " << this->NoiseSeed << "\n";

@@ -74,8 +74,17 @@ public:
   vtkGetMacro(MaxVectorMagnitude, double);
   vtkSetMacro(EnhancedLIC, int);
   vtkGetMacro(EnhancedLIC, int);
+  /// ParaView's EnhanceContrast values: 0 Off, 1 LIC Only, 3 Color Only, 4 LIC and Color.
   vtkSetMacro(EnhanceContrast, int);
   vtkGetMacro(EnhanceContrast, int);
+  vtkSetClampMacro(LowLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(LowLICContrastEnhancementFactor, double);
+  vtkSetClampMacro(HighLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(HighLICContrastEnhancementFactor, double);
+  vtkSetClampMacro(LowColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(LowColorContrastEnhancementFactor, double);
+  vtkSetClampMacro(HighColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkGetMacro(HighColorContrastEnhancementFactor, double);
   vtkSetClampMacro(LICColorMode, int, 0, 1);
   vtkGetMacro(LICColorMode, int);
   vtkSetClampMacro(LICIntensity, double, 0.0, 1.0);
@@ -157,6 +166,10 @@ protected:
   double MaxVectorMagnitude = 1e4;
   int EnhancedLIC = 0;
   int EnhanceContrast = 1;
+  double LowLICContrastEnhancementFactor = 0.0;
+  double HighLICContrastEnhancementFactor = 0.0;
+  double LowColorContrastEnhancementFactor = 0.0;
+  double HighColorContrastEnhancementFactor = 0.0;
   int LICColorMode = 0;
   double LICIntensity = 0.8;
   int NoiseSeed = 1;

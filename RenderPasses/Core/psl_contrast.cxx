@@ -362,4 +362,19 @@ void MapLICOntoLightness(float rgb[3], float lic, float bias)
     rgb[c] = static_cast<float>(f * rgb[c]);
   }
 }
+ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double highFactor)
+{
+  ContrastHistogram h;
+  LICHistogramOf(img.data(), img.size(), h);
+  const ContrastBounds b = RobustBounds(h, lowFactor, highFactor);
+  for (float& v : img)
+  {
+    if (v >= 0)
+    {
+      v = Stretch(v, b);
+    }
+  }
+  return b;
+}
+
 }

@@ -35,6 +35,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace psl {
 /**
@@ -134,6 +135,13 @@ float Stretch(float v, const ContrastBounds& b);
  * with -1) and non-finite ones.
  */
 void LICHistogramOf(const float* lic, std::size_t n, ContrastHistogram& h);
+
+/**
+ * The specification of the pass's LIC contrast stretch on one image (the CPU reference): the
+ * robust bounds of the histogram of its covered (non-negative) values with the given factors,
+ * applied to every covered value (uncovered ones are left as they are). Returns the bounds.
+ */
+ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double highFactor);
 
 /**
  * RGB -> HSL, all components in [0, 1] (H in [0, 1), a fraction of the colour wheel; red 0,

@@ -67,7 +67,7 @@ for name, rep, one in configs:
         disp.PixelCountFactor = 5
         if not one:
             disp.SurfaceDelivery = args.delivery
-        disp.PSLEnhanceContrast = 0
+        disp.PSLEnhanceContrast = "Off"
         disp.PSLEnhancedLIC = 0
     else:
         disp.StepSize = 0.25 / math.sqrt(2.0)

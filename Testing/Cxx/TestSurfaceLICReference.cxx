@@ -5,6 +5,7 @@
 // 4/255, for Euler, RK2 and RK4 (box kernel), RK4 with the Hann kernel and RK4 with enhanced LIC.
 #include "PSLTestScenes.h"
 
+#include "psl_contrast.h"
 #include "psl_image_metrics.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
@@ -82,9 +83,7 @@ int main(int argc, char* argv[])
     psl::ReferenceLIC(field, noise.data(), p, ref);
     if (c.Enhanced)
     {
-      double range[2];
-      psl::CoveredRange(ref, range);
-      psl::Stretch(ref, range);
+      psl::StretchCovered(ref, 0.0, 0.0); // the first pass: its robust range, no factors
       std::vector<float> hp;
       psl::HighPass(ref, w, h, hp);
       psl::ReferenceLIC(field, hp.data(), p, ref);
@@ -99,6 +98,31 @@ int main(int argc, char* argv[])
     const bool pass = finite && covered > 1000 && st.Mean <= meanBound && st.P999 <= p999Bound;
     std::cout << sceneName << " " << c.Name << ": covered " << covered << " px, " << st.ToString()
               << (pass ? "  PASS" : "  FAIL") << "\n";
+    failures += pass ? 0 : 1;
+  }
+  // The contrast stretch (EnhanceContrast LIC Only with the built-in's factors) against its CPU
+  // specification psl::StretchCovered on the GPU's own LIC values: the same bounds within 1/255.
+  sc.Pass->SetEnhancedLIC(false);
+  sc.Pass->SetEnhanceContrast(vtkParallelSurfaceLICPass::CONTRAST_LIC);
+  sc.Pass->SetLowLICContrastEnhancementFactor(0.1);
+  sc.Pass->SetHighLICContrastEnhancementFactor(0.05);
+  sc.Window->Render();
+  {
+    vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+    vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+    std::vector<float> values(lic->GetPointer(0), lic->GetPointer(0) + lic->GetNumberOfValues());
+    for (std::size_t k = 0; k < values.size(); ++k)
+    {
+      values[k] = depth->GetValue(k) < 1.0f ? values[k] : -1.0f;
+    }
+    const psl::ContrastBounds b = psl::StretchCovered(values, 0.1, 0.05);
+    double range[2];
+    sc.Pass->GetLastContrastRange(range);
+    const bool pass = b.Valid && std::abs(range[0] - b.Lo) <= 1.0 / 255 &&
+                      std::abs(range[1] - b.Hi) <= 1.0 / 255 && b.Hi - b.Lo > 0.1;
+    std::cout << sceneName << " contrast (factors 0.1, 0.05): GPU bounds " << range[0] << " .. "
+              << range[1] << ", CPU " << b.Lo << " .. " << b.Hi << (pass ? "  PASS" : "  FAIL")
+              << "\n";
     failures += pass ? 0 : 1;
   }
   std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastStagePlan();

@@ -59,3 +59,17 @@ def baseline_ok(st):
     1/255 and a mean under 0.5/255."""
     return (st.get("ok_shape") and st["covered"] > 0 and st["within1"] >= 0.99 and
             st["mean"] <= 0.5)
+
+
+def write_verdict(ok_path, failures, what=""):
+    """Print the failures and the result, and write ok_path only if there is none (the verdict of
+    a ParaView script is a file: sys.exit() in pvbatch crashes ParaView 5.11's teardown)."""
+    import os
+    for f in failures:
+        print("FAIL: " + f)
+    if os.path.exists(ok_path):
+        os.remove(ok_path)
+    if not failures:
+        with open(ok_path, "w") as f:
+            f.write("ok\n")
+    print("RESULT: %s%s" % ("PASS" if not failures else "FAIL", what))
