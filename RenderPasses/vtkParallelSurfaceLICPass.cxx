@@ -271,6 +271,43 @@ struct PropGeometry
 };
 
 // Fan-triangulate polygons and unroll strips.
+// For a composite input whose appended surface lacks the vectors: which of its non-empty
+// polydata leaves lack them (flat indices), e.g. " (blocks 2, 5 of 6 lack it; LIC needs the
+// vectors on every block)"; empty for a non-composite input.
+std::string BlocksLacking(vtkDataObject* in, const std::string& name)
+{
+  auto* cd = vtkCompositeDataSet::SafeDownCast(in);
+  if (!cd)
+  {
+    return std::string();
+  }
+  std::ostringstream lacking;
+  int leaves = 0, missing = 0;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(cd->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    if (!leaf || leaf->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    ++leaves;
+    vtkDataArray* v = name.empty() ? leaf->GetPointData()->GetVectors()
+                                   : leaf->GetPointData()->GetArray(name.c_str());
+    if (!v)
+    {
+      lacking << (missing++ ? ", " : "") << it->GetCurrentFlatIndex();
+    }
+  }
+  if (missing == 0 || missing == leaves)
+  {
+    return std::string();
+  }
+  return " (blocks " + lacking.str() + " of " + std::to_string(leaves) +
+         " lack it; the prop is drawn without LIC until every block has the vectors)";
+}
+
 void Triangulate(vtkPolyData* pd, std::vector<unsigned int>& tris)
 {
   tris.clear();
@@ -1287,6 +1324,15 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
         others.push_back(prop);
         continue;
       }
+      else if (pd->GetNumberOfPolys() == 0 && pd->GetNumberOfStrips() == 0)
+      {
+        // LIC applies to polygons and strips only: lines and vertices are drawn by the delegate,
+        // as the Surface representation draws them (not worth a warning)
+        plan << "prop drawn without LIC: it has no polygons (" << pd->GetNumberOfLines()
+             << " lines, " << pd->GetNumberOfVerts() << " vertex cells)\n";
+        others.push_back(prop);
+        continue;
+      }
       else if (!volumeMode)
       {
         vtkDataArray* vec = this->VectorArrayName.empty()
@@ -1306,6 +1352,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
             why += " (it is cell data: surface LIC needs point vectors, e.g. through Cell Data "
                    "to Point Data)";
           }
+          why += BlocksLacking(mapper->GetInputDataObject(0, 0), this->VectorArrayName);
         }
         else if (vec->GetNumberOfComponents() != 3)
         {

@@ -243,6 +243,51 @@ Hide(series, view)
 Show(sl, view)
 Render(view)
 
+# ---- 8. lines and vertices: drawn as the Surface representation draws them ----
+# (FXAA off for both: with no LIC shown, the view would anti-alias the Surface image)
+view.UseFXAA = 0
+Hide(sl, view)
+line = Line(Point1=[-30, -20, 0], Point2=[30, 20, 0], Resolution=50)
+tube_src = Calculator(Input=line, ResultArrayName="V", AttributeType="Point Data")
+tube_src.Function = "iHat"
+dl = Show(tube_src, view)
+dl.Representation = "Surface"
+dl.LineWidth = 3
+dl.ColorArrayName = ["POINTS", ""]
+Render(view)
+lines_surface = shot(view, "lines_surface")
+dl.Representation = "Parallel Surface LIC"
+dl.SelectInputVectors = ["POINTS", "V"]
+Render(view)
+lines_lic = shot(view, "lines_lic")
+plan_lines = plan_of(dl)
+# (asserted: the lines are drawn, they were not before; reported: the difference from the
+# Surface representation's lines, which ParaView's default pass draws wider and darker than the
+# pass's delegate, vtkRenderStepsPass, does: a known difference)
+checks.append(("lines are drawn (not dropped)", lambda: (
+    int((pic.read_png(lines_lic).max(axis=2) > 0).sum()) > 0.5 * int(
+        (pic.read_png(lines_surface).max(axis=2) > 0).sum()) and "no polygons" in plan_lines,
+    "drawn %d px; against Surface: %s" % (int((pic.read_png(lines_lic).max(axis=2) > 0).sum()),
+                                         same(lines_surface, lines_lic)[1]))))
+Hide(tube_src, view)
+
+# ---- 9. a multiblock whose second block lacks the vectors: the plan names the block ----
+plain = Slice(Input=Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40]))
+plain.SliceType.Origin = [0, 0, -20]
+group = GroupDatasets(Input=[sl, plain])
+dg = Show(group, view)
+dg.Representation = "Parallel Surface LIC"
+dg.SelectInputVectors = ["POINTS", "V"]
+dg.ColorArrayName = ["POINTS", ""]
+Render(view)
+plan_group = plan_of(dg)
+checks.append(("multiblock with a block lacking the vectors: named", lambda: (
+    "lack it" in plan_group or ranks > 1,
+    [l for l in plan_group.split("\n") if "skipped" in l or "lack" in l])))
+Hide(group, view)
+Show(sl, view)
+Render(view)
+
 # ---- 7. a state file, saved and loaded (one rank: ResetSession restarts the session) ----
 if ranks == 1:
     state = os.path.join(outdir, "lic.pvsm")
