@@ -153,7 +153,7 @@ int main(int argc, char* argv[])
   js << "], \"median_s\": " << Median(wall) << ", \"median_cpu_s\": " << Median(cpu)
      << ", \"covered_px\": " << covered << ", \"lic_us_per_covered_px\": "
      << (covered ? 1e6 * sc.Pass->GetLastStageTime("lic") / covered : 0.0) << ", \"stages_s\": {";
-  const char* stages[] = { "delegate", "noise", "projection", "lic", "shade" };
+  const char* stages[] = { "delegate", "noise", "projection", "colors", "lic", "shade" };
   for (int i = 0; i < 5; ++i)
   {
     js << (i ? ", " : "") << "\"" << stages[i] << "\": " << sc.Pass->GetLastStageTime(stages[i]);
