@@ -5,7 +5,7 @@
 For each colouring of a slice of a distributed Wavelet (point and cell scalars, a vector's
 magnitude and one component, Solid Color with its own Ambient/Diffuse/Specular, scalars
 interpolated before mapping on and off, MapScalars off with a direct RGB array, a log-scaled
-lookup table, NaN values, ParaView's light kit throughout) the same display is rendered as
+lookup table, NaN values, a table with a single value, ParaView's light kit throughout) the same display is rendered as
 "Surface" and as "Parallel Surface LIC" with LICIntensity 0 (the plain surface of the pass): at
 least 99% of covered pixels within 2/255. With the LIC on (Blend, intensity 0.8) the colour under
 the streaks is the lookup table's: the hue of our pixel is the Surface pixel's within 12 degrees
@@ -51,7 +51,7 @@ disp.SelectInputVectors = ["POINTS", "V"]
 RANGES = {"RTData": (60.0, 280.0), "V": (0.0, 60.0), "RTnan": (60.0, 200.0)}
 
 
-def colour_by(assoc, name, comp=None, log=False, interpolate=1):
+def colour_by(assoc, name, comp=None, log=False, interpolate=1, single=False):
     disp.InterpolateScalarsBeforeMapping = interpolate
     disp.MapScalars = 1
     ColorBy(disp, (assoc, name) + ((comp,) if comp else ()))
@@ -62,6 +62,8 @@ def colour_by(assoc, name, comp=None, log=False, interpolate=1):
         lo, hi = -60.0, 60.0
     if log:
         lo = max(lo, 1.0)
+    if single:
+        lo = hi = 150.0  # a table with a single value
     lut.RescaleTransferFunction(lo, hi)
     lut.UseLogScale = 1 if log else 0
     lut.NanColor = [1.0, 1.0, 0.0]
@@ -81,6 +83,7 @@ CONFIGS = [
     ("interpolate scalars off", lambda: colour_by("POINTS", "RTData", interpolate=0)),
     ("log-scaled table", lambda: colour_by("POINTS", "RTData", log=True)),
     ("NaN values", lambda: colour_by("POINTS", "RTnan")),
+    ("single-value table", lambda: colour_by("POINTS", "RTData", single=True)),
     ("direct RGB (MapScalars off)", None),
     ("solid colour", solid),
 ]
