@@ -1392,7 +1392,14 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   vtkMultiProcessController* ctrl = this->Controller;
   const int ranks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
   const bool parallel = ranks > 1 && this->StripeCompositing && !this->StripeSet;
-  I.MeasureFrame = this->MeasureStageTimes || (parallel && this->LoadBalancing == TIME_BASED);
+  // Both dynamic balancers feed on the ranks' per-stage CPU times, which are only right when each
+  // stage ends with the GL work it queued (glFinish): unfinished, an asynchronous stage's work is
+  // charged to whichever later stage waits for it (with EnhanceContrast off nothing in the LIC
+  // stage waits, so the LIC was charged to the next frame's projection, a "fixed" cost, and the
+  // pixel-counting controller handed one rank the whole image every other frame).
+  I.MeasureFrame =
+    this->MeasureStageTimes ||
+    (parallel && (this->LoadBalancing == TIME_BASED || this->LoadBalancing == PIXEL_COUNTING));
 
   vtkRenderState s2(ren);
   s2.SetPropArrayAndCount(

@@ -1,0 +1,37 @@
+"""Frame times of the "Parallel Surface LIC" representation in pvbatch (the frame-stability check of
+the ParaView fidelity issue): the Wavelet slice of the tests at 800x800, N frames of a still camera.
+
+    [mpirun -np N] pvbatch --symmetric pv_frame_times.py PLUGIN [integ=RK4] [contrast=Off|LIC_Only]
+        [lb=Pixel counting|Time based|Static stripes] [deliv=Distributed|Replicated] [frames=36]
+        [log=1] [plan=1]
+
+Prints "times t0 t1 ..." (seconds per Render) on the root; log=1 adds each frame's per-rank work.
+"""
+import os
+import sys
+import time
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'Python'))
+from paraview.simple import *
+from paraview import servermanager
+import psl_pv_scene
+LoadPlugin(sys.argv[1], remote=False)
+opts = dict(a.split("=",1) for a in sys.argv[2:])
+root = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() == 0
+psl_pv_scene.SIZE = [800, 800]
+view = CreateView("RenderView")
+sl, disp = psl_pv_scene.build_slice_scene(view)
+disp.LICIntegrator = opts.get("integ", "RK4")
+disp.PSLEnhanceContrast = opts.get("contrast", "Off").replace("_", " ")
+disp.LoadBalancing = opts.get("lb", "Pixel counting")
+disp.SurfaceDelivery = opts.get("deliv", "Distributed")
+ts = []
+for k in range(int(opts.get("frames", 12))):
+    t0 = time.time(); Render(view); ts.append(time.time() - t0)
+    if root and opts.get("log"):
+        disp.UpdatePropertyInformation()
+        s = str(disp.GetPropertyValue("LastFrameSummary"))
+        p = [l for l in str(disp.GetPropertyValue("LastStagePlan")).split("\n") if "balance" in l]
+        print("frame %d %.3f s | %s | %s" % (k, ts[-1], s, p[0][-60:] if p else ""))
+        if opts.get("plan"): print(str(disp.GetPropertyValue("LastStagePlan")))
+if root:
+    print("times", " ".join("%.3f" % t for t in ts))
