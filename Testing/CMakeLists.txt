@@ -232,6 +232,11 @@ if (PSL_PVBATCH)
         ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchBehaviours.py"
         "${psl_plugin_file}" "${psl_beh}")
     endforeach ()
+    # arrays on some ranks only: colouring by one, vectors on one (3 ranks)
+    set(psl_part "${psl_test_output}/pv_partial_np3")
+    psl_pv_test(psl.pv.pvbatch.np3.partial "${psl_part}/partial"
+      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchPartial.py" "${psl_plugin_file}" "${psl_part}")
     # bad input never crashes or hangs the ranks: missing, cell-data and NaN/Inf vectors, absurd
     # parameters, a 7x3 view, an input empty on every rank
     set(psl_pvbad "${psl_test_output}/pv_lic_np3_badinput.png")
