@@ -29,11 +29,7 @@ import psl_image_compare as pic
 import psl_pv_scene
 
 plugin, outdir = sys.argv[1], sys.argv[2]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False)
-pm = servermanager.vtkProcessModule.GetProcessModule()
-root = pm.GetPartitionId() == 0
-ranks = pm.GetNumberOfLocalPartitions()
+root, ranks = psl_pv_scene.start(plugin, outdir)
 SIZE = psl_pv_scene.SIZE
 checks = []  # (name, callable returning (ok, text)), run on the root after the renders
 
@@ -44,14 +40,7 @@ def shot(view, name, **kw):
     return path
 
 
-def streaks(img, mask=None):
-    """Mean neighbour contrast (1/255) over the covered pixels: LIC > 4, a shaded surface ~1."""
-    g = img[:, :, :3].mean(axis=2)
-    cov = img[:, :, :3].max(axis=2) > 0
-    if mask is not None:
-        cov &= mask
-    inner = cov[:, 1:] & cov[:, :-1]
-    return float(np.abs(g[:, 1:] - g[:, :-1])[inner].mean()) if inner.any() else 0.0
+streaks = pic.neighbour_contrast
 
 
 def same(a, b):

@@ -20,17 +20,12 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from paraview.simple import *  # noqa: F401,F403
-from paraview import servermanager
 
 import psl_image_compare as pic
 import psl_pv_scene
 
 plugin, outdir = sys.argv[1], sys.argv[2]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False)
-pm = servermanager.vtkProcessModule.GetProcessModule()
-root = pm.GetPartitionId() == 0
-ranks = pm.GetNumberOfLocalPartitions()
+root, ranks = psl_pv_scene.start(plugin, outdir)
 
 GetSettingsProxy("RenderViewSettings").UseFXAA = 0
 view = CreateView("RenderView")
@@ -170,9 +165,7 @@ if root:
         img = pic.read_png(lic)
         frac, n = hue_ok(img, a)
         hue = frac is None or frac >= 0.95
-        g = img.mean(axis=2)
-        inner = (img.max(axis=2) > 0)[:, 1:] & (img.max(axis=2) > 0)[:, :-1]
-        contrast = float(abs(g[:, 1:] - g[:, :-1])[inner].mean()) if inner.any() else 0.0
+        contrast = pic.neighbour_contrast(img)
         if contrast < 4:
             failures.append("%s: no LIC streaks with LICIntensity 0.8 (neighbour contrast %.1f)"
                             % (name, contrast))

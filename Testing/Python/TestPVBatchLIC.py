@@ -150,9 +150,7 @@ def check():
     if args.representation == "Parallel Surface LIC":
         # streaks, not a plainly shaded surface: LIC has a strong pixel-to-pixel contrast
         # (a shaded surface changes by about 1/255 between neighbours)
-        g = img.mean(axis=2)
-        inner = (img.max(axis=2) > 0)[:, 1:] & (img.max(axis=2) > 0)[:, :-1]
-        contrast = float(abs(g[:, 1:] - g[:, :-1])[inner].mean()) if inner.any() else 0.0
+        contrast = pic.neighbour_contrast(img)
         print("mean neighbour contrast on the surface: %.1f/255" % contrast)
         if contrast < 4:
             failures.append("no LIC streaks on the surface (neighbour contrast %.1f/255)" % contrast)

@@ -20,17 +20,12 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from paraview.simple import *  # noqa: F401,F403
-from paraview import servermanager
 
 import psl_image_compare as pic
 import psl_pv_scene
 
 plugin, outdir = sys.argv[1], sys.argv[2]
-os.makedirs(outdir, exist_ok=True)
-LoadPlugin(plugin, remote=False)
-pm = servermanager.vtkProcessModule.GetProcessModule()
-root = pm.GetPartitionId() == 0
-ranks = pm.GetNumberOfLocalPartitions()
+root, ranks = psl_pv_scene.start(plugin, outdir)
 GetSettingsProxy("RenderViewSettings").UseFXAA = 0
 view = CreateView("RenderView")
 sl, disp = psl_pv_scene.build_slice_scene(view)
@@ -100,9 +95,7 @@ if root:
     if within2 < 0.99:
         failures.append("colouring by a partial array differs from the Surface representation")
     lic = pic.read_png(c_lic)
-    g = lic.mean(axis=2)
-    inner = (lic.max(axis=2) > 0)[:, 1:] & (lic.max(axis=2) > 0)[:, :-1]
-    contrast = float(np.abs(g[:, 1:] - g[:, :-1])[inner].mean())
+    contrast = pic.neighbour_contrast(lic)
     print("colour array on rank 0 only, LIC on: neighbour contrast %.1f" % contrast)
     if contrast < 4:
         failures.append("no streaks when colouring by a partial array")

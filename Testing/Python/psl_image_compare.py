@@ -73,3 +73,14 @@ def write_verdict(ok_path, failures, what=""):
         with open(ok_path, "w") as f:
             f.write("ok\n")
     print("RESULT: %s%s" % ("PASS" if not failures else "FAIL", what))
+
+
+def neighbour_contrast(img, mask=None):
+    """Mean |difference| (1/255) of horizontally adjacent covered pixels' grey values (optionally
+    within `mask`): a LIC shows > 4, a plainly shaded surface about 1."""
+    g = img[:, :, :3].mean(axis=2)
+    cov = img[:, :, :3].max(axis=2) > 0
+    if mask is not None:
+        cov = cov & mask
+    inner = cov[:, 1:] & cov[:, :-1]
+    return float(np.abs(g[:, 1:] - g[:, :-1])[inner].mean()) if inner.any() else 0.0

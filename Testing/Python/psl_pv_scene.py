@@ -90,3 +90,15 @@ def build_slice_scene(view, representation="Parallel Surface LIC"):
     disp.SelectInputVectors = ["POINTS", "V"]
     setup_view(view, [0, 0, 150], [0, 0, 0], [0, 1, 0])
     return sl, disp
+
+
+def start(plugin, outdir=None):
+    """The start of a pvbatch test script: load the plugin, make OUTDIR; returns (root, ranks):
+    whether this is rank 0 (with --symmetric every rank runs the script) and the rank count."""
+    import os
+    from paraview import servermanager
+    if outdir:
+        os.makedirs(outdir, exist_ok=True)
+    LoadPlugin(plugin, remote=False)
+    pm = servermanager.vtkProcessModule.GetProcessModule()
+    return pm.GetPartitionId() == 0, pm.GetNumberOfLocalPartitions()
