@@ -143,6 +143,11 @@
         <SimpleStringInformationHelper />
         <Documentation>The last frame's stage plan on the root: the balancing chosen, and every stage, ran or skipped and why.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="LastWarning" label="Last Warning" command="GetLastWarning"
+        information_only="1" panel_visibility="advanced">
+        <SimpleStringInformationHelper />
+        <Documentation>The last frame's input warnings, every rank's (each line names its rank): props or blocks drawn without LIC and why; empty when there were none.</Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="LastFrameSummary" label="Last Frame Summary" command="GetLastFrameSummary"
         information_only="1" panel_visibility="advanced">
         <SimpleStringInformationHelper />
@@ -209,6 +214,7 @@
         <PropertyGroup label="Parallel Surface LIC: Diagnostics">
           <Property name="LogFrames" />
           <Property name="LastStagePlan" />
+          <Property name="LastWarning" />
           <Property name="LastFrameSummary" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -278,6 +284,7 @@
         <PropertyGroup label="Parallel Surface LIC: Diagnostics">
           <Property name="LogFrames" />
           <Property name="LastStagePlan" />
+          <Property name="LastWarning" />
           <Property name="LastFrameSummary" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -347,6 +354,7 @@
         <PropertyGroup label="Parallel Surface LIC: Diagnostics">
           <Property name="LogFrames" />
           <Property name="LastStagePlan" />
+          <Property name="LastWarning" />
           <Property name="LastFrameSummary" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -416,6 +424,7 @@
         <PropertyGroup label="Parallel Surface LIC: Diagnostics">
           <Property name="LogFrames" />
           <Property name="LastStagePlan" />
+          <Property name="LastWarning" />
           <Property name="LastFrameSummary" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

@@ -72,7 +72,7 @@ GROUPS = [
     ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
       "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",
       "StripeCompositing"]),
-    ("Parallel Surface LIC: Diagnostics", ["LogFrames", "LastStagePlan", "LastFrameSummary"]),
+    ("Parallel Surface LIC: Diagnostics", ["LogFrames", "LastStagePlan", "LastWarning", "LastFrameSummary"]),
 ]
 ADVANCED = {"LICKernel", "MaxVectorMagnitude", "NoiseSeed", "PixelCountFactor",
             "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes", "PSLEnhancedLIC",
@@ -144,6 +144,11 @@ def main():
         information_only="1" panel_visibility="advanced">
         <SimpleStringInformationHelper />
         <Documentation>The last frame's stage plan on the root: the balancing chosen, and every stage, ran or skipped and why.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastWarning" label="Last Warning" command="GetLastWarning"
+        information_only="1" panel_visibility="advanced">
+        <SimpleStringInformationHelper />
+        <Documentation>The last frame's input warnings, every rank's (each line names its rank): props or blocks drawn without LIC and why; empty when there were none.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="LastFrameSummary" label="Last Frame Summary" command="GetLastFrameSummary"
         information_only="1" panel_visibility="advanced">

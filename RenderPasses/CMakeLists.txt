@@ -26,6 +26,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
   CLASSES
     vtkParallelSurfaceLICPass
     vtkPSLStripeCompositer
+    vtkPSLSurfaceInput
   SOURCES
     ${psl_shader_sources}
   PRIVATE_HEADERS

@@ -24,6 +24,7 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPSLStripeCompositer.h"
+#include "vtkPSLSurfaceInput.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -271,43 +272,6 @@ struct PropGeometry
 };
 
 // Fan-triangulate polygons and unroll strips.
-// For a composite input whose appended surface lacks the vectors: which of its non-empty
-// polydata leaves lack them (flat indices), e.g. " (blocks 2, 5 of 6 lack it; LIC needs the
-// vectors on every block)"; empty for a non-composite input.
-std::string BlocksLacking(vtkDataObject* in, const std::string& name)
-{
-  auto* cd = vtkCompositeDataSet::SafeDownCast(in);
-  if (!cd)
-  {
-    return std::string();
-  }
-  std::ostringstream lacking;
-  int leaves = 0, missing = 0;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(cd->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-    if (!leaf || leaf->GetNumberOfPoints() == 0)
-    {
-      continue;
-    }
-    ++leaves;
-    vtkDataArray* v = name.empty() ? leaf->GetPointData()->GetVectors()
-                                   : leaf->GetPointData()->GetArray(name.c_str());
-    if (!v)
-    {
-      lacking << (missing++ ? ", " : "") << it->GetCurrentFlatIndex();
-    }
-  }
-  if (missing == 0 || missing == leaves)
-  {
-    return std::string();
-  }
-  return " (blocks " + lacking.str() + " of " + std::to_string(leaves) +
-         " lack it; the prop is drawn without LIC until every block has the vectors)";
-}
-
 void Triangulate(vtkPolyData* pd, std::vector<unsigned int>& tris)
 {
   tris.clear();
@@ -580,54 +544,10 @@ public:
   }
 
   /// Upload (or reuse) the GPU geometry of a LIC actor: points, normals, vectors, colours.
-  // The surface an actor's mapper draws: its vtkPolyData input, or the polydata leaves of a
-  // composite input (ParaView's vtkCompositePolyDataMapper2) appended into one, cached until the
-  // input changes. Null if the mapper draws neither.
-  struct FlatSurface
-  {
-    vtkSmartPointer<vtkPolyData> Data;
-    vtkDataObject* Source = nullptr;
-    vtkMTimeType Time = 0;
-  };
-  std::map<vtkActor*, FlatSurface> Flat;
-  vtkPolyData* SurfaceOf(vtkActor* actor)
-  {
-    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-    vtkDataObject* in = mapper ? mapper->GetInputDataObject(0, 0) : nullptr;
-    if (auto* pd = vtkPolyData::SafeDownCast(in))
-    {
-      return pd;
-    }
-    auto* cd = vtkCompositeDataSet::SafeDownCast(in);
-    if (!cd)
-    {
-      return nullptr;
-    }
-    FlatSurface& f = this->Flat[actor];
-    if (!f.Data || f.Source != in || f.Time < in->GetMTime())
-    {
-      vtkNew<vtkAppendPolyData> append;
-      vtkSmartPointer<vtkCompositeDataIterator> it;
-      it.TakeReference(cd->NewIterator());
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-        if (leaf && leaf->GetNumberOfPoints() > 0)
-        {
-          append->AddInputData(leaf);
-        }
-      }
-      f.Data = vtkSmartPointer<vtkPolyData>::New();
-      if (append->GetNumberOfInputConnections(0) > 0)
-      {
-        append->Update();
-        f.Data->ShallowCopy(append->GetOutput());
-      }
-      f.Source = in;
-      f.Time = in->GetMTime();
-    }
-    return f.Data;
-  }
+  // What the LIC draws of each actor's input (the LIC surface) and what its mapper draws as the
+  // Surface representation would (lines, vertices, blocks without the vectors).
+  vtkNew<vtkPSLSurfaceInput> Input;
+  vtkPolyData* SurfaceOf(vtkActor* actor) { return this->Input->SurfaceOf(actor); }
 
   PropGeometry& BuildGeometry(vtkActor* actor, bool volumeMode, const std::string& vectorArrayName)
   {
@@ -738,7 +658,7 @@ public:
       }
       this->Quads.clear();
       this->Geometry.clear();
-      this->Flat.clear();
+      this->Input->Clear();
       this->VAO = 0;
       this->TexturesAllocated = false;
       this->Context = nullptr;
@@ -749,7 +669,7 @@ public:
       g.second.Release();
     }
     this->Geometry.clear();
-    this->Flat.clear();
+    this->Input->Clear();
     for (auto& q : this->Quads)
     {
       q.second->ReleaseGraphicsResources(w);
@@ -1170,6 +1090,7 @@ void vtkParallelSurfaceLICPass::RemoveLICProp(vtkProp* prop)
       it->second.Release();
       this->Internals->Geometry.erase(it);
     }
+    this->Internals->Input->Forget(vtkActor::SafeDownCast(prop));
     this->Internals->LICProps->RemoveItem(prop);
     this->Modified();
   }
@@ -1294,6 +1215,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   std::vector<vtkProp*> others;
   std::vector<vtkActor*> licActors;
   const bool volumeMode = this->UsesVectorVolume();
+  I.Input->SetVectorRequirement(!volumeMode, this->VectorArrayName);
   for (int k = 0; k < s->GetPropArrayCount(); ++k)
   {
     vtkProp* prop = s->GetPropArray()[k];
@@ -1352,7 +1274,6 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
             why += " (it is cell data: surface LIC needs point vectors, e.g. through Cell Data "
                    "to Point Data)";
           }
-          why += BlocksLacking(mapper->GetInputDataObject(0, 0), this->VectorArrayName);
         }
         else if (vec->GetNumberOfComponents() != 3)
         {
@@ -1369,6 +1290,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
       continue;
     }
     licActors.push_back(actor);
+    this->AddRemainder(actor, others, plan);
   }
 
   I.FrameActors = licActors;
@@ -1466,6 +1388,32 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   }
   I.LastReportedError = error;
   I.Plan = plan.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::AddRemainder(
+  vtkActor* actor, std::vector<vtkProp*>& others, std::ostream& plan)
+{
+  vtkInternals& I = *this->Internals;
+  const std::string lacking = I.Input->BlocksLacking(actor);
+  if (!lacking.empty())
+  {
+    const std::string what = this->VectorArrayName.empty()
+                               ? std::string("the active point vectors")
+                               : "the point array '" + this->VectorArrayName + "'";
+    I.FrameWarnings += "Surface LIC skipped for " + lacking +
+                       " of a prop (drawn without LIC): " + "they lack " + what + ".\n";
+  }
+  if (vtkActor* rest = I.Input->RemainderOf(actor))
+  {
+    // lines, vertices and blocks without the vectors: drawn by the delegate with the actor's
+    // mapper settings, as the Surface representation draws them
+    plan << "prop remainder drawn without LIC: "
+         << (lacking.empty() ? std::string("its lines and vertices")
+                             : lacking + " and any lines and vertices")
+         << "\n";
+    others.push_back(rest);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -73,6 +73,7 @@
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+class vtkActor;
 class vtkFloatArray;
 class vtkImageData;
 class vtkIntArray;
@@ -595,6 +596,9 @@ private:
     vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error);
   bool DrawAssembled(vtkRenderer* ren, int w, int h);
   void ReportWarnings();
+  // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
+  // for the delegate, and warn about the blocks.
+  void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, std::ostream& plan);
   void DrawPlainSurfaces(
     vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, std::ostream& plan);
   void CallReduceHistogram(unsigned long long* counts, int n);

@@ -231,7 +231,28 @@ if (PSL_PVBATCH)
       psl_pv_test(psl.pv.pvbatch.behaviours.np${np} "${psl_beh}/behaviours"
         ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchBehaviours.py"
         "${psl_plugin_file}" "${psl_beh}")
+      # data that is not only polygons with the vectors: a multiblock with a block lacking them,
+      # colouring by an array on some blocks, polygons and lines in one polydata, a Calculator
+      # making the vectors on some ranks only
+      set(psl_mixed "${psl_test_output}/pv_mixed_np${np}")
+      psl_pv_test(psl.pv.pvbatch.mixed.np${np} "${psl_mixed}/mixed"
+        ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchMixed.py"
+        "${psl_plugin_file}" "${psl_mixed}")
     endforeach ()
+    # a real simulation result through ParaView's OpenFOAM reader (3D lid-driven cavity): against
+    # the Surface representation at 1 and 3 ranks, 3 ranks against the separate 1-rank run
+    set(psl_foam_case "${PROJECT_SOURCE_DIR}/Data/OpenFOAM/cavity3d/cavity3d.foam")
+    set(psl_foam1 "${psl_test_output}/pv_foam_np1")
+    set(psl_foam3 "${psl_test_output}/pv_foam_np3")
+    psl_pv_test(psl.pv.pvbatch.foam.np1 "${psl_foam1}/foam"
+      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchFoam.py" "${psl_plugin_file}" "${psl_foam1}"
+      "${psl_foam_case}")
+    set_tests_properties(psl.pv.pvbatch.foam.np1 PROPERTIES FIXTURES_SETUP psl_pv_foam1)
+    psl_pv_test(psl.pv.pvbatch.foam.np3 "${psl_foam3}/foam"
+      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchFoam.py" "${psl_plugin_file}" "${psl_foam3}" "${psl_foam_case}"
+      "${psl_foam1}/foam_lic.png")
+    set_tests_properties(psl.pv.pvbatch.foam.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_foam1)
     # arrays on some ranks only: colouring by one, vectors on one (3 ranks)
     set(psl_part "${psl_test_output}/pv_partial_np3")
     psl_pv_test(psl.pv.pvbatch.np3.partial "${psl_part}/partial"

@@ -328,6 +328,14 @@ const char* vtkPSLRepresentation::GetLastStagePlan()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkPSLRepresentation::GetLastWarning()
+{
+  vtkParallelSurfaceLICPass* pass = this->GetPass();
+  this->WarningCopy = pass ? pass->GetLastWarning() : "";
+  return this->WarningCopy.c_str();
+}
+
+//------------------------------------------------------------------------------
 const char* vtkPSLRepresentation::GetLastFrameSummary()
 {
   std::ostringstream os;

@@ -134,11 +134,13 @@ public:
 
   /**
    * The last frame's stage plan on this process (its first line names the balancing), and a
-   * one-line summary of the last parallel frame's per-rank work (root). For the GUI's
-   * information properties and for scripts.
+   * one-line summary of the last parallel frame's per-rank work (root), and the last frame's
+   * input warnings of every rank (empty when none). For the GUI's information properties and for
+   * scripts.
    */
   const char* GetLastStagePlan();
   const char* GetLastFrameSummary();
+  const char* GetLastWarning();
 
   /// The view's pass (nullptr until the representation is added to a render view).
   vtkParallelSurfaceLICPass* GetPass();
@@ -183,6 +185,7 @@ protected:
   int Delivery = DISTRIBUTED;
   int LogFrames = 0;
   std::string PlanCopy;
+  std::string WarningCopy;
   std::string SummaryCopy;
   vtkView* PassView = nullptr;
 

@@ -260,20 +260,7 @@ checks.append(("lines are drawn (not dropped)", lambda: (
                                          same(lines_surface, lines_lic)[1]))))
 Hide(tube_src, view)
 
-# ---- 9. a multiblock whose second block lacks the vectors: the plan names the block ----
-plain = Slice(Input=Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40]))
-plain.SliceType.Origin = [0, 0, -20]
-group = GroupDatasets(Input=[sl, plain])
-dg = Show(group, view)
-dg.Representation = "Parallel Surface LIC"
-dg.SelectInputVectors = ["POINTS", "V"]
-dg.ColorArrayName = ["POINTS", ""]
-Render(view)
-plan_group = plan_of(dg)
-checks.append(("multiblock with a block lacking the vectors: named", lambda: (
-    "lack it" in plan_group or ranks > 1,
-    [l for l in plan_group.split("\n") if "skipped" in l or "lack" in l])))
-Hide(group, view)
+# (a multiblock with a block lacking the vectors, and polygons with lines: TestPVBatchMixed.py)
 Show(sl, view)
 Render(view)
 
@@ -294,10 +281,4 @@ if ranks == 1:
         "loaded vs saved: %s" % same(before, after)[1])))
 
 if root:
-    failures = []
-    for name, check in checks:
-        ok, text = check()
-        print("%-45s %s  %s" % (name, "PASS" if ok else "FAIL", text))
-        if not ok:
-            failures.append(name)
-    pic.write_verdict(os.path.join(outdir, "behaviours.ok"), failures, " (%d rank(s))" % ranks)
+    pic.run_checks(checks, os.path.join(outdir, "behaviours.ok"), " (%d rank(s))" % ranks)

@@ -55,10 +55,7 @@ d = Show(prog, view)
 
 
 def shot(name):
-    Render(view)
-    path = os.path.join(outdir, name + ".png")
-    SaveScreenshot(path, view, ImageResolution=psl_pv_scene.SIZE)
-    return path
+    return psl_pv_scene.screenshot(view, outdir, name)
 
 
 # 1. colour by an array on rank 0's piece only

@@ -75,6 +75,29 @@ def write_verdict(ok_path, failures, what=""):
     print("RESULT: %s%s" % ("PASS" if not failures else "FAIL", what))
 
 
+def run_checks(checks, ok_path, what=""):
+    """Run (name, callable returning (ok, text)) checks, print each, write the verdict."""
+    failures = []
+    for name, check in checks:
+        ok, text = check()
+        print("%-62s %s  %s" % (name, "PASS" if ok else "FAIL", text))
+        if not ok:
+            failures.append(name)
+    write_verdict(ok_path, failures, what)
+
+
+def within(a, b, tol=2, mask=None):
+    """The fraction of the covered pixels of either image (optionally within `mask`) whose
+    channels differ by at most tol/255."""
+    import numpy as np
+    cov = (a.max(axis=2) > 0) | (b.max(axis=2) > 0)
+    if mask is not None:
+        cov &= mask
+    if cov.sum() == 0:
+        return 0.0
+    return float((np.abs(a - b).max(axis=2)[cov] <= tol).mean())
+
+
 def neighbour_contrast(img, mask=None):
     """Mean |difference| (1/255) of horizontally adjacent covered pixels' grey values (optionally
     within `mask`): a LIC shows > 4, a plainly shaded surface about 1."""

@@ -102,3 +102,13 @@ def start(plugin, outdir=None):
     LoadPlugin(plugin, remote=False)
     pm = servermanager.vtkProcessModule.GetProcessModule()
     return pm.GetPartitionId() == 0, pm.GetNumberOfLocalPartitions()
+
+
+def screenshot(view, outdir, name, resolution=None):
+    """Render the view and save OUTDIR/name.png at the tests' SIZE (or `resolution`); its path."""
+    import os
+    from paraview.simple import Render, SaveScreenshot
+    Render(view)
+    path = os.path.join(outdir, name + ".png")
+    SaveScreenshot(path, view, ImageResolution=resolution or SIZE)
+    return path
