@@ -3,7 +3,11 @@ the ParaView fidelity issue): the Wavelet slice of the tests at 800x800, N frame
 
     [mpirun -np N] pvbatch --symmetric pv_frame_times.py PLUGIN [integ=RK4] [contrast=Off|LIC_Only]
         [lb=Pixel counting|Time based|Static stripes] [deliv=Distributed|Replicated] [frames=36]
-        [log=1] [plan=1]
+        [log=1] [plan=1] [rep=builtin]
+
+rep=builtin times ParaView's built-in "Surface LIC" instead, at the same settings where it has them
+(40 steps each way; its step size 0.25/sqrt(2) is 0.25 px on a square view; EnhancedLIC off;
+contrast Off or LIC Only); it has one integrator and no balancing.
 
 Prints "times t0 t1 ..." (seconds per Render) on the root; log=1 adds each frame's per-rank work.
 """
@@ -19,11 +23,18 @@ opts = dict(a.split("=",1) for a in sys.argv[2:])
 root = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() == 0
 psl_pv_scene.SIZE = [800, 800]
 view = CreateView("RenderView")
-sl, disp = psl_pv_scene.build_slice_scene(view)
-disp.LICIntegrator = opts.get("integ", "RK4")
-disp.PSLEnhanceContrast = opts.get("contrast", "Off").replace("_", " ")
-disp.LoadBalancing = opts.get("lb", "Pixel counting")
-disp.SurfaceDelivery = opts.get("deliv", "Distributed")
+if opts.get("rep") == "builtin":
+    sl, disp = psl_pv_scene.build_slice_scene(view, "Surface LIC")
+    disp.NumberOfSteps = 40
+    disp.StepSize = 0.25 / 2 ** 0.5
+    disp.EnhancedLIC = 0
+    disp.EnhanceContrast = 0 if opts.get("contrast", "Off") == "Off" else 1
+else:
+    sl, disp = psl_pv_scene.build_slice_scene(view)
+    disp.LICIntegrator = opts.get("integ", "RK4")
+    disp.PSLEnhanceContrast = opts.get("contrast", "Off").replace("_", " ")
+    disp.LoadBalancing = opts.get("lb", "Pixel counting")
+    disp.SurfaceDelivery = opts.get("deliv", "Distributed")
 ts = []
 for k in range(int(opts.get("frames", 12))):
     t0 = time.time(); Render(view); ts.append(time.time() - t0)
