@@ -141,35 +141,16 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
       if (px && this->CompressStripes)
       {
         // only the rows that have covered pixels travel (background rows and pixels are skipped)
-        int first = -1, last = -1;
-        for (std::size_t y = 0; y < rows; ++y)
-        {
-          const float* d = depth + y * width;
-          if (std::any_of(d, d + width, [](float v) { return v < 1.0f; }))
-          {
-            first = first < 0 ? static_cast<int>(y) : first;
-            last = static_cast<int>(y);
-          }
-        }
-        const std::size_t r0 = first < 0 ? 0 : static_cast<std::size_t>(first);
-        const std::size_t tileRows = first < 0 ? 0 : static_cast<std::size_t>(last - first + 1);
-        const std::size_t tpx = tileRows * width;
+        int r0 = 0, tileRows = 0;
+        psl::PackCoveredRows(depth, width, static_cast<int>(rows), { { rgba, 4 }, { depth, 4 } },
+          sb.Values, sb.Mask, r0, tileRows);
         std::vector<float>& values = sb.Values;
         std::vector<std::uint8_t>& mask = sb.Mask;
-        values.resize(2 * tpx);
-        mask.resize(tpx);
-        const std::size_t off = r0 * width;
-        for (std::size_t i = 0; i < tpx; ++i)
-        {
-          mask[i] = depth[off + i] < 1.0f ? 1 : 0;
-          std::memcpy(&values[2 * i], rgba + 4 * (off + i), 4); // RGBA8 as a float bit pattern
-          values[2 * i + 1] = depth[off + i];
-        }
         psl::TileHeader th;
         th.X0 = 0;
-        th.Y0 = rowBegin + static_cast<int>(r0);
+        th.Y0 = rowBegin + r0;
         th.Width = width;
-        th.Height = static_cast<int>(tileRows);
+        th.Height = tileRows;
         th.Channels = 2;
         std::string err;
         if (psl::EncodeTile(

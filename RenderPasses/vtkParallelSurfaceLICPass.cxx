@@ -47,6 +47,7 @@
 #include "psl_coverage.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
+#include "psl_pixel_balancer.h"
 #include "psl_stripes.h"
 #include "psl_tile_codec.h"
 
@@ -461,10 +462,9 @@ public:
     std::vector<unsigned char> Colors; // RGBA8
     std::vector<float> Depth;
   } Field;
-  std::vector<double> ShareCorrection; // root: per-rank correction in pixels (pixel counting)
-  std::vector<double> FixedPixels;     // root: last frame's stripe-independent costs, in pixels
-  double BrickBytesSent = 0;           // bricked: bytes of projected-field pieces sent this frame
-  std::vector<int> RowCoverage;        // covered pixels per owned row of the last LIC (-1: none)
+  psl::PixelCountBalancer PixelBalancer; // root: pixel counting's shares and controller
+  double BrickBytesSent = 0;             // bricked: bytes of projected-field pieces sent this frame
+  std::vector<int> RowCoverage;          // covered pixels per owned row of the last LIC (-1: none)
   // Working buffers of a parallel frame, reused from frame to frame: steady-state frames allocate
   // nothing (fresh multi-megabyte blocks would be page-faulted in again every frame once glibc
   // serves them with mmap, as it does after a process freed blocks above its mmap threshold).
@@ -1738,26 +1738,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       {
         fullTotal += v;
       }
-      if (static_cast<int>(I.ShareCorrection.size()) != n)
-      {
-        I.ShareCorrection.assign(n, 0.0);
-      }
       // each rank's share: an equal part of the whole work (counted pixels plus the last frame's
       // fixed costs in pixels) less its own fixed cost, corrected by the integral controller
-      const bool withFixed = static_cast<int>(I.FixedPixels.size()) == n;
-      double work = fullTotal;
-      for (int r = 0; withFixed && r < n; ++r)
-      {
-        work += I.FixedPixels[r];
-      }
-      std::vector<double> shares(n);
-      double largest = 0;
-      for (int r = 0; r < n; ++r)
-      {
-        shares[r] =
-          std::max(0.0, work / n - (withFixed ? I.FixedPixels[r] : 0.0) - I.ShareCorrection[r]);
-        largest = std::max(largest, std::abs(I.ShareCorrection[r]));
-      }
+      const std::vector<double> shares = I.PixelBalancer.Shares(fullTotal, n);
+      const double largest = I.PixelBalancer.LargestCorrection();
       const std::vector<int> bi = psl::BoundariesFromRowWeights(weights, shares, minH);
       I.TotalEstimatedPixels = fullTotal;
       std::copy(bi.begin(), bi.end(), bb.begin());
@@ -2094,33 +2078,13 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     }
     if (this->LoadBalancing == PIXEL_COUNTING && n > 1)
     {
-      // Pixel counting predicts the LIC work; an integral controller on each rank's measured work
-      // against the mean corrects the shares for what the count does not see (the root's other
-      // props and count, buffer-zone projection, per-pixel costs that vary across the image).
-      // Converted to pixels with the mean LIC cost of a weighted pixel.
-      double lic = 0, mean = 0;
+      // the LIC work the count predicted against what each rank measured (psl_pixel_balancer.h)
+      double lic = 0;
       for (int r = 0; r < n; ++r)
       {
         lic += I.RankStats[r]["cpu.lic"];
-        mean += times[r] / n;
       }
-      if (I.TotalEstimatedPixels > 0 && lic > 0 && static_cast<int>(I.ShareCorrection.size()) == n)
-      {
-        const double secondsPerPixel = lic / I.TotalEstimatedPixels;
-        I.FixedPixels.assign(n, 0.0);
-        double sum = 0;
-        for (int r = 0; r < n; ++r)
-        {
-          I.FixedPixels[r] = fixed[r] / secondsPerPixel;
-          I.ShareCorrection[r] += 0.5 * (times[r] - mean) / secondsPerPixel;
-          sum += I.ShareCorrection[r];
-        }
-        const double bound = 0.5 * I.TotalEstimatedPixels / n;
-        for (int r = 0; r < n; ++r)
-        {
-          I.ShareCorrection[r] = std::min(std::max(I.ShareCorrection[r] - sum / n, -bound), bound);
-        }
-      }
+      I.PixelBalancer.Update(times, fixed, lic, I.TotalEstimatedPixels);
     }
     if (this->LoadBalancing == TIME_BASED)
     {
@@ -2398,44 +2362,24 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   {
     const psl::RowRange pt = psl::ProjectedRows(b, t, zone);
     int r0 = std::max(pt.Begin, reach.Begin), r1 = std::min(pt.End, reach.End);
-    // only the rows with covered pixels travel
-    auto rowCovered = [&](int y) {
-      const float* d = I.Field.Depth.data() + static_cast<std::size_t>(W) * (y - reach.Begin);
-      return std::any_of(d, d + W, [](float v) { return v < 1.0f; });
-    };
-    while (r0 < r1 && !rowCovered(r0))
-    {
-      ++r0;
-    }
-    while (r1 > r0 && !rowCovered(r1 - 1))
-    {
-      --r1;
-    }
     if (r1 <= r0)
     {
       continue;
     }
-    const std::size_t px = static_cast<std::size_t>(W) * (r1 - r0);
+    // only the rows with covered pixels travel
     const std::size_t off = static_cast<std::size_t>(W) * (r0 - reach.Begin);
-    std::vector<float>& values = sb.Values;
-    std::vector<std::uint8_t>& mask = sb.Mask;
-    values.resize(4 * px);
-    mask.resize(px);
-    bool any = false;
-    for (std::size_t i = 0; i < px; ++i)
-    {
-      const float d = I.Field.Depth[off + i];
-      mask[i] = d < 1.0f ? 1 : 0;
-      any = any || mask[i];
-      values[4 * i] = I.Field.Vectors[2 * (off + i)];
-      values[4 * i + 1] = I.Field.Vectors[2 * (off + i) + 1];
-      std::memcpy(&values[4 * i + 2], &I.Field.Colors[4 * (off + i)], 4);
-      values[4 * i + 3] = d;
-    }
-    if (!any)
+    int first = 0, tileRows = 0;
+    if (!psl::PackCoveredRows(I.Field.Depth.data() + off, W, r1 - r0,
+          { { I.Field.Vectors.data() + 2 * off, 8 }, { I.Field.Colors.data() + 4 * off, 4 },
+            { I.Field.Depth.data() + off, 4 } },
+          sb.Values, sb.Mask, first, tileRows))
     {
       continue;
     }
+    r0 += first;
+    r1 = r0 + tileRows;
+    std::vector<float>& values = sb.Values;
+    std::vector<std::uint8_t>& mask = sb.Mask;
     psl::TileHeader th;
     th.Y0 = r0;
     th.Width = W;

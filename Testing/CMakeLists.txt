@@ -21,7 +21,8 @@ add_executable(psl_unit_tests
   Cxx/TestStripes.cxx
   Cxx/TestTileCodec.cxx
   Cxx/TestBricks.cxx
-  Cxx/TestContrast.cxx)
+  Cxx/TestContrast.cxx
+  Cxx/TestPixelBalancer.cxx)
 target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSurfaceLIC::Filters)
 add_test(NAME psl.unit COMMAND psl_unit_tests)

@@ -639,4 +639,67 @@ bool DecodeTile(const std::uint8_t* data, std::size_t size, TileHeader& header,
   }
   return ok;
 }
+
+bool PackCoveredRows(const float* depth, int width, int rows,
+  const std::vector<PixelChannels>& inputs, std::vector<float>& values,
+  std::vector<std::uint8_t>& mask, int& firstRow, int& tileRows)
+{
+  firstRow = 0;
+  tileRows = 0;
+  values.clear();
+  mask.clear();
+  if (!depth || width <= 0 || rows <= 0)
+  {
+    return false;
+  }
+  const std::size_t w = static_cast<std::size_t>(width);
+  auto covered = [&](int y) {
+    const float* d = depth + w * static_cast<std::size_t>(y);
+    for (std::size_t x = 0; x < w; ++x)
+    {
+      if (d[x] < 1.0f)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  int r0 = 0, r1 = rows;
+  while (r0 < r1 && !covered(r0))
+  {
+    ++r0;
+  }
+  while (r1 > r0 && !covered(r1 - 1))
+  {
+    --r1;
+  }
+  if (r1 <= r0)
+  {
+    return false;
+  }
+  std::size_t channels = 0;
+  for (const PixelChannels& in : inputs)
+  {
+    channels += in.BytesPerPixel / 4;
+  }
+  const std::size_t px = w * static_cast<std::size_t>(r1 - r0);
+  const std::size_t off = w * static_cast<std::size_t>(r0);
+  values.resize(channels * px);
+  mask.resize(px);
+  for (std::size_t i = 0; i < px; ++i)
+  {
+    mask[i] = depth[off + i] < 1.0f ? 1 : 0;
+    float* v = values.data() + channels * i;
+    for (const PixelChannels& in : inputs)
+    {
+      const unsigned char* src =
+        static_cast<const unsigned char*>(in.Data) + in.BytesPerPixel * (off + i);
+      std::memcpy(v, src, in.BytesPerPixel);
+      v += in.BytesPerPixel / 4;
+    }
+  }
+  firstRow = r0;
+  tileRows = r1 - r0;
+  return true;
+}
 }

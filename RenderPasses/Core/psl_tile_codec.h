@@ -160,6 +160,26 @@ inline float PackRGBA8(std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint
   return f;
 }
 
+/// One per-pixel input of PackCoveredRows(): BytesPerPixel bytes a pixel (a multiple of 4), each
+/// 4 bytes becoming one channel (copied as a bit pattern: floats, or RGBA8 as in PackRGBA8()).
+struct PixelChannels
+{
+  const void* Data;
+  std::size_t BytesPerPixel;
+};
+
+/**
+ * The covered-pixel packer of both exchanges (final-image stripes and projected-field pieces):
+ * from a width x rows image whose pixel is covered where depth < 1, take the rows from the first
+ * to the last that hold a covered pixel, and write their pixels' channels interleaved into
+ * `values` (the channels of `inputs` in order) and their coverage into `mask`, ready for
+ * EncodeTile(). `firstRow` and `tileRows` receive the rows taken (0 rows: nothing is covered, and
+ * `values` and `mask` are emptied, and the function returns false).
+ */
+bool PackCoveredRows(const float* depth, int width, int rows,
+  const std::vector<PixelChannels>& inputs, std::vector<float>& values,
+  std::vector<std::uint8_t>& mask, int& firstRow, int& tileRows);
+
 /// Inverse of PackRGBA8(): rgba[0..3] = r, g, b, a.
 inline void UnpackRGBA8(float packed, std::uint8_t rgba[4])
 {

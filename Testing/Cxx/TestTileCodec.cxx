@@ -813,3 +813,50 @@ TEST_CASE("tile decoder rejects huge size claims without allocating them", "[til
   std::string error;
   REQUIRE(Decodes(big, error));
 }
+
+TEST_CASE("covered-pixel packer: rows, channels and mask", "[tilecodec]")
+{
+  // a 3 x 5 image: rows 1 and 3 hold covered pixels, rows 0, 2 (inside) and 4 not
+  const int w = 3, h = 5;
+  std::vector<float> depth(w * h, 1.0f), vec(2 * w * h);
+  std::vector<std::uint8_t> rgba(4 * w * h);
+  depth[1 * w + 2] = 0.25f;
+  depth[3 * w + 0] = 0.5f;
+  for (int i = 0; i < w * h; ++i)
+  {
+    vec[2 * i] = static_cast<float>(i);
+    vec[2 * i + 1] = -static_cast<float>(i);
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[4 * i + c] = static_cast<std::uint8_t>(10 * i + c);
+    }
+  }
+  std::vector<float> values;
+  std::vector<std::uint8_t> mask;
+  int first = -1, rows = -1;
+  REQUIRE(psl::PackCoveredRows(depth.data(), w, h,
+    { { vec.data(), 8 }, { rgba.data(), 4 }, { depth.data(), 4 } }, values, mask, first, rows));
+  CHECK(first == 1);
+  CHECK(rows == 3);
+  REQUIRE(values.size() == 4u * w * 3);
+  REQUIRE(mask.size() == static_cast<std::size_t>(w * 3));
+  for (int i = 0; i < w * 3; ++i)
+  {
+    const int src = w + i;
+    CHECK(mask[i] == (depth[src] < 1.0f ? 1 : 0));
+    CHECK(values[4 * i] == vec[2 * src]);
+    CHECK(values[4 * i + 1] == vec[2 * src + 1]);
+    std::uint8_t back[4];
+    psl::UnpackRGBA8(values[4 * i + 2], back);
+    CHECK(back[0] == rgba[4 * src]);
+    CHECK(back[3] == rgba[4 * src + 3]);
+    CHECK(values[4 * i + 3] == depth[src]);
+  }
+  // nothing covered: false, empty outputs
+  std::vector<float> empty(w * h, 1.0f);
+  CHECK_FALSE(psl::PackCoveredRows(empty.data(), w, h, { { empty.data(), 4 } }, values, mask,
+    first, rows));
+  CHECK(rows == 0);
+  CHECK(values.empty());
+  CHECK(mask.empty());
+}
