@@ -272,6 +272,40 @@ struct PropGeometry
   }
 };
 
+// The camera's world-to-device matrix (the projection after the model-view transform).
+void WorldToDevice(vtkRenderer* ren, vtkMatrix4x4* wcdc)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> vcdc;
+  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+  vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
+}
+
+// The camera's world-to-view and view-to-device matrices (vcdc, and both column-major for GL), the
+// latter restricted to rows [pb, pe) of an h-row viewport: normalised device y of those rows maps
+// to
+// [-1, 1], so a stripe's projection has the full viewport's sample positions.
+void FrameMatrices(
+  vtkRenderer* ren, int h, int pb, int pe, vtkMatrix4x4* vcdc, float wcvcF[16], float vcdcF[16])
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkMatrix4x4* wcvc = cam->GetModelViewTransformMatrix();
+  // (the vtkRenderer* overload returns a transposed matrix; this one is the plain projection)
+  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+  const int fh = pe - pb;
+  if (fh != h)
+  {
+    const double k = static_cast<double>(h) / fh;
+    const double c = static_cast<double>(pb + pe) / h - 1.0;
+    vtkNew<vtkMatrix4x4> sub;
+    sub->SetElement(1, 1, k);
+    sub->SetElement(1, 3, -k * c);
+    vtkMatrix4x4::Multiply4x4(sub, vcdc, vcdc);
+  }
+  ToGL(wcvc, wcvcF);
+  ToGL(vcdc, vcdcF);
+}
+
 // Fan-triangulate polygons and unroll strips.
 void Triangulate(vtkPolyData* pd, std::vector<unsigned int>& tris)
 {
@@ -2281,10 +2315,8 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   // (2) the rows this rank's bricks can reach on screen: the rows of the LIC surfaces' chunks
   // inside each brick (each chunk's world box clipped to the brick), much tighter than the
   // bricks' own boxes
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> vcdc, wcdc;
-  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-  vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
+  vtkNew<vtkMatrix4x4> wcdc;
+  WorldToDevice(ren, wcdc);
   psl::RowRange reach;
   if (error.empty() && (!mine.empty() || distributed))
   {
@@ -2536,10 +2568,8 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
     }
     if (host && triangles <= CpuCountMaxTriangles)
     {
-      vtkCamera* cam = ren->GetActiveCamera();
-      vtkNew<vtkMatrix4x4> vcdc, wcdc, mcdc;
-      vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-      vtkMatrix4x4::Multiply4x4(vcdc, cam->GetModelViewTransformMatrix(), wcdc);
+      vtkNew<vtkMatrix4x4> wcdc, mcdc;
+      WorldToDevice(ren, wcdc);
       std::vector<unsigned char> cov(static_cast<std::size_t>(cw) * ch, 0);
       for (vtkActor* actor : I.FrameActors)
       {
@@ -2574,12 +2604,8 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
     error = "the pixel-count shader did not compile";
     return false;
   }
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4* wcvc = cam->GetModelViewTransformMatrix();
-  vtkNew<vtkMatrix4x4> vcdc;
-  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
   vtkNew<vtkMatrix4x4> wcdc;
-  vtkMatrix4x4::Multiply4x4(vcdc, wcvc, wcdc);
+  WorldToDevice(ren, wcdc);
   SavedGLState savedState(st);
   st->PushFramebufferBindings();
   I.CountFBO->Bind();
@@ -2881,78 +2907,13 @@ bool CheckGLErrors(const char* stage, std::string& error)
 }
 
 //------------------------------------------------------------------------------
-bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe, int pb, int pe,
-  bool toShadeTarget, std::ostream& plan, std::string& error)
+// Upload the frame's vector volumes as 3D textures (when they changed) and release the textures
+// of volumes no longer held.
+void vtkParallelSurfaceLICPass::UploadVolumes(const std::vector<vtkImageData*>& frameVolumes)
 {
   vtkInternals& I = *this->Internals;
   vtkOpenGLRenderWindow* renWin = I.Context;
-  const std::vector<vtkActor*>& licActors = I.FrameActors;
-  const bool volumeMode = this->UsesVectorVolume();
-  int w = 0, h = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  // Rows of the viewport this renderer projects (pb..pe) and owns (ob..oe).
-  ob = std::min(std::max(ob, 0), h);
-  oe = std::min(std::max(oe, ob), h);
-  pb = std::min(std::max(pb, 0), ob);
-  pe = std::min(std::max(pe, oe), h);
-  const int fh = pe - pb;
-  const bool noProps = licActors.empty() && I.Field.Mode != FieldMode::FromField;
-  if (noProps || w < 1 || h < 1 || oe <= ob)
-  {
-    const char* why = noProps            ? "no LIC prop"
-                      : (w < 1 || h < 1) ? "empty viewport"
-                                         : "empty stripe";
-    plan << "projection: skipped (" << why << ")\nlic: skipped (" << why << ")\nshade: skipped ("
-         << why << ")\n";
-    return false;
-  }
-  ClearGLErrors();
-  if (this->InjectedFailure("projection", error))
-  {
-    plan << "projection: failed (" << error << ")\n";
-    return false;
-  }
-
-  vtkOpenGLState* st = renWin->GetState();
-  if (!I.AllocateTargets(w, fh, h))
-  {
-    error = "could not allocate the LIC render targets (" + std::to_string(w) + "x" +
-            std::to_string(fh) + ")";
-    vtkErrorMacro(<< error);
-    plan << "projection: failed (render targets)\n";
-    return false;
-  }
-  I.Tic(this->Measure());
-  I.UpdateNoise(0, 0, w, h, this->NoiseSeed); // once per viewport size and seed
-  I.Toc(this->Measure(), "noise");
-  const int capacity = I.Size[1]; // allocated rows of the render targets (>= fh)
-
-  psl::LICParams params;
-  params.Steps = this->NumberOfSteps;
-  params.StepSize = this->StepSize;
-  const psl::LICParams safe = psl::SanitizeParams(params, 0.25);
-  if (safe.StepSize != params.StepSize && I.FrameWarnings.find("StepSize") == std::string::npos)
-  {
-    std::ostringstream w;
-    w << "StepSize " << this->StepSize << " is not a positive finite number; using "
-      << safe.StepSize << ".\n";
-    I.FrameWarnings += w.str();
-  }
-
-  // Volume upload: VectorVolume, or (bricked projection) every brick of this rank.
-  // (a composited field needs none; textures of bricks no longer held are released)
-  std::vector<vtkImageData*> frameVolumes;
-  const bool clipToBricks = I.Field.Mode == FieldMode::ProjectOnly && I.Field.ClipToBricks;
-  if (clipToBricks)
-  {
-    frameVolumes = this->LocalBricks();
-  }
-  else if (I.Field.Mode != FieldMode::FromField && volumeMode && this->VectorVolume)
-  {
-    frameVolumes.push_back(this->VectorVolume);
-  }
-  for (std::size_t v = std::max<std::size_t>(frameVolumes.size(), 1);
-       I.Field.Mode != FieldMode::FromField && v < I.Volumes.size(); ++v)
+  for (std::size_t v = std::max<std::size_t>(frameVolumes.size(), 1); v < I.Volumes.size(); ++v)
   {
     I.Volumes[v]->Tex->ReleaseGraphicsResources(renWin);
     I.Volumes[v]->Uploaded = nullptr;
@@ -3015,26 +2976,88 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       vt.UploadTime = vol->GetMTime();
     }
   }
+}
 
-  // Matrices.
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4* wcvc = cam->GetModelViewTransformMatrix();
-  // (the vtkRenderer* overload returns a transposed matrix; this one is the plain projection)
-  vtkNew<vtkMatrix4x4> vcdc;
-  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-  if (fh != h)
+//------------------------------------------------------------------------------
+bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe, int pb, int pe,
+  bool toShadeTarget, std::ostream& plan, std::string& error)
+{
+  vtkInternals& I = *this->Internals;
+  vtkOpenGLRenderWindow* renWin = I.Context;
+  const std::vector<vtkActor*>& licActors = I.FrameActors;
+  const bool volumeMode = this->UsesVectorVolume();
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  // Rows of the viewport this renderer projects (pb..pe) and owns (ob..oe).
+  ob = std::min(std::max(ob, 0), h);
+  oe = std::min(std::max(oe, ob), h);
+  pb = std::min(std::max(pb, 0), ob);
+  pe = std::min(std::max(pe, oe), h);
+  const int fh = pe - pb;
+  const bool noProps = licActors.empty() && I.Field.Mode != FieldMode::FromField;
+  if (noProps || w < 1 || h < 1 || oe <= ob)
   {
-    // restrict the frustum to rows [pb, pe): normalised device y of those rows maps to [-1, 1]
-    const double k = static_cast<double>(h) / fh;
-    const double c = static_cast<double>(pb + pe) / h - 1.0;
-    vtkNew<vtkMatrix4x4> sub;
-    sub->SetElement(1, 1, k);
-    sub->SetElement(1, 3, -k * c);
-    vtkMatrix4x4::Multiply4x4(sub, vcdc, vcdc);
+    const char* why = noProps            ? "no LIC prop"
+                      : (w < 1 || h < 1) ? "empty viewport"
+                                         : "empty stripe";
+    plan << "projection: skipped (" << why << ")\nlic: skipped (" << why << ")\nshade: skipped ("
+         << why << ")\n";
+    return false;
   }
+  ClearGLErrors();
+  if (this->InjectedFailure("projection", error))
+  {
+    plan << "projection: failed (" << error << ")\n";
+    return false;
+  }
+
+  vtkOpenGLState* st = renWin->GetState();
+  if (!I.AllocateTargets(w, fh, h))
+  {
+    error = "could not allocate the LIC render targets (" + std::to_string(w) + "x" +
+            std::to_string(fh) + ")";
+    vtkErrorMacro(<< error);
+    plan << "projection: failed (render targets)\n";
+    return false;
+  }
+  I.Tic(this->Measure());
+  I.UpdateNoise(0, 0, w, h, this->NoiseSeed); // once per viewport size and seed
+  I.Toc(this->Measure(), "noise");
+  const int capacity = I.Size[1]; // allocated rows of the render targets (>= fh)
+
+  psl::LICParams params;
+  params.Steps = this->NumberOfSteps;
+  params.StepSize = this->StepSize;
+  const psl::LICParams safe = psl::SanitizeParams(params, 0.25);
+  if (safe.StepSize != params.StepSize && I.FrameWarnings.find("StepSize") == std::string::npos)
+  {
+    std::ostringstream w;
+    w << "StepSize " << this->StepSize << " is not a positive finite number; using "
+      << safe.StepSize << ".\n";
+    I.FrameWarnings += w.str();
+  }
+
+  // Volume upload: VectorVolume, or (bricked projection) every brick of this rank.
+  // (a composited field needs none)
+  std::vector<vtkImageData*> frameVolumes;
+  const bool clipToBricks = I.Field.Mode == FieldMode::ProjectOnly && I.Field.ClipToBricks;
+  if (clipToBricks)
+  {
+    frameVolumes = this->LocalBricks();
+  }
+  else if (I.Field.Mode != FieldMode::FromField && volumeMode && this->VectorVolume)
+  {
+    frameVolumes.push_back(this->VectorVolume);
+  }
+  if (I.Field.Mode != FieldMode::FromField)
+  {
+    this->UploadVolumes(frameVolumes);
+  }
+
   float wcvcF[16], vcdcF[16];
-  ToGL(wcvc, wcvcF);
-  ToGL(vcdc, vcdcF);
+  vtkNew<vtkMatrix4x4> vcdc;
+  FrameMatrices(ren, h, pb, pe, vcdc, wcvcF, vcdcF);
+  vtkMatrix4x4* wcvc = ren->GetActiveCamera()->GetModelViewTransformMatrix();
 
   SavedGLState savedState(st);
 

@@ -596,6 +596,7 @@ private:
     vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error);
   bool DrawAssembled(vtkRenderer* ren, int w, int h);
   void ReportWarnings();
+  void UploadVolumes(const std::vector<vtkImageData*>& volumes);
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
   void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, std::ostream& plan);
