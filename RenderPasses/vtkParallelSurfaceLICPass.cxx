@@ -1378,8 +1378,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
        << ")\n";
 
   I.Tic(this->Measure());
-  this->DelegatePass->Render(&s2);
-  this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+  this->RenderDelegate(&s2, true);
   I.Toc(this->Measure(), "delegate");
 
   int w = 0, h = 0, x0 = 0, y0 = 0;
@@ -1420,6 +1419,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     }
     this->DrawPlainSurfaces(ren, { { ob, oe } }, plan);
   }
+  this->RenderDelegate(&s2, false);
   I.LastReportedError = error;
   I.Plan = plan.str();
 }
@@ -1447,6 +1447,48 @@ void vtkParallelSurfaceLICPass::AddRemainder(
                              : lacking + " and any lines and vertices")
          << "\n";
     others.push_back(rest);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::RenderDelegate(const vtkRenderState* s, bool underLIC)
+{
+  // A vtkRenderStepsPass delegate (the default, and ParaView's) runs in two parts around the LIC
+  // surfaces: camera, lights and opaque geometry under them, then translucent geometry, volumes
+  // and 2D overlays (a scalar bar) over them, which the LIC's shading would otherwise overwrite
+  // (translucent geometry writes no depth). Any other delegate runs whole, under the LIC.
+  auto* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
+  if (!steps)
+  {
+    if (underLIC)
+    {
+      this->DelegatePass->Render(s);
+      this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+    }
+    return;
+  }
+  vtkRenderPass* over[3] = { steps->GetTranslucentPass(), steps->GetVolumetricPass(),
+    steps->GetOverlayPass() };
+  if (underLIC)
+  {
+    vtkSmartPointer<vtkRenderPass> keep[3] = { over[0], over[1], over[2] };
+    steps->SetTranslucentPass(nullptr);
+    steps->SetVolumetricPass(nullptr);
+    steps->SetOverlayPass(nullptr);
+    steps->Render(s);
+    this->NumberOfRenderedProps += steps->GetNumberOfRenderedProps();
+    steps->SetTranslucentPass(keep[0]);
+    steps->SetVolumetricPass(keep[1]);
+    steps->SetOverlayPass(keep[2]);
+    return;
+  }
+  for (vtkRenderPass* pass : over)
+  {
+    if (pass)
+    {
+      pass->Render(s);
+      this->NumberOfRenderedProps += pass->GetNumberOfRenderedProps();
+    }
   }
 }
 
@@ -1842,8 +1884,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   if (rank == 0 || this->OtherPropsOnEveryRank)
   {
     I.Tic(this->Measure());
-    this->DelegatePass->Render(s2);
-    this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+    this->RenderDelegate(s2, true);
     I.Toc(this->Measure(), "delegate");
     plan << (this->OtherPropsOnEveryRank
                ? "delegate: ran (this rank's other props; an image compositor merges the ranks)\n"
@@ -2195,6 +2236,10 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       vtkErrorMacro("Parallel surface LIC frame failed (reported on every rank):\n" << I.Error);
     }
+  }
+  if (rank == 0 || this->OtherPropsOnEveryRank)
+  {
+    this->RenderDelegate(s2, false);
   }
   I.LastReportedError = I.Error;
   I.ParallelActive = false;

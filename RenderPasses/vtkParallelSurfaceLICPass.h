@@ -74,6 +74,7 @@
 #include <vector>  // for std::vector
 
 class vtkActor;
+class vtkRenderState;
 class vtkFloatArray;
 class vtkImageData;
 class vtkIntArray;
@@ -596,6 +597,9 @@ private:
     vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error);
   bool DrawAssembled(vtkRenderer* ren, int w, int h);
   void ReportWarnings();
+  // The delegate's steps under the LIC surfaces (underLIC) or over them (translucent geometry,
+  // volumes, overlays).
+  void RenderDelegate(const vtkRenderState* s, bool underLIC);
   void UploadVolumes(const std::vector<vtkImageData*>& volumes);
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
