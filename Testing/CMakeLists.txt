@@ -295,6 +295,12 @@ if (PSL_PARAVIEW)
     "${PSL_PARAVIEW}" "--script=${psl_pv_dir}/TestGUILIC.py" --exit)
   set_tests_properties(psl.pv.gui PROPERTIES
     ENVIRONMENT "PSL_PLUGIN=${psl_plugin_file};PSL_OUTPUT=${psl_gui_lic};PSL_TEST_DIR=${psl_pv_dir};PSL_BASELINE=${psl_baselines}/pv_lic_teapot_np1.png")
+  # the Properties panel: our groups' widgets visible with Parallel Surface LIC, hidden with
+  # Surface (ParaView's test player), and a screenshot of the panel (openbox, xdotool, xwd)
+  add_test(NAME psl.pv.gui.panel
+    COMMAND sh "${psl_pv_dir}/gui_panel.sh" "${PSL_PARAVIEW}" "${psl_plugin_file}" "${psl_pv_dir}"
+            "${psl_test_output}/gui_panel")
+  set_tests_properties(psl.pv.gui.panel PROPERTIES TIMEOUT 400)
 endif ()
 
 # ---- libFuzzer target for the tile decoder (clang only, off by default) ----

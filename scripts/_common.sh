@@ -9,7 +9,8 @@ PSL_LOG=$PSL_BUILD/logs
 mkdir -p "$PSL_LOG"
 
 # Debian 12 packages: ParaView 5.11 and what its CMake package asks for, compilers, MPI, Catch2,
-# Xvfb + Mesa (llvmpipe) for headless OpenGL, Python bits for the benchmark plots.
+# Xvfb + Mesa (llvmpipe) for headless OpenGL, Python bits for the benchmark plots; openbox,
+# xdotool and xwd (x11-apps) for the GUI panel's screenshot.
 PSL_PACKAGES=(
   cmake g++ make pkg-config
   paraview paraview-dev python3-paraview
@@ -23,6 +24,7 @@ PSL_PACKAGES=(
   libxt-dev libicu-dev liblzma-dev libxml2-dev zlib1g-dev libboost-dev python3-mpi4py libgl-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   python3-numpy python3-matplotlib
+  openbox xdotool x11-apps
 )
 
 psl_fail() {
