@@ -274,6 +274,17 @@ std::string vtkPSLSurfaceInput::BlocksLacking(vtkActor* actor)
   return s ? s->Lacking : std::string();
 }
 
+void vtkPSLSurfaceInput::ReleaseGraphicsResources(vtkWindow* w)
+{
+  for (auto& kv : this->Internals->Splits)
+  {
+    if (kv.second.Shadow)
+    {
+      kv.second.Shadow->ReleaseGraphicsResources(w);
+    }
+  }
+}
+
 void vtkPSLSurfaceInput::Forget(vtkActor* actor)
 {
   this->Internals->Splits.erase(actor);

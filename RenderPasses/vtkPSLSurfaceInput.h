@@ -30,6 +30,7 @@
 
 class vtkActor;
 class vtkPolyData;
+class vtkWindow;
 
 class PSLRENDERPASSES_EXPORT vtkPSLSurfaceInput : public vtkObject
 {
@@ -62,6 +63,9 @@ public:
    * indices and the count, e.g. "blocks 2, 5 of 6"; empty otherwise.
    */
   std::string BlocksLacking(vtkActor* actor);
+
+  /** Release the shadow actors' graphics resources (their mappers' buffers) for `w`. */
+  void ReleaseGraphicsResources(vtkWindow* w);
 
   /** Forget the cached split of one actor, or of all. */
   void Forget(vtkActor* actor);

@@ -45,6 +45,7 @@
 #include "psl_clock.h"
 #include "psl_contrast.h"
 #include "psl_coverage.h"
+#include "psl_frame_settings.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
 #include "psl_pixel_balancer.h"
@@ -703,6 +704,7 @@ public:
       g.second.Release();
     }
     this->Geometry.clear();
+    this->Input->ReleaseGraphicsResources(w);
     this->Input->Clear();
     for (auto& q : this->Quads)
     {
@@ -1565,21 +1567,9 @@ enum LayoutSlot
   L_H,
   L_CAM, // 16 camera values: position, focal point, view up, view angle, clipping range,
          // parallel projection, parallel scale, (2 spare)
-  L_STEPS = L_CAM + 16,
-  L_STEP_SIZE,
-  L_ENHANCED,
-  L_CONTRAST,
-  L_BALANCING,
-  L_ZONE_SCALE,
-  L_MIN_HEIGHT,
-  L_COUNT_FACTOR,
-  L_NORMALIZE,
-  L_MAX_MAGNITUDE,
-  L_HAVE_NEXT,
-  L_BRICKED,
-  L_DISTRIBUTED,
-  L_CONTRAST_FACTORS,                   // 4 values: Low/High LIC, Low/High colour
-  L_BOUNDARIES = L_CONTRAST_FACTORS + 4 // n + 1 values
+  L_HAVE_NEXT = L_CAM + 16,
+  L_SETTINGS, // psl::FrameSettings::Count values
+  // then n + 1 boundaries, at L_SETTINGS + psl::FrameSettings::Count
 };
 
 // Rows of the blocks a rasteriser shades together (llvmpipe: 4x4 stamps, run as 4x2 halves).
@@ -1639,6 +1629,25 @@ std::map<std::string, double> ParseReport(const std::string& text, std::string& 
 }
 
 //------------------------------------------------------------------------------
+psl::FrameSettings vtkParallelSurfaceLICPass::CurrentSettings() const
+{
+  psl::FrameSettings f;
+#define PSL_COPY_IN(type, name) f.name = this->name;
+  PSL_FRAME_SETTINGS(PSL_COPY_IN)
+#undef PSL_COPY_IN
+  return f;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ApplySettings(const psl::FrameSettings& f)
+{
+  // (members, not the setters: no Modified() inside a frame)
+#define PSL_COPY_OUT(type, name) this->name = f.name;
+  PSL_FRAME_SETTINGS(PSL_COPY_OUT)
+#undef PSL_COPY_OUT
+}
+
+//------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::RenderParallel(
   const vtkRenderState* s, vtkRenderState* s2, std::ostream& plan)
 {
@@ -1653,6 +1662,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   std::string error; // this rank's failure, if any
 
   // ---- 1. the root's camera, viewport and settings drive the frame (collective) ----
+  const int L_BOUNDARIES = L_SETTINGS + psl::FrameSettings::Count;
   std::vector<double> layout(L_BOUNDARIES + n + 1, 0.0);
   if (rank == 0)
   {
@@ -1665,22 +1675,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     cam->GetClippingRange(&layout[L_CAM + 10]);
     layout[L_CAM + 12] = cam->GetParallelProjection();
     layout[L_CAM + 13] = cam->GetParallelScale();
-    layout[L_STEPS] = this->NumberOfSteps;
-    layout[L_STEP_SIZE] = this->StepSize;
-    layout[L_ENHANCED] = this->EnhancedLIC;
-    layout[L_CONTRAST] = this->EnhanceContrast;
-    layout[L_BALANCING] = this->LoadBalancing;
-    layout[L_ZONE_SCALE] = this->BufferZoneScale;
-    layout[L_MIN_HEIGHT] = this->MinimumStripeHeight;
-    layout[L_COUNT_FACTOR] = this->PixelCountFactor;
-    layout[L_NORMALIZE] = this->NormalizeVectors;
-    layout[L_MAX_MAGNITUDE] = this->MaxVectorMagnitude;
-    layout[L_BRICKED] = this->BrickedVectorField;
-    layout[L_DISTRIBUTED] = this->DistributedSurfaces;
-    layout[L_CONTRAST_FACTORS] = this->LowLICContrastEnhancementFactor;
-    layout[L_CONTRAST_FACTORS + 1] = this->HighLICContrastEnhancementFactor;
-    layout[L_CONTRAST_FACTORS + 2] = this->LowColorContrastEnhancementFactor;
-    layout[L_CONTRAST_FACTORS + 3] = this->HighColorContrastEnhancementFactor;
+    this->CurrentSettings().Write(&layout[L_SETTINGS]);
     const bool haveNext = this->LoadBalancing == TIME_BASED &&
                           static_cast<int>(I.NextBoundaries.size()) == n + 1 &&
                           I.NextBoundaries.back() == h;
@@ -1706,42 +1701,13 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     cam->SetClippingRange(&layout[L_CAM + 10]);
     cam->SetParallelProjection(layout[L_CAM + 12] != 0);
     cam->SetParallelScale(layout[L_CAM + 13]);
-    const bool same = this->NumberOfSteps == static_cast<int>(layout[L_STEPS]) &&
-                      this->StepSize == layout[L_STEP_SIZE] &&
-                      this->EnhancedLIC == (layout[L_ENHANCED] != 0) &&
-                      this->EnhanceContrast == static_cast<int>(layout[L_CONTRAST]) &&
-                      this->LoadBalancing == static_cast<int>(layout[L_BALANCING]) &&
-                      this->BufferZoneScale == layout[L_ZONE_SCALE] &&
-                      this->MinimumStripeHeight == static_cast<int>(layout[L_MIN_HEIGHT]) &&
-                      this->PixelCountFactor == static_cast<int>(layout[L_COUNT_FACTOR]) &&
-                      this->NormalizeVectors == (layout[L_NORMALIZE] != 0) &&
-                      this->MaxVectorMagnitude == layout[L_MAX_MAGNITUDE] &&
-                      this->BrickedVectorField == (layout[L_BRICKED] != 0) &&
-                      this->DistributedSurfaces == (layout[L_DISTRIBUTED] != 0) &&
-                      this->LowLICContrastEnhancementFactor == layout[L_CONTRAST_FACTORS] &&
-                      this->HighLICContrastEnhancementFactor == layout[L_CONTRAST_FACTORS + 1] &&
-                      this->LowColorContrastEnhancementFactor == layout[L_CONTRAST_FACTORS + 2] &&
-                      this->HighColorContrastEnhancementFactor == layout[L_CONTRAST_FACTORS + 3];
-    if (!same)
+    psl::FrameSettings root;
+    root.Read(&layout[L_SETTINGS]);
+    if (root != this->CurrentSettings())
     {
       vtkWarningMacro(
         "Rank " << rank << ": LIC settings differ from the root's; using the root's.");
-      this->NumberOfSteps = static_cast<int>(layout[L_STEPS]);
-      this->StepSize = layout[L_STEP_SIZE];
-      this->EnhancedLIC = layout[L_ENHANCED] != 0;
-      this->EnhanceContrast = static_cast<int>(layout[L_CONTRAST]);
-      this->LoadBalancing = static_cast<int>(layout[L_BALANCING]);
-      this->BufferZoneScale = layout[L_ZONE_SCALE];
-      this->MinimumStripeHeight = static_cast<int>(layout[L_MIN_HEIGHT]);
-      this->PixelCountFactor = static_cast<int>(layout[L_COUNT_FACTOR]);
-      this->NormalizeVectors = layout[L_NORMALIZE] != 0;
-      this->MaxVectorMagnitude = layout[L_MAX_MAGNITUDE];
-      this->BrickedVectorField = layout[L_BRICKED] != 0;
-      this->DistributedSurfaces = layout[L_DISTRIBUTED] != 0;
-      this->LowLICContrastEnhancementFactor = layout[L_CONTRAST_FACTORS];
-      this->HighLICContrastEnhancementFactor = layout[L_CONTRAST_FACTORS + 1];
-      this->LowColorContrastEnhancementFactor = layout[L_CONTRAST_FACTORS + 2];
-      this->HighColorContrastEnhancementFactor = layout[L_CONTRAST_FACTORS + 3];
+      this->ApplySettings(root);
     }
     if (W != w || H != h)
     {

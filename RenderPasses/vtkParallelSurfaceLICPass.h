@@ -73,6 +73,9 @@
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+namespace psl {
+struct FrameSettings;
+}
 class vtkActor;
 class vtkRenderState;
 class vtkFloatArray;
@@ -597,6 +600,9 @@ private:
     vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error);
   bool DrawAssembled(vtkRenderer* ren, int w, int h);
   void ReportWarnings();
+  // The settings every rank of a parallel frame shares (psl_frame_settings.h), and their copy back.
+  psl::FrameSettings CurrentSettings() const;
+  void ApplySettings(const psl::FrameSettings& settings);
   // The delegate's steps under the LIC surfaces (underLIC) or over them (translucent geometry,
   // volumes, overlays).
   void RenderDelegate(const vtkRenderState* s, bool underLIC);

@@ -2,12 +2,14 @@
 // Unit tests of the pure C++ core: noise, CPU reference LIC, image metrics.
 #include <catch2/catch.hpp>
 
+#include "psl_frame_settings.h"
 #include "psl_image_metrics.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 using namespace psl;
 
@@ -225,4 +227,31 @@ TEST_CASE("image metrics", "[metrics]")
   std::vector<double> v = { 5, 1, 4, 2, 3 };
   REQUIRE(Percentile(v, 100) == 5);
   REQUIRE(Percentile(v, 50) == 3);
+}
+
+TEST_CASE("frame settings: one list, a round trip through doubles, comparison", "[settings]")
+{
+  psl::FrameSettings a;
+  a.NumberOfSteps = 123;
+  a.StepSize = 0.3125;
+  a.EnhancedLIC = true;
+  a.EnhanceContrast = 4;
+  a.LoadBalancing = 2;
+  a.MaxVectorMagnitude = 1e30;
+  a.DistributedSurfaces = true;
+  a.HighColorContrastEnhancementFactor = 0.25;
+  std::vector<double> wire(psl::FrameSettings::Count + 2, -7.0);
+  a.Write(wire.data() + 1);
+  CHECK(wire.front() == -7.0); // writes exactly Count values
+  CHECK(wire.back() == -7.0);
+  psl::FrameSettings b;
+  CHECK(b != a);
+  b.Read(wire.data() + 1);
+  CHECK(b == a);
+  CHECK(b.NumberOfSteps == 123);
+  CHECK(b.EnhancedLIC);
+  CHECK(b.MaxVectorMagnitude == 1e30);
+  b.LowLICContrastEnhancementFactor = 0.1;
+  CHECK(b != a);
+  CHECK(psl::FrameSettings::Count == 21);
 }

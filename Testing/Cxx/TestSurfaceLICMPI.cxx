@@ -252,6 +252,35 @@ int main(int argc, char* argv[])
       failures += ok ? 0 : 1;
     }
 
+    // Settings that differ on the other ranks: every rank uses the root's (psl::FrameSettings,
+    // one broadcast), so the image equals the one-rank reference.
+    if (n > 1)
+    {
+      Reference ref;
+      if (rank == 0)
+      {
+        ref = RenderReference(sc);
+      }
+      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
+      const int steps = pass->GetNumberOfSteps();
+      const double stepSize = pass->GetStepSize();
+      const int integrator = pass->GetIntegrator();
+      const double intensity = pass->GetLICIntensity();
+      if (rank != 0)
+      {
+        pass->SetNumberOfSteps(steps / 2 + 1);
+        pass->SetStepSize(2 * stepSize);
+        pass->SetIntegrator(vtkParallelSurfaceLICPass::EULER);
+        pass->SetLICIntensity(0.3);
+      }
+      sc.Window->Render();
+      check(ref, "settings differing on the other ranks (the root's used)", false);
+      pass->SetNumberOfSteps(steps);
+      pass->SetStepSize(stepSize);
+      pass->SetIntegrator(integrator);
+      pass->SetLICIntensity(intensity);
+    }
+
     // Empty stripes: a minimum height that only some ranks can get.
     if (n > 1)
     {

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "psl_frame_settings.h"
+
+namespace psl {
+
+namespace {
+#define PSL_FRAME_SETTING_ONE(type, name) +1
+constexpr int SettingCount = 0 PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_ONE);
+#undef PSL_FRAME_SETTING_ONE
+
+template<typename T>
+T FromDouble(double v)
+{
+  return static_cast<T>(v);
+}
+template<>
+bool FromDouble<bool>(double v)
+{
+  return v != 0.0;
+}
+}
+
+const int FrameSettings::Count = SettingCount;
+
+void FrameSettings::Write(double* out) const
+{
+  int k = 0;
+#define PSL_FRAME_SETTING_WRITE(type, name) out[k++] = static_cast<double>(this->name);
+  PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_WRITE)
+#undef PSL_FRAME_SETTING_WRITE
+}
+
+void FrameSettings::Read(const double* in)
+{
+  int k = 0;
+#define PSL_FRAME_SETTING_READ(type, name) this->name = FromDouble<type>(in[k++]);
+  PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_READ)
+#undef PSL_FRAME_SETTING_READ
+}
+
+bool FrameSettings::operator==(const FrameSettings& o) const
+{
+  bool same = true;
+#define PSL_FRAME_SETTING_SAME(type, name) same = same && this->name == o.name;
+  PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_SAME)
+#undef PSL_FRAME_SETTING_SAME
+  return same;
+}
+
+} // namespace psl
