@@ -1577,10 +1577,6 @@ enum LayoutSlot
 // neighbours (about 5% of the LIC stage of a 40-row stripe otherwise, measured).
 constexpr int BlockRows = 2;
 
-// The longest status or warning text the root broadcasts at the end of a parallel frame (longer
-// ones are cut with a note saying how much was left out).
-constexpr std::size_t MaxStatusBytes = 1 << 20;
-
 // Pixel counting's weight of one pixel of a row against one covered pixel: projecting, shading,
 // reading back and encoding a background pixel costs about 0.25% of the LIC of a covered one
 // (llvmpipe, 800x800: ~4 ns against ~1.6 us).
@@ -2154,8 +2150,9 @@ void vtkParallelSurfaceLICPass::RenderParallel(
   }
 
   // ---- 8. every rank learns whether the frame failed anywhere, and its warnings (collective) ----
-  // (two broadcasts: the two lengths, then the status and the warnings; nothing is cut short
-  // below MaxStatusBytes each, and a longer text says how much was left out)
+  // (the status in the first half of the message, the warnings in the second)
+  const std::size_t half = 2048;
+  std::vector<char> msg(2 * half, 0);
   if (rank == 0)
   {
     double props = 0, empty = 0;
@@ -2168,29 +2165,13 @@ void vtkParallelSurfaceLICPass::RenderParallel(
     {
       notes = "Surface LIC: every LIC surface is empty on every rank (nothing to draw with LIC).\n";
     }
-    for (std::string* text : { &status, &notes })
-    {
-      if (text->size() > MaxStatusBytes)
-      {
-        const std::size_t left = text->size() - MaxStatusBytes;
-        text->resize(MaxStatusBytes);
-        *text += "\n(" + std::to_string(left) + " more bytes not shown)\n";
-      }
-    }
+    std::copy_n(status.begin(), std::min<std::size_t>(status.size(), half - 1), msg.begin());
+    std::copy_n(notes.begin(), std::min<std::size_t>(notes.size(), half - 1), msg.begin() + half);
   }
-  vtkIdType lengths[2] = { static_cast<vtkIdType>(status.size()),
-    static_cast<vtkIdType>(notes.size()) };
   this->WaitForAllRanks();
-  ctrl->Broadcast(lengths, 2, 0);
-  std::vector<char> msg(static_cast<std::size_t>(lengths[0] + lengths[1]) + 1, 0);
-  if (rank == 0)
-  {
-    std::copy(status.begin(), status.end(), msg.begin());
-    std::copy(notes.begin(), notes.end(), msg.begin() + lengths[0]);
-  }
   ctrl->Broadcast(msg.data(), static_cast<vtkIdType>(msg.size()), 0);
-  I.Error.assign(msg.data(), static_cast<std::size_t>(lengths[0]));
-  I.Warning.assign(msg.data() + lengths[0], static_cast<std::size_t>(lengths[1]));
+  I.Warning = msg.data() + half;
+  I.Error = msg.data();
   while (!I.Error.empty() && I.Error.back() == '\n')
   {
     I.Error.pop_back();
