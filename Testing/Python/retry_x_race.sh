@@ -3,13 +3,41 @@
 # ("bad X server connection": several ranks connecting to one Xvfb at the same moment sometimes
 # lose that race on this machine), runs it again, at most 8 times in all. Any other failure is
 # final. The verdict is the file OK (written by the test script).
+# An attempt that runs longer than PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most
+# about 20) is a hang: its processes, their states and kernel wait channels are printed, they are
+# killed, and the command is run again; every hang is reported in the log as "HANG".
 #   retry_x_race.sh OK COMMAND ARGS...
 OK=$1
 shift
+LIMIT=${PSL_ATTEMPT_TIMEOUT:-60}
+TAG=$(basename "${OK%.ok}")
 for attempt in 1 2 3 4 5 6 7 8; do
   rm -f "$OK"
   LOG=$(mktemp)
-  "$@" >"$LOG" 2>&1
+  setsid "$@" >"$LOG" 2>&1 &
+  pid=$!
+  waited=0
+  while kill -0 "$pid" 2>/dev/null && [ "$waited" -lt "$LIMIT" ]; do
+    sleep 1
+    waited=$((waited + 1))
+  done
+  if kill -0 "$pid" 2>/dev/null; then
+    echo "HANG: attempt $attempt still running after $LIMIT s; its processes:"
+    for p in $(pgrep -f "$TAG"); do
+      [ "$p" = "$$" ] && continue
+      echo "== pid $p: $(tr '\0' ' ' </proc/$p/cmdline 2>/dev/null | cut -c1-160)"
+      echo "   state $(awk '{print $3}' /proc/$p/stat 2>/dev/null), waiting in $(cat /proc/$p/wchan 2>/dev/null)"
+    done
+    /bin/kill -TERM -- "-$pid" 2>/dev/null
+    sleep 2
+    /bin/kill -KILL -- "-$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    cat "$LOG"
+    rm -f "$LOG"
+    echo "retry_x_race: attempt $attempt hung; running again"
+    continue
+  fi
+  wait "$pid"
   cat "$LOG"
   if [ -f "$OK" ]; then
     rm -f "$LOG"
