@@ -854,8 +854,8 @@ TEST_CASE("covered-pixel packer: rows, channels and mask", "[tilecodec]")
   }
   // nothing covered: false, empty outputs
   std::vector<float> empty(w * h, 1.0f);
-  CHECK_FALSE(psl::PackCoveredRows(empty.data(), w, h, { { empty.data(), 4 } }, values, mask,
-    first, rows));
+  CHECK_FALSE(
+    psl::PackCoveredRows(empty.data(), w, h, { { empty.data(), 4 } }, values, mask, first, rows));
   CHECK(rows == 0);
   CHECK(values.empty());
   CHECK(mask.empty());
