@@ -27,6 +27,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkParallelSurfaceLICPass
     vtkPSLStripeCompositer
     vtkPSLSurfaceInput
+    vtkPSLSurfaceGeometry
   SOURCES
     ${psl_shader_sources}
   PRIVATE_HEADERS

@@ -18,12 +18,14 @@
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkPSLStripeCompositer.h"
+#include "vtkPSLSurfaceGeometry.h"
 #include "vtkPSLSurfaceInput.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -103,11 +105,6 @@ void ToGL(vtkMatrix4x4* m, float out[16])
   }
 }
 
-// Pixel counting rasterises surfaces of up to this many triangles on the CPU: for the teapot's
-// 6,400 triangles that costs 0.2 ms where llvmpipe's triangle set-up costs 1.1 ms; larger surfaces
-// (where a GPU is the better rasteriser) are counted with GL.
-constexpr std::size_t CpuCountMaxTriangles = 200000;
-
 // The GL state the stages change, saved on construction and restored on destruction.
 struct SavedGLState
 {
@@ -160,119 +157,6 @@ enum class FieldMode
   FromField
 };
 
-// GPU geometry of one LIC prop.
-struct PropGeometry
-{
-  GLuint Buffers[3] = { 0, 0, 0 }; // points, normals, vectors
-  GLuint Indices = 0;
-  GLsizei IndexCount = 0;
-  vtkMTimeType BuildTime = 0;
-  std::string ArrayKey; // which vectors were uploaded
-  // Model-space bounds of consecutive runs of ChunkTriangles triangles, so that a stripe draws
-  // only the chunks whose projection can reach its rows (sort-first: each rank processes the
-  // vertices of its part of the screen, not the whole surface).
-  static constexpr int ChunkTriangles = 64;
-  std::vector<float> HostPoints;           // kept for surfaces of up to CpuCountMaxTriangles
-  std::vector<unsigned int> HostTriangles; // (pixel counting on the CPU)
-  std::vector<std::array<double, 6>> ChunkBounds;
-
-  void ComputeChunks(const std::vector<float>& pts, const std::vector<unsigned int>& tris)
-  {
-    this->ChunkBounds.clear();
-    const std::size_t nt = tris.size() / 3;
-    for (std::size_t t0 = 0; t0 < nt; t0 += ChunkTriangles)
-    {
-      std::array<double, 6> b = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
-      const std::size_t t1 = std::min(nt, t0 + ChunkTriangles);
-      for (std::size_t i = 3 * t0; i < 3 * t1; ++i)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          const double v = pts[3 * tris[i] + c];
-          b[2 * c] = std::min(b[2 * c], v);
-          b[2 * c + 1] = std::max(b[2 * c + 1], v);
-        }
-      }
-      this->ChunkBounds.push_back(b);
-    }
-  }
-
-  /// The world box of chunk k (through the model-to-world matrix m) clipped to the world box b;
-  /// false when they do not overlap.
-  bool ChunkWorldBox(std::size_t k, const double m[16], const double b[6], double out[6]) const
-  {
-    const std::array<double, 6>& c = this->ChunkBounds[k];
-    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double p[3] = { c[corner & 1], c[2 + ((corner >> 1) & 1)], c[4 + ((corner >> 2) & 1)] };
-      for (int r = 0; r < 3; ++r)
-      {
-        const double v = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-        lo[r] = std::min(lo[r], v);
-        hi[r] = std::max(hi[r], v);
-      }
-    }
-    for (int r = 0; r < 3; ++r)
-    {
-      out[2 * r] = std::max(lo[r], b[2 * r]);
-      out[2 * r + 1] = std::min(hi[r], b[2 * r + 1]);
-      if (out[2 * r] > out[2 * r + 1] + 1e-6)
-      {
-        return false;
-      }
-    }
-    return true;
-  }
-
-  /// Whether a chunk's bounds, through the model-to-world matrix m, overlap the world box b.
-  bool ChunkInBox(std::size_t k, const double m[16], const double b[6]) const
-  {
-    double clipped[6];
-    return this->ChunkWorldBox(k, m, b, clipped);
-  }
-
-  /// Whether a chunk's bounds, through the model-to-clip matrix, can reach the viewport.
-  bool ChunkVisible(std::size_t k, const double m[16]) const
-  {
-    const std::array<double, 6>& b = this->ChunkBounds[k];
-    double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double p[3] = { b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)] };
-      double clip[4];
-      for (int r = 0; r < 4; ++r)
-      {
-        clip[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-      }
-      if (!(clip[3] > 1e-12))
-      {
-        return true; // crosses the eye plane: keep it
-      }
-      for (int c = 0; c < 2; ++c)
-      {
-        lo[c] = std::min(lo[c], clip[c] / clip[3]);
-        hi[c] = std::max(hi[c], clip[c] / clip[3]);
-      }
-    }
-    const double slack = 1e-3;
-    return hi[0] >= -1 - slack && lo[0] <= 1 + slack && hi[1] >= -1 - slack && lo[1] <= 1 + slack;
-  }
-
-  void Release()
-  {
-    if (this->Buffers[0])
-    {
-      glDeleteBuffers(3, this->Buffers);
-      glDeleteBuffers(1, &this->Indices);
-    }
-    std::fill(this->Buffers, this->Buffers + 4, 0u);
-    this->Indices = 0;
-    this->IndexCount = 0;
-    this->BuildTime = 0;
-  }
-};
-
 // The camera's world-to-device matrix (the projection after the model-view transform).
 void WorldToDevice(vtkRenderer* ren, vtkMatrix4x4* wcdc)
 {
@@ -307,84 +191,6 @@ void FrameMatrices(
   ToGL(vcdc, vcdcF);
 }
 
-// Fan-triangulate polygons and unroll strips.
-void Triangulate(vtkPolyData* pd, std::vector<unsigned int>& tris)
-{
-  tris.clear();
-  vtkIdType npts;
-  const vtkIdType* pts;
-  vtkCellArray* polys = pd->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
-  {
-    for (vtkIdType k = 1; k + 1 < npts; ++k)
-    {
-      tris.push_back(static_cast<unsigned int>(pts[0]));
-      tris.push_back(static_cast<unsigned int>(pts[k]));
-      tris.push_back(static_cast<unsigned int>(pts[k + 1]));
-    }
-  }
-  vtkCellArray* strips = pd->GetStrips();
-  for (strips->InitTraversal(); strips->GetNextCell(npts, pts);)
-  {
-    for (vtkIdType k = 0; k + 2 < npts; ++k)
-    {
-      const bool even = (k % 2) == 0;
-      tris.push_back(static_cast<unsigned int>(pts[k]));
-      tris.push_back(static_cast<unsigned int>(pts[even ? k + 1 : k + 2]));
-      tris.push_back(static_cast<unsigned int>(pts[even ? k + 2 : k + 1]));
-    }
-  }
-}
-
-// Area-weighted vertex normals (used when the surface has none or they are not finite).
-void ComputeNormals(
-  const std::vector<float>& p, const std::vector<unsigned int>& tris, std::vector<float>& n)
-{
-  n.assign(p.size(), 0.0f);
-  for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
-  {
-    const float* a = &p[3 * tris[t]];
-    const float* b = &p[3 * tris[t + 1]];
-    const float* c = &p[3 * tris[t + 2]];
-    const float e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const float e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const float f[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-      e1[0] * e2[1] - e1[1] * e2[0] };
-    if (!(std::isfinite(f[0]) && std::isfinite(f[1]) && std::isfinite(f[2])))
-    {
-      continue;
-    }
-    for (int v = 0; v < 3; ++v)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        n[3 * tris[t + v] + d] += f[d];
-      }
-    }
-  }
-  for (std::size_t i = 0; i + 2 < n.size(); i += 3)
-  {
-    const float l = std::sqrt(n[i] * n[i] + n[i + 1] * n[i + 1] + n[i + 2] * n[i + 2]);
-    if (l > 0 && std::isfinite(l))
-    {
-      n[i] /= l;
-      n[i + 1] /= l;
-      n[i + 2] /= l;
-    }
-    else
-    {
-      n[i] = 0;
-      n[i + 1] = 0;
-      n[i + 2] = 1;
-    }
-  }
-}
-
-void Upload(GLuint buffer, GLenum target, const void* data, std::size_t bytes)
-{
-  glBindBuffer(target, buffer);
-  glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -392,7 +198,8 @@ class vtkParallelSurfaceLICPass::vtkInternals
 {
 public:
   vtkNew<vtkPropCollection> LICProps;
-  std::map<vtkProp*, PropGeometry> Geometry;
+  vtkNew<vtkPSLSurfaceGeometry> Surfaces; // the LIC surfaces and vector volumes on the GPU
+  vtkPolyData* SurfaceOf(vtkActor* actor) { return this->Surfaces->GetInput()->SurfaceOf(actor); }
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context; // weak: the window may go first
   int Size[2] = { 0, 0 };
@@ -412,30 +219,7 @@ public:
   int NoiseSize[2] = { 0, 0 };
   int NoiseOrigin[2] = { 0, 0 };
   unsigned int NoiseSeed = 0;
-  // A vector volume uploaded as a 3D texture: VectorVolume, or one of a rank's bricks.
-  struct VolumeTexture
-  {
-    vtkNew<vtkTextureObject> Tex; // RGB32F 3D
-    vtkImageData* Uploaded = nullptr;
-    vtkMTimeType UploadTime = 0;
-    bool Valid = false;
-    double Bytes = 0; // texture bytes when valid
-    double Origin[3] = { 0, 0, 0 };
-    double InvSpacing[3] = { 1, 1, 1 };
-    double Dims[3] = { 1, 1, 1 };
-    double Own[6] = { 0, 0, 0, 0, 0, 0 }; // bricked: the world bounds it owns
-    bool Last[3] = { false, false, false };
-  };
-  std::vector<std::unique_ptr<VolumeTexture>> Volumes; // [0]: VectorVolume, then extra bricks
   std::vector<vtkSmartPointer<vtkImageData>> ExtraBricks;
-  VolumeTexture& Volume(std::size_t i)
-  {
-    while (this->Volumes.size() <= i)
-    {
-      this->Volumes.emplace_back(new VolumeTexture);
-    }
-    return *this->Volumes[i];
-  }
 
   GLuint VAO = 0;
 
@@ -578,94 +362,6 @@ public:
     return ok;
   }
 
-  /// Upload (or reuse) the GPU geometry of a LIC actor: points, normals, vectors, colours.
-  // What the LIC draws of each actor's input (the LIC surface) and what its mapper draws as the
-  // Surface representation would (lines, vertices, blocks without the vectors).
-  vtkNew<vtkPSLSurfaceInput> Input;
-  vtkPolyData* SurfaceOf(vtkActor* actor) { return this->Input->SurfaceOf(actor); }
-
-  PropGeometry& BuildGeometry(vtkActor* actor, bool volumeMode, const std::string& vectorArrayName)
-  {
-    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
-    vtkPolyData* pd = this->SurfaceOf(actor);
-    PropGeometry& g = this->Geometry[actor];
-    const vtkMTimeType t =
-      std::max<vtkMTimeType>({ pd->GetMTime(), mapper->GetMTime(), actor->GetProperty()->GetMTime(),
-        mapper->GetLookupTable() ? mapper->GetLookupTable()->GetMTime() : vtkMTimeType(0) });
-    const std::string arrayKey = volumeMode ? std::string() : "vectors:" + vectorArrayName;
-    if (!g.Buffers[0] || g.BuildTime < t || g.ArrayKey != arrayKey)
-    {
-      g.Release();
-      glGenBuffers(3, g.Buffers);
-      glGenBuffers(1, &g.Indices);
-      const vtkIdType np = pd->GetNumberOfPoints();
-      std::vector<float> pts(3 * np), nrm, vec(3 * np, 0.0f);
-      for (vtkIdType i = 0; i < np; ++i)
-      {
-        double p[3];
-        pd->GetPoint(i, p);
-        for (int c = 0; c < 3; ++c)
-        {
-          pts[3 * i + c] = static_cast<float>(p[c]);
-        }
-      }
-      std::vector<unsigned int> tris;
-      Triangulate(pd, tris);
-      vtkDataArray* normals = pd->GetPointData()->GetNormals();
-      bool normalsOk =
-        normals && normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == np;
-      if (normalsOk)
-      {
-        nrm.resize(3 * np);
-        for (vtkIdType i = 0; i < np && normalsOk; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            nrm[3 * i + c] = static_cast<float>(normals->GetComponent(i, c));
-            normalsOk = normalsOk && std::isfinite(nrm[3 * i + c]);
-          }
-        }
-      }
-      if (!normalsOk)
-      {
-        ComputeNormals(pts, tris, nrm);
-      }
-      if (!volumeMode)
-      {
-        vtkDataArray* v = vectorArrayName.empty()
-                            ? pd->GetPointData()->GetVectors()
-                            : pd->GetPointData()->GetArray(vectorArrayName.c_str());
-        for (vtkIdType i = 0; i < np; ++i)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            vec[3 * i + c] = static_cast<float>(v->GetComponent(i, c));
-          }
-        }
-      }
-      Upload(g.Buffers[0], GL_ARRAY_BUFFER, pts.data(), pts.size() * sizeof(float));
-      Upload(g.Buffers[1], GL_ARRAY_BUFFER, nrm.data(), nrm.size() * sizeof(float));
-      Upload(g.Buffers[2], GL_ARRAY_BUFFER, vec.data(), vec.size() * sizeof(float));
-      Upload(g.Indices, GL_ELEMENT_ARRAY_BUFFER, tris.data(), tris.size() * sizeof(unsigned int));
-      g.IndexCount = static_cast<GLsizei>(tris.size());
-      g.ComputeChunks(pts, tris);
-      // host copies for the CPU pixel count of small surfaces (see CountCoveredRows)
-      if (tris.size() / 3 <= CpuCountMaxTriangles)
-      {
-        g.HostPoints = pts;
-        g.HostTriangles = tris;
-      }
-      else
-      {
-        g.HostPoints.clear();
-        g.HostTriangles.clear();
-      }
-      g.BuildTime = t;
-      g.ArrayKey = arrayKey;
-    }
-    return g;
-  }
-
   vtkOpenGLQuadHelper* Quad(const std::string& key, const std::string& fs)
   {
     auto& q = this->Quads[key];
@@ -692,20 +388,13 @@ public:
         q.second.release();
       }
       this->Quads.clear();
-      this->Geometry.clear();
-      this->Input->Clear();
+      this->Surfaces->ReleaseGraphicsResources(w, true);
       this->VAO = 0;
       this->TexturesAllocated = false;
       this->Context = nullptr;
       return;
     }
-    for (auto& g : this->Geometry)
-    {
-      g.second.Release();
-    }
-    this->Geometry.clear();
-    this->Input->ReleaseGraphicsResources(w);
-    this->Input->Clear();
+    this->Surfaces->ReleaseGraphicsResources(w, false);
     for (auto& q : this->Quads)
     {
       q.second->ReleaseGraphicsResources(w);
@@ -717,13 +406,6 @@ public:
     this->LICTex->ReleaseGraphicsResources(w);
     this->HighPassTex->ReleaseGraphicsResources(w);
     this->NoiseTex->ReleaseGraphicsResources(w);
-    for (auto& v : this->Volumes)
-    {
-      v->Tex->ReleaseGraphicsResources(w);
-      v->Uploaded = nullptr;
-      v->UploadTime = 0;
-      v->Valid = false;
-    }
     this->ProjectionFBO->ReleaseGraphicsResources(w);
     this->ColorDepthTex->ReleaseGraphicsResources(w);
     this->ColorFBO->ReleaseGraphicsResources(w);
@@ -1120,13 +802,7 @@ void vtkParallelSurfaceLICPass::RemoveLICProp(vtkProp* prop)
 {
   if (prop && this->Internals->LICProps->IsItemPresent(prop))
   {
-    auto it = this->Internals->Geometry.find(prop);
-    if (it != this->Internals->Geometry.end())
-    {
-      it->second.Release();
-      this->Internals->Geometry.erase(it);
-    }
-    this->Internals->Input->Forget(vtkActor::SafeDownCast(prop));
+    this->Internals->Surfaces->Forget(prop);
     this->Internals->LICProps->RemoveItem(prop);
     this->Modified();
   }
@@ -1135,11 +811,7 @@ void vtkParallelSurfaceLICPass::RemoveLICProp(vtkProp* prop)
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::RemoveAllLICProps()
 {
-  for (auto& g : this->Internals->Geometry)
-  {
-    g.second.Release();
-  }
-  this->Internals->Geometry.clear();
+  this->Internals->Surfaces->ForgetAll();
   this->Internals->LICProps->RemoveAllItems();
   this->Modified();
 }
@@ -1251,7 +923,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   std::vector<vtkProp*> others;
   std::vector<vtkActor*> licActors;
   const bool volumeMode = this->UsesVectorVolume();
-  I.Input->SetVectorRequirement(!volumeMode, this->VectorArrayName);
+  I.Surfaces->GetInput()->SetVectorRequirement(!volumeMode, this->VectorArrayName);
   for (int k = 0; k < s->GetPropArrayCount(); ++k)
   {
     vtkProp* prop = s->GetPropArray()[k];
@@ -1431,7 +1103,7 @@ void vtkParallelSurfaceLICPass::AddRemainder(
   vtkActor* actor, std::vector<vtkProp*>& others, std::ostream& plan)
 {
   vtkInternals& I = *this->Internals;
-  const std::string lacking = I.Input->BlocksLacking(actor);
+  const std::string lacking = I.Surfaces->GetInput()->BlocksLacking(actor);
   if (!lacking.empty())
   {
     const std::string what = this->VectorArrayName.empty()
@@ -1440,7 +1112,7 @@ void vtkParallelSurfaceLICPass::AddRemainder(
     I.FrameWarnings += "Surface LIC skipped for " + lacking +
                        " of a prop (drawn without LIC): " + "they lack " + what + ".\n";
   }
-  if (vtkActor* rest = I.Input->RemainderOf(actor))
+  if (vtkActor* rest = I.Surfaces->GetInput()->RemainderOf(actor))
   {
     // lines, vertices and blocks without the vectors: drawn by the delegate with the actor's
     // mapper settings, as the Surface representation draws them
@@ -1982,10 +1654,7 @@ void vtkParallelSurfaceLICPass::RenderParallel(
       v->GetDimensions(dims);
       volumeBytes += 12.0 * dims[0] * dims[1] * dims[2];
     }
-    for (const auto& v : I.Volumes)
-    {
-      textureBytes += v->Valid ? v->Bytes : 0.0;
-    }
+    textureBytes = I.Surfaces->GetVolumeTextureBytes();
     rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     rep << "brick.bytes=" << (bricked ? I.BrickBytesSent : 0.0)
@@ -2314,7 +1983,7 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
   }
   for (std::size_t k = 0; k < mine.size(); ++k)
   {
-    vtkInternals::VolumeTexture& vt = I.Volume(k);
+    vtkPSLSurfaceGeometry::Volume& vt = I.Surfaces->GetVolume(k);
     const psl::Extent& e = global[firstMine + k];
     for (int a = 0; a < 3; ++a)
     {
@@ -2337,14 +2006,15 @@ bool vtkParallelSurfaceLICPass::ExchangeBrickPieces(vtkRenderer* ren, const std:
     const double everywhere[6] = { -1e300, 1e300, -1e300, 1e300, -1e300, 1e300 };
     for (vtkActor* actor : I.FrameActors)
     {
-      PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
+      vtkPSLSurfaceGeometry::Surface& g =
+        I.Surfaces->Build(actor, volumeMode, this->VectorArrayName);
       const double* m = actor->GetMatrix()->GetData();
       for (std::size_t v = 0; v < (distributed ? 1 : mine.size()); ++v)
       {
         for (std::size_t k = 0; k < g.ChunkBounds.size(); ++k)
         {
           double box[6];
-          if (!g.ChunkWorldBox(k, m, distributed ? everywhere : I.Volume(v).Own, box))
+          if (!g.ChunkWorldBox(k, m, distributed ? everywhere : I.Surfaces->GetVolume(v).Own, box))
           {
             continue;
           }
@@ -2573,18 +2243,19 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
     bool host = true;
     for (vtkActor* actor : I.FrameActors)
     {
-      PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
+      vtkPSLSurfaceGeometry::Surface& g =
+        I.Surfaces->Build(actor, volumeMode, this->VectorArrayName);
       triangles += g.IndexCount / 3;
       host = host && (g.IndexCount == 0 || !g.HostTriangles.empty());
     }
-    if (host && triangles <= CpuCountMaxTriangles)
+    if (host && triangles <= vtkPSLSurfaceGeometry::CpuCountMaxTriangles)
     {
       vtkNew<vtkMatrix4x4> wcdc, mcdc;
       WorldToDevice(ren, wcdc);
       std::vector<unsigned char> cov(static_cast<std::size_t>(cw) * ch, 0);
       for (vtkActor* actor : I.FrameActors)
       {
-        PropGeometry& g = I.Geometry[actor];
+        vtkPSLSurfaceGeometry::Surface& g = *I.Surfaces->Find(actor);
         vtkMatrix4x4::Multiply4x4(wcdc, actor->GetMatrix(), mcdc);
         psl::RasteriseCoverage(g.HostPoints, g.HostTriangles, mcdc->GetData(), cw, ch, cov);
       }
@@ -2638,7 +2309,7 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
   const bool volumeMode = this->UsesVectorVolume();
   for (vtkActor* actor : I.FrameActors)
   {
-    PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
+    vtkPSLSurfaceGeometry::Surface& g = I.Surfaces->Build(actor, volumeMode, this->VectorArrayName);
     if (g.IndexCount == 0 || locP < 0)
     {
       continue;
@@ -2648,10 +2319,10 @@ bool vtkParallelSurfaceLICPass::CountCoveredRows(
     float m[16];
     ToGL(mcdc, m);
     prog->SetUniformMatrix4x4("MCDC", m);
-    glBindBuffer(GL_ARRAY_BUFFER, g.Buffers[0]);
+    g.Points->Bind();
     glEnableVertexAttribArray(locP);
     glVertexAttribPointer(locP, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
+    g.Indices->Bind();
     glDrawElements(GL_TRIANGLES, g.IndexCount, GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
@@ -2918,78 +2589,6 @@ bool CheckGLErrors(const char* stage, std::string& error)
 }
 
 //------------------------------------------------------------------------------
-// Upload the frame's vector volumes as 3D textures (when they changed) and release the textures
-// of volumes no longer held.
-void vtkParallelSurfaceLICPass::UploadVolumes(const std::vector<vtkImageData*>& frameVolumes)
-{
-  vtkInternals& I = *this->Internals;
-  vtkOpenGLRenderWindow* renWin = I.Context;
-  for (std::size_t v = std::max<std::size_t>(frameVolumes.size(), 1); v < I.Volumes.size(); ++v)
-  {
-    I.Volumes[v]->Tex->ReleaseGraphicsResources(renWin);
-    I.Volumes[v]->Uploaded = nullptr;
-    I.Volumes[v]->Valid = false;
-    I.Volumes[v]->Bytes = 0;
-  }
-  for (std::size_t v = 0; v < frameVolumes.size(); ++v)
-  {
-    vtkImageData* vol = frameVolumes[v];
-    vtkInternals::VolumeTexture& vt = I.Volume(v);
-    if (vt.Uploaded != vol || vt.UploadTime < vol->GetMTime())
-    {
-      vt.Valid = false;
-      vt.Bytes = 0;
-      vtkDataArray* arr = this->VolumeArrayName.empty()
-                            ? vol->GetPointData()->GetVectors()
-                            : vol->GetPointData()->GetArray(this->VolumeArrayName.c_str());
-      int dims[3];
-      vol->GetDimensions(dims);
-      if (!arr || arr->GetNumberOfComponents() != 3 ||
-          arr->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
-      {
-        vtkErrorMacro("The vector volume"
-                      << (frameVolumes.size() > 1 ? " brick " + std::to_string(v) : std::string())
-                      << " has no usable 3-component point array"
-                      << (this->VolumeArrayName.empty() ? "" : " '" + this->VolumeArrayName + "'")
-                      << "; LIC surfaces are drawn with zero vectors there.");
-      }
-      else
-      {
-        std::vector<float> data(static_cast<std::size_t>(arr->GetNumberOfTuples()) * 3);
-        for (vtkIdType k = 0; k < arr->GetNumberOfTuples(); ++k)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            data[3 * k + c] = static_cast<float>(arr->GetComponent(k, c));
-          }
-        }
-        vt.Tex->SetContext(renWin);
-        vt.Tex->SetWrapS(vtkTextureObject::ClampToEdge);
-        vt.Tex->SetWrapT(vtkTextureObject::ClampToEdge);
-        vt.Tex->SetWrapR(vtkTextureObject::ClampToEdge);
-        vt.Tex->SetMinificationFilter(vtkTextureObject::Linear);
-        vt.Tex->SetMagnificationFilter(vtkTextureObject::Linear);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        vt.Valid = vt.Tex->Create3DFromRaw(dims[0], dims[1], dims[2], 3, VTK_FLOAT, data.data());
-        vt.Bytes = vt.Valid ? 12.0 * dims[0] * dims[1] * dims[2] : 0.0;
-        double* o = vol->GetOrigin();
-        double* sp = vol->GetSpacing();
-        int ext[6];
-        vol->GetExtent(ext);
-        for (int c = 0; c < 3; ++c)
-        {
-          vt.Origin[c] = o[c] + ext[2 * c] * sp[c];
-          vt.InvSpacing[c] = sp[c] != 0 ? 1.0 / sp[c] : 0.0;
-          vt.Dims[c] = dims[c];
-        }
-      }
-      vt.Uploaded = vol;
-      vt.UploadTime = vol->GetMTime();
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
 bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe, int pb, int pe,
   bool toShadeTarget, std::ostream& plan, std::string& error)
 {
@@ -3062,7 +2661,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
   }
   if (I.Field.Mode != FieldMode::FromField)
   {
-    this->UploadVolumes(frameVolumes);
+    I.Surfaces->UploadVolumes(frameVolumes, this->VolumeArrayName, I.Context);
   }
 
   float wcvcF[16], vcdcF[16];
@@ -3138,7 +2737,8 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     const bool brickOnly = clipToBricks;
     const std::size_t passes = brickOnly ? frameVolumes.size() : 1;
     auto bindVolume = [&](std::size_t v) {
-      vtkInternals::VolumeTexture* vt = v < frameVolumes.size() ? &I.Volume(v) : nullptr;
+      vtkPSLSurfaceGeometry::Volume* vt =
+        v < frameVolumes.size() ? &I.Surfaces->GetVolume(v) : nullptr;
       if (brickOnly)
       {
         float lo[3], hi[3], last[3];
@@ -3178,7 +2778,8 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
     std::size_t drawnTriangles = 0;
     for (vtkActor* actor : licActors)
     {
-      PropGeometry& g = I.BuildGeometry(actor, volumeMode, this->VectorArrayName);
+      vtkPSLSurfaceGeometry::Surface& g =
+        I.Surfaces->Build(actor, volumeMode, this->VectorArrayName);
       if (g.IndexCount == 0)
       {
         continue;
@@ -3210,28 +2811,29 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
       proj->SetUniformMatrix4x4("MCWC", mcwcF);
       proj->SetUniformMatrix3x3("normalMCVC", nmF);
 
-      auto bindAttr = [&](GLint loc, GLuint buffer, int comps, GLenum type, GLboolean norm) {
+      auto bindAttr = [&](GLint loc, vtkOpenGLBufferObject* buffer, int comps, GLenum type,
+                        GLboolean norm) {
         if (loc < 0)
         {
           return;
         }
-        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        buffer->Bind();
         glEnableVertexAttribArray(loc);
         glVertexAttribPointer(loc, comps, type, norm, 0, nullptr);
       };
-      bindAttr(locP, g.Buffers[0], 3, GL_FLOAT, GL_FALSE);
-      bindAttr(locN, g.Buffers[1], 3, GL_FLOAT, GL_FALSE);
-      bindAttr(locV, g.Buffers[2], 3, GL_FLOAT, GL_FALSE);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.Indices);
+      bindAttr(locP, g.Points, 3, GL_FLOAT, GL_FALSE);
+      bindAttr(locN, g.Normals, 3, GL_FLOAT, GL_FALSE);
+      bindAttr(locV, g.Vectors, 3, GL_FLOAT, GL_FALSE);
+      g.Indices->Bind();
       // draw the runs of chunks that can reach the projected rows
       vtkNew<vtkMatrix4x4> mcdc;
       vtkMatrix4x4::Multiply4x4(vcdc, mcvc, mcdc);
       const std::size_t nc = g.ChunkBounds.size();
       for (std::size_t v = 0; v < passes; ++v)
       {
-        vtkInternals::VolumeTexture* bound = bindVolume(v);
+        vtkPSLSurfaceGeometry::Volume* bound = bindVolume(v);
         // bricked: also skip the chunks that lie outside the brick
-        const double* own = brickOnly ? I.Volume(v).Own : nullptr;
+        const double* own = brickOnly ? I.Surfaces->GetVolume(v).Own : nullptr;
         auto wanted = [&](std::size_t c) {
           return g.ChunkVisible(c, mcdc->GetData()) &&
                  (!own || g.ChunkInBox(c, mcwc->GetData(), own));
@@ -3249,9 +2851,9 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, int ob, int oe
           {
             ++e;
           }
-          const std::size_t first = k * 3 * PropGeometry::ChunkTriangles;
-          const std::size_t last =
-            std::min(static_cast<std::size_t>(g.IndexCount), e * 3 * PropGeometry::ChunkTriangles);
+          const std::size_t first = k * 3 * vtkPSLSurfaceGeometry::Surface::ChunkTriangles;
+          const std::size_t last = std::min(static_cast<std::size_t>(g.IndexCount),
+            e * 3 * vtkPSLSurfaceGeometry::Surface::ChunkTriangles);
           glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(last - first), GL_UNSIGNED_INT,
             reinterpret_cast<const void*>(first * sizeof(unsigned int)));
           drawnTriangles += (last - first) / 3;

@@ -606,7 +606,6 @@ private:
   // The delegate's steps under the LIC surfaces (underLIC) or over them (translucent geometry,
   // volumes, overlays).
   void RenderDelegate(const vtkRenderState* s, bool underLIC);
-  void UploadVolumes(const std::vector<vtkImageData*>& volumes);
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
   void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, std::ostream& plan);

@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPSLSurfaceGeometry
+ * @brief   The LIC surfaces and vector volumes of a frame, as the GPU stages read them.
+ *
+ * One object per render pass. It holds:
+ *
+ * - the input classification (vtkPSLSurfaceInput): which part of a LIC actor's input is drawn
+ *   with LIC, and why an actor is not (Classify());
+ * - per LIC actor, its surface in buffer objects (points, normals, vectors, triangle indices):
+ *   polygons fan-triangulated and strips unrolled, area-weighted normals where the input has no
+ *   finite normals, and the model-space bounds of runs of ChunkTriangles triangles, so that a
+ *   stripe draws only the chunks that can reach its rows. Small surfaces (up to
+ *   CpuCountMaxTriangles) keep host copies for pixel counting on the CPU. Rebuilt when the data,
+ *   the mapper, the property, the lookup table or the vector array changes;
+ * - the vector volumes (VectorVolume, or a rank's bricks) as 3D textures, uploaded when they
+ *   change, with the bounds a brick owns.
+ */
+#ifndef vtkPSLSurfaceGeometry_h
+#define vtkPSLSurfaceGeometry_h
+
+#include "PSLRenderPassesModule.h" // for export macro
+#include "vtkNew.h"                // for vtkNew
+#include "vtkObject.h"
+
+#include <array>  // for std::array
+#include <map>    // for std::map
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkActor;
+class vtkImageData;
+class vtkOpenGLBufferObject;
+class vtkOpenGLRenderWindow;
+class vtkPSLSurfaceInput;
+class vtkPolyData;
+class vtkProp;
+class vtkTextureObject;
+class vtkWindow;
+
+class PSLRENDERPASSES_EXPORT vtkPSLSurfaceGeometry : public vtkObject
+{
+public:
+  static vtkPSLSurfaceGeometry* New();
+  vtkTypeMacro(vtkPSLSurfaceGeometry, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Surfaces of up to this many triangles keep host copies for pixel counting on the CPU.
+  static constexpr std::size_t CpuCountMaxTriangles = 200000;
+
+  /// The GPU surface of one LIC actor.
+  struct Surface
+  {
+    vtkNew<vtkOpenGLBufferObject> Points, Normals, Vectors, Indices;
+    int IndexCount = 0;
+    vtkMTimeType BuildTime = 0;
+    std::string ArrayKey; // which vectors were uploaded
+    static constexpr int ChunkTriangles = 64;
+    std::vector<float> HostPoints;           // kept up to CpuCountMaxTriangles triangles
+    std::vector<unsigned int> HostTriangles; // (pixel counting on the CPU)
+    std::vector<std::array<double, 6>> ChunkBounds;
+
+    Surface();
+    ~Surface();
+    void ComputeChunks(const std::vector<float>& pts, const std::vector<unsigned int>& tris);
+    /// The world box of chunk k (through the model-to-world matrix m) clipped to the world box b;
+    /// false when they do not overlap.
+    bool ChunkWorldBox(std::size_t k, const double m[16], const double b[6], double out[6]) const;
+    /// Whether chunk k, through the model-to-world matrix m, overlaps the world box b.
+    bool ChunkInBox(std::size_t k, const double m[16], const double b[6]) const;
+    /// Whether chunk k, through the model-to-clip matrix m, can reach the viewport.
+    bool ChunkVisible(std::size_t k, const double m[16]) const;
+    void Release();
+  };
+
+  /// A vector volume uploaded as a 3D texture: VectorVolume, or one of a rank's bricks.
+  struct Volume
+  {
+    vtkNew<vtkTextureObject> Tex; // RGB32F 3D
+    vtkImageData* Uploaded = nullptr;
+    vtkMTimeType UploadTime = 0;
+    bool Valid = false;
+    double Bytes = 0; // texture bytes when valid
+    double Origin[3] = { 0, 0, 0 };
+    double InvSpacing[3] = { 1, 1, 1 };
+    double Dims[3] = { 1, 1, 1 };
+    double Own[6] = { 0, 0, 0, 0, 0, 0 }; // bricked: the world bounds it owns
+    bool Last[3] = { false, false, false };
+    Volume();
+    ~Volume();
+  };
+
+  /// The input classification (what is drawn with LIC, what the mapper draws).
+  vtkPSLSurfaceInput* GetInput() { return this->Input; }
+
+  /**
+   * Why `actor` cannot be drawn with LIC this frame (empty when it can; its mapper is updated).
+   * `volumeMode`: the vectors come from a volume, not from the point array `vectorArray` (the
+   * active point vectors when empty). Sets `skipQuietly` where the prop is drawn without LIC
+   * without a warning (an empty piece of distributed data, lines and vertices only), with the
+   * reason in `why`.
+   */
+  std::string Classify(
+    vtkActor* actor, bool volumeMode, const std::string& vectorArray, bool& skipQuietly);
+
+  /// The GPU surface of a LIC actor, built or rebuilt when its input changed.
+  Surface& Build(vtkActor* actor, bool volumeMode, const std::string& vectorArray);
+
+  /// The surface last built for `prop`, or null.
+  Surface* Find(vtkProp* prop);
+
+  /// Release and forget the surface of one prop, or of all.
+  void Forget(vtkProp* prop);
+  void ForgetAll();
+
+  /// Volume i (created when missing), and the number held.
+  Volume& GetVolume(std::size_t i);
+  std::size_t GetNumberOfVolumes() const { return this->Volumes.size(); }
+
+  /**
+   * Upload the frame's vector volumes (when they changed) from their point array `arrayName` (the
+   * active vectors when empty) and release the textures of the volumes no longer held. A volume
+   * without a usable array is reported and left invalid (zero vectors there).
+   */
+  void UploadVolumes(const std::vector<vtkImageData*>& volumes, const std::string& arrayName,
+    vtkOpenGLRenderWindow* context);
+
+  /// The texture bytes of the valid volumes.
+  double GetVolumeTextureBytes() const;
+
+  /**
+   * Release the GPU resources. With `contextLost` (the window's display is gone) the handles
+   * are dropped without GL calls.
+   */
+  void ReleaseGraphicsResources(vtkWindow* w, bool contextLost);
+
+protected:
+  vtkPSLSurfaceGeometry();
+  ~vtkPSLSurfaceGeometry() override;
+
+private:
+  vtkPSLSurfaceGeometry(const vtkPSLSurfaceGeometry&) = delete;
+  void operator=(const vtkPSLSurfaceGeometry&) = delete;
+
+  vtkNew<vtkPSLSurfaceInput> Input;
+  std::map<vtkProp*, std::unique_ptr<Surface>> Surfaces;
+  std::vector<std::unique_ptr<Volume>> Volumes; // [0]: VectorVolume, then extra bricks
+};
+
+#endif
