@@ -28,8 +28,15 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLStripeCompositer
     vtkPSLSurfaceInput
     vtkPSLSurfaceGeometry
+  PRIVATE_CLASSES
+    vtkPSLProjectionStage
+    vtkPSLLICStage
+    vtkPSLShadeStage
+    vtkPSLPixelCountStage
   SOURCES
+    vtkPSLGLUtilities.cxx
     ${psl_shader_sources}
   PRIVATE_HEADERS
+    vtkPSLGLUtilities.h
     ${psl_shader_headers})
 vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)

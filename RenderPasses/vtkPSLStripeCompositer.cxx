@@ -1,61 +1,105 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPSLStripeCompositer.h"
 
+#include "vtkCamera.h"
 #include "vtkFloatArray.h"
+#include "vtkMPICommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "psl_bricks.h"
 #include "psl_clock.h"
+#include "psl_field.h"
+#include "psl_lic_reference.h"
+#include "psl_pixel_balancer.h"
+#include "psl_rank_report.h"
+#include "psl_stripe_image.h"
+#include "psl_stripes.h"
 #include "psl_tile_codec.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
-#include <sstream>
+#include <ostream>
+#include <thread>
 
+//==============================================================================
+// The parallel frame
+//==============================================================================
 namespace {
-// Message framing: "PSLS", report length, payload kind, report bytes, payload.
-constexpr std::uint32_t KindEmpty = 0;
-constexpr std::uint32_t KindTile = 1;
-constexpr std::uint32_t KindRaw = 2;
-constexpr std::size_t FrameHeader = 12;
+// Rows of the blocks a rasteriser shades together (llvmpipe: 4x4 stamps, run as 4x2 halves).
+// Stripe boundaries and buffer zones are multiples of it, so that no stripe pays for rows of its
+// neighbours (about 5% of the LIC stage of a 40-row stripe otherwise, measured).
+constexpr int BlockRows = 2;
 
-void PutU32(std::vector<std::uint8_t>& out, std::size_t at, std::uint32_t v)
+// Pixel counting's weight of one pixel of a row against one covered pixel: projecting, shading,
+// reading back and encoding a background pixel costs about 0.25% of the LIC of a covered one
+// (llvmpipe, 800x800: ~4 ns against ~1.6 us).
+constexpr double PixelCountRowCost = 0.0025;
+
+// The frame header's slots (BeginFrame()).
+enum HeaderSlot
 {
-  for (int k = 0; k < 4; ++k)
+  H_W = 0,
+  H_H,
+  H_CAM, // 16 camera values: position, focal point, view up, view angle, clipping range,
+         // parallel projection, parallel scale, (2 spare)
+  H_HAVE_NEXT = H_CAM + 16,
+  H_SETTINGS // then the settings, then n + 1 boundaries
+};
+
+// Complete non-blocking requests, napping between checks instead of spinning.
+void WaitAllSleeping(std::vector<vtkMPICommunicator::Request>& reqs)
+{
+  for (;;)
   {
-    out[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
+    bool all = true;
+    for (auto& r : reqs)
+    {
+      all = r.Test() && all;
+    }
+    if (all)
+    {
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
   }
 }
+}
 
-std::uint32_t GetU32(const std::uint8_t* p)
+//------------------------------------------------------------------------------
+struct vtkPSLStripeCompositer::FrameState
 {
-  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
-         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
-}
-}
+  psl::RowRange Own, Proj;
+  std::vector<psl::RankReport> Reports;
+  std::vector<int> NextBoundaries;       // root: the time-based plan for the next frame
+  psl::TimeBalancer TimeBalance;         // root: learned per-row cost (time-based balancing)
+  psl::PixelCountBalancer PixelBalancer; // root: pixel counting's shares and controller
+  double TotalEstimatedPixels = 0;       // root: the weights of the whole image
+  StripeRequest Request;                 // the last PlanStripes()'s
+  std::vector<std::vector<std::uint8_t>> PiecesOut, PiecesIn;
+  std::vector<float> PieceDepth, PiecePayload, Payload, Depth;
+  std::vector<int> From;
+};
 
 vtkStandardNewMacro(vtkPSLStripeCompositer);
 
 //------------------------------------------------------------------------------
 struct vtkPSLStripeCompositer::ScratchBuffers
 {
-  std::vector<std::uint8_t> Message, Payload, Gathered, Mask;
-  std::vector<float> Values, Depth;
-  psl::TileScratch Codec;
+  std::vector<std::uint8_t> Message, Gathered;
+  psl::StripeScratch Codec;
+  psl::StripeImage Image; // root: the assembled image
 };
 
 vtkPSLStripeCompositer::vtkPSLStripeCompositer()
   : Scratch(new ScratchBuffers)
+  , Frame(new FrameState)
 {}
 vtkPSLStripeCompositer::~vtkPSLStripeCompositer() = default;
 
 //------------------------------------------------------------------------------
-std::string vtkPSLStripeCompositer::GetReport(int rank) const
-{
-  return rank >= 0 && rank < static_cast<int>(this->Reports.size()) ? this->Reports[rank]
-                                                                    : std::string();
-}
 
 double vtkPSLStripeCompositer::GetBytesReceivedFrom(int rank) const
 {
@@ -71,7 +115,7 @@ double vtkPSLStripeCompositer::GetRawBytesOf(int rank) const
 
 //------------------------------------------------------------------------------
 bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, int rowEnd,
-  const unsigned char* rgba, const float* depth, const std::string& report)
+  const unsigned char* rgba, const float* depth, psl::RankReport& report)
 {
   vtkMultiProcessController* ctrl = this->Controller;
   const int n = ctrl ? ctrl->GetNumberOfProcesses() : 1;
@@ -84,135 +128,51 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
   {
     rowEnd = rowBegin;
   }
-  const std::size_t rows = static_cast<std::size_t>(rowEnd - rowBegin);
-  const std::size_t px = rows * static_cast<std::size_t>(width);
+  ScratchBuffers& sb = *this->Scratch;
   this->LastBytesSent = 0;
-  this->LastRawBytes = 8.0 * static_cast<double>(px);
-  this->LastEncodeTime = 0;
-  this->LastEncodeCPUTime = 0;
-  this->LastDecodeTime = 0;
-  this->LastDecodeCPUTime = 0;
+  this->LastRawBytes = 8.0 * static_cast<double>(rowEnd - rowBegin) * width;
+  this->LastEncodeTime = this->LastEncodeCPUTime = 0;
+  this->LastDecodeTime = this->LastDecodeCPUTime = 0;
   this->Errors.clear();
-  this->Reports.assign(n, std::string());
+  this->Frame->Reports.assign(n, psl::RankReport());
   this->BytesReceived.assign(n, 0.0);
   this->RawBytes.assign(n, 0.0);
   if (rank == 0)
   {
-    // The buffers keep their contents between frames; only rows that receive a stripe are
-    // written, and the rows of the assembled range that none wrote are reset at the end.
-    const std::size_t px = static_cast<std::size_t>(width) * height;
-    if (this->Depth.size() != px)
-    {
-      this->RGBA.assign(px * 4, 0);
-      this->Depth.assign(px, 1.0f);
-    }
-    this->RowWritten.assign(height, 0);
-    this->RowSpans.assign(2 * static_cast<std::size_t>(height), 0);
-    this->RowsReceived[0] = height;
-    this->RowsReceived[1] = 0;
-    this->ColumnsReceived[0] = width;
-    this->ColumnsReceived[1] = 0;
+    sb.Image.Begin(width, height);
   }
-
   if (n <= 1 || !ctrl)
   {
     // one process: place the local stripe, nothing travels
-    this->Reports[0] = report;
+    this->Frame->Reports[0] = report;
     this->RawBytes[0] = this->LastRawBytes;
-    this->PlaceRows(rowBegin, rowEnd, width, rgba, depth);
-    this->FinishRows(width);
+    sb.Image.PlaceRows(rowBegin, rowEnd, rgba, depth);
+    sb.Image.Finish();
     return true;
   }
-
-  // ---- encode (every rank except the root; the root's stripe is placed directly) ----
-  ScratchBuffers& sb = *this->Scratch;
-  std::vector<std::uint8_t>& msg = sb.Message;
-  msg.clear();
-  std::string localError;
+  // every rank except the root encodes its stripe (the root's own is placed directly)
+  sb.Message.clear();
   if (rank != 0)
   {
-    const double t0 = psl::WallSeconds();
-    const double c0 = psl::CpuSeconds();
-    std::vector<std::uint8_t>& payload = sb.Payload;
-    payload.clear();
-    std::uint32_t kind = KindEmpty;
-    try
-    {
-      if (px && this->CompressStripes)
-      {
-        // only the rows that have covered pixels travel (background rows and pixels are skipped)
-        int r0 = 0, tileRows = 0;
-        psl::PackCoveredRows(depth, width, static_cast<int>(rows), { { rgba, 4 }, { depth, 4 } },
-          sb.Values, sb.Mask, r0, tileRows);
-        std::vector<float>& values = sb.Values;
-        std::vector<std::uint8_t>& mask = sb.Mask;
-        psl::TileHeader th;
-        th.X0 = 0;
-        th.Y0 = rowBegin + r0;
-        th.Width = width;
-        th.Height = tileRows;
-        th.Channels = 2;
-        std::string err;
-        if (psl::EncodeTile(
-              th, values.data(), mask.data(), payload, err, psl::TileEncodeOptions(), &sb.Codec))
-        {
-          kind = KindTile;
-        }
-        else
-        {
-          localError = "stripe encoding failed: " + err;
-          payload.clear();
-        }
-      }
-      else if (px)
-      {
-        payload.resize(12 + 8 * px);
-        PutU32(payload, 0, static_cast<std::uint32_t>(rowBegin));
-        PutU32(payload, 4, static_cast<std::uint32_t>(rowEnd));
-        PutU32(payload, 8, static_cast<std::uint32_t>(width));
-        std::memcpy(payload.data() + 12, rgba, 4 * px);
-        std::memcpy(payload.data() + 12 + 4 * px, depth, 4 * px);
-        kind = KindRaw;
-      }
-    }
-    catch (const std::exception& e)
-    {
-      localError = std::string("stripe encoding failed: ") + e.what();
-      payload.clear();
-      kind = KindEmpty;
-    }
+    const double t0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
+    std::string error;
+    const psl::StripeKind kind = psl::EncodeStripePayload(
+      width, rowBegin, rowEnd, rgba, depth, this->CompressStripes, sb.Codec, error);
     this->LastEncodeTime = psl::WallSeconds() - t0;
     this->LastEncodeCPUTime = psl::CpuSeconds() - c0;
-    std::ostringstream times;
-    times.precision(9);
-    times << "\ncpu.encode=" << this->LastEncodeCPUTime << "\nwall.encode=" << this->LastEncodeTime
-          << "\n";
-    std::string rep = report + times.str();
-    if (!localError.empty())
+    report.CpuTimes["encode"] = this->LastEncodeCPUTime;
+    report.WallTimes["encode"] = this->LastEncodeTime;
+    if (!error.empty())
     {
-      rep += "error=" + localError + "\n";
+      report.AddError(error);
     }
-    msg.resize(FrameHeader + rep.size() + payload.size());
-    msg[0] = 'P';
-    msg[1] = 'S';
-    msg[2] = 'L';
-    msg[3] = 'S';
-    PutU32(msg, 4, static_cast<std::uint32_t>(rep.size()));
-    PutU32(msg, 8, kind);
-    std::memcpy(msg.data() + FrameHeader, rep.data(), rep.size());
-    if (!payload.empty())
-    {
-      std::memcpy(msg.data() + FrameHeader + rep.size(), payload.data(), payload.size());
-    }
-    this->LastBytesSent = static_cast<double>(msg.size());
+    psl::FrameStripeMessage(kind, report.Serialize(), sb.Codec, sb.Message);
+    this->LastBytesSent = static_cast<double>(sb.Message.size());
   }
-
-  // ---- gather (collective on every path) ----
-  vtkIdType mySize = static_cast<vtkIdType>(msg.size());
-  std::vector<vtkIdType> sizes(rank == 0 ? n : 1, 0);
+  // the gather (collective on every path)
+  vtkIdType mySize = static_cast<vtkIdType>(sb.Message.size());
+  std::vector<vtkIdType> sizes(rank == 0 ? n : 1, 0), offsets(rank == 0 ? n : 1, 0);
   ctrl->Gather(&mySize, sizes.data(), 1, 0);
-  std::vector<vtkIdType> offsets(rank == 0 ? n : 1, 0);
-  std::vector<std::uint8_t>& all = sb.Gathered;
   if (rank == 0)
   {
     vtkIdType total = 0;
@@ -221,177 +181,82 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
       offsets[r] = total;
       total += sizes[r];
     }
-    all.resize(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
+    sb.Gathered.resize(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
   }
   std::uint8_t dummy = 0;
-  ctrl->GatherV(msg.empty() ? &dummy : msg.data(), rank == 0 ? all.data() : nullptr, mySize,
-    sizes.data(), offsets.data(), 0);
+  ctrl->GatherV(sb.Message.empty() ? &dummy : sb.Message.data(),
+    rank == 0 ? sb.Gathered.data() : nullptr, mySize, sizes.data(), offsets.data(), 0);
   if (rank != 0)
   {
     return true;
   }
-
-  // ---- root: place its own stripe, then decode and place the others ----
-  const double t0 = psl::WallSeconds();
-  const double c0 = psl::CpuSeconds();
-  this->Reports[0] = report;
+  // the root places its own stripe, then decodes and places the others'
+  const double t0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
+  this->Frame->Reports[0] = report;
   this->RawBytes[0] = this->LastRawBytes;
-  this->PlaceRows(rowBegin, rowEnd, width, rgba, depth);
+  sb.Image.PlaceRows(rowBegin, rowEnd, rgba, depth);
   bool ok = true;
   for (int r = 1; r < n; ++r)
   {
     this->BytesReceived[r] = static_cast<double>(sizes[r]);
-    ok =
-      this->Place(r, all.data() + offsets[r], static_cast<std::size_t>(sizes[r]), width, height) &&
-      ok;
+    ok = this->Place(r, sb.Gathered.data() + offsets[r], static_cast<std::size_t>(sizes[r])) && ok;
   }
-  this->FinishRows(width);
+  sb.Image.Finish();
   this->LastDecodeTime = psl::WallSeconds() - t0;
   this->LastDecodeCPUTime = psl::CpuSeconds() - c0;
   return ok;
 }
 
 //------------------------------------------------------------------------------
-bool vtkPSLStripeCompositer::Place(
-  int rank, const std::uint8_t* data, std::size_t size, int width, int height)
+bool vtkPSLStripeCompositer::Place(int rank, const std::uint8_t* data, std::size_t size)
 {
-  auto fail = [&](const std::string& why) {
-    this->Errors += "rank " + std::to_string(rank) + ": " + why + "\n";
-    return false;
-  };
-  if (size < FrameHeader || std::memcmp(data, "PSLS", 4) != 0)
+  // the report first (a stripe whose pixels are rejected still reports its rank's stage times
+  // and errors), then the pixels
+  ScratchBuffers& sb = *this->Scratch;
+  psl::StripeReport where;
+  std::string error;
+  const bool placed =
+    sb.Image.PlaceMessage(data, size, where, this->RawBytes[rank], error, sb.Codec);
+  std::string why;
+  const bool reported = where.Data && psl::RankReport::Deserialize(
+                                        where.Data, where.Size, this->Frame->Reports[rank], why);
+  if (!placed || !reported)
   {
-    return fail("stripe message malformed (" + std::to_string(size) + " bytes)");
+    this->Errors +=
+      "rank " + std::to_string(rank) + ": " +
+      (placed ? "report rejected: " + (why.empty() ? std::string("missing") : why) : error) + "\n";
   }
-  const std::uint32_t repLen = GetU32(data + 4);
-  const std::uint32_t kind = GetU32(data + 8);
-  if (repLen > size - FrameHeader)
-  {
-    return fail("stripe message truncated");
-  }
-  this->Reports[rank].assign(reinterpret_cast<const char*>(data + FrameHeader), repLen);
-  const std::uint8_t* p = data + FrameHeader + repLen;
-  const std::size_t ps = size - FrameHeader - repLen;
-  if (kind == KindEmpty)
-  {
-    return ps == 0 ? true : fail("empty stripe with trailing bytes");
-  }
-  if (kind == KindRaw)
-  {
-    if (ps < 12)
-    {
-      return fail("raw stripe truncated");
-    }
-    const std::uint32_t b = GetU32(p), e = GetU32(p + 4), w = GetU32(p + 8);
-    if (w != static_cast<std::uint32_t>(width) || b > e || e > static_cast<std::uint32_t>(height))
-    {
-      return fail("raw stripe does not fit the image");
-    }
-    const std::size_t px = static_cast<std::size_t>(e - b) * w;
-    if (ps != 12 + 8 * px)
-    {
-      return fail("raw stripe has the wrong size");
-    }
-    this->RawBytes[rank] = 8.0 * static_cast<double>(px);
-    std::vector<float>& d = this->Scratch->Depth;
-    d.resize(px);
-    std::memcpy(d.data(), p + 12 + 4 * px, 4 * px);
-    this->PlaceRows(static_cast<int>(b), static_cast<int>(e), width, p + 12, d.data());
-    return true;
-  }
-  if (kind != KindTile)
-  {
-    return fail("unknown stripe payload kind " + std::to_string(kind));
-  }
-  psl::TileHeader th;
-  std::vector<float>& values = this->Scratch->Values;
-  std::vector<std::uint8_t>& mask = this->Scratch->Mask;
-  std::string err;
-  if (!psl::DecodeTile(
-        p, ps, th, values, mask, err, 1.0f, psl::TileLimits(), &this->Scratch->Codec))
-  {
-    return fail("stripe rejected: " + err);
-  }
-  if (th.Channels != 2 || th.X0 != 0 || th.Width != width || th.Y0 + th.Height > height)
-  {
-    return fail("stripe does not fit the image");
-  }
-  const std::size_t px = static_cast<std::size_t>(th.Width) * th.Height;
-  this->RawBytes[rank] = 8.0 * static_cast<double>(px);
-  // uncovered pixels were decoded with depth 1 (the fill value); their colour is not used
-  const std::size_t o = static_cast<std::size_t>(th.Y0) * width;
-  for (int y = 0; y < th.Height; ++y)
-  {
-    const std::size_t row = static_cast<std::size_t>(y) * width;
-    int first = -1, last = -1;
-    for (int x = 0; x < width; ++x)
-    {
-      const std::size_t i = row + x;
-      std::memcpy(&this->RGBA[4 * (o + i)], &values[2 * i], 4);
-      this->Depth[o + i] = values[2 * i + 1];
-      if (mask[i])
-      {
-        first = first < 0 ? x : first;
-        last = x;
-      }
-    }
-    this->MarkRow(th.Y0 + y, first, last);
-  }
-  return true;
+  return placed && reported;
 }
 
 //------------------------------------------------------------------------------
-void vtkPSLStripeCompositer::MarkRow(int y, int firstCovered, int lastCovered)
+const std::vector<unsigned char>& vtkPSLStripeCompositer::GetAssembledRGBA() const
 {
-  this->RowWritten[y] = 1;
-  this->RowSpans[2 * y] = firstCovered >= 0 ? firstCovered : 0;
-  this->RowSpans[2 * y + 1] = firstCovered >= 0 ? lastCovered + 1 : 0;
-  if (firstCovered >= 0)
-  {
-    this->RowsReceived[0] = std::min(this->RowsReceived[0], y);
-    this->RowsReceived[1] = std::max(this->RowsReceived[1], y + 1);
-    this->ColumnsReceived[0] = std::min(this->ColumnsReceived[0], firstCovered);
-    this->ColumnsReceived[1] = std::max(this->ColumnsReceived[1], lastCovered + 1);
-  }
+  return this->Scratch->Image.RGBA();
 }
-
-//------------------------------------------------------------------------------
-void vtkPSLStripeCompositer::PlaceRows(
-  int rowBegin, int rowEnd, int width, const unsigned char* rgba, const float* depth)
+const std::vector<float>& vtkPSLStripeCompositer::GetAssembledDepth() const
 {
-  for (int y = rowBegin; y < rowEnd; ++y)
-  {
-    const std::size_t src = static_cast<std::size_t>(y - rowBegin) * width;
-    const std::size_t dst = static_cast<std::size_t>(y) * width;
-    std::memcpy(&this->RGBA[4 * dst], rgba + 4 * src, 4 * static_cast<std::size_t>(width));
-    int first = -1, last = -1;
-    for (int x = 0; x < width; ++x)
-    {
-      const float d = depth[src + x];
-      const bool c = d < 1.0f;
-      this->Depth[dst + x] = c ? d : 1.0f; // uncovered (or NaN): 1
-      if (c)
-      {
-        first = first < 0 ? x : first;
-        last = x;
-      }
-    }
-    this->MarkRow(y, first, last);
-  }
+  return this->Scratch->Image.Depth();
 }
-
-//------------------------------------------------------------------------------
-void vtkPSLStripeCompositer::FinishRows(int width)
+int vtkPSLStripeCompositer::GetAssembledRowBegin() const
 {
-  // rows of the assembled range that no stripe wrote this frame hold an older frame: clear them
-  for (int y = this->RowsReceived[0]; y < this->RowsReceived[1]; ++y)
-  {
-    if (!this->RowWritten[y])
-    {
-      std::fill_n(&this->Depth[static_cast<std::size_t>(y) * width], width, 1.0f);
-      this->RowSpans[2 * y] = this->RowSpans[2 * y + 1] = 0;
-    }
-  }
+  return this->Scratch->Image.RowBegin();
+}
+int vtkPSLStripeCompositer::GetAssembledRowEnd() const
+{
+  return this->Scratch->Image.RowEnd();
+}
+int vtkPSLStripeCompositer::GetAssembledColumnBegin() const
+{
+  return this->Scratch->Image.ColumnBegin();
+}
+int vtkPSLStripeCompositer::GetAssembledColumnEnd() const
+{
+  return this->Scratch->Image.ColumnEnd();
+}
+const std::vector<int>& vtkPSLStripeCompositer::GetAssembledRowSpans() const
+{
+  return this->Scratch->Image.RowSpans();
 }
 
 //------------------------------------------------------------------------------
@@ -417,30 +282,698 @@ void vtkPSLStripeCompositer::CompositeBuffer(
   {
     vtkErrorMacro("CompositeBuffer needs RGBA unsigned char and float depth buffers of equal size "
                   "and SetStripeBoundaries() with one stripe per process; sending nothing.");
-    this->GatherStripes(0, 0, 0, 0, nullptr, nullptr, "error=invalid CompositeBuffer arguments");
+    psl::RankReport report;
+    report.Rank = rank;
+    report.Error = "invalid CompositeBuffer arguments";
+    this->GatherStripes(0, 0, 0, 0, nullptr, nullptr, report);
     return;
   }
   const int h = this->Boundaries.back();
   const int w = static_cast<int>(zBuf->GetNumberOfTuples() / h);
   const int b = this->Boundaries[rank], e = this->Boundaries[rank + 1];
   const std::size_t o = static_cast<std::size_t>(b) * w;
-  this->GatherStripes(w, h, b, e, rgba->GetPointer(0) + 4 * o, zBuf->GetPointer(0) + o, "");
+  psl::RankReport report;
+  report.Rank = rank;
+  report.OwnBegin = b;
+  report.OwnEnd = e;
+  this->GatherStripes(w, h, b, e, rgba->GetPointer(0) + 4 * o, zBuf->GetPointer(0) + o, report);
   if (rank == 0)
   {
     // covered pixels of every stripe replace the root's; background pixels (depth 1) keep the
     // root's values (only covered pixels travel)
     unsigned char* pc = rgba->GetPointer(0);
     float* pz = zBuf->GetPointer(0);
-    const std::size_t end = static_cast<std::size_t>(this->RowsReceived[1]) * w;
-    for (std::size_t i = static_cast<std::size_t>(this->RowsReceived[0]) * w; i < end; ++i)
+    const psl::StripeImage& image = this->Scratch->Image;
+    const std::size_t end = static_cast<std::size_t>(image.RowEnd()) * w;
+    for (std::size_t i = static_cast<std::size_t>(image.RowBegin()) * w; i < end; ++i)
     {
-      if (this->Depth[i] < 1.0f)
+      if (image.Depth()[i] < 1.0f)
       {
-        pz[i] = this->Depth[i];
-        std::memcpy(pc + 4 * i, &this->RGBA[4 * i], 4);
+        pz[i] = image.Depth()[i];
+        std::memcpy(pc + 4 * i, &image.RGBA()[4 * i], 4);
       }
     }
   }
+}
+
+//------------------------------------------------------------------------------
+const psl::RowRange& vtkPSLStripeCompositer::GetOwnRows() const
+{
+  return this->Frame->Own;
+}
+const psl::RowRange& vtkPSLStripeCompositer::GetProjectedRows() const
+{
+  return this->Frame->Proj;
+}
+const psl::RankReport& vtkPSLStripeCompositer::GetReport(int rank) const
+{
+  static const psl::RankReport none;
+  return rank >= 0 && rank < static_cast<int>(this->Frame->Reports.size())
+           ? this->Frame->Reports[rank]
+           : none;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::WaitForAllRanks()
+{
+  // A barrier made of non-blocking messages and short sleeps, entered just before a collective:
+  // ranks that arrive early sleep instead of spinning in MPI, and the collective then finds
+  // everyone there.
+  auto* comm = this->Controller
+                 ? vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator())
+                 : nullptr;
+  if (!comm || !this->SleepWhileWaiting)
+  {
+    return;
+  }
+  const int n = this->Controller->GetNumberOfProcesses();
+  const int rank = this->Controller->GetLocalProcessId();
+  const int tagIn = 0x50534c31, tagOut = 0x50534c32; // "PSL1", "PSL2"
+  int token = 1;
+  std::vector<int> in(n, 0);
+  if (rank == 0)
+  {
+    std::vector<vtkMPICommunicator::Request> reqs(n - 1);
+    for (int r = 1; r < n; ++r)
+    {
+      comm->NoBlockReceive(&in[r], 1, r, tagIn, reqs[r - 1]);
+    }
+    WaitAllSleeping(reqs);
+    std::vector<vtkMPICommunicator::Request> out(n - 1);
+    for (int r = 1; r < n; ++r)
+    {
+      comm->NoBlockSend(&token, 1, r, tagOut, out[r - 1]);
+    }
+    WaitAllSleeping(out);
+  }
+  else
+  {
+    std::vector<vtkMPICommunicator::Request> reqs(2);
+    comm->NoBlockSend(&token, 1, 0, tagIn, reqs[0]);
+    comm->NoBlockReceive(&in[0], 1, 0, tagOut, reqs[1]);
+    WaitAllSleeping(reqs);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::BeginFrame(vtkCamera* cam, int& width, int& height,
+  std::vector<double>& settings, int balancing, bool& settingsDiffered)
+{
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int n = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  const int nSettings = static_cast<int>(settings.size());
+  const int hBoundaries = H_SETTINGS + nSettings;
+  std::vector<double> header(hBoundaries + n + 1, 0.0);
+  FrameState& F = *this->Frame;
+  if (rank == 0)
+  {
+    header[H_W] = width;
+    header[H_H] = height;
+    cam->GetPosition(&header[H_CAM]);
+    cam->GetFocalPoint(&header[H_CAM + 3]);
+    cam->GetViewUp(&header[H_CAM + 6]);
+    header[H_CAM + 9] = cam->GetViewAngle();
+    cam->GetClippingRange(&header[H_CAM + 10]);
+    header[H_CAM + 12] = cam->GetParallelProjection();
+    header[H_CAM + 13] = cam->GetParallelScale();
+    std::copy(settings.begin(), settings.end(), header.begin() + H_SETTINGS);
+    const bool haveNext = balancing == TIME_BASED &&
+                          static_cast<int>(F.NextBoundaries.size()) == n + 1 &&
+                          F.NextBoundaries.back() == height;
+    header[H_HAVE_NEXT] = haveNext;
+    for (int r = 0; haveNext && r <= n; ++r)
+    {
+      header[hBoundaries + r] = F.NextBoundaries[r];
+    }
+  }
+  this->ReductionsDone = 0;
+  this->WaitForAllRanks();
+  ctrl->Broadcast(header.data(), static_cast<vtkIdType>(header.size()), 0);
+  width = static_cast<int>(header[H_W]);
+  height = static_cast<int>(header[H_H]);
+  settingsDiffered = false;
+  // the root's plan for this frame (time based), used by PlanStripes()
+  F.NextBoundaries.clear();
+  if (header[H_HAVE_NEXT] != 0)
+  {
+    for (int r = 0; r <= n; ++r)
+    {
+      F.NextBoundaries.push_back(static_cast<int>(header[hBoundaries + r]));
+    }
+  }
+  if (rank == 0)
+  {
+    return;
+  }
+  cam->SetPosition(&header[H_CAM]);
+  cam->SetFocalPoint(&header[H_CAM + 3]);
+  cam->SetViewUp(&header[H_CAM + 6]);
+  cam->SetViewAngle(header[H_CAM + 9]);
+  cam->SetClippingRange(&header[H_CAM + 10]);
+  cam->SetParallelProjection(header[H_CAM + 12] != 0);
+  cam->SetParallelScale(header[H_CAM + 13]);
+  const std::vector<double> root(header.begin() + H_SETTINGS, header.begin() + hBoundaries);
+  settingsDiffered = root != settings;
+  settings = root;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::PlanStripes(
+  const StripeRequest& r, const CountFunction& count, std::string& error, std::ostream& plan)
+{
+  FrameState& F = *this->Frame;
+  const int n = this->Controller->GetNumberOfProcesses();
+  const int rank = this->Controller->GetLocalProcessId();
+  const int minH = std::max(1, r.MinimumHeight);
+  F.Request = r;
+  this->Width = r.Width;
+  std::vector<int> b;
+  if (r.Balancing == PIXEL_COUNTING)
+  {
+    b = this->PixelCountBoundaries(r, count, error, plan);
+  }
+  else if (r.Balancing == TIME_BASED && static_cast<int>(F.NextBoundaries.size()) == n + 1)
+  {
+    b = F.NextBoundaries;
+    plan << "balance: time based (damping " << r.TimeBalanceDamping
+         << ", from the last frame's stage times)\n";
+  }
+  else
+  {
+    b = psl::StaticBoundaries(r.Height, n, minH);
+    plan << "balance: "
+         << (r.Balancing == TIME_BASED ? "time based, first frame: static" : "static")
+         << " (equal heights)\n";
+  }
+  // stripes start and end on the rasteriser's blocks of rows of their render targets
+  if (r.Height >= 4 * n)
+  {
+    b = psl::AlignBoundaries(b, BlockRows);
+  }
+  this->Boundaries = b;
+  F.Own = psl::StripeRows(b, rank);
+  psl::LICParams lp;
+  lp.Steps = r.Steps;
+  lp.StepSize = r.StepSize;
+  lp = psl::SanitizeParams(lp, 0.25);
+  this->Zone = psl::AlignUp(
+    psl::BufferZoneRows(lp.Steps, lp.StepSize, r.MaxVector, r.BufferZoneScale), BlockRows);
+  F.Proj = psl::ProjectedRows(b, rank, this->Zone);
+  plan << "stripe: rows " << F.Own.Begin << ".." << F.Own.End << ", projected " << F.Proj.Begin
+       << ".." << F.Proj.End << " (buffer zone " << this->Zone
+       << " rows where a neighbour exists)\n";
+}
+
+//------------------------------------------------------------------------------
+std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
+  const StripeRequest& r, const CountFunction& count, std::string& error, std::ostream& plan)
+{
+  // Replicated surfaces: the root alone renders the down-sampled count and broadcasts the
+  // boundaries (the other ranks skip the count). Distributed surfaces: every rank counts its own
+  // pieces and the root sums the counts (a reduction every rank joins, failed or not).
+  vtkMultiProcessController* ctrl = this->Controller;
+  FrameState& F = *this->Frame;
+  const int n = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  const int f = std::max(1, r.PixelCountFactor);
+  const int cw = std::max(1, (r.Width + f - 1) / f);
+  const int ch = std::max(1, (r.Height + f - 1) / f);
+  std::vector<double> bb(n + 1, 0.0), rows(ch, 0.0);
+  std::string method;
+  if ((rank == 0 || r.Distributed) && error.empty() && !count(cw, ch, rows, method, error))
+  {
+    rows.assign(ch, 0.0);
+  }
+  if (r.Distributed)
+  {
+    std::vector<double> sum(ch, 0.0);
+    this->WaitForAllRanks();
+    ctrl->Reduce(rows.data(), sum.data(), ch, vtkCommunicator::SUM_OP, 0);
+    rows.swap(sum);
+  }
+  if (rank == 0)
+  {
+    double total = 0;
+    for (double v : rows)
+    {
+      total += v;
+    }
+    // cost model of a row: its covered pixels (LIC) plus a small cost per pixel of width for the
+    // rows a stripe projects, shades and reads back regardless of coverage
+    std::vector<double> weights = psl::UpsampleRows(rows, r.Height); // low-res pixels per row
+    const double toFull = static_cast<double>(r.Width) / cw;         // ... as full-res pixels
+    const double perRow = total > 0 ? PixelCountRowCost * r.Width : 0.0;
+    double fullTotal = 0;
+    for (double& v : weights)
+    {
+      v = v * toFull + perRow;
+      fullTotal += v;
+    }
+    // each rank's share: an equal part of the whole work (counted pixels plus the last frame's
+    // fixed costs in pixels) less its own fixed cost, corrected by the integral controller
+    const std::vector<double> shares = F.PixelBalancer.Shares(fullTotal, n);
+    const std::vector<int> bi =
+      psl::BoundariesFromRowWeights(weights, shares, std::max(1, r.MinimumHeight));
+    F.TotalEstimatedPixels = fullTotal;
+    std::copy(bi.begin(), bi.end(), bb.begin());
+    plan << "balance: pixel counting ("
+         << (r.Distributed ? "every rank its pieces, summed" : "root") << ": " << cw << "x" << ch
+         << " unshaded " << method << " render, 1/" << f << " per dimension, " << total
+         << " covered; measured correction up to " << F.PixelBalancer.LargestCorrection()
+         << " px a rank)\n";
+  }
+  else if (!r.Distributed)
+  {
+    plan << "count: skipped (the root counts; every rank holds the whole scene)\n";
+  }
+  this->WaitForAllRanks();
+  ctrl->Broadcast(bb.data(), n + 1, 0);
+  if (rank != 0)
+  {
+    plan << "balance: pixel counting (boundaries from the root)\n";
+  }
+  return std::vector<int>(bb.begin(), bb.end());
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::ShareBricks(
+  const std::vector<double>& mine, std::vector<psl::BrickGrid>& grids, std::size_t& firstMine)
+{
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int n = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  const int per = 12;
+  vtkIdType myLen = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> lens(n, 0), offs(n, 0);
+  ctrl->AllGather(&myLen, lens.data(), 1);
+  vtkIdType total = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    offs[r] = total;
+    total += lens[r];
+  }
+  std::vector<double> all(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
+  double dummy = 0;
+  ctrl->AllGatherV(mine.empty() ? &dummy : const_cast<double*>(mine.data()), all.data(), myLen,
+    lens.data(), offs.data());
+  grids.clear();
+  firstMine = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    if (r == rank)
+    {
+      firstMine = grids.size();
+    }
+    for (vtkIdType k = 0; k < lens[r] / per; ++k)
+    {
+      const double* d = all.data() + offs[r] + per * k;
+      psl::BrickGrid g;
+      g.Rank = r;
+      for (int a = 0; a < 3; ++a)
+      {
+        g.E.Lo[a] = static_cast<int>(d[2 * a]);
+        g.E.Hi[a] = static_cast<int>(d[2 * a + 1]);
+        g.Origin[a] = d[6 + a];
+        g.Spacing[a] = d[9 + a];
+      }
+      grids.push_back(g);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::PackPieces(
+  const psl::ProjectedField& field, const psl::RowRange& reach, int W, std::string& error)
+{
+  // one piece for every stripe the projection reaches: its projected rows, covered pixels only
+  FrameState& F = *this->Frame;
+  ScratchBuffers& sb = *this->Scratch;
+  const int n = this->Controller->GetNumberOfProcesses();
+  F.PiecesOut.resize(n);
+  for (int t = 0; t < n; ++t)
+  {
+    F.PiecesOut[t].clear();
+    const psl::RowRange pt = psl::ProjectedRows(this->Boundaries, t, this->Zone);
+    int r0 = std::max(pt.Begin, reach.Begin), r1 = std::min(pt.End, reach.End);
+    if (r1 <= r0)
+    {
+      continue;
+    }
+    // only the rows with covered pixels travel
+    const std::size_t off = static_cast<std::size_t>(W) * (r0 - reach.Begin);
+    int first = 0, tileRows = 0;
+    if (!psl::PackCoveredRows(field.Depth.data() + off, W, r1 - r0,
+          { { field.Vectors.data() + 2 * off, 8 }, { field.Colors.data() + 4 * off, 4 },
+            { field.Depth.data() + off, 4 } },
+          sb.Codec.Values, sb.Codec.Mask, first, tileRows))
+    {
+      continue;
+    }
+    psl::TileHeader th;
+    th.Y0 = r0 + first;
+    th.Width = W;
+    th.Height = tileRows;
+    th.Channels = 4;
+    std::string err;
+    if (!psl::EncodeTile(th, sb.Codec.Values.data(), sb.Codec.Mask.data(), F.PiecesOut[t], err,
+          psl::TileEncodeOptions(), &sb.Codec.Codec))
+    {
+      F.PiecesOut[t].clear();
+      error = "brick piece encoding failed: " + err;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPSLStripeCompositer::ExchangeField(
+  psl::ProjectedField& field, const psl::RowRange& reach, bool projected, int W, std::string& error)
+{
+  vtkMultiProcessController* ctrl = this->Controller;
+  auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
+  FrameState& F = *this->Frame;
+  const int n = ctrl->GetNumberOfProcesses();
+  const int rank = ctrl->GetLocalProcessId();
+  const double pack0 = psl::CpuSeconds();
+  F.PiecesOut.assign(n, std::vector<std::uint8_t>());
+  if (projected)
+  {
+    this->PackPieces(field, reach, W, error);
+  }
+  // sizes to everyone, then the pieces point to point (waiting is not the pieces' work)
+  const double waitWall0 = psl::WallSeconds(), waitCpu0 = psl::CpuSeconds();
+  this->LastPackCPUTime = waitCpu0 - pack0;
+  std::vector<vtkIdType> sizes(n), matrix(static_cast<std::size_t>(n) * n);
+  for (int t = 0; t < n; ++t)
+  {
+    sizes[t] = static_cast<vtkIdType>(F.PiecesOut[t].size());
+  }
+  ctrl->AllGather(sizes.data(), matrix.data(), n);
+  F.PiecesIn.resize(n);
+  for (auto& i : F.PiecesIn)
+  {
+    i.clear();
+  }
+  std::vector<vtkMPICommunicator::Request> reqs;
+  reqs.reserve(2 * n);
+  const int tag = 0x50534c50; // "PSLP"
+  double bytesSent = 0;
+  for (int s = 0; s < n && comm; ++s)
+  {
+    const vtkIdType len = matrix[static_cast<std::size_t>(s) * n + rank];
+    if (s != rank && len > 0)
+    {
+      F.PiecesIn[s].resize(static_cast<std::size_t>(len));
+      reqs.emplace_back();
+      comm->NoBlockReceive(
+        reinterpret_cast<char*>(F.PiecesIn[s].data()), static_cast<int>(len), s, tag, reqs.back());
+    }
+  }
+  for (int t = 0; t < n && comm; ++t)
+  {
+    if (t != rank && !F.PiecesOut[t].empty())
+    {
+      reqs.emplace_back();
+      comm->NoBlockSend(reinterpret_cast<const char*>(F.PiecesOut[t].data()),
+        static_cast<int>(F.PiecesOut[t].size()), t, tag, reqs.back());
+      bytesSent += static_cast<double>(F.PiecesOut[t].size());
+    }
+  }
+  WaitAllSleeping(reqs);
+  this->LastWaitTime = psl::WallSeconds() - waitWall0;
+  this->LastWaitCPUTime = psl::CpuSeconds() - waitCpu0;
+  F.PiecesIn[rank].swap(F.PiecesOut[rank]);
+  this->LastPieceBytesSent = bytesSent;
+  return this->CompositePieces(field, W, error);
+}
+
+//------------------------------------------------------------------------------
+int vtkPSLStripeCompositer::CompositePieces(psl::ProjectedField& field, int W, std::string& error)
+{
+  // depth-composite the pieces into this stripe's projected field
+  FrameState& F = *this->Frame;
+  ScratchBuffers& sb = *this->Scratch;
+  const int pb = F.Proj.Begin, pe = F.Proj.End;
+  const std::size_t px = static_cast<std::size_t>(W) * std::max(pe - pb, 0);
+  F.Payload.assign(3 * px, 0.0f);
+  F.Depth.assign(px, 1.0f);
+  F.From.assign(px, -1);
+  int pieces = 0;
+  std::size_t taken = 0;
+  for (int s = 0; s < static_cast<int>(F.PiecesIn.size()); ++s)
+  {
+    if (F.PiecesIn[s].empty())
+    {
+      continue;
+    }
+    psl::TileHeader th;
+    std::string err;
+    if (!psl::DecodeTile(F.PiecesIn[s].data(), F.PiecesIn[s].size(), th, sb.Codec.Values,
+          sb.Codec.Mask, err, 1.0f, psl::TileLimits(), &sb.Codec.Codec) ||
+        th.Channels != 4 || th.Width != W || th.Y0 < pb || th.Y0 + th.Height > pe)
+    {
+      error += (error.empty() ? "" : "; ") + std::string("piece from rank ") + std::to_string(s) +
+               " rejected" + (err.empty() ? "" : ": " + err);
+      continue;
+    }
+    const std::size_t tpx = static_cast<std::size_t>(W) * th.Height;
+    F.PieceDepth.resize(tpx);
+    F.PiecePayload.resize(3 * tpx);
+    for (std::size_t i = 0; i < tpx; ++i)
+    {
+      F.PieceDepth[i] = sb.Codec.Mask[i] ? sb.Codec.Values[4 * i + 3] : 1.0f;
+      std::memcpy(&F.PiecePayload[3 * i], &sb.Codec.Values[4 * i], 3 * sizeof(float));
+    }
+    const std::size_t o = static_cast<std::size_t>(W) * (th.Y0 - pb);
+    taken += psl::DepthComposite(F.Depth.data() + o, F.Payload.data() + 3 * o, F.From.data() + o,
+      tpx, F.PieceDepth.data(), F.PiecePayload.data(), 3, s);
+    ++pieces;
+  }
+  field.Vectors.resize(2 * px);
+  field.Colors.resize(4 * px);
+  field.Depth.assign(F.Depth.begin(), F.Depth.end()); // a copy: both keep their capacity
+  for (std::size_t i = 0; i < px; ++i)
+  {
+    field.Vectors[2 * i] = F.Payload[3 * i];
+    field.Vectors[2 * i + 1] = F.Payload[3 * i + 1];
+    std::memcpy(&field.Colors[4 * i], &F.Payload[3 * i + 2], 4);
+  }
+  this->LastPixelsTaken = static_cast<double>(taken);
+  return pieces;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::AllReduceHistogram(unsigned long long* counts, int n)
+{
+  ++this->ReductionsDone;
+  if (!this->Controller || this->Controller->GetNumberOfProcesses() <= 1)
+  {
+    return;
+  }
+  std::vector<unsigned long long> in(counts, counts + n);
+  this->WaitForAllRanks();
+  this->Controller->AllReduce(in.data(), counts, n, vtkCommunicator::SUM_OP);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::JoinReductions(int expected, int n)
+{
+  // collectives this rank did not reach (failure or empty stripe): join them with no data
+  while (this->ReductionsDone < expected)
+  {
+    std::vector<unsigned long long> none(n, 0);
+    this->AllReduceHistogram(none.data(), n);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::FinishFrame(
+  const RootOutcome& root, std::string& status, std::string& warnings, std::vector<int>& failedRows)
+{
+  FrameState& F = *this->Frame;
+  const int n = static_cast<int>(F.Reports.size());
+  const int W = this->Width;
+  const int H = this->Boundaries.empty() ? 0 : this->Boundaries.back();
+  status.clear();
+  warnings.clear();
+  failedRows.clear();
+  bool allRowsFailed = false; // a piece or a stripe lost on the way: every row
+  if (!root.CompositeError.empty())
+  {
+    // reported to every rank with the frame's status, never thrown past a collective
+    status += "rank 0: composite failed: " + root.CompositeError + "\n";
+    allRowsFailed = true;
+  }
+  if (!root.Error.empty())
+  {
+    status += "rank 0: " + root.Error + "\n";
+    failedRows.insert(failedRows.end(), { F.Own.Begin, F.Own.End });
+    allRowsFailed = allRowsFailed || root.ErrorEverywhere;
+  }
+  this->RankStats.assign(n, std::map<std::string, double>());
+  std::vector<std::vector<double>> profiles(n);
+  double props = 0, empty = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    const psl::RankReport& rep = F.Reports[r];
+    this->RankStats[r] = rep.Values();
+    for (const std::string& wline : rep.Warnings)
+    {
+      warnings += "rank " + std::to_string(r) + ": " + wline + "\n";
+    }
+    profiles[r].assign(rep.Profile.begin(), rep.Profile.end());
+    props += rep.LICProps;
+    empty += rep.EmptyLICProps;
+    this->RankStats[r]["bytes"] = this->GetBytesReceivedFrom(r);
+    // what the stripe would take raw (RGBA8 + float depth of every owned pixel)
+    this->RankStats[r]["raw"] = r == 0 ? 0.0 : 8.0 * W * (rep.OwnEnd - rep.OwnBegin);
+    if (r > 0 && !rep.Error.empty())
+    {
+      status += "rank " + std::to_string(r) + ": " + rep.Error + "\n";
+      const psl::RowRange rr = psl::StripeRows(this->Boundaries, r);
+      failedRows.insert(failedRows.end(), { rr.Begin, rr.End });
+      // (a failed exchange: its pieces are missing from every stripe they reach)
+      allRowsFailed = allRowsFailed || rep.ErrorEverywhere;
+    }
+  }
+  if (props == 0 && empty > 0 && warnings.empty())
+  {
+    warnings =
+      "Surface LIC: every LIC surface is empty on every rank (nothing to draw with LIC).\n";
+  }
+  if (n > 0)
+  {
+    for (const auto& kv : root.CpuTimes)
+    {
+      this->RankStats[0]["cpu." + kv.first] = kv.second;
+    }
+    for (const auto& kv : root.WallTimes)
+    {
+      this->RankStats[0]["wall." + kv.first] = kv.second;
+    }
+    this->RankStats[0]["cpu.decode"] = this->LastDecodeCPUTime;
+    this->RankStats[0]["wall.decode"] = this->LastDecodeTime;
+  }
+  if (!root.Gathered)
+  {
+    status += this->Errors;
+    allRowsFailed = true; // a stripe that could not be received or decoded
+  }
+  if (allRowsFailed)
+  {
+    failedRows = { 0, H };
+  }
+  this->UpdateBalancers(profiles);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::UpdateBalancers(const std::vector<std::vector<double>>& measured)
+{
+  // the balancer's own cost: "cpu.balance" / "wall.balance" of the root
+  const double wall0 = psl::WallSeconds(), cpu0 = psl::CpuSeconds();
+  FrameState& F = *this->Frame;
+  const StripeRequest& req = F.Request;
+  const int n = static_cast<int>(this->RankStats.size());
+  std::vector<double> times(n, 0.0), fixed(n, 0.0);
+  double lic = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    // a rank's own work before the gather (the root's includes the other props), so that
+    // time-based balancing equalises the critical path up to the assembly
+    auto& st = this->RankStats[r];
+    for (const char* stage :
+      { "count", "delegate", "noise", "brick", "projection", "lic", "shade", "readback", "encode" })
+    {
+      times[r] += st[std::string("cpu.") + stage];
+    }
+    st["work"] = times[r];
+    // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
+    // root's pixel count and other props; both balancing modes hand these rows elsewhere
+    fixed[r] = st["cpu.brick.project"] + st["cpu.brick.pack"] +
+               (r == 0 ? st["cpu.count"] + st["cpu.delegate"] : 0.0);
+    lic += st["cpu.lic"];
+  }
+  if (req.Balancing == PIXEL_COUNTING && n > 1)
+  {
+    // the LIC work the count predicted against what each rank measured (psl_pixel_balancer.h)
+    F.PixelBalancer.Update(times, fixed, lic, F.TotalEstimatedPixels);
+  }
+  F.NextBoundaries.clear();
+  if (req.Balancing == TIME_BASED)
+  {
+    // each stripe's time spread over its rows by its measured covered pixels (plus the small
+    // per-row cost of a background row), so that the learned cost has the image's resolution
+    std::vector<std::vector<double>> profiles = measured;
+    for (auto& prof : profiles)
+    {
+      for (double& v : prof)
+      {
+        v += PixelCountRowCost * req.Width;
+      }
+    }
+    F.NextBoundaries = F.TimeBalance.UpdateWithFixedCosts(this->Boundaries, times, profiles, fixed,
+      req.TimeBalanceDamping, std::max(1, req.MinimumHeight));
+  }
+  if (n > 0)
+  {
+    this->RankStats[0]["cpu.balance"] = psl::CpuSeconds() - cpu0;
+    this->RankStats[0]["wall.balance"] = psl::WallSeconds() - wall0;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::BroadcastStatus(
+  std::string& status, std::string& warnings, std::vector<int>& failedRows)
+{
+  vtkMultiProcessController* ctrl = this->Controller;
+  const int rank = ctrl->GetLocalProcessId();
+  const std::size_t cap = std::size_t(1) << 20;
+  auto cut = [cap](std::string& s) {
+    if (s.size() > cap)
+    {
+      const std::size_t left = s.size() - cap;
+      s.resize(cap);
+      s += "\n(" + std::to_string(left) + " more bytes left out)\n";
+    }
+  };
+  if (rank == 0)
+  {
+    cut(status);
+    cut(warnings);
+  }
+  // the lengths first, then the texts and the rows whole
+  vtkIdType lens[3] = { static_cast<vtkIdType>(status.size()),
+    static_cast<vtkIdType>(warnings.size()), static_cast<vtkIdType>(failedRows.size()) };
+  this->WaitForAllRanks();
+  ctrl->Broadcast(lens, 3, 0);
+  std::vector<char> text(static_cast<std::size_t>(lens[0] + lens[1]) + 1, 0);
+  if (rank == 0)
+  {
+    std::copy(status.begin(), status.end(), text.begin());
+    std::copy(warnings.begin(), warnings.end(), text.begin() + lens[0]);
+  }
+  failedRows.resize(static_cast<std::size_t>(lens[2]));
+  if (lens[0] + lens[1] > 0)
+  {
+    ctrl->Broadcast(text.data(), lens[0] + lens[1], 0);
+  }
+  if (lens[2] > 0)
+  {
+    ctrl->Broadcast(failedRows.data(), lens[2], 0);
+  }
+  status.assign(text.data(), static_cast<std::size_t>(lens[0]));
+  warnings.assign(text.data() + lens[0], static_cast<std::size_t>(lens[1]));
+}
+
+//------------------------------------------------------------------------------
+double vtkPSLStripeCompositer::GetRankValue(int rank, const std::string& key) const
+{
+  if (rank < 0 || rank >= static_cast<int>(this->RankStats.size()))
+  {
+    return 0.0;
+  }
+  auto it = this->RankStats[rank].find(key);
+  return it == this->RankStats[rank].end() ? 0.0 : it->second;
 }
 
 //------------------------------------------------------------------------------
@@ -452,4 +985,12 @@ void vtkPSLStripeCompositer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastRawBytes: " << this->LastRawBytes << "\n";
   os << indent << "LastEncodeTime: " << this->LastEncodeTime << "\n";
   os << indent << "LastDecodeTime: " << this->LastDecodeTime << "\n";
+  os << indent << "SleepWhileWaiting: " << this->SleepWhileWaiting << "\n";
+  os << indent << "Stripe boundaries:";
+  for (int v : this->Boundaries)
+  {
+    os << " " << v;
+  }
+  os << " (buffer zone " << this->Zone << " rows)\n";
+  os << indent << "LastPieceBytesSent: " << this->LastPieceBytesSent << "\n";
 }

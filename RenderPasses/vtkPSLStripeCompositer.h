@@ -1,7 +1,30 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPSLStripeCompositer
- * @brief   Sort-first compositer: assembles horizontal image stripes from all ranks on the root.
+ * @brief   The parallel frame of surface LIC: sort-first stripes with buffer zones, sort-last
+ *          compositing of projected-field pieces, and dynamic stripe load balancing.
+ *
+ * Every MPI call of a parallel surface-LIC frame goes through this class (the render pass makes
+ * none), so that "every rank reaches every collective, on every path" can be read here. A frame,
+ * in the order the pass calls it (all collective unless marked root):
+ *
+ * 1. BeginFrame(): the root's viewport, camera and settings to every rank.
+ * 2. PlanStripes(): the stripe boundaries (static, time based from the last frame's stage times,
+ *    or pixel counting: the covered pixels per row of a down-sampled render, counted by the root
+ *    or summed over the ranks), this rank's own rows and its projected rows (own rows and buffer
+ *    zones).
+ * 3. Sort-last (bricked vector fields, distributed surfaces): ShareBricks() gives every rank the
+ *    list of bricks; ExchangeField() sends each stripe the covered pixels of this rank's projected
+ *    field that fall in its projected rows, and depth-composites what this rank receives.
+ * 4. AllReduceHistogram(): the global contrast histograms (one per stretch; JoinReductions() joins
+ *    the ones a failed or empty rank did not reach).
+ * 5. GatherStripes(): the shaded stripes and every rank's report (psl::RankReport) to the root.
+ * 6. FinishFrame() (root): the per-rank statistics, the frame's status and failed rows, and the
+ *    balancers' update for the next frame.
+ * 7. BroadcastStatus(): the status, the warnings and the failed rows to every rank.
+ *
+ * Waits before collectives can sleep instead of spinning (SetSleepWhileWaiting(), for
+ * oversubscribed hosts).
  *
  * Each rank owns a horizontal stripe of rows [B[r], B[r+1]) of a W x H image (row 0 at the
  * bottom). GatherStripes() is collective: every rank encodes the covered pixels of its stripe
@@ -13,8 +36,8 @@
  * message (psl_tile_codec.h). Off: the stripe travels raw, 8 bytes per pixel. The root validates
  * every message it receives (a corrupted or truncated stripe is reported, never trusted).
  *
- * Besides the pixels, each rank sends a short report string (the render pass uses it for its stage
- * times and errors); the root gets them all with GetReport(). A rank that failed locally still
+ * Besides the pixels, each rank sends its report (stage times, bytes, errors, warnings; binary,
+ * psl_rank_report.h); the root gets them all with GetReport(). A rank that failed locally still
  * calls GatherStripes() (with an empty stripe and its error in the report), so no rank waits for
  * ever.
  *
@@ -33,10 +56,21 @@
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkCompositer.h"
 
-#include <cstdint> // for std::uint8_t
-#include <memory>  // for std::unique_ptr
-#include <string>  // for std::string
-#include <vector>  // for std::vector
+#include <cstdint>    // for std::uint8_t
+#include <functional> // for std::function
+#include <iosfwd>     // for std::ostream
+#include <map>        // for std::map
+#include <memory>     // for std::unique_ptr
+#include <string>     // for std::string
+#include <vector>     // for std::vector
+
+class vtkCamera;
+namespace psl {
+struct BrickGrid;
+struct ProjectedField;
+struct RankReport;
+struct RowRange;
+}
 
 class PSLRENDERPASSES_EXPORT vtkPSLStripeCompositer : public vtkCompositer
 {
@@ -61,7 +95,140 @@ public:
    * root if any stripe could not be used (see GetErrors()); the image is assembled from the others.
    */
   bool GatherStripes(int width, int height, int rowBegin, int rowEnd, const unsigned char* rgba,
-    const float* depth, const std::string& report);
+    const float* depth, psl::RankReport& report);
+
+  ///@{
+  /**
+   * Sleep between checks while waiting for the other ranks before a collective (instead of MPI's
+   * busy wait). Set per frame by the pass. Default off.
+   */
+  vtkSetMacro(SleepWhileWaiting, bool);
+  vtkGetMacro(SleepWhileWaiting, bool);
+  ///@}
+
+  /// Stripe load balancing (the values of vtkParallelSurfaceLICPass::LoadBalancing).
+  enum Balancing
+  {
+    STATIC = 0,
+    TIME_BASED = 1,
+    PIXEL_COUNTING = 2
+  };
+
+  /**
+   * Collective, first of a frame. The root's viewport (width x height), camera and `settings`
+   * (psl::FrameSettings values) reach every rank: the others' camera is set to the root's, and
+   * their `settings` replaced (`settingsDiffered` says whether they differed). Returns the
+   * root's viewport in width and height. With time-based balancing the root's plan for this
+   * frame travels along.
+   */
+  void BeginFrame(vtkCamera* camera, int& width, int& height, std::vector<double>& settings,
+    int balancing, bool& settingsDiffered);
+
+  /// What PlanStripes() needs to know.
+  struct StripeRequest
+  {
+    int Balancing = STATIC;
+    bool Distributed = false; ///< every rank holds its own pieces of the surfaces
+    int Width = 0, Height = 0;
+    int MinimumHeight = 1;
+    int PixelCountFactor = 4;
+    double TimeBalanceDamping = 0.5;
+    int Steps = 40;         ///< the LIC's steps each way ...
+    double StepSize = 0.25; ///< ... and their size: the buffer zones' height
+    double MaxVector = 1.0; ///< the largest vector length in pixels per step
+    double BufferZoneScale = 1.0;
+  };
+
+  /**
+   * Pixel counting's count: the covered pixels of each of the ch rows of a cw x ch grid over the
+   * viewport into `rows`, how they were rasterised into `method`; false with `error` set if it
+   * failed.
+   */
+  using CountFunction = std::function<bool(
+    int cw, int ch, std::vector<double>& rows, std::string& method, std::string& error)>;
+
+  /**
+   * Collective. The frame's stripes: boundaries, this rank's own and projected rows and the
+   * buffer zone's height (GetBoundaries(), GetOwnRows(), GetProjectedRows(), GetZone()). Pixel
+   * counting calls `count` (on the root, or on every rank with distributed surfaces, while `error`
+   * is empty); a failed count counts nothing. The plan's lines go to `plan`.
+   */
+  void PlanStripes(const StripeRequest& request, const CountFunction& count, std::string& error,
+    std::ostream& plan);
+
+  ///@{
+  /// The stripe plan of the last PlanStripes().
+  const std::vector<int>& GetBoundaries() const { return this->Boundaries; }
+  const psl::RowRange& GetOwnRows() const;
+  const psl::RowRange& GetProjectedRows() const;
+  int GetZone() const { return this->Zone; }
+  ///@}
+
+  /**
+   * Collective. Every rank's bricks (12 values each: extent, origin, spacing) to every rank, as
+   * grids in rank order; `firstMine` is the index of this rank's first.
+   */
+  void ShareBricks(
+    const std::vector<double>& mine, std::vector<psl::BrickGrid>& grids, std::size_t& firstMine);
+
+  /**
+   * Collective. The sort-last exchange of a projected field: `field` holds this rank's projection
+   * of rows `reach` (when `projected`); one piece goes to every stripe whose projected rows it
+   * reaches (covered rows only, encoded), and the pieces this rank receives are depth-composited
+   * into `field`, now holding this rank's projected rows. Rejected pieces are reported in
+   * `error`. Returns the pieces composited; GetLastPieceBytesSent(), GetLastPixelsTaken().
+   */
+  int ExchangeField(psl::ProjectedField& field, const psl::RowRange& reach, bool projected,
+    int width, std::string& error);
+  vtkGetMacro(LastPieceBytesSent, double);
+  vtkGetMacro(LastPixelsTaken, double);
+  ///@{
+  /// The last ExchangeField()'s process CPU seconds packing the pieces, and wall and CPU seconds
+  /// waiting for them.
+  vtkGetMacro(LastPackCPUTime, double);
+  vtkGetMacro(LastWaitTime, double);
+  vtkGetMacro(LastWaitCPUTime, double);
+  ///@}
+
+  /**
+   * Collective. Sum n histogram counts over the ranks (one contrast stretch). Each call is
+   * counted; JoinReductions(expected, n) makes the calls this rank has not made of the `expected`
+   * of the frame, with no data.
+   */
+  void AllReduceHistogram(unsigned long long* counts, int n);
+  void JoinReductions(int expected, int n);
+
+  /// What the root knows of its own part of the frame (FinishFrame()).
+  struct RootOutcome
+  {
+    std::string Error;            ///< the root's failure
+    bool ErrorEverywhere = false; ///< ... in the exchange: pieces missing in every stripe
+    std::string CompositeError;   ///< drawing the assembled stripes failed
+    bool Gathered = true;         ///< GatherStripes() returned true
+    std::map<std::string, double> CpuTimes, WallTimes; ///< the root's composite stage
+  };
+
+  /**
+   * Root, after GatherStripes(). Reads every rank's report into the per-rank statistics
+   * (GetRankValue()), makes the frame's status (one line per failed rank), the warnings (one line
+   * per warning, with its rank) and the failed rows (pairs of begin, end; the whole image where a
+   * failure reaches every stripe), and updates the balancers for the next frame.
+   */
+  void FinishFrame(const RootOutcome& root, std::string& status, std::string& warnings,
+    std::vector<int>& failedRows);
+
+  /**
+   * Collective. The root's status, warnings and failed rows to every rank, whole (lengths first;
+   * a text over 1 MiB is cut with a note of how much was left out).
+   */
+  void BroadcastStatus(std::string& status, std::string& warnings, std::vector<int>& failedRows);
+
+  /// Root: a value of a rank's last report (see psl::RankReport::Values(), plus "bytes", "raw"
+  /// and "work"), 0 if unknown.
+  double GetRankValue(int rank, const std::string& key) const;
+
+  /// Root: the number of ranks whose statistics the last FinishFrame() holds.
+  int GetNumberOfRankStats() const { return static_cast<int>(this->RankStats.size()); }
 
   ///@{
   /**
@@ -70,16 +237,16 @@ public:
    * [GetAssembledRowBegin(), GetAssembledRowEnd()), each rank's report, the errors. Only the
    * rows in that range are valid (the others may hold an older frame).
    */
-  const std::vector<unsigned char>& GetAssembledRGBA() const { return this->RGBA; }
-  const std::vector<float>& GetAssembledDepth() const { return this->Depth; }
-  int GetAssembledRowBegin() const { return this->RowsReceived[0]; }
-  int GetAssembledRowEnd() const { return this->RowsReceived[1]; }
+  const std::vector<unsigned char>& GetAssembledRGBA() const;
+  const std::vector<float>& GetAssembledDepth() const;
+  int GetAssembledRowBegin() const;
+  int GetAssembledRowEnd() const;
   /// Columns [begin, end) that hold covered pixels from the other ranks' stripes.
-  int GetAssembledColumnBegin() const { return this->ColumnsReceived[0]; }
-  int GetAssembledColumnEnd() const { return this->ColumnsReceived[1]; }
+  int GetAssembledColumnBegin() const;
+  int GetAssembledColumnEnd() const;
   /// Per row: its first and one past its last covered column (0, 0 when it has none).
-  const std::vector<int>& GetAssembledRowSpans() const { return this->RowSpans; }
-  std::string GetReport(int rank) const;
+  const std::vector<int>& GetAssembledRowSpans() const;
+  const psl::RankReport& GetReport(int rank) const;
   const std::string& GetErrors() const { return this->Errors; }
   ///@}
 
@@ -118,7 +285,13 @@ protected:
   ~vtkPSLStripeCompositer() override;
 
   bool CompressStripes = true;
+  bool SleepWhileWaiting = false;
   double LastBytesSent = 0;
+  double LastPieceBytesSent = 0;
+  double LastPixelsTaken = 0;
+  double LastPackCPUTime = 0;
+  double LastWaitTime = 0;
+  double LastWaitCPUTime = 0;
   double LastRawBytes = 0;
   double LastEncodeTime = 0;
   double LastEncodeCPUTime = 0;
@@ -129,26 +302,29 @@ private:
   vtkPSLStripeCompositer(const vtkPSLStripeCompositer&) = delete;
   void operator=(const vtkPSLStripeCompositer&) = delete;
 
-  bool Place(int rank, const std::uint8_t* data, std::size_t size, int width, int height);
-  void PlaceRows(
-    int rowBegin, int rowEnd, int width, const unsigned char* rgba, const float* depth);
-  void MarkRow(int y, int firstCovered, int lastCovered);
-  void FinishRows(int width);
+  bool Place(int rank, const std::uint8_t* data, std::size_t size);
+  void WaitForAllRanks();
+  std::vector<int> PixelCountBoundaries(
+    const StripeRequest& r, const CountFunction& count, std::string& error, std::ostream& plan);
+  void PackPieces(
+    const psl::ProjectedField& field, const psl::RowRange& reach, int width, std::string& error);
+  int CompositePieces(psl::ProjectedField& field, int width, std::string& error);
+  void UpdateBalancers(const std::vector<std::vector<double>>& profiles);
 
   std::vector<int> Boundaries;
-  std::vector<unsigned char> RGBA;
-  std::vector<float> Depth;
-  int RowsReceived[2] = { 0, 0 };
-  int ColumnsReceived[2] = { 0, 0 };
-  std::vector<unsigned char> RowWritten;
-  std::vector<int> RowSpans; // 2 per row
-  std::vector<std::string> Reports;
+  int Zone = 0;
+  int Width = 0;
+  int ReductionsDone = 0;
+  std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
   std::vector<double> BytesReceived;
   std::vector<double> RawBytes;
   std::string Errors;
   // working buffers reused from frame to frame (steady-state frames allocate nothing)
   struct ScratchBuffers;
   std::unique_ptr<ScratchBuffers> Scratch;
+  // the frame's plan, reports and balancers
+  struct FrameState;
+  std::unique_ptr<FrameState> Frame;
 };
 
 #endif

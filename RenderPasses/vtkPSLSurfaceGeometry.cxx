@@ -6,6 +6,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -17,6 +18,8 @@
 #include "vtkScalarsToColors.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
+
+#include "psl_bricks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -254,44 +257,45 @@ vtkPSLSurfaceGeometry::vtkPSLSurfaceGeometry() = default;
 vtkPSLSurfaceGeometry::~vtkPSLSurfaceGeometry() = default;
 
 //------------------------------------------------------------------------------
-std::string vtkPSLSurfaceGeometry::Classify(
-  vtkActor* actor, bool volumeMode, const std::string& vectorArray, bool& skipQuietly)
+vtkPSLSurfaceGeometry::Verdict vtkPSLSurfaceGeometry::Classify(
+  vtkActor* actor, bool volumeMode, const std::string& vectorArray, std::string& why)
 {
-  skipQuietly = false;
+  why.clear();
   auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
   if (!mapper)
   {
-    return "its mapper is not a vtkPolyDataMapper";
+    why = "its mapper is not a vtkPolyDataMapper";
+    return Verdict::Unusable;
   }
   mapper->Update();
   vtkPolyData* pd = this->Input->SurfaceOf(actor);
   if (!pd)
   {
-    return "its mapper has no vtkPolyData (or composite of vtkPolyData) input";
+    why = "its mapper has no vtkPolyData (or composite of vtkPolyData) input";
+    return Verdict::Unusable;
   }
   if (pd->GetNumberOfPoints() == 0)
   {
-    // (a rank's piece of distributed data may be empty: not worth a warning)
-    skipQuietly = true;
-    return "its surface is empty on this rank";
+    why = "its surface is empty on this rank";
+    return Verdict::Empty;
   }
   if (pd->GetNumberOfPolys() == 0 && pd->GetNumberOfStrips() == 0)
   {
     // LIC applies to polygons and strips only: lines and vertices are drawn by the delegate, as
     // the Surface representation draws them (not worth a warning)
-    skipQuietly = true;
-    return "it has no polygons (" + std::to_string(pd->GetNumberOfLines()) + " lines, " +
-           std::to_string(pd->GetNumberOfVerts()) + " vertex cells)";
+    why = "it has no polygons (" + std::to_string(pd->GetNumberOfLines()) + " lines, " +
+          std::to_string(pd->GetNumberOfVerts()) + " vertex cells)";
+    return Verdict::NoPolygons;
   }
   if (volumeMode)
   {
-    return std::string();
+    return Verdict::Lic;
   }
   vtkDataArray* vec = PointVectors(pd, vectorArray);
   if (!vec)
   {
-    std::string why = vectorArray.empty() ? std::string("it has no active point vectors")
-                                          : "it has no point array '" + vectorArray + "'";
+    why = vectorArray.empty() ? std::string("it has no active point vectors")
+                              : "it has no point array '" + vectorArray + "'";
     const bool cellArray = vectorArray.empty()
                              ? pd->GetCellData()->GetVectors() != nullptr
                              : pd->GetCellData()->GetArray(vectorArray.c_str()) != nullptr;
@@ -300,14 +304,15 @@ std::string vtkPSLSurfaceGeometry::Classify(
       why += " (it is cell data: surface LIC needs point vectors, e.g. through Cell Data to Point "
              "Data)";
     }
-    return why;
+    return Verdict::Unusable;
   }
   if (vec->GetNumberOfComponents() != 3)
   {
-    return "its vector array '" + std::string(vec->GetName() ? vec->GetName() : "") + "' has " +
-           std::to_string(vec->GetNumberOfComponents()) + " components, not 3";
+    why = "its vector array '" + std::string(vec->GetName() ? vec->GetName() : "") + "' has " +
+          std::to_string(vec->GetNumberOfComponents()) + " components, not 3";
+    return Verdict::Unusable;
   }
-  return std::string();
+  return Verdict::Lic;
 }
 
 //------------------------------------------------------------------------------
@@ -486,6 +491,89 @@ void vtkPSLSurfaceGeometry::UploadVolumes(const std::vector<vtkImageData*>& volu
       vt.UploadTime = vol->GetMTime();
     }
   }
+}
+
+//------------------------------------------------------------------------------
+std::vector<double> vtkPSLSurfaceGeometry::DescribeBricks(const std::vector<vtkImageData*>& bricks)
+{
+  // extent, origin and spacing: 12 values a brick
+  std::vector<double> desc(12 * bricks.size());
+  for (std::size_t k = 0; k < bricks.size(); ++k)
+  {
+    int ext[6];
+    bricks[k]->GetExtent(ext);
+    const double* o = bricks[k]->GetOrigin();
+    const double* sp = bricks[k]->GetSpacing();
+    for (int a = 0; a < 6; ++a)
+    {
+      desc[12 * k + a] = ext[a];
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      desc[12 * k + 6 + a] = o[a];
+      desc[12 * k + 9 + a] = sp[a];
+    }
+  }
+  return desc;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLSurfaceGeometry::AssignBricks(const std::vector<vtkImageData*>& mine,
+  const std::vector<psl::BrickGrid>& grids, std::size_t firstMine, psl::Extent& whole,
+  std::string& error)
+{
+  std::vector<psl::Extent> global;
+  if (!psl::ValidateBricks(grids, global, whole, error))
+  {
+    return false;
+  }
+  for (std::size_t k = 0; k < mine.size(); ++k)
+  {
+    Volume& vt = this->GetVolume(k);
+    const psl::Extent& e = global[firstMine + k];
+    for (int a = 0; a < 3; ++a)
+    {
+      vt.Last[a] = e.Hi[a] == whole.Hi[a];
+    }
+    psl::ExtentBounds(grids[firstMine + k].E, mine[k]->GetOrigin(), mine[k]->GetSpacing(), vt.Own);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+psl::RowRange vtkPSLSurfaceGeometry::RowsReached(const std::vector<vtkActor*>& actors,
+  const double wcdc[16], int H, std::size_t bricks, bool volumeMode, const std::string& vectorArray)
+{
+  // the rows of the LIC surfaces' chunks inside each brick (each chunk's world box clipped to the
+  // brick), much tighter than the bricks' own boxes; distributed surfaces (no brick): every chunk
+  psl::RowRange reach;
+  reach.Begin = H;
+  reach.End = 0;
+  const bool distributed = bricks == 0;
+  const double everywhere[6] = { -1e300, 1e300, -1e300, 1e300, -1e300, 1e300 };
+  for (vtkActor* actor : actors)
+  {
+    Surface& g = this->Build(actor, volumeMode, vectorArray);
+    const double* m = actor->GetMatrix()->GetData();
+    for (std::size_t v = 0; v < (distributed ? 1 : bricks); ++v)
+    {
+      for (std::size_t k = 0; k < g.ChunkBounds.size(); ++k)
+      {
+        double box[6];
+        if (!g.ChunkWorldBox(k, m, distributed ? everywhere : this->GetVolume(v).Own, box))
+        {
+          continue;
+        }
+        const psl::RowRange r = psl::RowsOfBox(box, wcdc, H);
+        if (!r.Empty())
+        {
+          reach.Begin = std::min(reach.Begin, r.Begin);
+          reach.End = std::max(reach.End, r.End);
+        }
+      }
+    }
+  }
+  return reach.End <= reach.Begin ? psl::RowRange() : reach;
 }
 
 //------------------------------------------------------------------------------

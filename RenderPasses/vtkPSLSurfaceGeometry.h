@@ -29,6 +29,11 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+namespace psl {
+struct BrickGrid;
+struct Extent;
+struct RowRange;
+}
 class vtkActor;
 class vtkImageData;
 class vtkOpenGLBufferObject;
@@ -94,15 +99,22 @@ public:
   /// The input classification (what is drawn with LIC, what the mapper draws).
   vtkPSLSurfaceInput* GetInput() { return this->Input; }
 
+  /// Whether an actor is drawn with LIC this frame (see Classify()).
+  enum class Verdict
+  {
+    Lic,        ///< drawn with LIC
+    Empty,      ///< its surface is empty on this rank (a piece of distributed data)
+    NoPolygons, ///< lines and vertices only: the mapper draws them
+    Unusable    ///< no usable mapper, input or vectors: drawn without LIC, with a warning
+  };
+
   /**
-   * Why `actor` cannot be drawn with LIC this frame (empty when it can; its mapper is updated).
-   * `volumeMode`: the vectors come from a volume, not from the point array `vectorArray` (the
-   * active point vectors when empty). Sets `skipQuietly` where the prop is drawn without LIC
-   * without a warning (an empty piece of distributed data, lines and vertices only), with the
-   * reason in `why`.
+   * Whether `actor` can be drawn with LIC this frame, and why not in `why` (its mapper is
+   * updated). `volumeMode`: the vectors come from a volume, not from the point array
+   * `vectorArray` (the active point vectors when empty).
    */
-  std::string Classify(
-    vtkActor* actor, bool volumeMode, const std::string& vectorArray, bool& skipQuietly);
+  Verdict Classify(
+    vtkActor* actor, bool volumeMode, const std::string& vectorArray, std::string& why);
 
   /// The GPU surface of a LIC actor, built or rebuilt when its input changed.
   Surface& Build(vtkActor* actor, bool volumeMode, const std::string& vectorArray);
@@ -125,6 +137,27 @@ public:
    */
   void UploadVolumes(const std::vector<vtkImageData*>& volumes, const std::string& arrayName,
     vtkOpenGLRenderWindow* context);
+
+  /// The description of bricks for vtkPSLStripeCompositer::ShareBricks(): extent, origin and
+  /// spacing, 12 values a brick.
+  static std::vector<double> DescribeBricks(const std::vector<vtkImageData*>& bricks);
+
+  /**
+   * Validate every rank's bricks (`grids`, this rank's `mine` from index `firstMine`) and give
+   * this rank's volumes the world bounds they own (half-open, closed on the whole extent's far
+   * faces). False with `error` set when the bricks do not tile one extent (`whole`).
+   */
+  bool AssignBricks(const std::vector<vtkImageData*>& mine,
+    const std::vector<psl::BrickGrid>& grids, std::size_t firstMine, psl::Extent& whole,
+    std::string& error);
+
+  /**
+   * The rows of an H-row viewport (world-to-device matrix `wcdc`, row-major) that the actors'
+   * chunks inside this rank's first `bricks` volumes can reach (each chunk's world box clipped to
+   * the brick); `bricks` 0: every chunk (distributed surfaces). Empty when none.
+   */
+  psl::RowRange RowsReached(const std::vector<vtkActor*>& actors, const double wcdc[16], int H,
+    std::size_t bricks, bool volumeMode, const std::string& vectorArray);
 
   /// The texture bytes of the valid volumes.
   double GetVolumeTextureBytes() const;

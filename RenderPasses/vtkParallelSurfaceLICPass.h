@@ -74,7 +74,15 @@
 #include <vector>  // for std::vector
 
 namespace psl {
+struct BrickGrid;
+struct ContrastBounds;
+struct Extent;
+struct RankReport;
+struct ContrastHistogram;
 struct FrameSettings;
+struct RowRange;
+struct ShadeRequest;
+enum class FieldMode;
 }
 class vtkActor;
 class vtkRenderState;
@@ -542,14 +550,6 @@ protected:
   vtkParallelSurfaceLICPass();
   ~vtkParallelSurfaceLICPass() override;
 
-  /**
-   * Combine this renderer's histogram of the values a contrast stretch is taken from (`n` bin
-   * counts; all zero when it has no covered pixel) with the other ranks': in a parallel frame
-   * the counts are summed over all ranks (every rank calls it the same number of times); on one
-   * rank they are kept.
-   */
-  virtual void ReduceHistogram(unsigned long long* counts, int n);
-
   vtkMultiProcessController* Controller = nullptr;
   bool StripeCompositing = true;
   int LoadBalancing = PIXEL_COUNTING;
@@ -593,12 +593,22 @@ private:
   vtkParallelSurfaceLICPass(const vtkParallelSurfaceLICPass&) = delete;
   void operator=(const vtkParallelSurfaceLICPass&) = delete;
 
-  bool RenderLICStages(vtkRenderer* ren, int ob, int oe, int pb, int pe, bool toShadeTarget,
+  // The three stages of a stripe: rows `own` are shaded, rows `proj` (own and its buffer zones)
+  // projected; `mode`: where the projected field comes from; `toStripeTarget`: shade into the
+  // stripe target (a non-root rank's stripe) instead of the framebuffer.
+  bool RenderLICStages(vtkRenderer* ren, const psl::RowRange& own, const psl::RowRange& proj,
+    psl::FieldMode mode, bool toStripeTarget, std::ostream& plan, std::string& error);
+  bool AllocateStageTargets(int w, int rows, int h);
+  bool ProjectionStage(vtkRenderer* ren, const psl::RowRange& rows, psl::FieldMode mode,
     std::ostream& plan, std::string& error);
+  bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,
+    psl::ShadeRequest& shade, std::ostream& plan);
+  bool ShadeStage(const psl::ShadeRequest& r, std::ostream& plan, std::string& error);
+  // Sort the frame's props: the LIC actors (FrameActors) and the rest for the delegate.
+  void SplitProps(const vtkRenderState* s, std::vector<vtkProp*>& others, std::ostream& plan);
+  // The one-rank frame (also a stripe set by SetStripe()).
+  void RenderSerial(vtkRenderer* ren, vtkRenderState* delegateState, std::ostream& plan);
   void RenderParallel(const vtkRenderState* s, vtkRenderState* delegateState, std::ostream& plan);
-  bool CountCoveredRows(
-    vtkRenderer* ren, int cw, int ch, std::vector<double>& rows, std::string& error);
-  bool DrawAssembled(vtkRenderer* ren, int w, int h);
   void ReportWarnings();
   // The settings every rank of a parallel frame shares (psl_frame_settings.h), and their copy back.
   psl::FrameSettings CurrentSettings() const;
@@ -616,9 +626,26 @@ private:
   bool SleepsWhileWaiting();
   std::vector<vtkImageData*> LocalBricks();
   bool UsesVectorVolume();
-  bool ExchangeBrickPieces(vtkRenderer* ren, const std::vector<int>& boundaries, int zone, int w,
-    int h, int pb, int pe, std::string& error, std::ostream& plan);
-  void WaitForAllRanks();
+  // The parallel frame, one method per step (RenderParallel() calls them in order).
+  void BeginParallelFrame(
+    vtkRenderer* ren, int& width, int& height, std::string& error, std::ostream& plan);
+  void PlanParallelStripes(
+    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
+  bool ExchangeBrickPieces(
+    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
+  int ExpectedReductions() const;
+  bool RenderStripe(vtkRenderer* ren, const psl::RowRange& own, const psl::RowRange& proj,
+    bool bricked, std::string& error, std::ostream& plan);
+  bool ReadBackStripe(int width, const psl::RowRange& own, const psl::RowRange& proj, bool ran,
+    std::string& error, std::ostream& plan);
+  psl::RankReport MakeReport(const psl::RowRange& own, const psl::RowRange& proj, bool ran,
+    bool bricked, const std::string& error, bool errorEverywhere);
+  // Root: draw the other ranks' stripes; a failure in `error`.
+  void CompositeStripes(
+    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
+  void FinishParallelFrame(vtkRenderer* ren, vtkRenderState* delegateState,
+    const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
+    std::ostream& plan);
   bool Measure() const;
 
   class vtkInternals;

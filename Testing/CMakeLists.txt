@@ -22,10 +22,26 @@ add_executable(psl_unit_tests
   Cxx/TestTileCodec.cxx
   Cxx/TestBricks.cxx
   Cxx/TestContrast.cxx
-  Cxx/TestPixelBalancer.cxx)
+  Cxx/TestPixelBalancer.cxx
+  Cxx/TestFrameData.cxx)
 target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSurfaceLIC::Filters)
 add_test(NAME psl.unit COMMAND psl_unit_tests)
+
+# ---- the compositer alone (no GL): vtkDummyController, then 2 and 3 MPI ranks ----
+find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
+set(psl_mpi_flags --allow-run-as-root --oversubscribe)
+add_executable(TestStripeCompositer Cxx/TestStripeCompositer.cxx)
+target_link_libraries(TestStripeCompositer PRIVATE ParallelSurfaceLIC::RenderPasses psl_core
+  VTK::ParallelCore VTK::ParallelMPI)
+add_test(NAME psl.compositer.dummy COMMAND TestStripeCompositer --dummy)
+if (PSL_MPIEXEC)
+  foreach (np IN ITEMS 2 3)
+    add_test(NAME psl.compositer.np${np}
+      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestStripeCompositer>)
+    set_tests_properties(psl.compositer.np${np} PROPERTIES TIMEOUT 120)
+  endforeach ()
+endif ()
 
 # ---- GPU tests ----
 add_library(psl_test_scenes STATIC Cxx/PSLTestScenes.cxx)
@@ -72,10 +88,8 @@ target_link_libraries(TestSurfaceLICStability PRIVATE psl_test_scenes)
 add_test(NAME psl.stability COMMAND TestSurfaceLICStability)
 
 # ---- sort-first stripes across MPI ranks ----
-find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
 add_executable(TestSurfaceLICMPI Cxx/TestSurfaceLICMPI.cxx)
 target_link_libraries(TestSurfaceLICMPI PRIVATE psl_test_scenes VTK::ParallelMPI)
-set(psl_mpi_flags --allow-run-as-root --oversubscribe)
 # mpirun for the ParaView tests: the display travels to every rank
 set(PSL_MPIEXEC_LAUNCH "${PSL_MPIEXEC}" ${psl_mpi_flags} -x DISPLAY)
 # each rank of a ParaView test opens the X display a little after the previous one

@@ -9,7 +9,10 @@ add_library(psl_core STATIC
   psl_bricks.cxx
   psl_contrast.cxx
   psl_pixel_balancer.cxx
-  psl_frame_settings.cxx)
+  psl_frame_settings.cxx
+  psl_field.cxx
+  psl_rank_report.cxx
+  psl_stripe_image.cxx)
 target_include_directories(psl_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(psl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

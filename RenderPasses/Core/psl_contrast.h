@@ -172,6 +172,16 @@ void StretchLightness(float rgb[3], const ContrastBounds& b);
  * the caller's to skip; a non-finite lic or bias leaves rgb unchanged.
  */
 void MapLICOntoLightness(float rgb[3], float lic, float bias);
+
+/**
+ * The colour contrast's histogram: adds to h the HSL lightness of what the shading writes at each
+ * of n pixels: the RGBA8 surface colour `rgba` blended with the stretched LIC value `lic`
+ * (Stretch(lic, licStretch); pixels with lic < 0 or NaN are uncovered and skipped) by
+ * `colorMode` (0 blend: c + k (L - c); 1 multiply: c (1 + k (2L - 1))), with k = `intensity`,
+ * clamped to [0, 1].
+ */
+void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std::size_t n,
+  const ContrastBounds& licStretch, int colorMode, double intensity, ContrastHistogram& h);
 }
 
 #endif

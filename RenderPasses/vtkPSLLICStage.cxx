@@ -1,0 +1,327 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPSLLICStage.h"
+
+#include "vtkFloatArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLGLUtilities.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include "psl_noise.h"
+
+#include "psl_highpass_fs.h"
+#include "psl_lic_fs.h"
+
+#include <algorithm>
+#include <ostream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkPSLLICStage);
+
+//------------------------------------------------------------------------------
+vtkPSLLICStage::vtkPSLLICStage()
+  : Quads(new psl::gl::QuadCache)
+{}
+vtkPSLLICStage::~vtkPSLLICStage() = default;
+
+//------------------------------------------------------------------------------
+bool vtkPSLLICStage::Allocate(vtkOpenGLRenderWindow* context, int w, int h, vtkTextureObject* depth)
+{
+  if (this->Allocated && this->Context == context && this->Size[0] == w && this->Size[1] == h &&
+      this->Depth == depth)
+  {
+    return true;
+  }
+  this->Context = context;
+  psl::gl::SetUpTexture(this->LICTex, context, false);
+  psl::gl::SetUpTexture(this->HighPassTex, context, true);
+  bool ok = this->LICTex->Allocate2D(w, h, 1, VTK_FLOAT);
+  ok = ok && this->HighPassTex->Allocate2D(w, h, 1, VTK_FLOAT);
+  if (ok)
+  {
+    this->LICFBO->SetContext(context);
+    this->HighPassFBO->SetContext(context);
+    vtkOpenGLState* st = context->GetState();
+    st->PushFramebufferBindings();
+    this->LICFBO->Bind();
+    this->LICFBO->AddColorAttachment(0, this->LICTex);
+    this->LICFBO->AddDepthAttachment(depth);
+    this->LICFBO->ActivateDrawBuffers(1);
+    ok = this->LICFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    this->HighPassFBO->Bind();
+    this->HighPassFBO->AddColorAttachment(0, this->HighPassTex);
+    this->HighPassFBO->AddDepthAttachment(depth);
+    this->HighPassFBO->ActivateDrawBuffers(1);
+    ok = ok && this->HighPassFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    st->PopFramebufferBindings();
+  }
+  this->Allocated = ok;
+  this->Size[0] = w;
+  this->Size[1] = h;
+  this->Depth = depth;
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLLICStage::UpdateNoise(int w, int h, unsigned int seed)
+{
+  if (this->NoiseSize[0] == w && this->NoiseSize[1] == h && this->NoiseSeed == seed)
+  {
+    return false;
+  }
+  std::vector<std::uint8_t> bytes;
+  psl::FillNoise(bytes, 0, 0, w, h, seed);
+  psl::gl::SetUpTexture(this->NoiseTex, this->Context, true);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_UNSIGNED_CHAR, bytes.data());
+  this->NoiseSize[0] = w;
+  this->NoiseSize[1] = h;
+  this->NoiseSeed = seed;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLLICStage::SetUpState(const Request& r)
+{
+  // the owned rows of the field (the buffer zones are read, not computed), covered pixels only
+  vtkOpenGLState* st = this->Context->GetState();
+  st->vtkglViewport(0, 0, r.Width, r.RowEnd - r.RowBegin);
+  st->vtkglScissor(0, r.OwnBegin - r.RowBegin, r.Width, r.OwnEnd - r.OwnBegin);
+  st->vtkglEnable(GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_BLEND);
+  st->vtkglDisable(GL_CULL_FACE);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDepthMask(GL_FALSE);
+  st->vtkglDepthFunc(GL_GREATER); // a quad at depth 1 shades covered pixels only
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput)
+{
+  vtkOpenGLState* st = this->Context->GetState();
+  psl::gl::SavedState saved(st);
+  st->PushFramebufferBindings();
+  this->SetUpState(r);
+  this->LICFBO->Bind();
+  this->LICFBO->ActivateDrawBuffers(1);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglClearColor(-1, -1, -1, -1);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT);
+  st->vtkglEnable(GL_SCISSOR_TEST);
+  const std::string defines = "#define PSL_INTEGRATOR " + std::to_string(r.Integrator) +
+                              "\n#define PSL_KERNEL " + std::to_string(r.Kernel) +
+                              "\n#define PSL_ENDPOINT " + std::to_string(r.Endpoint) + "\n";
+  vtkOpenGLQuadHelper* q =
+    this->Quads->Get(this->Context, "lic" + defines, psl::gl::WithDefines(psl_lic_fs, defines));
+  if (!q)
+  {
+    st->PopFramebufferBindings();
+    return false;
+  }
+  vtkTextureObject* noise = highPassInput ? this->HighPassTex.GetPointer() : this->NoiseTex;
+  const int fh = r.RowEnd - r.RowBegin;
+  const float fieldSize[2] = { static_cast<float>(r.Width), static_cast<float>(fh) };
+  const float invFieldSize[2] = { 1.0f / r.Width, 1.0f / this->Size[1] };
+  // the noise of the whole viewport at this stripe's offset, or the (field-sized) high-pass image
+  const float noiseOffset[2] = { 0.0f, highPassInput ? 0.0f : static_cast<float>(r.RowBegin) };
+  const float invNoiseSize[2] = { 1.0f / r.Width,
+    1.0f / static_cast<float>(highPassInput ? this->Size[1] : r.Height) };
+  const float zero2[2] = { 0.0f, 0.0f };
+  r.Vectors->Activate();
+  noise->Activate();
+  q->Program->SetUniformi("vectorTex", r.Vectors->GetTextureUnit());
+  q->Program->SetUniformi("noiseTex", noise->GetTextureUnit());
+  q->Program->SetUniform2f("fieldSize", fieldSize);
+  q->Program->SetUniform2f("invFieldSize", invFieldSize);
+  q->Program->SetUniform2f("noiseOffset", noiseOffset);
+  q->Program->SetUniform2f("invNoiseSize", invNoiseSize);
+  q->Program->SetUniform2f("fragOffset", zero2);
+  q->Program->SetUniformi("steps", r.Steps);
+  q->Program->SetUniformf("stepSize", static_cast<float>(r.StepSize));
+  q->Program->SetUniformf("quadDepth", 1.0f);
+  q->Render();
+  noise->Deactivate();
+  r.Vectors->Deactivate();
+  st->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLLICStage::HighPass(const Request& r, const float stretch[2])
+{
+  vtkOpenGLState* st = this->Context->GetState();
+  psl::gl::SavedState saved(st);
+  st->PushFramebufferBindings();
+  this->SetUpState(r);
+  this->HighPassFBO->Bind();
+  this->HighPassFBO->ActivateDrawBuffers(1);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglClearColor(0, 0, 0, 0); // uncovered texels read as 0 by the second LIC pass
+  st->vtkglClear(GL_COLOR_BUFFER_BIT);
+  st->vtkglEnable(GL_SCISSOR_TEST);
+  vtkOpenGLQuadHelper* q = this->Quads->Get(this->Context, "highpass", psl_highpass_fs);
+  if (q)
+  {
+    const float fieldSize[2] = { static_cast<float>(r.Width),
+      static_cast<float>(r.RowEnd - r.RowBegin) };
+    const float zero2[2] = { 0.0f, 0.0f };
+    this->LICTex->Activate();
+    q->Program->SetUniformi("licTex", this->LICTex->GetTextureUnit());
+    q->Program->SetUniform2f("fieldSize", fieldSize);
+    q->Program->SetUniform2f("fragOffset", zero2);
+    q->Program->SetUniform2f("stretch", stretch);
+    q->Program->SetUniformf("quadDepth", 1.0f);
+    q->Render();
+    this->LICTex->Deactivate();
+  }
+  st->PopFramebufferBindings();
+  return q != nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLLICStage::ReadOwnRows(const Request& r, vtkFloatArray* out)
+{
+  psl::gl::ReadBack(this->Context, this->LICFBO, 0, GL_RED, 1, r.Width, r.OwnEnd - r.OwnBegin, out,
+    r.OwnBegin - r.RowBegin);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLLICStage::ReadAll(int w, int rows, vtkFloatArray* out)
+{
+  psl::gl::ReadBack(this->Context, this->LICFBO, 0, GL_RED, 1, w, rows, out);
+}
+
+//------------------------------------------------------------------------------
+namespace {
+const char* IntegratorName(int integrator)
+{
+  return integrator == 2 ? "RK4" : integrator == 1 ? "RK2" : "Euler";
+}
+
+std::string BoundsText(const psl::ContrastBounds& b)
+{
+  return b.Valid ? "bounds " + std::to_string(b.Lo) + " .. " + std::to_string(b.Hi)
+                 : std::string("too narrow: not stretched");
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLLICStage::StretchOf(const psl::ContrastBounds& b, float out[2])
+{
+  out[0] = b.Valid ? static_cast<float>(b.Lo) : 0.0f;
+  out[1] = b.Valid ? static_cast<float>(1.0 / (b.Hi - b.Lo)) : 1.0f;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLLICStage::Run(
+  const Request& r, const ContrastRequest& c, Result& out, std::ostream& plan)
+{
+  const int w = r.Width, rows = r.OwnEnd - r.OwnBegin;
+  out = Result();
+  out.Coverage.Box[1] = r.OwnBegin - r.RowBegin;
+  out.Coverage.Box[2] = w;
+  out.Coverage.Box[3] = r.OwnEnd - r.RowBegin;
+  bool ok = this->Convolve(r, false);
+  plan << "lic: " << (ok ? "ran" : "failed (shader)") << " (" << IntegratorName(r.Integrator)
+       << ", " << r.Steps << " steps of " << r.StepSize << " px each way, "
+       << (r.Kernel == 1 ? "Hann" : "box") << " kernel)\n";
+  // The LIC values of the owned rows, read back once per stretch: the covered pixels per row
+  // (time-based balancing), their bounding box (the shading is scissored to it) and the
+  // histogram a stretch is taken from.
+  vtkNew<vtkFloatArray> licRows;
+  auto readLIC = [&]() {
+    this->ReadOwnRows(r, licRows);
+    out.Coverage = psl::CoverageOfLIC(licRows->GetPointer(0), w, rows, r.OwnBegin - r.RowBegin);
+    out.CoverageMeasured = true;
+  };
+  // the robust bounds of a histogram summed over the ranks
+  auto globalBounds = [&](psl::ContrastHistogram& hist, double low, double high) {
+    std::vector<unsigned long long> counts(hist.Count.begin(), hist.Count.end());
+    c.Reduce(counts.data(), static_cast<int>(counts.size()));
+    std::copy(counts.begin(), counts.end(), hist.Count.begin());
+    hist.RecountTotal();
+    return psl::RobustBounds(hist, low, high);
+  };
+  auto licBounds = [&](double low, double high) {
+    readLIC();
+    psl::ContrastHistogram hist;
+    psl::LICHistogramOf(licRows->GetPointer(0), static_cast<std::size_t>(w) * rows, hist);
+    return globalBounds(hist, low, high);
+  };
+  if (ok && c.Enhanced)
+  {
+    // the first pass is stretched to its full robust range (no factors), as the built-in does
+    float stretch[2];
+    StretchOf(licBounds(0.0, 0.0), stretch);
+    const bool high = this->HighPass(r, stretch);
+    ok = high && this->Convolve(r, true);
+    plan << "enhanced lic: " << (high && ok ? "ran" : "failed") << " (high-pass + second LIC)\n";
+  }
+  else
+  {
+    plan << "enhanced lic: skipped (EnhancedLIC off)\n";
+  }
+  const bool licContrast = c.Mode == 1 || c.Mode == 3;
+  const bool colorContrast = c.Mode == 2 || c.Mode == 3;
+  if (ok && licContrast)
+  {
+    out.LICStretch = licBounds(c.LowLIC, c.HighLIC);
+    plan << "contrast: ran (LIC: robust range of the covered pixels over all ranks, "
+         << BoundsText(out.LICStretch) << ")\n";
+  }
+  else
+  {
+    plan << "contrast: skipped (EnhanceContrast " << (c.Mode == 0 ? "off" : "Color Only") << ")\n";
+    if (ok && (colorContrast || c.MeasureCoverage))
+    {
+      readLIC(); // the covered pixels per row, for time-based balancing and the colour stretch
+    }
+  }
+  if (ok && colorContrast)
+  {
+    psl::ContrastHistogram hist;
+    c.Lightness(licRows->GetPointer(0), out.LICStretch, hist);
+    out.ColorStretch = globalBounds(hist, c.LowColor, c.HighColor);
+    plan << "color contrast: ran (HSL lightness of the blended colour over all ranks, "
+         << BoundsText(out.ColorStretch) << ")\n";
+  }
+  else
+  {
+    plan << "color contrast: skipped (EnhanceContrast " << (c.Mode == 1 ? "LIC Only" : "off")
+         << ")\n";
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLLICStage::ReleaseGraphicsResources(vtkWindow* w, bool contextLost)
+{
+  this->Quads->Release(w, contextLost);
+  this->Allocated = false;
+  this->Size[0] = this->Size[1] = 0;
+  this->NoiseSize[0] = this->NoiseSize[1] = 0;
+  this->Depth = nullptr;
+  if (contextLost)
+  {
+    return;
+  }
+  this->LICTex->ReleaseGraphicsResources(w);
+  this->HighPassTex->ReleaseGraphicsResources(w);
+  this->NoiseTex->ReleaseGraphicsResources(w);
+  this->LICFBO->ReleaseGraphicsResources(w);
+  this->HighPassFBO->ReleaseGraphicsResources(w);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLLICStage::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Targets: " << (this->Allocated ? "" : "not allocated, ") << this->Size[0] << "x"
+     << this->Size[1] << "\n";
+  os << indent << "Noise: " << this->NoiseSize[0] << "x" << this->NoiseSize[1] << ", seed "
+     << this->NoiseSeed << "\n";
+}

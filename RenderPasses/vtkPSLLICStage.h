@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPSLLICStage
+ * @brief   Second stage of surface LIC: line integral convolution of the projected field.
+ *
+ * Convolves screen-anchored noise (the whole viewport's, sampled at the stripe's row offset, so
+ * stripes join without seams) along the projected vectors of the owned rows of a stripe, reading
+ * the buffer zones around them. A quad at depth 1 tested GL_GREATER against the projection's
+ * depth shades covered pixels only; uncovered ones keep -1. For the enhanced LIC, HighPass()
+ * writes the high-pass filtered first result, which a second Convolve() takes as its input.
+ */
+#ifndef vtkPSLLICStage_h
+#define vtkPSLLICStage_h
+
+#include "PSLRenderPassesModule.h" // for export macro
+#include "vtkNew.h"                // for vtkNew
+#include "vtkObject.h"
+#include "vtkWeakPointer.h" // for vtkWeakPointer
+
+#include "psl_contrast.h" // for psl::ContrastBounds
+#include "psl_field.h"    // for psl::LICCoverage
+
+#include <functional> // for std::function
+#include <iosfwd>     // for std::ostream
+#include <memory>     // for std::unique_ptr
+
+class vtkFloatArray;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+namespace psl {
+namespace gl {
+class QuadCache;
+}
+}
+
+class PSLRENDERPASSES_EXPORT vtkPSLLICStage : public vtkObject
+{
+public:
+  static vtkPSLLICStage* New();
+  vtkTypeMacro(vtkPSLLICStage, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// One convolution of a stripe.
+  struct Request
+  {
+    vtkTextureObject* Vectors = nullptr; ///< the projected vectors (RG32F)
+    int Width = 0, Height = 0;           ///< the viewport
+    int RowBegin = 0, RowEnd = 0;        ///< the projected rows (the field's rows)
+    int OwnBegin = 0, OwnEnd = 0;        ///< the owned rows, convolved
+    int Integrator = 0;                  ///< 0 Euler, 1 RK2, 2 RK4
+    int Kernel = 0;                      ///< 0 box, 1 Hann
+    int Endpoint = 0;                    ///< debug output of the shader (0: the LIC)
+    int Steps = 0;                       ///< steps each way
+    double StepSize = 0.25;              ///< pixels per step
+  };
+
+  /**
+   * Targets of width x capacity (the projection's capacity), sharing the projection's depth
+   * texture. False if they could not be allocated.
+   */
+  bool Allocate(vtkOpenGLRenderWindow* context, int width, int capacity, vtkTextureObject* depth);
+
+  /// The noise of the whole width x height viewport for `seed`; true when it was (re)made.
+  bool UpdateNoise(int width, int height, unsigned int seed);
+
+  /**
+   * Convolve the noise (or, with `highPassInput`, the high-pass image) into the LIC target.
+   * False if the shader did not compile.
+   */
+  bool Convolve(const Request& r, bool highPassInput);
+
+  /// The high-pass filter of the LIC target (stretched by `stretch`: offset, scale) for the
+  /// enhanced LIC's second pass. False if the shader did not compile.
+  bool HighPass(const Request& r, const float stretch[2]);
+
+  /// The contrast stretches of a LIC.
+  struct ContrastRequest
+  {
+    bool Enhanced = false; ///< the enhanced LIC (two passes)
+    int Mode = 1;          ///< 0 off, 1 LIC, 2 colour, 3 both (the pass's ContrastModes)
+    double LowLIC = 0, HighLIC = 0, LowColor = 0, HighColor = 0; ///< the factors
+    bool MeasureCoverage = false; ///< read the covered pixels per row even without a stretch
+    /// Sums histogram counts over the ranks (a collective in parallel frames).
+    std::function<void(unsigned long long* counts, int n)> Reduce;
+    /// Adds the lightness of the blended colour of the owned rows (LIC values `lic`) to `hist`.
+    std::function<void(
+      const float* lic, const psl::ContrastBounds& licStretch, psl::ContrastHistogram& hist)>
+      Lightness;
+  };
+
+  /// What Run() found.
+  struct Result
+  {
+    psl::LICCoverage Coverage;     ///< covered pixels (box: the owned rows when not measured)
+    bool CoverageMeasured = false; ///< Coverage.RowCounts holds the owned rows' counts
+    psl::ContrastBounds LICStretch, ColorStretch;
+  };
+
+  /**
+   * The stage: the LIC (the enhanced LIC's two passes), then the global robust ranges of the
+   * stretches (one reduction each, always in this order: enhanced LIC's first pass, LIC, colour).
+   * False if a shader did not compile. The stage plan's lines go to `plan`.
+   */
+  bool Run(const Request& r, const ContrastRequest& c, Result& out, std::ostream& plan);
+
+  /// The shaders' stretch (offset, scale) of contrast bounds (identity when not valid).
+  static void StretchOf(const psl::ContrastBounds& b, float out[2]);
+
+  /// Read the LIC values of the owned rows into `out`.
+  void ReadOwnRows(const Request& r, vtkFloatArray* out);
+
+  /// Read w x rows LIC values (all projected rows) into `out`.
+  void ReadAll(int w, int rows, vtkFloatArray* out);
+
+  /// The LIC target (R32F, -1 where uncovered).
+  vtkTextureObject* GetLICTexture() { return this->LICTex; }
+
+  /// Release the GPU resources; with `contextLost` without GL calls.
+  void ReleaseGraphicsResources(vtkWindow* w, bool contextLost);
+
+protected:
+  vtkPSLLICStage();
+  ~vtkPSLLICStage() override;
+
+private:
+  vtkPSLLICStage(const vtkPSLLICStage&) = delete;
+  void operator=(const vtkPSLLICStage&) = delete;
+
+  void SetUpState(const Request& r);
+
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  vtkNew<vtkTextureObject> LICTex;      // R32F
+  vtkNew<vtkTextureObject> HighPassTex; // R32F
+  vtkNew<vtkTextureObject> NoiseTex;    // R8
+  vtkNew<vtkOpenGLFramebufferObject> LICFBO;
+  vtkNew<vtkOpenGLFramebufferObject> HighPassFBO;
+  std::unique_ptr<psl::gl::QuadCache> Quads;
+  bool Allocated = false;
+  int Size[2] = { 0, 0 };
+  vtkTextureObject* Depth = nullptr;
+  int NoiseSize[2] = { 0, 0 };
+  unsigned int NoiseSeed = 0;
+};
+
+#endif

@@ -1,0 +1,380 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPSLProjectionStage.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPSLGLUtilities.h"
+#include "vtkPSLSurfaceGeometry.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include "psl_contrast.h"
+#include "psl_field.h"
+
+#include "psl_projection_fs.h"
+#include "psl_projection_vs.h"
+
+#include <algorithm>
+
+namespace {
+// The normal matrix (inverse transpose of the model-view's 3x3), column-major.
+void NormalMatrix(vtkMatrix4x4* mcvc, float out[9])
+{
+  vtkNew<vtkMatrix3x3> nm;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      nm->SetElement(r, c, mcvc->GetElement(r, c));
+    }
+  }
+  nm->Invert();
+  nm->Transpose();
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      out[c * 3 + r] = static_cast<float>(nm->GetElement(r, c));
+    }
+  }
+}
+
+// Bind volume v (or the "no volume" sentinel) to the projection program; the bound volume or null.
+vtkPSLSurfaceGeometry::Volume* BindVolume(
+  vtkShaderProgram* proj, const vtkPSLProjectionStage::Request& r, std::size_t v)
+{
+  vtkPSLSurfaceGeometry::Volume* vt = v < r.Volumes ? &r.Geometry->GetVolume(v) : nullptr;
+  if (r.BricksOnly)
+  {
+    float lo[3], hi[3], last[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = static_cast<float>(vt->Own[2 * c]);
+      hi[c] = static_cast<float>(vt->Own[2 * c + 1]);
+      last[c] = vt->Last[c] ? 1.0f : 0.0f;
+    }
+    proj->SetUniform3f("ownLo", lo);
+    proj->SetUniform3f("ownHi", hi);
+    proj->SetUniform3f("ownLast", last);
+  }
+  if (vt && vt->Valid)
+  {
+    vt->Tex->Activate();
+    proj->SetUniformi("volumeTex", vt->Tex->GetTextureUnit());
+    proj->SetUniform3f("volumeOrigin", vt->Origin);
+    proj->SetUniform3f("volumeInvSpacing", vt->InvSpacing);
+    proj->SetUniform3f("volumeDims", vt->Dims);
+    return vt;
+  }
+  if (r.VolumeMode)
+  {
+    // no usable volume: zero vectors (the sample position is outside any volume)
+    const double far[3] = { 1e30, 1e30, 1e30 };
+    const double one3[3] = { 1, 1, 1 };
+    proj->SetUniform3f("volumeOrigin", far);
+    proj->SetUniform3f("volumeInvSpacing", one3);
+    proj->SetUniform3f("volumeDims", one3);
+  }
+  return nullptr;
+}
+
+// Draw the runs of a surface's chunks that pass `wanted`; returns the triangles drawn.
+template<typename Wanted>
+std::size_t DrawChunks(const vtkPSLSurfaceGeometry::Surface& g, Wanted wanted)
+{
+  const std::size_t nc = g.ChunkBounds.size();
+  const std::size_t per = 3 * vtkPSLSurfaceGeometry::Surface::ChunkTriangles;
+  std::size_t drawn = 0;
+  for (std::size_t k = 0; k < nc;)
+  {
+    if (!wanted(k))
+    {
+      ++k;
+      continue;
+    }
+    std::size_t e = k + 1;
+    while (e < nc && wanted(e))
+    {
+      ++e;
+    }
+    const std::size_t first = k * per;
+    const std::size_t last = std::min(static_cast<std::size_t>(g.IndexCount), e * per);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(last - first), GL_UNSIGNED_INT,
+      reinterpret_cast<const void*>(first * sizeof(unsigned int)));
+    drawn += (last - first) / 3;
+    k = e;
+  }
+  return drawn;
+}
+}
+
+vtkStandardNewMacro(vtkPSLProjectionStage);
+
+//------------------------------------------------------------------------------
+vtkPSLProjectionStage::vtkPSLProjectionStage() = default;
+vtkPSLProjectionStage::~vtkPSLProjectionStage() = default;
+
+//------------------------------------------------------------------------------
+bool vtkPSLProjectionStage::Allocate(vtkOpenGLRenderWindow* context, int w, int h, int maxH)
+{
+  if (this->Allocated && this->Context == context && this->Size[0] == w && h <= this->Size[1])
+  {
+    return true; // never shrunk: at most the viewport, and a bricked frame alternates sizes
+  }
+  this->Context = context;
+  h = std::max(h, std::min(maxH, h + h / 8 + 16));
+  psl::gl::SetUpTexture(this->VectorTex, context, true);
+  psl::gl::SetUpTexture(this->ColorTex, context, false);
+  psl::gl::SetUpTexture(this->DepthTex, context, false);
+  psl::gl::SetUpTexture(this->ColorDepthTex, context, false);
+  bool ok = this->VectorTex->Allocate2D(w, h, 2, VTK_FLOAT);
+  ok = ok && this->ColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+  ok = ok && this->DepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
+  ok = ok && this->ColorDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
+  if (!ok)
+  {
+    this->Allocated = false;
+    return false;
+  }
+  this->ProjectionFBO->SetContext(context);
+  this->ColorFBO->SetContext(context);
+  vtkOpenGLState* st = context->GetState();
+  st->PushFramebufferBindings();
+  this->ProjectionFBO->Bind();
+  this->ProjectionFBO->AddColorAttachment(0, this->VectorTex);
+  this->ProjectionFBO->AddColorAttachment(1, this->ColorTex);
+  this->ProjectionFBO->AddDepthAttachment(this->DepthTex);
+  this->ProjectionFBO->ActivateDrawBuffers(2);
+  ok = this->ProjectionFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  this->ColorFBO->Bind();
+  this->ColorFBO->AddColorAttachment(0, this->ColorTex);
+  this->ColorFBO->AddDepthAttachment(this->ColorDepthTex);
+  this->ColorFBO->ActivateDrawBuffers(1);
+  ok = ok && this->ColorFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  st->PopFramebufferBindings();
+  this->Allocated = ok;
+  this->Size[0] = w;
+  this->Size[1] = h;
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::BindTargets()
+{
+  vtkOpenGLState* st = this->Context->GetState();
+  this->ProjectionFBO->Bind();
+  this->ProjectionFBO->ActivateDrawBuffers(1); // the vectors (the colours: DrawColors())
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_BLEND);
+  st->vtkglDisable(GL_CULL_FACE);
+  st->vtkglEnable(GL_DEPTH_TEST);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLProjectionStage::Project(
+  const Request& r, std::size_t& triangles, int& props, std::string& error)
+{
+  triangles = 0;
+  props = 0;
+  vtkOpenGLState* st = this->Context->GetState();
+  const int w = r.Width, fh = r.RowEnd - r.RowBegin;
+  float wcvcF[16], vcdcF[16];
+  vtkNew<vtkMatrix4x4> vcdc;
+  psl::gl::FrameMatrices(r.Renderer, r.Height, r.RowBegin, r.RowEnd, vcdc, wcvcF, vcdcF);
+  vtkMatrix4x4* wcvc = r.Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  psl::gl::SavedState saved(st);
+  st->PushFramebufferBindings();
+  this->BindTargets();
+  st->vtkglViewport(0, 0, w, fh);
+  st->vtkglDepthFunc(GL_LESS);
+  st->vtkglDepthMask(GL_TRUE);
+  st->vtkglClearColor(0, 0, 0, 0);
+  st->vtkglClearDepth(1.0);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const std::string defines = std::string("#define PSL_VECTOR_VOLUME ") +
+                              (r.VolumeMode ? "1" : "0") + "\n#define PSL_NORMALIZE " +
+                              (r.Normalize ? "1" : "0") + "\n#define PSL_BRICKED " +
+                              (r.BricksOnly ? "1" : "0") + "\n";
+  vtkShaderProgram* proj = this->Context->GetShaderCache()->ReadyShaderProgram(
+    psl_projection_vs, psl::gl::WithDefines(psl_projection_fs, defines).c_str(), "");
+  if (!proj)
+  {
+    st->PopFramebufferBindings();
+    error = "the projection shader did not compile";
+    return false;
+  }
+  this->VAO->Bind();
+  const float vpSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
+  const float one2[2] = { 1.0f, 1.0f };
+  proj->SetUniformMatrix4x4("WCVC", wcvcF);
+  proj->SetUniformMatrix4x4("VCDC", vcdcF);
+  proj->SetUniform2f("viewportSize", vpSize);
+  proj->SetUniform2f("projScale", one2);
+  proj->SetUniformf("maxMagnitude", static_cast<float>(r.MaxMagnitude));
+  // one pass per volume: VectorVolume, or each of this rank's bricks, whose fragments only it
+  // projects (half-open bounds); none with point vectors
+  const std::size_t passes = r.BricksOnly ? r.Volumes : 1;
+  for (vtkActor* actor : *r.Actors)
+  {
+    vtkPSLSurfaceGeometry::Surface& g = r.Geometry->Build(actor, r.VolumeMode, r.VectorArray);
+    if (g.IndexCount == 0)
+    {
+      continue;
+    }
+    vtkMatrix4x4* mcwc = actor->GetMatrix();
+    float mcwcF[16], nmF[9];
+    psl::gl::ToGL(mcwc, mcwcF);
+    vtkNew<vtkMatrix4x4> mcvc, mcdc;
+    vtkMatrix4x4::Multiply4x4(wcvc, mcwc, mcvc);
+    vtkMatrix4x4::Multiply4x4(vcdc, mcvc, mcdc);
+    NormalMatrix(mcvc, nmF);
+    proj->SetUniformMatrix4x4("MCWC", mcwcF);
+    proj->SetUniformMatrix3x3("normalMCVC", nmF);
+    const int stride = 3 * sizeof(float);
+    this->VAO->AddAttributeArray(proj, g.Points, "vertexMC", 0, stride, VTK_FLOAT, 3, false);
+    this->VAO->AddAttributeArray(proj, g.Normals, "normalMC", 0, stride, VTK_FLOAT, 3, false);
+    this->VAO->AddAttributeArray(proj, g.Vectors, "vectorMC", 0, stride, VTK_FLOAT, 3, false);
+    g.Indices->Bind();
+    for (std::size_t v = 0; v < passes; ++v)
+    {
+      vtkPSLSurfaceGeometry::Volume* bound = BindVolume(proj, r, v);
+      // the chunks that can reach the projected rows (bricked: and lie inside the brick)
+      const double* own = r.BricksOnly ? r.Geometry->GetVolume(v).Own : nullptr;
+      triangles += DrawChunks(g, [&](std::size_t c) {
+        return g.ChunkVisible(c, mcdc->GetData()) &&
+               (!own || g.ChunkInBox(c, mcwc->GetData(), own));
+      });
+      if (bound)
+      {
+        bound->Tex->Deactivate();
+      }
+    }
+    ++props;
+  }
+  this->VAO->Release();
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  st->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkPSLProjectionStage::DrawColors(const Request& r)
+{
+  vtkOpenGLState* st = this->Context->GetState();
+  const int fh = r.RowEnd - r.RowBegin;
+  psl::gl::SavedState saved(st);
+  st->PushFramebufferBindings();
+  this->ColorFBO->Bind();
+  this->ColorFBO->ActivateDrawBuffers(1);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglClearColor(0, 0, 0, 0);
+  st->vtkglClearDepth(1.0);
+  st->vtkglDepthMask(GL_TRUE);
+  st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // the stripe's rows of the full-viewport image; the mappers' own depth test decides visibility
+  st->vtkglViewport(0, -r.RowBegin, r.Width, r.Height);
+  st->vtkglScissor(0, 0, r.Width, fh);
+  st->vtkglEnable(GL_SCISSOR_TEST);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDepthFunc(GL_LEQUAL);
+  st->vtkglDisable(GL_BLEND);
+  int drawn = 0;
+  for (vtkActor* actor : *r.Actors)
+  {
+    drawn += actor->RenderOpaqueGeometry(r.Renderer) > 0 ? 1 : 0;
+  }
+  st->PopFramebufferBindings();
+  return drawn;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::UploadField(const psl::ProjectedField& field, int w, int fh)
+{
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  this->VectorTex->Bind();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, fh, GL_RG, GL_FLOAT, field.Vectors.data());
+  this->ColorTex->Bind();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, fh, GL_RGBA, GL_UNSIGNED_BYTE, field.Colors.data());
+  this->DepthTex->Bind();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, fh, GL_DEPTH_COMPONENT, GL_FLOAT, field.Depth.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::ReadField(psl::ProjectedField& field, int w, int fh)
+{
+  field.Resize(static_cast<std::size_t>(w) * fh);
+  vtkOpenGLState* st = this->Context->GetState();
+  st->PushReadFramebufferBinding();
+  this->ProjectionFBO->Bind(GL_READ_FRAMEBUFFER);
+  vtkOpenGLFramebufferObject* fbo = this->ProjectionFBO;
+  psl::gl::ReadRows(w, 0, fh,
+    { { [fbo]() { fbo->ActivateReadBuffer(0); }, GL_RG, GL_FLOAT, field.Vectors.data() },
+      { [fbo]() { fbo->ActivateReadBuffer(1); }, GL_RGBA, GL_UNSIGNED_BYTE, field.Colors.data() },
+      { []() {}, GL_DEPTH_COMPONENT, GL_FLOAT, field.Depth.data() } });
+  st->PopReadFramebufferBinding();
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::LightnessHistogram(const float* lic, int w, int y0, int rows,
+  const psl::ContrastBounds& licStretch, int colorMode, double intensity,
+  psl::ContrastHistogram& hist)
+{
+  std::vector<unsigned char> rgba(static_cast<std::size_t>(4) * w * rows);
+  vtkOpenGLState* st = this->Context->GetState();
+  st->PushReadFramebufferBinding();
+  this->ProjectionFBO->Bind(GL_READ_FRAMEBUFFER);
+  vtkOpenGLFramebufferObject* fbo = this->ProjectionFBO;
+  psl::gl::ReadRows(w, y0, rows,
+    { { [fbo]() { fbo->ActivateReadBuffer(1); }, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data() } });
+  st->PopReadFramebufferBinding();
+  psl::BlendedLightnessHistogram(
+    lic, rgba.data(), static_cast<std::size_t>(w) * rows, licStretch, colorMode, intensity, hist);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::ReadVectors(int w, int rows, vtkFloatArray* out)
+{
+  psl::gl::ReadBack(this->Context, this->ProjectionFBO, 0, GL_RG, 2, w, rows, out);
+}
+void vtkPSLProjectionStage::ReadDepth(int w, int rows, vtkFloatArray* out)
+{
+  psl::gl::ReadBack(this->Context, this->ProjectionFBO, 0, GL_DEPTH_COMPONENT, 1, w, rows, out);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::ReleaseGraphicsResources(vtkWindow* w, bool contextLost)
+{
+  this->Allocated = false;
+  this->Size[0] = this->Size[1] = 0;
+  if (contextLost)
+  {
+    return;
+  }
+  this->VectorTex->ReleaseGraphicsResources(w);
+  this->ColorTex->ReleaseGraphicsResources(w);
+  this->DepthTex->ReleaseGraphicsResources(w);
+  this->ColorDepthTex->ReleaseGraphicsResources(w);
+  this->ProjectionFBO->ReleaseGraphicsResources(w);
+  this->ColorFBO->ReleaseGraphicsResources(w);
+  this->VAO->ReleaseGraphicsResources();
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Targets: " << (this->Allocated ? "" : "not allocated, ") << this->Size[0] << "x"
+     << this->Size[1] << " (capacity)\n";
+}

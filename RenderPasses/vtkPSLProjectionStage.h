@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPSLProjectionStage
+ * @brief   First stage of surface LIC: the screen-space vector field and the surface colours.
+ *
+ * For the projected rows [RowBegin, RowEnd) of a Width x Height viewport it renders, into its
+ * own targets (Width x capacity, rows from RowBegin):
+ *
+ * - the vectors: each LIC surface's vectors (point vectors, or sampled from a 3D vector volume)
+ *   projected onto the screen, with the window depth. Surfaces are drawn in runs of chunks that
+ *   can reach the rows (and, for a brick, lie inside it);
+ * - the colours: the LIC actors drawn by their own mappers (DrawColors()), so the surface has
+ *   exactly the Surface representation's colours and lighting.
+ *
+ * A sort-last exchange reads the field back (ReadField()) and hands the composited one in
+ * (UploadField()). The targets keep a capacity so that stripes of changing heights do not
+ * reallocate them; the later stages share the depth texture.
+ */
+#ifndef vtkPSLProjectionStage_h
+#define vtkPSLProjectionStage_h
+
+#include "PSLRenderPassesModule.h" // for export macro
+#include "vtkNew.h"                // for vtkNew
+#include "vtkObject.h"
+#include "vtkWeakPointer.h" // for vtkWeakPointer
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkActor;
+class vtkFloatArray;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexArrayObject;
+class vtkPSLSurfaceGeometry;
+class vtkRenderer;
+class vtkTextureObject;
+class vtkWindow;
+
+namespace psl {
+struct ContrastBounds;
+struct ContrastHistogram;
+struct ProjectedField;
+}
+
+class PSLRENDERPASSES_EXPORT vtkPSLProjectionStage : public vtkObject
+{
+public:
+  static vtkPSLProjectionStage* New();
+  vtkTypeMacro(vtkPSLProjectionStage, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// What to project.
+  struct Request
+  {
+    vtkRenderer* Renderer = nullptr;
+    const std::vector<vtkActor*>* Actors = nullptr;
+    vtkPSLSurfaceGeometry* Geometry = nullptr;
+    std::string VectorArray;      ///< point vectors (the active ones when empty)
+    bool VolumeMode = false;      ///< sample the vectors from the geometry's volumes
+    std::size_t Volumes = 0;      ///< the frame's volumes (uploaded; none: zero vectors)
+    bool BricksOnly = false;      ///< project each volume's own fragments only (a rank's bricks)
+    bool Normalize = true;        ///< normalise the vectors
+    double MaxMagnitude = 1.0;    ///< the magnitude mapped to full length when not normalised
+    int Width = 0, Height = 0;    ///< the viewport
+    int RowBegin = 0, RowEnd = 0; ///< the projected rows
+  };
+
+  /**
+   * Make the targets Width x rows or taller (up to maxRows: a capacity, never shrunk while the
+   * width stays). False if they could not be allocated.
+   */
+  bool Allocate(vtkOpenGLRenderWindow* context, int width, int rows, int maxRows);
+  /// The allocated rows of the targets (>= the rows asked for).
+  int GetCapacity() const { return this->Size[1]; }
+
+  /**
+   * Project the vectors (see the class description). Returns false with `error` set when the
+   * shader did not compile. `triangles` and `props`: what was drawn.
+   */
+  bool Project(const Request& r, std::size_t& triangles, int& props, std::string& error);
+
+  /**
+   * Draw the actors' colours by their own mappers into the colour target (the viewport shifted
+   * down by the first projected row). The renderer's lights must be set up. Returns the number of
+   * props drawn.
+   */
+  int DrawColors(const Request& r);
+
+  /// Upload a composited w x rows field into the targets (instead of Project()).
+  void UploadField(const psl::ProjectedField& field, int w, int rows);
+
+  /// Read the w x rows field back (after Project() and DrawColors()).
+  void ReadField(psl::ProjectedField& field, int w, int rows);
+
+  /**
+   * Add the HSL lightness of the blended colour (what the shading writes) of the covered pixels
+   * of `rows` rows from row y0 to `hist`: the surface colours are read back and blended with the
+   * stretched LIC values `lic` (-1: uncovered) as the shading does.
+   */
+  void LightnessHistogram(const float* lic, int w, int y0, int rows,
+    const psl::ContrastBounds& licStretch, int colorMode, double intensity,
+    psl::ContrastHistogram& hist);
+
+  /// Read the vectors (2 components) or the depth of w x rows pixels into `out`.
+  void ReadVectors(int w, int rows, vtkFloatArray* out);
+  void ReadDepth(int w, int rows, vtkFloatArray* out);
+
+  ///@{
+  /// The targets: vectors (RG32F, linear), colours (RGBA8), depth (32F).
+  vtkTextureObject* GetVectorTexture() { return this->VectorTex; }
+  vtkTextureObject* GetColorTexture() { return this->ColorTex; }
+  vtkTextureObject* GetDepthTexture() { return this->DepthTex; }
+  ///@}
+
+  /// Release the GPU resources; with `contextLost` without GL calls.
+  void ReleaseGraphicsResources(vtkWindow* w, bool contextLost);
+
+protected:
+  vtkPSLProjectionStage();
+  ~vtkPSLProjectionStage() override;
+
+private:
+  vtkPSLProjectionStage(const vtkPSLProjectionStage&) = delete;
+  void operator=(const vtkPSLProjectionStage&) = delete;
+
+  void BindTargets();
+
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  vtkNew<vtkTextureObject> VectorTex;
+  vtkNew<vtkTextureObject> ColorTex;
+  vtkNew<vtkTextureObject> DepthTex;
+  vtkNew<vtkTextureObject> ColorDepthTex; // the colour pass's own depth
+  vtkNew<vtkOpenGLFramebufferObject> ProjectionFBO;
+  vtkNew<vtkOpenGLFramebufferObject> ColorFBO;
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  bool Allocated = false;
+  int Size[2] = { 0, 0 };
+};
+
+#endif
