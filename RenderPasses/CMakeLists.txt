@@ -28,15 +28,20 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLStripeCompositer
     vtkPSLSurfaceInput
     vtkPSLSurfaceGeometry
+    vtkPSLPassTesting
   PRIVATE_CLASSES
     vtkPSLProjectionStage
     vtkPSLLICStage
     vtkPSLShadeStage
     vtkPSLPixelCountStage
+    vtkPSLStripeRenderer
   SOURCES
     vtkPSLGLUtilities.cxx
+    vtkPSLParallelFrame.cxx
     ${psl_shader_sources}
   PRIVATE_HEADERS
     vtkPSLGLUtilities.h
+    vtkPSLParallelFrame.h
+    vtkParallelSurfaceLICPassInternals.h
     ${psl_shader_headers})
 vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)

@@ -25,6 +25,7 @@
 #include "psl_projection_vs.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace {
 // The normal matrix (inverse transpose of the model-view's 3x3), column-major.
@@ -213,6 +214,12 @@ bool vtkPSLProjectionStage::Project(
     error = "the projection shader did not compile";
     return false;
   }
+  if (proj != this->VAOProgram)
+  {
+    // a VAO holds the attribute locations of one program (the brick projection has its own)
+    this->VAO->ShaderProgramChanged();
+    this->VAOProgram = proj;
+  }
   this->VAO->Bind();
   const float vpSize[2] = { static_cast<float>(w), static_cast<float>(fh) };
   const float one2[2] = { 1.0f, 1.0f };
@@ -241,9 +248,16 @@ bool vtkPSLProjectionStage::Project(
     proj->SetUniformMatrix4x4("MCWC", mcwcF);
     proj->SetUniformMatrix3x3("normalMCVC", nmF);
     const int stride = 3 * sizeof(float);
-    this->VAO->AddAttributeArray(proj, g.Points, "vertexMC", 0, stride, VTK_FLOAT, 3, false);
-    this->VAO->AddAttributeArray(proj, g.Normals, "normalMC", 0, stride, VTK_FLOAT, 3, false);
-    this->VAO->AddAttributeArray(proj, g.Vectors, "vectorMC", 0, stride, VTK_FLOAT, 3, false);
+    // (an attribute the shader does not read, as the vectors with a vector volume, is left out)
+    for (auto& a : { std::make_pair("vertexMC", g.Points.GetPointer()),
+           std::make_pair("normalMC", g.Normals.GetPointer()),
+           std::make_pair("vectorMC", g.Vectors.GetPointer()) })
+    {
+      if (proj->IsAttributeUsed(a.first))
+      {
+        this->VAO->AddAttributeArray(proj, a.second, a.first, 0, stride, VTK_FLOAT, 3, false);
+      }
+    }
     g.Indices->Bind();
     for (std::size_t v = 0; v < passes; ++v)
     {
@@ -358,6 +372,7 @@ void vtkPSLProjectionStage::ReleaseGraphicsResources(vtkWindow* w, bool contextL
 {
   this->Allocated = false;
   this->Size[0] = this->Size[1] = 0;
+  this->VAOProgram = nullptr;
   if (contextLost)
   {
     return;
@@ -369,6 +384,7 @@ void vtkPSLProjectionStage::ReleaseGraphicsResources(vtkWindow* w, bool contextL
   this->ProjectionFBO->ReleaseGraphicsResources(w);
   this->ColorFBO->ReleaseGraphicsResources(w);
   this->VAO->ReleaseGraphicsResources();
+  this->VAOProgram = nullptr;
 }
 
 //------------------------------------------------------------------------------

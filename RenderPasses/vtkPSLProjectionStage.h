@@ -34,6 +34,7 @@ class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkPSLSurfaceGeometry;
 class vtkRenderer;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -134,6 +135,7 @@ private:
   vtkNew<vtkOpenGLFramebufferObject> ProjectionFBO;
   vtkNew<vtkOpenGLFramebufferObject> ColorFBO;
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  vtkShaderProgram* VAOProgram = nullptr; // the program the VAO's attributes are bound for
   bool Allocated = false;
   int Size[2] = { 0, 0 };
 };

@@ -20,6 +20,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ostream>
 #include <thread>
@@ -169,6 +171,7 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
     psl::FrameStripeMessage(kind, report.Serialize(), sb.Codec, sb.Message);
     this->LastBytesSent = static_cast<double>(sb.Message.size());
   }
+  this->Trace("GatherStripes");
   // the gather (collective on every path)
   vtkIdType mySize = static_cast<vtkIdType>(sb.Message.size());
   std::vector<vtkIdType> sizes(rank == 0 ? n : 1, 0), offsets(rank == 0 ? n : 1, 0);
@@ -379,6 +382,8 @@ void vtkPSLStripeCompositer::WaitForAllRanks()
 void vtkPSLStripeCompositer::BeginFrame(vtkCamera* cam, int& width, int& height,
   std::vector<double>& settings, int balancing, bool& settingsDiffered)
 {
+  ++this->FrameCount;
+  this->Trace("BeginFrame");
   vtkMultiProcessController* ctrl = this->Controller;
   const int n = ctrl->GetNumberOfProcesses();
   const int rank = ctrl->GetLocalProcessId();
@@ -489,6 +494,7 @@ void vtkPSLStripeCompositer::PlanStripes(
 std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
   const StripeRequest& r, const CountFunction& count, std::string& error, std::ostream& plan)
 {
+  this->Trace("PlanStripes (pixel counting)");
   // Replicated surfaces: the root alone renders the down-sampled count and broadcasts the
   // boundaries (the other ranks skip the count). Distributed surfaces: every rank counts its own
   // pieces and the root sums the counts (a reduction every rank joins, failed or not).
@@ -560,6 +566,7 @@ std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
 void vtkPSLStripeCompositer::ShareBricks(
   const std::vector<double>& mine, std::vector<psl::BrickGrid>& grids, std::size_t& firstMine)
 {
+  this->Trace("ShareBricks");
   vtkMultiProcessController* ctrl = this->Controller;
   const int n = ctrl->GetNumberOfProcesses();
   const int rank = ctrl->GetLocalProcessId();
@@ -649,6 +656,7 @@ void vtkPSLStripeCompositer::PackPieces(
 int vtkPSLStripeCompositer::ExchangeField(
   psl::ProjectedField& field, const psl::RowRange& reach, bool projected, int W, std::string& error)
 {
+  this->Trace("ExchangeField");
   vtkMultiProcessController* ctrl = this->Controller;
   auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
   FrameState& F = *this->Frame;
@@ -765,6 +773,7 @@ int vtkPSLStripeCompositer::CompositePieces(psl::ProjectedField& field, int W, s
 //------------------------------------------------------------------------------
 void vtkPSLStripeCompositer::AllReduceHistogram(unsigned long long* counts, int n)
 {
+  this->Trace("AllReduceHistogram");
   ++this->ReductionsDone;
   if (!this->Controller || this->Controller->GetNumberOfProcesses() <= 1)
   {
@@ -925,6 +934,7 @@ void vtkPSLStripeCompositer::UpdateBalancers(const std::vector<std::vector<doubl
 void vtkPSLStripeCompositer::BroadcastStatus(
   std::string& status, std::string& warnings, std::vector<int>& failedRows)
 {
+  this->Trace("BroadcastStatus");
   vtkMultiProcessController* ctrl = this->Controller;
   const int rank = ctrl->GetLocalProcessId();
   const std::size_t cap = std::size_t(1) << 20;
@@ -963,6 +973,7 @@ void vtkPSLStripeCompositer::BroadcastStatus(
   }
   status.assign(text.data(), static_cast<std::size_t>(lens[0]));
   warnings.assign(text.data() + lens[0], static_cast<std::size_t>(lens[1]));
+  this->Trace("frame done");
 }
 
 //------------------------------------------------------------------------------
@@ -974,6 +985,23 @@ double vtkPSLStripeCompositer::GetRankValue(int rank, const std::string& key) co
   }
   auto it = this->RankStats[rank].find(key);
   return it == this->RankStats[rank].end() ? 0.0 : it->second;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::Trace(const char* what)
+{
+  static const char* dir = std::getenv("PSL_TRACE_DIR");
+  if (!dir || !*dir)
+  {
+    return;
+  }
+  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+  const std::string path = std::string(dir) + "/rank" + std::to_string(rank) + ".log";
+  if (std::FILE* f = std::fopen(path.c_str(), "a"))
+  {
+    std::fprintf(f, "%.6f frame %lld: %s\n", psl::WallSeconds(), this->FrameCount, what);
+    std::fclose(f);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -227,6 +227,13 @@ public:
   /// and "work"), 0 if unknown.
   double GetRankValue(int rank, const std::string& key) const;
 
+  /**
+   * Append a line (wall time, this rank's frame count, `what`) to PSL_TRACE_DIR/rank<r>.log when
+   * the environment variable PSL_TRACE_DIR names a folder; nothing otherwise. Every collective of
+   * a frame traces its entry, so that a hung run shows where each rank waits.
+   */
+  void Trace(const char* what);
+
   /// Root: the number of ranks whose statistics the last FinishFrame() holds.
   int GetNumberOfRankStats() const { return static_cast<int>(this->RankStats.size()); }
 
@@ -315,6 +322,7 @@ private:
   int Zone = 0;
   int Width = 0;
   int ReductionsDone = 0;
+  long long FrameCount = 0;
   std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
   std::vector<double> BytesReceived;
   std::vector<double> RawBytes;

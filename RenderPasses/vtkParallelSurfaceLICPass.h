@@ -507,33 +507,6 @@ public:
   vtkGetMacro(SleepWhileWaiting, int);
   ///@}
 
-  ///@{
-  /**
-   * For tests: make rank DebugFailRank (-1: every rank) fail in a stage ("count", "projection",
-   * "lic", "shade", "readback", the root's "composite"), throw from the LIC stages ("exception"),
-   * raise a real OpenGL error that the stages' error check must catch ("glerror"), or throw
-   * std::bad_alloc as a failed allocation would ("alloc"). Default: no failure. A failed frame
-   * completes on every rank with the error in GetLastError(); the rows of the failed ranks show the
-   * LIC surfaces drawn without LIC.
-   */
-  vtkSetStdStringFromCharMacro(DebugFailStage);
-  vtkGetCharFromStdStringMacro(DebugFailStage);
-  vtkSetMacro(DebugFailRank, int);
-  vtkGetMacro(DebugFailRank, int);
-  ///@}
-
-  ///@{
-  /**
-   * For the error report: what the LIC stage writes into its target (GetCapturedLIC()). 0 (the
-   * default) the LIC; 1 or 2 the x or y displacement in pixels of each pixel's forward streamline
-   * after NumberOfSteps steps (or where it stopped), so that the GPU integrator's end points can
-   * be compared with an exact flow map. The image is meaningless while it is not 0. Local to
-   * this process (not sent to other ranks).
-   */
-  vtkSetClampMacro(DebugLICOutput, int, 0, 2);
-  vtkGetMacro(DebugLICOutput, int);
-  ///@}
-
   /**
    * Process CPU time of a stage in the last frame (see GetLastStageTime()).
    */
@@ -598,17 +571,10 @@ private:
   // stripe target (a non-root rank's stripe) instead of the framebuffer.
   bool RenderLICStages(vtkRenderer* ren, const psl::RowRange& own, const psl::RowRange& proj,
     psl::FieldMode mode, bool toStripeTarget, std::ostream& plan, std::string& error);
-  bool AllocateStageTargets(int w, int rows, int h);
-  bool ProjectionStage(vtkRenderer* ren, const psl::RowRange& rows, psl::FieldMode mode,
-    std::ostream& plan, std::string& error);
-  bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,
-    psl::ShadeRequest& shade, std::ostream& plan);
-  bool ShadeStage(const psl::ShadeRequest& r, std::ostream& plan, std::string& error);
   // Sort the frame's props: the LIC actors (FrameActors) and the rest for the delegate.
   void SplitProps(const vtkRenderState* s, std::vector<vtkProp*>& others, std::ostream& plan);
   // The one-rank frame (also a stripe set by SetStripe()).
   void RenderSerial(vtkRenderer* ren, vtkRenderState* delegateState, std::ostream& plan);
-  void RenderParallel(const vtkRenderState* s, vtkRenderState* delegateState, std::ostream& plan);
   void ReportWarnings();
   // The settings every rank of a parallel frame shares (psl_frame_settings.h), and their copy back.
   psl::FrameSettings CurrentSettings() const;
@@ -626,28 +592,10 @@ private:
   bool SleepsWhileWaiting();
   std::vector<vtkImageData*> LocalBricks();
   bool UsesVectorVolume();
-  // The parallel frame, one method per step (RenderParallel() calls them in order).
-  void BeginParallelFrame(
-    vtkRenderer* ren, int& width, int& height, std::string& error, std::ostream& plan);
-  void PlanParallelStripes(
-    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
-  bool ExchangeBrickPieces(
-    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
-  int ExpectedReductions() const;
-  bool RenderStripe(vtkRenderer* ren, const psl::RowRange& own, const psl::RowRange& proj,
-    bool bricked, std::string& error, std::ostream& plan);
-  bool ReadBackStripe(int width, const psl::RowRange& own, const psl::RowRange& proj, bool ran,
-    std::string& error, std::ostream& plan);
-  psl::RankReport MakeReport(const psl::RowRange& own, const psl::RowRange& proj, bool ran,
-    bool bricked, const std::string& error, bool errorEverywhere);
-  // Root: draw the other ranks' stripes; a failure in `error`.
-  void CompositeStripes(
-    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
-  void FinishParallelFrame(vtkRenderer* ren, vtkRenderState* delegateState,
-    const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
-    std::ostream& plan);
   bool Measure() const;
 
+  friend class vtkPSLParallelFrame;
+  friend class vtkPSLPassTesting; // the fault injection and debug output of the tests
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 };

@@ -29,8 +29,17 @@ target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSur
 add_test(NAME psl.unit COMMAND psl_unit_tests)
 
 # ---- the compositer alone (no GL): vtkDummyController, then 2 and 3 MPI ranks ----
-find_program(PSL_MPIEXEC NAMES mpiexec mpirun)
-set(psl_mpi_flags --allow-run-as-root --oversubscribe)
+# The MPI launcher and its flags come from find_package(MPI) (MPIEXEC_EXECUTABLE,
+# MPIEXEC_NUMPROC_FLAG, MPIEXEC_PREFLAGS); PSL_MPIEXEC_EXTRA_FLAGS adds what Open MPI needs on the
+# test machines (root in a container, more ranks than cores).
+find_package(MPI COMPONENTS C)
+set(PSL_MPIEXEC "${MPIEXEC_EXECUTABLE}")
+if (NOT MPIEXEC_NUMPROC_FLAG)
+  set(MPIEXEC_NUMPROC_FLAG -np)
+endif ()
+set(PSL_MPIEXEC_EXTRA_FLAGS "--allow-run-as-root;--oversubscribe" CACHE STRING
+  "Flags of the MPI launcher after MPIEXEC_PREFLAGS (Open MPI as root, oversubscribed)")
+set(psl_mpi_flags ${MPIEXEC_PREFLAGS} ${PSL_MPIEXEC_EXTRA_FLAGS})
 add_executable(TestStripeCompositer Cxx/TestStripeCompositer.cxx)
 target_link_libraries(TestStripeCompositer PRIVATE ParallelSurfaceLIC::RenderPasses psl_core
   VTK::ParallelCore VTK::ParallelMPI)
@@ -38,7 +47,7 @@ add_test(NAME psl.compositer.dummy COMMAND TestStripeCompositer --dummy)
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 2 3)
     add_test(NAME psl.compositer.np${np}
-      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestStripeCompositer>)
+      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestStripeCompositer>)
     set_tests_properties(psl.compositer.np${np} PROPERTIES TIMEOUT 120)
   endforeach ()
 endif ()
@@ -98,7 +107,7 @@ if (PSL_MPIEXEC)
   foreach (np IN ITEMS 1 2 3 4)
     foreach (scene IN ITEMS teapot slice)
       add_test(NAME psl.mpi.np${np}.${scene}
-        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestSurfaceLICMPI>
+        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
                 --scene ${scene})
       # a hang is a failure
       set_tests_properties(psl.mpi.np${np}.${scene} PROPERTIES TIMEOUT 300)
@@ -113,7 +122,7 @@ target_link_libraries(TestSurfaceLICFaults PRIVATE psl_test_scenes VTK::Parallel
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 1 2 3)
     add_test(NAME psl.mpi.faults.np${np}
-      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestSurfaceLICFaults>)
+      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICFaults>)
     set_tests_properties(psl.mpi.faults.np${np} PROPERTIES TIMEOUT 180)
   endforeach ()
 endif ()
@@ -123,7 +132,7 @@ if (PSL_MPIEXEC)
   foreach (np IN ITEMS 2 3 4)
     foreach (scene IN ITEMS teapot slice)
       add_test(NAME psl.mpi.bricked.np${np}.${scene}
-        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} -np ${np} $<TARGET_FILE:TestSurfaceLICMPI>
+        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
                 --scene ${scene} --bricked)
       set_tests_properties(psl.mpi.bricked.np${np}.${scene} PROPERTIES TIMEOUT 300)
     endforeach ()
@@ -153,7 +162,7 @@ if (PSL_PVBATCH)
             "${psl_plugin_file}")
   if (PSL_MPIEXEC)
     add_test(NAME psl.plugin.pvbatch.mpi2
-      COMMAND "${PSL_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2 "${PSL_PVBATCH}"
+      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} 2 "${PSL_PVBATCH}"
               "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginSources.py" "${psl_plugin_file}")
   endif ()
 endif ()
@@ -219,7 +228,7 @@ if (PSL_PVBATCH)
             set(psl_extra --self-reference --baseline "${psl_baselines}/pv_lic_teapot_np1.png")
           endif ()
           psl_pv_test(${psl_name} "${psl_pvn}"
-            ${PSL_MPIEXEC_LAUNCH} -np ${np} ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+            ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} ${np} ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
             "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pvn}"
             --scene ${scene} --delivery ${delivery} --reference "${psl_pv1}" ${psl_extra})
           set_tests_properties(${psl_name} PROPERTIES FIXTURES_REQUIRED psl_pv1_${scene})
@@ -235,7 +244,7 @@ if (PSL_PVBATCH)
       if (np EQUAL 1)
         set(psl_launch)
       else ()
-        set(psl_launch ${PSL_MPIEXEC_LAUNCH} -np ${np} ${PSL_STAGGER})
+        set(psl_launch ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} ${np} ${PSL_STAGGER})
       endif ()
       psl_pv_test(psl.pv.pvbatch.colors.np${np} "${psl_colors}/colors"
         ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchColors.py"
@@ -264,25 +273,25 @@ if (PSL_PVBATCH)
       "${psl_foam_case}")
     set_tests_properties(psl.pv.pvbatch.foam.np1 PROPERTIES FIXTURES_SETUP psl_pv_foam1)
     psl_pv_test(psl.pv.pvbatch.foam.np3 "${psl_foam3}/foam"
-      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
       "${psl_pv_dir}/TestPVBatchFoam.py" "${psl_plugin_file}" "${psl_foam3}" "${psl_foam_case}"
       "${psl_foam1}/foam_lic.png")
     set_tests_properties(psl.pv.pvbatch.foam.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_foam1)
     # arrays on some ranks only: colouring by one, vectors on one (3 ranks)
     set(psl_part "${psl_test_output}/pv_partial_np3")
     psl_pv_test(psl.pv.pvbatch.np3.partial "${psl_part}/partial"
-      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
       "${psl_pv_dir}/TestPVBatchPartial.py" "${psl_plugin_file}" "${psl_part}")
     # bad input never crashes or hangs the ranks: missing, cell-data and NaN/Inf vectors, absurd
     # parameters, a 7x3 view, an input empty on every rank
     set(psl_pvbad "${psl_test_output}/pv_lic_np3_badinput.png")
     psl_pv_test(psl.pv.pvbatch.np3.badinput "${psl_pvbad}"
-      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}"
       --symmetric "${psl_pv_dir}/TestPVBatchBadInput.py" "${psl_plugin_file}" "${psl_pvbad}")
     # the seed's scene: a surface inside a 3D vector volume, through Resample With Dataset
     set(psl_pvv "${psl_test_output}/pv_lic_np3_volume.png")
     psl_pv_test(psl.pv.pvbatch.np3.volume "${psl_pvv}"
-      ${PSL_MPIEXEC_LAUNCH} -np 3 ${PSL_STAGGER} "${PSL_PVBATCH}"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}"
       --symmetric "${psl_pv_dir}/TestPVBatchLIC.py" "${psl_plugin_file}" "${psl_pvv}"
       --volume --self-reference)
   endif ()

@@ -12,6 +12,8 @@
 
 #include <chrono>
 #include <ctime>
+#include <map>
+#include <string>
 
 namespace psl {
 inline double WallSeconds()
@@ -28,6 +30,48 @@ inline double CpuSeconds()
   }
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+
+/**
+ * Wall and process CPU seconds per stage of a frame. Start() and Stop(stage) bracket a stage;
+ * time spent inside it that is not its own (a collective it waits in) is taken out with
+ * Exclude(). (A caller that measures GPU work brackets it with glFinish.)
+ */
+class StageClock
+{
+public:
+  std::map<std::string, double> Wall; ///< wall seconds per stage
+  std::map<std::string, double> Cpu;  ///< process CPU seconds per stage
+
+  void Clear()
+  {
+    this->Wall.clear();
+    this->Cpu.clear();
+  }
+  void Start()
+  {
+    this->ExcludedWall = this->ExcludedCpu = 0;
+    this->StartWall = WallSeconds();
+    this->StartCpu = CpuSeconds();
+  }
+  void Exclude(double wall, double cpu)
+  {
+    this->ExcludedWall += wall;
+    this->ExcludedCpu += cpu;
+  }
+  void Stop(const std::string& stage)
+  {
+    this->Wall[stage] += WallSeconds() - this->StartWall - this->ExcludedWall;
+    this->Cpu[stage] += CpuSeconds() - this->StartCpu - this->ExcludedCpu;
+  }
+  void Add(const std::string& stage, double wall, double cpu)
+  {
+    this->Wall[stage] += wall;
+    this->Cpu[stage] += cpu;
+  }
+
+private:
+  double StartWall = 0, StartCpu = 0, ExcludedWall = 0, ExcludedCpu = 0;
+};
 }
 
 #endif

@@ -23,6 +23,7 @@
 // decomposition: the teapot (and the slice) rendered in 4 sort-first stripes in one process (what
 //   each rank renders, see TestSurfaceLICStripes) with buffer-zone scales 0 .. 1.5: difference of
 //   the assembled image from the one-rank image and the extra rows projected.
+#include "vtkPSLPassTesting.h"
 #include "PSLTestScenes.h"
 
 #include "psl_flowfields.h"
@@ -195,9 +196,9 @@ std::string EndPointJSON(const EndPointStats& ep)
 /// The LIC stage's output for DebugLICOutput `mode` (re-rendered, not timed).
 std::vector<float> DebugOutput(Scene& sc, int mode)
 {
-  sc.Pass->SetDebugLICOutput(mode);
+  vtkPSLPassTesting::SetLICOutput(sc.Pass, mode);
   sc.Window->Render();
-  sc.Pass->SetDebugLICOutput(0);
+  vtkPSLPassTesting::SetLICOutput(sc.Pass, 0);
   vtkFloatArray* a = sc.Pass->GetCapturedLIC();
   return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
 }

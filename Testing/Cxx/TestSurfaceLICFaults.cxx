@@ -18,6 +18,7 @@
 //    "every LIC surface is empty" on every rank and a background image. A clean frame follows.
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
+#include "vtkPSLPassTesting.h"
 
 #include "psl_clock.h"
 #include "psl_image_metrics.h"
@@ -176,8 +177,7 @@ int main(int argc, char* argv[])
       const int bad = f.RootOnly ? 0 : Ranks - 1;
       pass->SetLoadBalancing(f.RootOnly ? vtkParallelSurfaceLICPass::PIXEL_COUNTING
                                         : vtkParallelSurfaceLICPass::STATIC_STRIPES);
-      pass->SetDebugFailStage(f.Stage);
-      pass->SetDebugFailRank(bad);
+      vtkPSLPassTesting::InjectFailure(pass, f.Stage, bad);
       const double t0 = psl::WallSeconds();
       sc.Window->Render();
       const double seconds = psl::WallSeconds() - t0;
@@ -212,7 +212,7 @@ int main(int argc, char* argv[])
       }
       Verdict(plain, std::string("failure '") + f.Stage +
                        "': the failed rows show the surface without LIC (" + detail + ")");
-      pass->SetDebugFailStage("");
+      vtkPSLPassTesting::InjectFailure(pass, "");
     }
     sc.Window->Render();
     Verdict(std::strlen(pass->GetLastError()) == 0, "the frame after the failures is clean");
@@ -244,10 +244,9 @@ int main(int argc, char* argv[])
     // every rank draws its pieces without LIC over the whole image
     {
       const int bad = Ranks - 1;
-      pass->SetDebugFailStage("projection");
-      pass->SetDebugFailRank(bad);
+      vtkPSLPassTesting::InjectFailure(pass, "projection", bad);
       sc.Window->Render();
-      pass->SetDebugFailStage("");
+      vtkPSLPassTesting::InjectFailure(pass, "");
       const std::string err = pass->GetLastError();
       const std::string plan = pass->GetLastStagePlan();
       const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";

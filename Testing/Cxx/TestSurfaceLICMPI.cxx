@@ -22,6 +22,7 @@
 // the same message and draw the surfaces without LIC, and a valid split renders cleanly again.
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
+#include "vtkPSLPassTesting.h"
 
 #include "psl_bricks.h"
 #include "psl_image_metrics.h"
@@ -376,8 +377,7 @@ int main(int argc, char* argv[])
       const int bad = count ? 0 : n - 1;
       pass->SetLoadBalancing(count ? vtkParallelSurfaceLICPass::PIXEL_COUNTING
                                    : vtkParallelSurfaceLICPass::STATIC_STRIPES);
-      pass->SetDebugFailStage(stage);
-      pass->SetDebugFailRank(bad);
+      vtkPSLPassTesting::InjectFailure(pass, stage, bad);
       sc.Window->Render();
       const std::string err = pass->GetLastError();
       const bool local = n == 1 || err.find("rank " + std::to_string(bad)) != std::string::npos;
@@ -391,7 +391,7 @@ int main(int argc, char* argv[])
                   << std::endl;
       }
       failures += (rank == 0 && !okMin) ? 1 : 0;
-      pass->SetDebugFailStage("");
+      vtkPSLPassTesting::InjectFailure(pass, "");
     }
     // and the next frame is clean again
     sc.Window->Render();

@@ -13,8 +13,9 @@
 //    flow map; normalised steps move exactly StepSize pixels, so a strongly contracting sink
 //    keeps Euler within one step of the sink (no overshoot growth) and a tight rotation lets
 //    Euler's radius grow only as sqrt(r0^2 + n h^2).
-// The outcomes are listed in the README ("Stability and bad input").
+// The outcomes are listed in docs/stability-and-faults.md ("Stability and bad input").
 #include "PSLTestScenes.h"
+#include "vtkPSLPassTesting.h"
 
 #include "psl_flowfields.h"
 #include "psl_image_metrics.h"
@@ -145,12 +146,12 @@ double GPUEndPointError(Scene& sc, psl::FlowField f, double rate)
   std::vector<float> d[2];
   for (int c = 0; c < 2; ++c)
   {
-    sc.Pass->SetDebugLICOutput(c + 1);
+    vtkPSLPassTesting::SetLICOutput(sc.Pass, c + 1);
     sc.Window->Render();
     vtkFloatArray* a = sc.Pass->GetCapturedLIC();
     d[c].assign(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
   }
-  sc.Pass->SetDebugLICOutput(0);
+  vtkPSLPassTesting::SetLICOutput(sc.Pass, 0);
   int size[2];
   sc.Pass->GetCapturedSize(size);
   const double T = sc.Pass->GetStepSize() * sc.Pass->GetNumberOfSteps();

@@ -10,7 +10,7 @@ lookup table, NaN values, a table with a single value, ParaView's light kit thro
 least 99% of covered pixels within 2/255. With the LIC on (Blend, intensity 0.8) the colour under
 the streaks is the lookup table's: the hue of our pixel is the Surface pixel's within 12 degrees
 on 95% of the clearly coloured pixels, and the image shows streaks (neighbour contrast). The view has FXAA off for both (FXAA would blur the LIC;
-see the README). Writes OUTDIR/colors.ok only if every check passes.
+see docs/paraview-integration.md). Writes OUTDIR/colors.ok only if every check passes.
 """
 import colorsys
 import os

@@ -5,7 +5,8 @@
 # final. The verdict is the file OK (written by the test script).
 # An attempt that runs longer than PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most
 # about 20) is a hang: its processes, their states and kernel wait channels are printed, they are
-# killed, and the command is run again; every hang is reported in the log as "HANG".
+# killed, and the command is run again; every hang is reported in the log as "HANG", with the
+# last collectives each rank entered (PSL_TRACE_DIR, written by the compositer).
 #   retry_x_race.sh OK COMMAND ARGS...
 OK=$1
 shift
@@ -14,6 +15,9 @@ TAG=$(basename "${OK%.ok}")
 for attempt in 1 2 3 4 5 6 7 8; do
   rm -f "$OK"
   LOG=$(mktemp)
+  # each rank's trace of the compositer's collectives (vtkPSLStripeCompositer::Trace)
+  PSL_TRACE_DIR=$(mktemp -d)
+  export PSL_TRACE_DIR
   setsid "$@" >"$LOG" 2>&1 &
   pid=$!
   waited=0
@@ -28,17 +32,21 @@ for attempt in 1 2 3 4 5 6 7 8; do
       echo "== pid $p: $(tr '\0' ' ' </proc/$p/cmdline 2>/dev/null | cut -c1-160)"
       echo "   state $(awk '{print $3}' /proc/$p/stat 2>/dev/null), waiting in $(cat /proc/$p/wchan 2>/dev/null)"
     done
+    for f in "$PSL_TRACE_DIR"/rank*.log; do
+      [ -f "$f" ] && echo "== $(basename "$f" .log), last collectives: $(tail -n 3 "$f" | tr '\n' ';')"
+    done
     /bin/kill -TERM -- "-$pid" 2>/dev/null
     sleep 2
     /bin/kill -KILL -- "-$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
     cat "$LOG"
-    rm -f "$LOG"
+    rm -rf "$LOG" "$PSL_TRACE_DIR"
     echo "retry_x_race: attempt $attempt hung; running again"
     continue
   fi
   wait "$pid"
   cat "$LOG"
+  rm -rf "$PSL_TRACE_DIR"
   if [ -f "$OK" ]; then
     rm -f "$LOG"
     exit 0

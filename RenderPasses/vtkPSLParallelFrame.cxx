@@ -1,0 +1,490 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPSLParallelFrame.h"
+
+#include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
+#include "vtkPSLGLUtilities.h"
+#include "vtkPSLPixelCountStage.h"
+#include "vtkPSLShadeStage.h"
+#include "vtkParallelSurfaceLICPassInternals.h"
+#include "vtkRenderState.h"
+#include "vtkRenderer.h"
+
+#include "psl_bricks.h"
+#include "psl_clock.h"
+#include "psl_contrast.h"
+#include "psl_frame_settings.h"
+#include "psl_rank_report.h"
+#include "psl_stripes.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include <sys/resource.h>
+
+//------------------------------------------------------------------------------
+vtkPSLParallelFrame::vtkPSLParallelFrame(vtkParallelSurfaceLICPass* pass)
+  : P(pass)
+{}
+
+//------------------------------------------------------------------------------
+void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, std::ostream& plan)
+{
+  // Every rank calls the compositer's collectives below in the same order, whatever fails.
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  vtkPSLStripeCompositer* C = I.Compositer;
+  const int rank = P->Controller->GetLocalProcessId();
+  vtkRenderer* ren = s->GetRenderer();
+  std::string error; // this rank's failure, if any
+  C->SetController(P->Controller);
+  C->SetSleepWhileWaiting(P->SleepsWhileWaiting());
+  I.ParallelActive = true;
+
+  // ---- 1. the root's camera, viewport and settings drive the frame; 2. the stripes ----
+  int W = 0, H = 0;
+  this->BeginParallelFrame(ren, W, H, error, plan);
+  this->PlanParallelStripes(ren, W, H, error, plan);
+  const psl::RowRange own = C->GetOwnRows(), proj = C->GetProjectedRows();
+
+  // ---- 3. the root draws the other props of the whole frame (or every rank its own) ----
+  if (rank == 0 || P->OtherPropsOnEveryRank)
+  {
+    I.Tic(P->Measure());
+    P->RenderDelegate(s2, true);
+    I.Toc(P->Measure(), "delegate");
+    plan << (P->OtherPropsOnEveryRank
+               ? "delegate: ran (this rank's other props; an image compositor merges the ranks)\n"
+               : "delegate: ran (root: the other props of the whole frame)\n");
+  }
+  else
+  {
+    plan << "delegate: skipped (non-root rank: the root draws the other props)\n";
+  }
+
+  // ---- 3b. sort-last: project this rank's bricks or pieces, exchange, depth-composite ----
+  bool bricked = false;
+  bool errorEverywhere = false; // a failure in the exchange leaves pieces missing in any stripe
+  if (P->BrickedVectorField || P->DistributedSurfaces)
+  {
+    const bool before = error.empty();
+    bricked = this->ExchangeBrickPieces(ren, W, H, error, plan);
+    errorEverywhere = before && !error.empty();
+  }
+  else
+  {
+    plan << "bricking: skipped (BrickedVectorField and DistributedSurfaces off)\n";
+  }
+
+  // ---- 4. LIC of this rank's stripe (the contrast reductions are collective) ----
+  const bool ran = this->RenderStripe(ren, own, proj, bricked, error, plan);
+  C->JoinReductions(this->ExpectedReductions(), psl::ContrastHistogram::Bins);
+
+  // ---- 5. read back the shaded stripe (non-root); 6. send it to the root with the report ----
+  const bool send = this->ReadBackStripe(W, own, proj, ran, error, plan);
+  psl::RankReport report = this->MakeReport(own, proj, ran, bricked, error, errorEverywhere);
+  I.Tic(false);
+  const std::vector<unsigned char>& rgba = I.Scratch.StripeRGBA;
+  const std::vector<float>& depth = I.Scratch.StripeDepth;
+  const bool gathered = C->GatherStripes(W, H, send ? own.Begin : 0, send ? own.End : 0,
+    send ? rgba.data() : nullptr, send ? depth.data() : nullptr, report);
+  I.Toc(false, "gather");
+  if (rank != 0)
+  {
+    I.Times["encode"] = C->GetLastEncodeTime();
+    I.CpuTimes["encode"] = C->GetLastEncodeCPUTime();
+    plan << "send: ran (" << C->GetLastBytesSent() << " bytes, raw " << C->GetLastRawBytes() << ", "
+         << (C->GetCompressStripes() ? "compressed" : "uncompressed") << ")\n";
+  }
+
+  // ---- 7. root: composite the stripes, collect the reports, plan the next frame ----
+  std::string status, warnings;
+  std::vector<int> failedRows; // row ranges (begin, end) whose LIC failed
+  if (rank == 0)
+  {
+    vtkPSLStripeCompositer::RootOutcome root;
+    root.Error = error;
+    root.ErrorEverywhere = errorEverywhere;
+    root.Gathered = gathered;
+    this->CompositeStripes(ren, W, H, root.CompositeError, plan);
+    root.CpuTimes["composite"] = I.CpuTimes["composite"];
+    root.WallTimes["composite"] = I.Times["composite"];
+    C->FinishFrame(root, status, warnings, failedRows);
+  }
+
+  // ---- 8. every rank learns whether the frame failed anywhere, and its warnings ----
+  C->BroadcastStatus(status, warnings, failedRows);
+  this->FinishParallelFrame(ren, s2, status, warnings, failedRows, plan);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLParallelFrame::BeginParallelFrame(
+  vtkRenderer* ren, int& W, int& H, std::string& error, std::ostream& plan)
+{
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  const int rank = P->Controller->GetLocalProcessId();
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  W = w;
+  H = h;
+  std::vector<double> settings(psl::FrameSettings::Count, 0.0);
+  P->CurrentSettings().Write(settings.data());
+  bool differed = false;
+  I.Tic(false);
+  I.Compositer->BeginFrame(ren->GetActiveCamera(), W, H, settings, P->LoadBalancing, differed);
+  I.Toc(false, "sync");
+  if (differed)
+  {
+    vtkWarningWithObjectMacro(
+      P, "Rank " << rank << ": LIC settings differ from the root's; using the root's.");
+    psl::FrameSettings root;
+    root.Read(settings.data());
+    P->ApplySettings(root);
+  }
+  if (rank != 0 && (W != w || H != h))
+  {
+    error = "viewport " + std::to_string(w) + "x" + std::to_string(h) +
+            " differs from the root's " + std::to_string(W) + "x" + std::to_string(H);
+  }
+  plan << "sort-first: on (rank " << rank << " of " << P->Controller->GetNumberOfProcesses() << ", "
+       << W << "x" << H << ")\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLParallelFrame::PlanParallelStripes(
+  vtkRenderer* ren, int W, int H, std::string& error, std::ostream& plan)
+{
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  vtkPSLStripeCompositer::StripeRequest r;
+  r.Balancing = P->LoadBalancing;
+  r.Distributed = P->DistributedSurfaces;
+  r.Width = W;
+  r.Height = H;
+  r.MinimumHeight = P->MinimumStripeHeight;
+  r.PixelCountFactor = P->PixelCountFactor;
+  r.TimeBalanceDamping = P->TimeBalanceDamping;
+  r.Steps = P->NumberOfSteps;
+  r.StepSize = P->StepSize;
+  r.MaxVector = P->NormalizeVectors ? 1.0 : P->MaxVectorMagnitude;
+  r.BufferZoneScale = P->BufferZoneScale;
+  // the pixel count (root, or every rank with distributed surfaces) is the "count" stage; the
+  // rest of the plan (its reduction and broadcast) is "sync"
+  double countWall = 0, countCpu = 0;
+  auto count = [&](
+                 int cw, int ch, std::vector<double>& rows, std::string& method, std::string& err) {
+    I.Tic(P->Measure());
+    const double w0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
+    bool ok = !P->InjectedFailure("count", err) &&
+              I.Stripe->GetCountStage()->Count(I.Context, ren, I.FrameActors, I.Surfaces,
+                P->UsesVectorVolume(), P->VectorArrayName, cw, ch, rows, err);
+    method = I.Stripe->GetCountStage()->GetLastPath();
+    I.Toc(P->Measure(), "count");
+    countWall += psl::WallSeconds() - w0;
+    countCpu += psl::CpuSeconds() - c0;
+    return ok;
+  };
+  const double w0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
+  I.Compositer->PlanStripes(r, count, error, plan);
+  I.Times["sync"] += psl::WallSeconds() - w0 - countWall;
+  I.CpuTimes["sync"] += psl::CpuSeconds() - c0 - countCpu;
+}
+
+//------------------------------------------------------------------------------
+int vtkPSLParallelFrame::ExpectedReductions() const
+{
+  // one histogram reduction per stretch: the enhanced LIC's first pass, the LIC, the colour
+  return (P->EnhancedLIC ? 1 : 0) +
+         (P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC ||
+           P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR) +
+         (P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_COLOR ||
+           P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLParallelFrame::RenderStripe(vtkRenderer* ren, const psl::RowRange& own,
+  const psl::RowRange& proj, bool bricked, std::string& error, std::ostream& plan)
+{
+  if (!error.empty())
+  {
+    plan << "projection: skipped (" << error << ")\nlic: skipped\nshade: skipped\n";
+    return false;
+  }
+  if (own.Empty())
+  {
+    plan << "projection: skipped (empty stripe)\nlic: skipped (empty stripe)\nshade: skipped "
+            "(empty stripe)\n";
+    return false;
+  }
+  try
+  {
+    if (P->InjectedFailure("exception", error))
+    {
+      throw std::runtime_error(error);
+    }
+    const bool root = P->Controller->GetLocalProcessId() == 0;
+    return P->RenderLICStages(ren, own, proj,
+      bricked ? psl::FieldMode::FromField : psl::FieldMode::Project, !root, plan, error);
+  }
+  catch (const std::exception& e)
+  {
+    error = std::string("exception: ") + e.what();
+    return false;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLParallelFrame::ReadBackStripe(int W, const psl::RowRange& own, const psl::RowRange& proj,
+  bool ran, std::string& error, std::ostream& plan)
+{
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  const int rank = P->Controller->GetLocalProcessId();
+  std::vector<unsigned char>& rgba = I.Scratch.StripeRGBA;
+  std::vector<float>& depth = I.Scratch.StripeDepth;
+  rgba.clear();
+  depth.clear();
+  if (rank != 0 && ran && error.empty() && !P->InjectedFailure("readback", error))
+  {
+    I.Tic(P->Measure());
+    const int rows = own.End - own.Begin;
+    rgba.resize(static_cast<std::size_t>(4) * W * rows);
+    depth.resize(static_cast<std::size_t>(W) * rows);
+    I.Stripe->GetShadeStage()->ReadStripe(
+      W, own.Begin - proj.Begin, rows, rgba.data(), depth.data());
+    I.Toc(P->Measure(), "readback");
+    plan << "readback: ran (" << W << "x" << rows << " RGBA8 + depth)\n";
+  }
+  else if (rank == 0)
+  {
+    plan << "readback: skipped (root: its stripe is already in the framebuffer)\n";
+  }
+  else
+  {
+    plan << "readback: skipped (" << (error.empty() ? "nothing rendered" : error) << ")\n";
+  }
+  return rank != 0 && !rgba.empty();
+}
+
+//------------------------------------------------------------------------------
+psl::RankReport vtkPSLParallelFrame::MakeReport(const psl::RowRange& own, const psl::RowRange& proj,
+  bool ran, bool bricked, const std::string& error, bool errorEverywhere)
+{
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  psl::RankReport rep;
+  rep.Rank = P->Controller->GetLocalProcessId();
+  rep.OwnBegin = own.Begin;
+  rep.OwnEnd = own.End;
+  rep.ProjBegin = proj.Begin;
+  rep.ProjEnd = proj.End;
+  rep.CpuTimes = I.CpuTimes;
+  rep.WallTimes = I.Times;
+  if (P->LoadBalancing == vtkParallelSurfaceLICPass::TIME_BASED && ran &&
+      static_cast<int>(I.Stripe->GetRowCoverage().size()) == own.End - own.Begin &&
+      !I.Stripe->GetRowCoverage().empty() && I.Stripe->GetRowCoverage()[0] >= 0)
+  {
+    rep.Profile = I.Stripe->GetRowCoverage();
+  }
+  // memory: the vector field this rank holds (3D textures and host arrays) and its peak RSS
+  for (vtkImageData* v :
+    (P->BrickedVectorField ? P->LocalBricks()
+                           : std::vector<vtkImageData*>(P->VectorVolume ? 1 : 0, P->VectorVolume)))
+  {
+    int dims[3];
+    v->GetDimensions(dims);
+    rep.VolumeHostBytes += 12.0 * dims[0] * dims[1] * dims[2];
+  }
+  rep.VolumeTextureBytes = I.Surfaces->GetVolumeTextureBytes();
+  rep.BrickBytes = bricked ? I.Compositer->GetLastPieceBytesSent() : 0.0;
+  rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  rep.PeakRSSBytes = 1024.0 * static_cast<double>(ru.ru_maxrss);
+  rep.Error = error;
+  rep.ErrorEverywhere = !error.empty() && errorEverywhere;
+  std::istringstream warnings(I.FrameWarnings);
+  std::string line;
+  while (std::getline(warnings, line))
+  {
+    rep.Warnings.push_back(line);
+  }
+  rep.LICProps = static_cast<int>(I.FrameActors.size());
+  rep.EmptyLICProps = I.EmptyLICProps;
+  return rep;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLParallelFrame::CompositeStripes(
+  vtkRenderer* ren, int W, int H, std::string& error, std::ostream& plan)
+{
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  I.Tic(P->Measure());
+  bool drawn = false;
+  try
+  {
+    std::string injected;
+    if (P->InjectedFailure("composite", injected))
+    {
+      throw std::runtime_error(injected);
+    }
+    int vw = 0, vh = 0, origin[2] = { 0, 0 };
+    ren->GetTiledSizeAndOrigin(&vw, &vh, &origin[0], &origin[1]);
+    drawn =
+      vw == W && vh == H && I.Stripe->GetShadeStage()->DrawAssembled(I.Compositer, origin, W, H);
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+  }
+  I.Toc(P->Measure(), "composite");
+  plan << "composite: " << (drawn ? "ran" : "skipped (no covered pixel from other ranks)")
+       << " (rows " << I.Compositer->GetAssembledRowBegin() << ".."
+       << I.Compositer->GetAssembledRowEnd() << ")\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* s2,
+  const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
+  std::ostream& plan)
+{
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  const bool draws = P->Controller->GetLocalProcessId() == 0 || P->OtherPropsOnEveryRank;
+  I.Warning = warnings;
+  I.Error = status;
+  while (!I.Error.empty() && I.Error.back() == '\n')
+  {
+    I.Error.pop_back();
+  }
+  if (!I.Error.empty())
+  {
+    // the rows whose LIC failed, drawn without LIC by the root, and by every rank where every
+    // rank draws its own props
+    if (draws)
+    {
+      std::vector<std::pair<int, int>> rows;
+      for (std::size_t k = 0; k + 1 < failedRows.size(); k += 2)
+      {
+        rows.emplace_back(failedRows[k], failedRows[k + 1]);
+      }
+      P->DrawPlainSurfaces(ren, rows, plan);
+    }
+    plan << "frame: failed on some rank(s): " << I.Error << "\n";
+    if (I.Error != I.LastReportedError)
+    {
+      vtkErrorWithObjectMacro(P, "Parallel surface LIC frame failed (reported on every rank):\n"
+                                   << I.Error);
+    }
+  }
+  if (draws)
+  {
+    P->RenderDelegate(s2, false);
+  }
+  I.LastReportedError = I.Error;
+  I.ParallelActive = false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLParallelFrame::ExchangeBrickPieces(
+  vtkRenderer* ren, int W, int H, std::string& error, std::ostream& plan)
+{
+  // Every rank reaches every collective below, whatever fails locally.
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  vtkPSLStripeCompositer* C = I.Compositer;
+  const int rank = P->Controller->GetLocalProcessId();
+  // Distributed surfaces: each rank projects its own pieces of the LIC surfaces, all of them
+  // (with the whole vector volume, or point vectors), and the pieces are composited as below.
+  const bool distributed = P->DistributedSurfaces;
+  if (distributed && P->BrickedVectorField && rank == 0)
+  {
+    vtkWarningWithObjectMacro(P,
+      "BrickedVectorField is ignored with DistributedSurfaces (a rank's surface "
+      "pieces need not lie inside one brick); every rank uses its whole VectorVolume.");
+  }
+  // (1) every rank's bricks to everyone; all validate the same list
+  const std::vector<vtkImageData*> mine =
+    distributed ? std::vector<vtkImageData*>() : P->LocalBricks();
+  std::vector<psl::BrickGrid> grids;
+  std::size_t firstMine = 0;
+  C->ShareBricks(vtkPSLSurfaceGeometry::DescribeBricks(mine), grids, firstMine);
+  if (grids.empty() && !distributed)
+  {
+    plan << "bricking: skipped (no rank holds a vector volume brick)\n";
+    return false;
+  }
+  psl::Extent whole;
+  std::string verr;
+  if (!distributed && !I.Surfaces->AssignBricks(mine, grids, firstMine, whole, verr))
+  {
+    // the same message on every rank (they validated the same list)
+    error = error.empty() ? verr : error;
+    if (rank == 0)
+    {
+      vtkErrorWithObjectMacro(P, << verr);
+    }
+    plan << "bricking: failed (" << verr << ")\n";
+    return true;
+  }
+  // (2) the rows this rank's bricks (or pieces) reach on screen, projected alone
+  psl::RowRange reach;
+  if (error.empty() && (!mine.empty() || distributed))
+  {
+    vtkNew<vtkMatrix4x4> wcdc;
+    psl::gl::WorldToDevice(ren, wcdc);
+    reach = I.Surfaces->RowsReached(I.FrameActors, wcdc->GetData(), H,
+      distributed ? 0 : mine.size(), P->UsesVectorVolume(), P->VectorArrayName);
+  }
+  // the whole exchange is the "brick" stage (the stages run inside it are not counted again)
+  if (P->Measure())
+  {
+    glFinish();
+  }
+  const double brickWall0 = psl::WallSeconds(), brickCpu0 = psl::CpuSeconds();
+  const auto savedTimes = I.Times;
+  const auto savedCpuTimes = I.CpuTimes;
+  bool projected = false;
+  if (!reach.Empty())
+  {
+    std::ostringstream sub;
+    std::string perr;
+    try
+    {
+      projected =
+        P->RenderLICStages(ren, reach, reach, psl::FieldMode::ProjectOnly, false, sub, perr);
+    }
+    catch (const std::exception& ex)
+    {
+      perr = std::string("exception: ") + ex.what();
+    }
+    if (!perr.empty() && error.empty())
+    {
+      error = perr;
+    }
+  }
+  const double brickCpu1 = psl::CpuSeconds();
+  // (3) the pieces to the stripes they reach, depth-composited into this stripe's field
+  const int pieces = C->ExchangeField(I.Stripe->GetField(), reach, projected, W, error);
+  I.Times = savedTimes;
+  I.CpuTimes = savedCpuTimes;
+  I.Times["brick"] += psl::WallSeconds() - brickWall0 - C->GetLastWaitTime();
+  const double brickCpu = psl::CpuSeconds() - brickCpu0 - C->GetLastWaitCPUTime();
+  I.CpuTimes["brick"] += brickCpu;
+  // its parts: projection and readback, packing of the pieces, unpacking and compositing
+  I.CpuTimes["brick.project"] += brickCpu1 - brickCpu0;
+  I.CpuTimes["brick.pack"] += C->GetLastPackCPUTime();
+  I.CpuTimes["brick.composite"] += brickCpu - (brickCpu1 - brickCpu0) - C->GetLastPackCPUTime();
+  I.Times["sync"] += C->GetLastWaitTime();
+  I.CpuTimes["sync"] += C->GetLastWaitCPUTime();
+  if (distributed)
+  {
+    plan << "bricking: ran (distributed surfaces: this rank's pieces";
+  }
+  else
+  {
+    plan << "bricking: ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
+         << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1]
+         << " x " << whole.Lo[2] << ".." << whole.Hi[2];
+  }
+  const psl::RowRange proj = C->GetProjectedRows();
+  plan << ", projected rows " << reach.Begin << ".." << reach.End << ", " << pieces
+       << " piece(s) composited into rows " << proj.Begin << ".." << proj.End << ", "
+       << C->GetLastPixelsTaken() << " pixels taken, " << C->GetLastPieceBytesSent()
+       << " bytes sent)\n";
+  return true;
+}

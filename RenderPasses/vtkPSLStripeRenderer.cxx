@@ -1,0 +1,349 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPSLStripeRenderer.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLGLUtilities.h"
+#include "vtkPSLLICStage.h"
+#include "vtkPSLPixelCountStage.h"
+#include "vtkPSLProjectionStage.h"
+#include "vtkPSLShadeStage.h"
+#include "vtkPSLSurfaceGeometry.h"
+#include "vtkRenderer.h"
+
+#include "psl_contrast.h"
+#include "psl_lic_reference.h"
+#include "psl_stripes.h"
+
+#include <algorithm>
+#include <ostream>
+#include <sstream>
+
+vtkStandardNewMacro(vtkPSLStripeRenderer);
+
+//------------------------------------------------------------------------------
+vtkPSLStripeRenderer::vtkPSLStripeRenderer() = default;
+vtkPSLStripeRenderer::~vtkPSLStripeRenderer() = default;
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeRenderer::Tic()
+{
+  if (this->Inputs.Measure)
+  {
+    glFinish();
+  }
+  this->Clock.Start();
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeRenderer::Toc(const char* stage)
+{
+  if (this->Inputs.Measure)
+  {
+    glFinish();
+  }
+  this->Clock.Stop(stage);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::Failed(const char* stage, std::string& error)
+{
+  return this->Inputs.Fail && this->Inputs.Fail(stage, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRange& projRows,
+  psl::FieldMode mode, bool toStripeTarget, std::ostream& plan, std::string& error,
+  std::string& warnings)
+{
+  psl::RowRange own = ownRows, proj = projRows;
+  FrameInputs& in = this->Inputs;
+  const psl::FrameSettings& S = in.Settings;
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  in.Renderer->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  // Rows of the viewport this renderer projects (proj) and owns (own).
+  own.Begin = std::min(std::max(own.Begin, 0), h);
+  own.End = std::min(std::max(own.End, own.Begin), h);
+  proj.Begin = std::min(std::max(proj.Begin, 0), own.Begin);
+  proj.End = std::min(std::max(proj.End, own.End), h);
+  const bool noProps = in.Actors.empty() && mode != psl::FieldMode::FromField;
+  if (noProps || w < 1 || h < 1 || own.Empty())
+  {
+    const char* why = noProps            ? "no LIC prop"
+                      : (w < 1 || h < 1) ? "empty viewport"
+                                         : "empty stripe";
+    plan << "projection: skipped (" << why << ")\nlic: skipped (" << why << ")\nshade: skipped ("
+         << why << ")\n";
+    return false;
+  }
+  psl::gl::ClearErrors();
+  if (this->Failed("projection", error))
+  {
+    plan << "projection: failed (" << error << ")\n";
+    return false;
+  }
+  if (!this->AllocateTargets(w, proj.End - proj.Begin, h))
+  {
+    error = "could not allocate the LIC render targets (" + std::to_string(w) + "x" +
+            std::to_string(proj.End - proj.Begin) + ")";
+    vtkErrorMacro(<< error);
+    plan << "projection: failed (render targets)\n";
+    return false;
+  }
+  this->Tic();
+  this->LIC->UpdateNoise(w, h, S.NoiseSeed); // once per viewport size and seed
+  this->Toc("noise");
+  if (!this->ProjectionStage(proj, mode, plan, error))
+  {
+    return false;
+  }
+  if (mode == psl::FieldMode::ProjectOnly)
+  {
+    // bricked: the projected field of this rank's part, read back for the exchange
+    this->Projection->ReadField(this->Field, w, proj.End - proj.Begin);
+    return true;
+  }
+  if (this->Failed("lic", error) || this->Failed("glerror", error) ||
+      psl::gl::CheckErrors("projection", error))
+  {
+    plan << "lic: failed (" << error << ")\n";
+    return false;
+  }
+  psl::ShadeRequest shade;
+  if (!this->LICStage(w, h, own, proj, shade, plan, warnings))
+  {
+    plan << "shade: failed (LIC or shading shader)\n";
+    error = "the LIC or shading shader did not compile";
+    return false;
+  }
+  if (this->Failed("shade", error) || this->Failed("alloc", error) ||
+      psl::gl::CheckErrors("lic", error))
+  {
+    plan << "shade: failed (" << error << ")\n";
+    return false;
+  }
+  shade.Origin[0] = x0;
+  shade.Origin[1] = y0;
+  shade.ToStripeTarget = toStripeTarget;
+  return this->ShadeStage(shade, plan, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::AllocateTargets(int w, int rows, int h)
+{
+  FrameInputs& in = this->Inputs;
+  const psl::FrameSettings& S = in.Settings;
+  if (!this->Projection->Allocate(in.Context, w, rows, h))
+  {
+    return false;
+  }
+  const int capacity = this->Projection->GetCapacity();
+  vtkTextureObject* depth = this->Projection->GetDepthTexture();
+  return this->LIC->Allocate(in.Context, w, capacity, depth) &&
+         this->Shade->Allocate(in.Context, w, capacity, depth);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::ProjectionStage(
+  const psl::RowRange& rows, psl::FieldMode mode, std::ostream& plan, std::string& error)
+{
+  FrameInputs& in = this->Inputs;
+  const psl::FrameSettings& S = in.Settings;
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  in.Renderer->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  const int fh = rows.End - rows.Begin;
+  this->Tic();
+  if (mode == psl::FieldMode::FromField)
+  {
+    // bricked: the projected field was composited from the ranks' pieces
+    this->Projection->UploadField(this->Field, w, fh);
+    this->Toc("projection");
+    plan << "projection: composited from the bricks' pieces (" << w << "x" << fh << " rows "
+         << rows.Begin << ".." << rows.End << ")\n";
+    return true;
+  }
+  vtkPSLProjectionStage::Request r;
+  r.Renderer = in.Renderer;
+  r.Actors = &in.Actors;
+  r.Geometry = this->Geometry;
+  r.VectorArray = in.VectorArray;
+  r.VolumeMode = in.VolumeMode;
+  // the volumes: VectorVolume, or (a rank's part of a bricked field) every brick of this rank
+  r.BricksOnly = mode == psl::FieldMode::ProjectOnly && !S.DistributedSurfaces;
+  std::vector<vtkImageData*> volumes;
+  if (r.BricksOnly)
+  {
+    volumes = in.Bricks;
+  }
+  else if (r.VolumeMode && in.VectorVolume)
+  {
+    volumes.push_back(in.VectorVolume);
+  }
+  this->Geometry->UploadVolumes(volumes, in.VolumeArray, in.Context);
+  r.Volumes = volumes.size();
+  r.Normalize = S.NormalizeVectors;
+  r.MaxMagnitude = S.MaxVectorMagnitude;
+  r.Width = w;
+  r.Height = h;
+  r.RowBegin = rows.Begin;
+  r.RowEnd = rows.End;
+  std::size_t triangles = 0;
+  int props = 0;
+  if (!this->Projection->Project(r, triangles, props, error))
+  {
+    vtkErrorMacro(<< error);
+    plan << "projection: failed (shader)\n";
+    return false;
+  }
+  this->PropsDrawn = props;
+  this->Toc("projection");
+  this->Tic();
+  // the mappers light with the renderer's lights (ParaView's light kit), which the delegate's
+  // lights pass sets up only where the delegate runs
+  in.Lights();
+  const int coloured = this->Projection->DrawColors(r);
+  this->Toc("colors");
+  plan << "colors: ran (" << coloured << " prop(s) drawn by their own mappers)\n";
+  plan << "projection: ran (" << in.Actors.size() << " prop(s), " << triangles << " triangles, "
+       << (r.BricksOnly    ? std::to_string(volumes.size()) + " brick(s)"
+            : r.VolumeMode ? std::string("vector volume")
+                           : std::string("point vectors"))
+       << ", " << w << "x" << fh
+       << (fh != h ? " rows " + std::to_string(rows.Begin) + ".." + std::to_string(rows.End)
+                   : std::string())
+       << ")\n";
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
+  const psl::RowRange& proj, psl::ShadeRequest& shade, std::ostream& plan, std::string& warnings)
+{
+  FrameInputs& in = this->Inputs;
+  const psl::FrameSettings& S = in.Settings;
+  psl::LICParams params;
+  params.Steps = S.NumberOfSteps;
+  params.StepSize = S.StepSize;
+  const psl::LICParams safe = psl::SanitizeParams(params, 0.25);
+  if (safe.StepSize != params.StepSize && warnings.find("StepSize") == std::string::npos)
+  {
+    std::ostringstream os;
+    os << "StepSize " << S.StepSize << " is not a positive finite number; using " << safe.StepSize
+       << ".\n";
+    warnings += os.str();
+  }
+  this->Tic();
+  vtkPSLLICStage::Request r;
+  r.Vectors = this->Projection->GetVectorTexture();
+  r.Width = w;
+  r.Height = h;
+  r.RowBegin = proj.Begin;
+  r.RowEnd = proj.End;
+  r.OwnBegin = own.Begin;
+  r.OwnEnd = own.End;
+  r.Integrator = S.Integrator;
+  r.Kernel = S.Kernel;
+  r.Endpoint = in.DebugLICOutput;
+  r.Steps = safe.Steps;
+  r.StepSize = safe.StepSize;
+  vtkPSLLICStage::ContrastRequest c;
+  c.Enhanced = S.EnhancedLIC;
+  c.Mode = S.EnhanceContrast;
+  c.LowLIC = S.LowLICContrastEnhancementFactor;
+  c.HighLIC = S.HighLICContrastEnhancementFactor;
+  c.LowColor = S.LowColorContrastEnhancementFactor;
+  c.HighColor = S.HighColorContrastEnhancementFactor;
+  c.MeasureCoverage = in.MeasureCoverage;
+  c.Reduce = in.Reduce;
+  c.Lightness = [&](const float* lic, const psl::ContrastBounds& s, psl::ContrastHistogram& hist) {
+    this->Projection->LightnessHistogram(
+      lic, w, own.Begin - proj.Begin, own.End - own.Begin, s, S.ColorMode, S.LICIntensity, hist);
+  };
+  vtkPSLLICStage::Result res;
+  const bool ok = this->LIC->Run(r, c, res, plan);
+  // covered pixels per owned row (-1: not measured)
+  this->RowCoverage = res.CoverageMeasured ? res.Coverage.RowCounts
+                                           : std::vector<int>(std::max(own.End - own.Begin, 0), -1);
+  vtkPSLLICStage::StretchOf(res.LICStretch, shade.Stretch);
+  this->ContrastRange[0] = shade.Stretch[0];
+  this->ContrastRange[1] = shade.Stretch[0] + 1.0 / shade.Stretch[1];
+  this->Toc("lic");
+  if (in.Capture)
+  {
+    const int fh = proj.End - proj.Begin;
+    this->Projection->ReadVectors(w, fh, this->CapturedVectors);
+    this->Projection->ReadDepth(w, fh, this->CapturedDepth);
+    this->LIC->ReadAll(w, fh, this->CapturedLIC);
+    this->CapturedSize[0] = w;
+    this->CapturedSize[1] = fh;
+  }
+  shade.LIC = this->LIC->GetLICTexture();
+  shade.Colors = this->Projection->GetColorTexture();
+  shade.Depth = this->Projection->GetDepthTexture();
+  shade.Width = w;
+  shade.RowBegin = proj.Begin;
+  shade.RowEnd = proj.End;
+  shade.OwnBegin = own.Begin;
+  shade.OwnEnd = own.End;
+  std::copy(res.Coverage.Box, res.Coverage.Box + 4, shade.Covered);
+  shade.ColorMode = S.ColorMode;
+  shade.Intensity = S.LICIntensity;
+  shade.StretchLightness = res.ColorStretch.Valid;
+  vtkPSLLICStage::StretchOf(res.ColorStretch, shade.LightStretch);
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::ShadeStage(
+  const psl::ShadeRequest& r, std::ostream& plan, std::string& error)
+{
+  FrameInputs& in = this->Inputs;
+  const psl::FrameSettings& S = in.Settings;
+  this->Tic();
+  const bool ok = this->Shade->Shade(r);
+  if (ok)
+  {
+    plan << "shade: ran" << (r.ToStripeTarget ? " (into the stripe target)" : "") << "\n";
+  }
+  else
+  {
+    plan << "shade: failed (LIC or shading shader)\n";
+    error = "the LIC or shading shader did not compile";
+  }
+  this->Toc("shade");
+  if (ok && psl::gl::CheckErrors("shade", error))
+  {
+    plan << "shade: failed (" << error << ")\n";
+    return false;
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeRenderer::ReleaseGraphicsResources(vtkWindow* w, bool contextLost)
+{
+  this->Geometry->ReleaseGraphicsResources(w, contextLost);
+  this->Projection->ReleaseGraphicsResources(w, contextLost);
+  this->LIC->ReleaseGraphicsResources(w, contextLost);
+  this->Shade->ReleaseGraphicsResources(w, contextLost);
+  this->Count->ReleaseGraphicsResources(w, contextLost);
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LIC actors this frame: " << this->Inputs.Actors.size() << "\n";
+  os << indent << "Geometry:\n";
+  this->Geometry->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Projection:\n";
+  this->Projection->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "LIC:\n";
+  this->LIC->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Shade:\n";
+  this->Shade->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Count:\n";
+  this->Count->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPSLStripeRenderer
+ * @brief   Surface LIC of one stripe of the viewport: the projection, LIC and shading stages.
+ *
+ * Render() runs the three stages on the rows `own` of the viewport, projecting the rows `proj`
+ * (own and its buffer zones), in order:
+ *
+ * 1. projection (vtkPSLProjectionStage): the screen-space vectors and depth of the LIC surfaces,
+ *    and their colours drawn by their own mappers; or, for a sort-last exchange, this rank's part
+ *    read back (FieldMode::ProjectOnly) or the composited field uploaded (FieldMode::FromField);
+ * 2. LIC (vtkPSLLICStage): the convolution of the owned rows and the contrast stretches;
+ * 3. shading (vtkPSLShadeStage): into the framebuffer, or into the stripe target of a non-root
+ *    rank.
+ *
+ * Each stage adds its lines to the stage plan and its time to the stage clock. The renderer
+ * owns the stages, the LIC surfaces' geometry and the pixel-count stage, so that they live and
+ * are released together. It makes no MPI call: the contrast's reductions go through the
+ * FrameInputs::Reduce hook.
+ */
+#ifndef vtkPSLStripeRenderer_h
+#define vtkPSLStripeRenderer_h
+
+#include "PSLRenderPassesModule.h" // for export macro
+#include "vtkNew.h"                // for vtkNew
+#include "vtkObject.h"
+
+#include "psl_clock.h"          // for psl::StageClock
+#include "psl_field.h"          // for psl::ProjectedField
+#include "psl_frame_settings.h" // for psl::FrameSettings
+
+#include <functional> // for std::function
+#include <iosfwd>     // for std::ostream
+#include <string>     // for std::string
+#include <vector>     // for std::vector
+
+class vtkActor;
+class vtkFloatArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkPSLLICStage;
+class vtkPSLPixelCountStage;
+class vtkPSLProjectionStage;
+class vtkPSLShadeStage;
+class vtkPSLSurfaceGeometry;
+class vtkRenderer;
+class vtkWindow;
+namespace psl {
+struct RowRange;
+struct ShadeRequest;
+}
+
+class PSLRENDERPASSES_EXPORT vtkPSLStripeRenderer : public vtkObject
+{
+public:
+  static vtkPSLStripeRenderer* New();
+  vtkTypeMacro(vtkPSLStripeRenderer, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// What the stages read of a frame (the pass sets it before each frame).
+  struct FrameInputs
+  {
+    vtkRenderer* Renderer = nullptr;
+    vtkOpenGLRenderWindow* Context = nullptr;
+    std::vector<vtkActor*> Actors; ///< the frame's LIC actors
+    psl::FrameSettings Settings;
+    std::string VectorArray;              ///< point vectors (the active ones when empty)
+    std::string VolumeArray;              ///< the volumes' vectors (the active ones when empty)
+    vtkImageData* VectorVolume = nullptr; ///< the vector volume, if any
+    std::vector<vtkImageData*> Bricks;    ///< this rank's bricks (bricked vector field)
+    bool VolumeMode = false;              ///< the vectors come from a volume
+    bool Measure = false;                 ///< finish each stage's GL work before timing it
+    bool MeasureCoverage = false;         ///< measure covered pixels per row (time based)
+    bool Capture = false;                 ///< keep the intermediate results
+    int DebugLICOutput = 0;               ///< the LIC shader's debug output
+    /// Fault injection: true (with the error) to fail the named stage.
+    std::function<bool(const char* stage, std::string& error)> Fail;
+    /// Sums histogram counts over the ranks (a collective in parallel frames).
+    std::function<void(unsigned long long* counts, int n)> Reduce;
+    /// Sets up the renderer's lights for the mappers (the colour pass).
+    std::function<void()> Lights;
+  };
+  FrameInputs& GetInputs() { return this->Inputs; }
+
+  /**
+   * The stages on a stripe (see the class description); `toStripeTarget`: shade into the stripe
+   * target instead of the framebuffer. False with `error` set when a stage failed (or nothing
+   * was drawn); warnings about the input go to `warnings` (one per line).
+   */
+  bool Render(const psl::RowRange& own, const psl::RowRange& proj, psl::FieldMode mode,
+    bool toStripeTarget, std::ostream& plan, std::string& error, std::string& warnings);
+
+  ///@{
+  /// The parts: the LIC surfaces' geometry, the stages.
+  vtkPSLSurfaceGeometry* GetGeometry() { return this->Geometry; }
+  vtkPSLShadeStage* GetShadeStage() { return this->Shade; }
+  vtkPSLPixelCountStage* GetCountStage() { return this->Count; }
+  ///@}
+
+  /// The projected field a sort-last exchange reads and composites.
+  psl::ProjectedField& GetField() { return this->Field; }
+  /// The stage clock (the pass times its own steps on it too).
+  psl::StageClock& GetClock() { return this->Clock; }
+  /// Covered pixels per owned row of the last LIC (-1 where not measured).
+  const std::vector<int>& GetRowCoverage() const { return this->RowCoverage; }
+  /// The LIC stretch of the last frame (offset, offset + range).
+  const double* GetContrastRange() const { return this->ContrastRange; }
+  /// Props drawn by the last projection.
+  int GetLastPropsDrawn() const { return this->PropsDrawn; }
+
+  ///@{
+  /// The intermediate results of the last frame with Capture on: vectors (2 components), depth,
+  /// LIC, of GetCapturedSize() pixels.
+  vtkFloatArray* GetCapturedVectors() { return this->CapturedVectors; }
+  vtkFloatArray* GetCapturedDepth() { return this->CapturedDepth; }
+  vtkFloatArray* GetCapturedLIC() { return this->CapturedLIC; }
+  const int* GetCapturedSize() const { return this->CapturedSize; }
+  ///@}
+
+  /// Start/stop a timed stage (finishing the GL work first when measuring).
+  void Tic();
+  void Toc(const char* stage);
+
+  /// Release the GPU resources; with `contextLost` without GL calls.
+  void ReleaseGraphicsResources(vtkWindow* w, bool contextLost);
+
+protected:
+  vtkPSLStripeRenderer();
+  ~vtkPSLStripeRenderer() override;
+
+private:
+  vtkPSLStripeRenderer(const vtkPSLStripeRenderer&) = delete;
+  void operator=(const vtkPSLStripeRenderer&) = delete;
+
+  bool AllocateTargets(int w, int rows, int h);
+  bool ProjectionStage(
+    const psl::RowRange& rows, psl::FieldMode mode, std::ostream& plan, std::string& error);
+  bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,
+    psl::ShadeRequest& shade, std::ostream& plan, std::string& warnings);
+  bool ShadeStage(const psl::ShadeRequest& r, std::ostream& plan, std::string& error);
+  bool Failed(const char* stage, std::string& error);
+
+  FrameInputs Inputs;
+  vtkNew<vtkPSLSurfaceGeometry> Geometry;
+  vtkNew<vtkPSLProjectionStage> Projection;
+  vtkNew<vtkPSLLICStage> LIC;
+  vtkNew<vtkPSLShadeStage> Shade;
+  vtkNew<vtkPSLPixelCountStage> Count;
+  psl::ProjectedField Field;
+  psl::StageClock Clock;
+  std::vector<int> RowCoverage;
+  double ContrastRange[2] = { 0, 1 };
+  int PropsDrawn = 0;
+  vtkNew<vtkFloatArray> CapturedVectors;
+  vtkNew<vtkFloatArray> CapturedDepth;
+  vtkNew<vtkFloatArray> CapturedLIC;
+  int CapturedSize[2] = { 0, 0 };
+};
+
+#endif

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkParallelSurfaceLICPassInternals.h
+ * @brief  The state of a vtkParallelSurfaceLICPass across frames (private to the module: the
+ *         pass and its parallel frame, vtkPSLParallelFrame, share it).
+ */
+#ifndef vtkParallelSurfaceLICPassInternals_h
+#define vtkParallelSurfaceLICPassInternals_h
+
+#include "vtkParallelSurfaceLICPass.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLStripeCompositer.h"
+#include "vtkPSLStripeRenderer.h"
+#include "vtkPSLSurfaceGeometry.h"
+#include "vtkPSLSurfaceInput.h"
+#include "vtkPropCollection.h"
+#include "vtkSmartPointer.h"
+#include "vtkWeakPointer.h"
+#include "vtk_glew.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkParallelSurfaceLICPass::vtkInternals
+{
+public:
+  vtkNew<vtkPropCollection> LICProps;
+  vtkNew<vtkPSLStripeRenderer> Stripe; // the three stages, on the whole viewport or a stripe
+  vtkPSLSurfaceGeometry* Surfaces = Stripe->GetGeometry();          // the LIC surfaces and volumes
+  std::map<std::string, double>& Times = Stripe->GetClock().Wall;   // wall seconds per stage
+  std::map<std::string, double>& CpuTimes = Stripe->GetClock().Cpu; // CPU seconds per stage
+  vtkPolyData* SurfaceOf(vtkActor* actor) { return this->Surfaces->GetInput()->SurfaceOf(actor); }
+
+  vtkWeakPointer<vtkOpenGLRenderWindow> Context; // weak: the window may go first
+  std::vector<vtkSmartPointer<vtkImageData>> ExtraBricks;
+
+  std::string Plan;
+  std::string LastWarning;       // the last warning printed (a repeated one is printed once)
+  std::string FrameWarnings;     // this rank's problems with the frame's input (one per line)
+  std::string Warning;           // the frame's warnings (every rank's, in parallel frames)
+  int EmptyLICProps = 0;         // LIC props whose surface is empty on this rank, this frame
+  std::string Error;             // the last frame's error (every rank, parallel frames)
+  std::string LastReportedError; // to report a repeated error once
+  std::vector<vtkActor*> FrameActors;
+  bool MeasureFrame = false;
+
+  // sort-first state
+  vtkNew<vtkPSLStripeCompositer> Compositer;
+  bool ParallelActive = false; // inside a parallel frame: the contrast reductions are collective
+  // Working buffers of a parallel frame, reused from frame to frame: steady-state frames allocate
+  // nothing (fresh multi-megabyte blocks would be page-faulted in again every frame once glibc
+  // serves them with mmap, as it does after a process freed blocks above its mmap threshold).
+  struct ScratchBuffers
+  {
+    std::vector<unsigned char> StripeRGBA;
+    std::vector<float> StripeDepth;
+  } Scratch;
+
+  void Tic(bool finish)
+  {
+    if (finish)
+    {
+      glFinish();
+    }
+    this->Stripe->GetClock().Start();
+  }
+  void Toc(bool finish, const char* stage)
+  {
+    if (finish)
+    {
+      glFinish();
+    }
+    this->Stripe->GetClock().Stop(stage);
+  }
+
+  void Release(vtkWindow* w)
+  {
+    // A window whose X display is already closed (ParaView tearing down its views at exit)
+    // cannot be made current: the stages drop their GL handles without GL calls.
+    const bool lost =
+      w && !w->GetGenericDisplayId() && !(this->Context && this->Context->IsCurrent());
+    this->Stripe->ReleaseGraphicsResources(w, lost);
+    this->Context = nullptr;
+  }
+};
+
+#endif
