@@ -1,9 +1,15 @@
 #!/usr/bin/python3
-"""Writes Plugin/Representation.xml: the "Parallel Surface LIC" representation proxy and its
-extensions of ParaView's geometry, unstructured-grid, uniform-grid and structured-grid
-representations (one template, so the four stay identical). Run after editing the tables below:
-  /usr/bin/python3 Plugin/make_representation_xml.py"""
+"""Writes, from the one property table below:
+- Plugin/Representation.xml: the "Parallel Surface LIC" representation proxy and its extensions
+  of ParaView's geometry, unstructured-grid, uniform-grid and structured-grid representations (one
+  template, so the four stay identical);
+- Plugin/Representation/vtkPSLRepresentationSettings.h: the X-macro list from which
+  vtkPSLRepresentation declares its members, setters and getters and hands them to the pass.
+Run after editing the tables:
+  /usr/bin/python3 Plugin/make_representation_xml.py          (write both)
+  /usr/bin/python3 Plugin/make_representation_xml.py --check  (exit 1 if either is out of date)"""
 import os
+import sys
 
 # (xml type, name, command, default, domain, label, documentation); names shared with the
 # built-in Surface LIC representation are linked to its properties (same value, same Python name).
@@ -61,6 +67,42 @@ PROPS = [
     ("Int", "LogFrames", "SetLogFrames", "0", '<BooleanDomain name="bool" />',
      "Log Frames", "Log each frame's stage plan (the balancing chosen, which stages ran and why) and every rank's work, on the root (ParaView's log, level INFO). Default off."),
 ]
+
+# The representation's C++ side of each property of PROPS (by name): (C++ type, member, default,
+# setter clamp (lo, hi) or None, how ConfigurePass() hands it to the pass: the pass's setter for
+# the plain copy, or None where the representation converts it by hand).
+CXX = {
+    "NumberOfSteps": ("int", "NumberOfSteps", "40", ("0", "1000"), "SetNumberOfSteps"),
+    "StepSize": ("double", "StepSize", "0.25", None, "SetStepSize"),
+    "NormalizeVectors": ("int", "NormalizeVectors", "1", None, None),
+    "ColorMode": ("int", "LICColorMode", "0", ("0", "1"), "SetColorMode"),
+    "LICIntensity": ("double", "LICIntensity", "0.8", ("0.0", "1.0"), "SetLICIntensity"),
+    "LICIntegrator": ("int", "Integrator", "1", ("0", "2"), "SetIntegrator"),
+    "LICKernel": ("int", "Kernel", "0", ("0", "1"), "SetKernel"),
+    "MaxVectorMagnitude": ("double", "MaxVectorMagnitude", "1e4", None, "SetMaxVectorMagnitude"),
+    "PSLEnhanceContrast": ("int", "EnhanceContrast", "1", None, None),
+    "LowLICContrastEnhancementFactor": ("double", "LowLICContrastEnhancementFactor", "0.0",
+                                        ("0.0", "1.0"), "SetLowLICContrastEnhancementFactor"),
+    "HighLICContrastEnhancementFactor": ("double", "HighLICContrastEnhancementFactor", "0.0",
+                                         ("0.0", "1.0"), "SetHighLICContrastEnhancementFactor"),
+    "LowColorContrastEnhancementFactor": ("double", "LowColorContrastEnhancementFactor", "0.0",
+                                          ("0.0", "1.0"), "SetLowColorContrastEnhancementFactor"),
+    "HighColorContrastEnhancementFactor": ("double", "HighColorContrastEnhancementFactor", "0.0",
+                                           ("0.0", "1.0"), "SetHighColorContrastEnhancementFactor"),
+    "PSLEnhancedLIC": ("int", "EnhancedLIC", "0", None, None),
+    "NoiseSeed": ("int", "NoiseSeed", "1", None, None),
+    "LoadBalancing": ("int", "LoadBalancing", "2", ("0", "2"), "SetLoadBalancing"),
+    "BufferZoneScale": ("double", "BufferZoneScale", "1.0", ("0.0", "16.0"), "SetBufferZoneScale"),
+    "PixelCountFactor": ("int", "PixelCountFactor", "8", ("1", "64"), "SetPixelCountFactor"),
+    "MinimumStripeHeight": ("int", "MinimumStripeHeight", "8", ("1", "1 << 20"),
+                            "SetMinimumStripeHeight"),
+    "TimeBalanceDamping": ("double", "TimeBalanceDamping", "0.75", ("0.05", "1.0"),
+                           "SetTimeBalanceDamping"),
+    "CompressStripes": ("int", "CompressStripes", "1", None, None),
+    "StripeCompositing": ("int", "StripeCompositing", "1", None, None),
+    "SurfaceDelivery": None,  # vtkPSLRepresentation::SetDelivery (it re-delivers the data)
+    "LogFrames": ("int", "LogFrames", "0", None, None),
+}
 
 GROUPS = [
     ("Parallel Surface LIC: Integrator", ["SelectInputVectors", "NumberOfSteps", "StepSize",
@@ -129,7 +171,52 @@ def extension(base):
 '''
 
 
+def settings_header():
+    """The X-macro lists of vtkPSLRepresentationSettings.h."""
+    def row(t, m, d, clamp=None):
+        c = ", %s, %s" % clamp if clamp else ""
+        return "  X(%s, %s, %s%s)" % (t, m, d, c)
+    clamped, plain, forwarded = [], [], []
+    for p in PROPS:
+        cx = CXX[p[1]]
+        if cx is None:
+            continue
+        t, m, d, clamp, setter = cx
+        (clamped if clamp else plain).append(row(t, m, d, clamp))
+        if setter:
+            forwarded.append("  X(%s, %s)" % (m, setter))
+    def macro(name, rows, doc):
+        body = " \\\n".join(rows)
+        return "// %s\n#define %s(X) \\\n%s\n" % (doc, name, body)
+    return ("// SPDX-License-Identifier: BSD-3-Clause\n"
+            "// Generated by Plugin/make_representation_xml.py from its property table (the one of\n"
+            "// Representation.xml): edit that, not this.\n"
+            "#ifndef vtkPSLRepresentationSettings_h\n#define vtkPSLRepresentationSettings_h\n\n"
+            "// clang-format off\n"
+            + macro("PSL_REPRESENTATION_CLAMPED", clamped,
+                    "X(type, member, default, lo, hi): a setting whose setter clamps to [lo, hi]")
+            + "\n"
+            + macro("PSL_REPRESENTATION_PLAIN", plain, "X(type, member, default): any value")
+            + "\n"
+            + macro("PSL_REPRESENTATION_FORWARDED", forwarded,
+                    "X(member, pass setter): handed to vtkParallelSurfaceLICPass as is")
+            + "// clang-format on\n\n#endif\n")
+
+
+def write_or_check(path, text, check):
+    old = open(path).read() if os.path.exists(path) else None
+    if check:
+        if old != text:
+            print("out of date:", path, "(run Plugin/make_representation_xml.py)")
+            return False
+        return True
+    open(path, "w").write(text)
+    print("wrote", path)
+    return True
+
+
 def main():
+    check = "--check" in sys.argv[1:]
     vectors = '''      <StringVectorProperty name="SelectInputVectors" label="Vectors" command="SelectInputVectors"
         number_of_elements="5" element_types="0 0 0 0 2">
         <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array_point_3">
@@ -174,9 +261,11 @@ def main():
                  "UniformGridRepresentation", "StructuredGridRepresentation"):
         xml += extension(base)
     xml += "  </ProxyGroup>\n</ServerManagerConfiguration>\n"
-    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "Representation.xml")
-    open(out, "w").write(xml)
-    print("wrote", out)
+    here = os.path.dirname(os.path.abspath(__file__))
+    ok = write_or_check(os.path.join(here, "Representation.xml"), xml, check)
+    ok = write_or_check(os.path.join(here, "Representation", "vtkPSLRepresentationSettings.h"),
+                        settings_header(), check) and ok
+    sys.exit(0 if ok else 1)
 
 
 if __name__ == "__main__":

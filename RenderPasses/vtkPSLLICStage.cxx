@@ -11,6 +11,7 @@
 #include "vtkTextureObject.h"
 
 #include "psl_noise.h"
+#include "psl_stage_plan.h"
 
 #include "psl_highpass_fs.h"
 #include "psl_lic_fs.h"
@@ -218,7 +219,7 @@ void vtkPSLLICStage::StretchOf(const psl::ContrastBounds& b, float out[2])
 
 //------------------------------------------------------------------------------
 bool vtkPSLLICStage::Run(
-  const Request& r, const ContrastRequest& c, Result& out, std::ostream& plan)
+  const Request& r, const ContrastRequest& c, Result& out, psl::StagePlan& plan)
 {
   const int w = r.Width, rows = r.OwnEnd - r.OwnBegin;
   out = Result();
@@ -226,9 +227,10 @@ bool vtkPSLLICStage::Run(
   out.Coverage.Box[2] = w;
   out.Coverage.Box[3] = r.OwnEnd - r.RowBegin;
   bool ok = this->Convolve(r, false);
-  plan << "lic: " << (ok ? "ran" : "failed (shader)") << " (" << IntegratorName(r.Integrator)
-       << ", " << r.Steps << " steps of " << r.StepSize << " px each way, "
-       << (r.Kernel == 1 ? "Hann" : "box") << " kernel)\n";
+  plan.Add("lic", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
+    << (ok ? "ran" : "failed (shader)") << " (" << IntegratorName(r.Integrator) << ", " << r.Steps
+    << " steps of " << r.StepSize << " px each way, " << (r.Kernel == 1 ? "Hann" : "box")
+    << " kernel)";
   // The LIC values of the owned rows, read back once per stretch: the covered pixels per row
   // (time-based balancing), their bounding box (the shading is scissored to it) and the
   // histogram a stretch is taken from.
@@ -259,23 +261,26 @@ bool vtkPSLLICStage::Run(
     StretchOf(licBounds(0.0, 0.0), stretch);
     const bool high = this->HighPass(r, stretch);
     ok = high && this->Convolve(r, true);
-    plan << "enhanced lic: " << (high && ok ? "ran" : "failed") << " (high-pass + second LIC)\n";
+    plan.Add("enhanced lic", high && ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
+      << (high && ok ? "ran" : "failed") << " (high-pass + second LIC)";
   }
   else
   {
-    plan << "enhanced lic: skipped (EnhancedLIC off)\n";
+    plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (EnhancedLIC off)";
   }
   const bool licContrast = c.Mode == 1 || c.Mode == 3;
   const bool colorContrast = c.Mode == 2 || c.Mode == 3;
   if (ok && licContrast)
   {
     out.LICStretch = licBounds(c.LowLIC, c.HighLIC);
-    plan << "contrast: ran (LIC: robust range of the covered pixels over all ranks, "
-         << BoundsText(out.LICStretch) << ")\n";
+    plan.Add("contrast", psl::StageStatus::Ran)
+      << "ran (LIC: robust range of the covered pixels over all ranks, "
+      << BoundsText(out.LICStretch) << ")";
   }
   else
   {
-    plan << "contrast: skipped (EnhanceContrast " << (c.Mode == 0 ? "off" : "Color Only") << ")\n";
+    plan.Add("contrast", psl::StageStatus::Skipped)
+      << "skipped (EnhanceContrast " << (c.Mode == 0 ? "off" : "Color Only") << ")";
     if (ok && (colorContrast || c.MeasureCoverage))
     {
       readLIC(); // the covered pixels per row, for time-based balancing and the colour stretch
@@ -286,13 +291,14 @@ bool vtkPSLLICStage::Run(
     psl::ContrastHistogram hist;
     c.Lightness(licRows->GetPointer(0), out.LICStretch, hist);
     out.ColorStretch = globalBounds(hist, c.LowColor, c.HighColor);
-    plan << "color contrast: ran (HSL lightness of the blended colour over all ranks, "
-         << BoundsText(out.ColorStretch) << ")\n";
+    plan.Add("color contrast", psl::StageStatus::Ran)
+      << "ran (HSL lightness of the blended colour over all ranks, " << BoundsText(out.ColorStretch)
+      << ")";
   }
   else
   {
-    plan << "color contrast: skipped (EnhanceContrast " << (c.Mode == 1 ? "LIC Only" : "off")
-         << ")\n";
+    plan.Add("color contrast", psl::StageStatus::Skipped)
+      << "skipped (EnhanceContrast " << (c.Mode == 1 ? "LIC Only" : "off") << ")";
   }
   return ok;
 }

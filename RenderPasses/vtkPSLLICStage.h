@@ -30,6 +30,7 @@ class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 class vtkWindow;
 namespace psl {
+class StagePlan;
 namespace gl {
 class QuadCache;
 }
@@ -103,7 +104,7 @@ public:
    * stretches (one reduction each, always in this order: enhanced LIC's first pass, LIC, colour).
    * False if a shader did not compile. The stage plan's lines go to `plan`.
    */
-  bool Run(const Request& r, const ContrastRequest& c, Result& out, std::ostream& plan);
+  bool Run(const Request& r, const ContrastRequest& c, Result& out, psl::StagePlan& plan);
 
   /// The shaders' stretch (offset, scale) of contrast bounds (identity when not valid).
   static void StretchOf(const psl::ContrastBounds& b, float out[2]);

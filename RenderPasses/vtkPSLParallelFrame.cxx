@@ -16,6 +16,7 @@
 #include "psl_contrast.h"
 #include "psl_frame_settings.h"
 #include "psl_rank_report.h"
+#include "psl_stage_plan.h"
 #include "psl_stripes.h"
 
 #include <sstream>
@@ -29,7 +30,7 @@ vtkPSLParallelFrame::vtkPSLParallelFrame(vtkParallelSurfaceLICPass* pass)
 {}
 
 //------------------------------------------------------------------------------
-void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, std::ostream& plan)
+void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, psl::StagePlan& plan)
 {
   // Every rank calls the compositer's collectives below in the same order, whatever fails.
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
@@ -53,13 +54,15 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, st
     I.Tic(P->Measure());
     P->RenderDelegate(s2, true);
     I.Toc(P->Measure(), "delegate");
-    plan << (P->OtherPropsOnEveryRank
-               ? "delegate: ran (this rank's other props; an image compositor merges the ranks)\n"
-               : "delegate: ran (root: the other props of the whole frame)\n");
+    plan.Add("delegate", psl::StageStatus::Ran)
+      << (P->OtherPropsOnEveryRank
+             ? "ran (this rank's other props; an image compositor merges the ranks)"
+             : "ran (root: the other props of the whole frame)");
   }
   else
   {
-    plan << "delegate: skipped (non-root rank: the root draws the other props)\n";
+    plan.Add("delegate", psl::StageStatus::Skipped)
+      << "skipped (non-root rank: the root draws the other props)";
   }
 
   // ---- 3b. sort-last: project this rank's bricks or pieces, exchange, depth-composite ----
@@ -73,7 +76,8 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, st
   }
   else
   {
-    plan << "bricking: skipped (BrickedVectorField and DistributedSurfaces off)\n";
+    plan.Add("bricking", psl::StageStatus::Skipped)
+      << "skipped (BrickedVectorField and DistributedSurfaces off)";
   }
 
   // ---- 4. LIC of this rank's stripe (the contrast reductions are collective) ----
@@ -93,8 +97,9 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, st
   {
     I.Times["encode"] = C->GetLastEncodeTime();
     I.CpuTimes["encode"] = C->GetLastEncodeCPUTime();
-    plan << "send: ran (" << C->GetLastBytesSent() << " bytes, raw " << C->GetLastRawBytes() << ", "
-         << (C->GetCompressStripes() ? "compressed" : "uncompressed") << ")\n";
+    plan.Add("send", psl::StageStatus::Ran)
+      << "ran (" << C->GetLastBytesSent() << " bytes, raw " << C->GetLastRawBytes() << ", "
+      << (C->GetCompressStripes() ? "compressed" : "uncompressed") << ")";
   }
 
   // ---- 7. root: composite the stripes, collect the reports, plan the next frame ----
@@ -119,7 +124,7 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, st
 
 //------------------------------------------------------------------------------
 void vtkPSLParallelFrame::BeginParallelFrame(
-  vtkRenderer* ren, int& W, int& H, std::string& error, std::ostream& plan)
+  vtkRenderer* ren, int& W, int& H, std::string& error, psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   const int rank = P->Controller->GetLocalProcessId();
@@ -146,13 +151,14 @@ void vtkPSLParallelFrame::BeginParallelFrame(
     error = "viewport " + std::to_string(w) + "x" + std::to_string(h) +
             " differs from the root's " + std::to_string(W) + "x" + std::to_string(H);
   }
-  plan << "sort-first: on (rank " << rank << " of " << P->Controller->GetNumberOfProcesses() << ", "
-       << W << "x" << H << ")\n";
+  plan.Add("sort-first", psl::StageStatus::Note)
+    << "on (rank " << rank << " of " << P->Controller->GetNumberOfProcesses() << ", " << W << "x"
+    << H << ")";
 }
 
 //------------------------------------------------------------------------------
 void vtkPSLParallelFrame::PlanParallelStripes(
-  vtkRenderer* ren, int W, int H, std::string& error, std::ostream& plan)
+  vtkRenderer* ren, int W, int H, std::string& error, psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer::StripeRequest r;
@@ -202,17 +208,21 @@ int vtkPSLParallelFrame::ExpectedReductions() const
 
 //------------------------------------------------------------------------------
 bool vtkPSLParallelFrame::RenderStripe(vtkRenderer* ren, const psl::RowRange& own,
-  const psl::RowRange& proj, bool bricked, std::string& error, std::ostream& plan)
+  const psl::RowRange& proj, bool bricked, std::string& error, psl::StagePlan& plan)
 {
   if (!error.empty())
   {
-    plan << "projection: skipped (" << error << ")\nlic: skipped\nshade: skipped\n";
+    plan.Add("projection", psl::StageStatus::Skipped) << "skipped (" << error << ")";
+    plan.Add("lic", psl::StageStatus::Skipped);
+    plan.Add("shade", psl::StageStatus::Skipped);
     return false;
   }
   if (own.Empty())
   {
-    plan << "projection: skipped (empty stripe)\nlic: skipped (empty stripe)\nshade: skipped "
-            "(empty stripe)\n";
+    for (const char* stage : { "projection", "lic", "shade" })
+    {
+      plan.Add(stage, psl::StageStatus::Skipped) << "skipped (empty stripe)";
+    }
     return false;
   }
   try
@@ -234,7 +244,7 @@ bool vtkPSLParallelFrame::RenderStripe(vtkRenderer* ren, const psl::RowRange& ow
 
 //------------------------------------------------------------------------------
 bool vtkPSLParallelFrame::ReadBackStripe(int W, const psl::RowRange& own, const psl::RowRange& proj,
-  bool ran, std::string& error, std::ostream& plan)
+  bool ran, std::string& error, psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   const int rank = P->Controller->GetLocalProcessId();
@@ -251,15 +261,17 @@ bool vtkPSLParallelFrame::ReadBackStripe(int W, const psl::RowRange& own, const 
     I.Stripe->GetShadeStage()->ReadStripe(
       W, own.Begin - proj.Begin, rows, rgba.data(), depth.data());
     I.Toc(P->Measure(), "readback");
-    plan << "readback: ran (" << W << "x" << rows << " RGBA8 + depth)\n";
+    plan.Add("readback", psl::StageStatus::Ran) << "ran (" << W << "x" << rows << " RGBA8 + depth)";
   }
   else if (rank == 0)
   {
-    plan << "readback: skipped (root: its stripe is already in the framebuffer)\n";
+    plan.Add("readback", psl::StageStatus::Skipped)
+      << "skipped (root: its stripe is already in the framebuffer)";
   }
   else
   {
-    plan << "readback: skipped (" << (error.empty() ? "nothing rendered" : error) << ")\n";
+    plan.Add("readback", psl::StageStatus::Skipped)
+      << "skipped (" << (error.empty() ? "nothing rendered" : error) << ")";
   }
   return rank != 0 && !rgba.empty();
 }
@@ -312,7 +324,7 @@ psl::RankReport vtkPSLParallelFrame::MakeReport(const psl::RowRange& own, const 
 
 //------------------------------------------------------------------------------
 void vtkPSLParallelFrame::CompositeStripes(
-  vtkRenderer* ren, int W, int H, std::string& error, std::ostream& plan)
+  vtkRenderer* ren, int W, int H, std::string& error, psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   I.Tic(P->Measure());
@@ -334,15 +346,15 @@ void vtkPSLParallelFrame::CompositeStripes(
     error = e.what();
   }
   I.Toc(P->Measure(), "composite");
-  plan << "composite: " << (drawn ? "ran" : "skipped (no covered pixel from other ranks)")
-       << " (rows " << I.Compositer->GetAssembledRowBegin() << ".."
-       << I.Compositer->GetAssembledRowEnd() << ")\n";
+  plan.Add("composite", drawn ? psl::StageStatus::Ran : psl::StageStatus::Skipped)
+    << (drawn ? "ran" : "skipped (no covered pixel from other ranks)") << " (rows "
+    << I.Compositer->GetAssembledRowBegin() << ".." << I.Compositer->GetAssembledRowEnd() << ")";
 }
 
 //------------------------------------------------------------------------------
 void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* s2,
   const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
-  std::ostream& plan)
+  psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   const bool draws = P->Controller->GetLocalProcessId() == 0 || P->OtherPropsOnEveryRank;
@@ -365,7 +377,7 @@ void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* 
       }
       P->DrawPlainSurfaces(ren, rows, plan);
     }
-    plan << "frame: failed on some rank(s): " << I.Error << "\n";
+    plan.Add("frame", psl::StageStatus::Failed) << "failed on some rank(s): " << I.Error;
     if (I.Error != I.LastReportedError)
     {
       vtkErrorWithObjectMacro(P, "Parallel surface LIC frame failed (reported on every rank):\n"
@@ -382,7 +394,7 @@ void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* 
 
 //------------------------------------------------------------------------------
 bool vtkPSLParallelFrame::ExchangeBrickPieces(
-  vtkRenderer* ren, int W, int H, std::string& error, std::ostream& plan)
+  vtkRenderer* ren, int W, int H, std::string& error, psl::StagePlan& plan)
 {
   // Every rank reaches every collective below, whatever fails locally.
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
@@ -405,7 +417,8 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   C->ShareBricks(vtkPSLSurfaceGeometry::DescribeBricks(mine), grids, firstMine);
   if (grids.empty() && !distributed)
   {
-    plan << "bricking: skipped (no rank holds a vector volume brick)\n";
+    plan.Add("bricking", psl::StageStatus::Skipped)
+      << "skipped (no rank holds a vector volume brick)";
     return false;
   }
   psl::Extent whole;
@@ -418,7 +431,7 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
     {
       vtkErrorWithObjectMacro(P, << verr);
     }
-    plan << "bricking: failed (" << verr << ")\n";
+    plan.Add("bricking", psl::StageStatus::Failed) << "failed (" << verr << ")";
     return true;
   }
   // (2) the rows this rank's bricks (or pieces) reach on screen, projected alone
@@ -441,7 +454,7 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   bool projected = false;
   if (!reach.Empty())
   {
-    std::ostringstream sub;
+    psl::StagePlan sub; // the brick projection's stages are not this frame's
     std::string perr;
     try
     {
@@ -471,20 +484,23 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   I.CpuTimes["brick.composite"] += brickCpu - (brickCpu1 - brickCpu0) - C->GetLastPackCPUTime();
   I.Times["sync"] += C->GetLastWaitTime();
   I.CpuTimes["sync"] += C->GetLastWaitCPUTime();
+  std::ostream* entry = nullptr;
   if (distributed)
   {
-    plan << "bricking: ran (distributed surfaces: this rank's pieces";
+    entry = &plan.Add("bricking", psl::StageStatus::Ran);
+    *entry << "ran (distributed surfaces: this rank's pieces";
   }
   else
   {
-    plan << "bricking: ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
-         << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1]
-         << " x " << whole.Lo[2] << ".." << whole.Hi[2];
+    entry = &plan.Add("bricking", psl::StageStatus::Ran);
+    *entry << "ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
+           << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1]
+           << " x " << whole.Lo[2] << ".." << whole.Hi[2];
   }
   const psl::RowRange proj = C->GetProjectedRows();
-  plan << ", projected rows " << reach.Begin << ".." << reach.End << ", " << pieces
-       << " piece(s) composited into rows " << proj.Begin << ".." << proj.End << ", "
-       << C->GetLastPixelsTaken() << " pixels taken, " << C->GetLastPieceBytesSent()
-       << " bytes sent)\n";
+  *entry << ", projected rows " << reach.Begin << ".." << reach.End << ", " << pieces
+         << " piece(s) composited into rows " << proj.Begin << ".." << proj.End << ", "
+         << C->GetLastPixelsTaken() << " pixels taken, " << C->GetLastPieceBytesSent()
+         << " bytes sent)";
   return true;
 }

@@ -31,6 +31,7 @@ class vtkParallelSurfaceLICPass;
 class vtkRenderState;
 class vtkRenderer;
 namespace psl {
+class StagePlan;
 struct RankReport;
 struct RowRange;
 }
@@ -41,28 +42,28 @@ public:
   explicit vtkPSLParallelFrame(vtkParallelSurfaceLICPass* pass);
 
   /// The frame: `s` the renderer's state, `delegateState` the props the delegate draws.
-  void Render(const vtkRenderState* s, vtkRenderState* delegateState, std::ostream& plan);
+  void Render(const vtkRenderState* s, vtkRenderState* delegateState, psl::StagePlan& plan);
 
 private:
   void BeginParallelFrame(
-    vtkRenderer* ren, int& width, int& height, std::string& error, std::ostream& plan);
+    vtkRenderer* ren, int& width, int& height, std::string& error, psl::StagePlan& plan);
   void PlanParallelStripes(
-    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
+    vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
   bool ExchangeBrickPieces(
-    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
+    vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
   int ExpectedReductions() const;
   bool RenderStripe(vtkRenderer* ren, const psl::RowRange& own, const psl::RowRange& proj,
-    bool bricked, std::string& error, std::ostream& plan);
+    bool bricked, std::string& error, psl::StagePlan& plan);
   bool ReadBackStripe(int width, const psl::RowRange& own, const psl::RowRange& proj, bool ran,
-    std::string& error, std::ostream& plan);
+    std::string& error, psl::StagePlan& plan);
   psl::RankReport MakeReport(const psl::RowRange& own, const psl::RowRange& proj, bool ran,
     bool bricked, const std::string& error, bool errorEverywhere);
   // Root: draw the other ranks' stripes; a failure in `error`.
   void CompositeStripes(
-    vtkRenderer* ren, int width, int height, std::string& error, std::ostream& plan);
+    vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
   void FinishParallelFrame(vtkRenderer* ren, vtkRenderState* delegateState,
     const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
-    std::ostream& plan);
+    psl::StagePlan& plan);
 
   vtkParallelSurfaceLICPass* P;
 };

@@ -14,6 +14,7 @@
 #include "psl_lic_reference.h"
 #include "psl_pixel_balancer.h"
 #include "psl_rank_report.h"
+#include "psl_stage_plan.h"
 #include "psl_stripe_image.h"
 #include "psl_stripes.h"
 #include "psl_tile_codec.h"
@@ -445,7 +446,7 @@ void vtkPSLStripeCompositer::BeginFrame(vtkCamera* cam, int& width, int& height,
 
 //------------------------------------------------------------------------------
 void vtkPSLStripeCompositer::PlanStripes(
-  const StripeRequest& r, const CountFunction& count, std::string& error, std::ostream& plan)
+  const StripeRequest& r, const CountFunction& count, std::string& error, psl::StagePlan& plan)
 {
   FrameState& F = *this->Frame;
   const int n = this->Controller->GetNumberOfProcesses();
@@ -461,15 +462,15 @@ void vtkPSLStripeCompositer::PlanStripes(
   else if (r.Balancing == TIME_BASED && static_cast<int>(F.NextBoundaries.size()) == n + 1)
   {
     b = F.NextBoundaries;
-    plan << "balance: time based (damping " << r.TimeBalanceDamping
-         << ", from the last frame's stage times)\n";
+    plan.Add("balance", psl::StageStatus::Note)
+      << "time based (damping " << r.TimeBalanceDamping << ", from the last frame's stage times)";
   }
   else
   {
     b = psl::StaticBoundaries(r.Height, n, minH);
-    plan << "balance: "
-         << (r.Balancing == TIME_BASED ? "time based, first frame: static" : "static")
-         << " (equal heights)\n";
+    plan.Add("balance", psl::StageStatus::Note)
+      << (r.Balancing == TIME_BASED ? "time based, first frame: static" : "static")
+      << " (equal heights)";
   }
   // stripes start and end on the rasteriser's blocks of rows of their render targets
   if (r.Height >= 4 * n)
@@ -485,14 +486,14 @@ void vtkPSLStripeCompositer::PlanStripes(
   this->Zone = psl::AlignUp(
     psl::BufferZoneRows(lp.Steps, lp.StepSize, r.MaxVector, r.BufferZoneScale), BlockRows);
   F.Proj = psl::ProjectedRows(b, rank, this->Zone);
-  plan << "stripe: rows " << F.Own.Begin << ".." << F.Own.End << ", projected " << F.Proj.Begin
-       << ".." << F.Proj.End << " (buffer zone " << this->Zone
-       << " rows where a neighbour exists)\n";
+  plan.Add("stripe", psl::StageStatus::Note)
+    << "rows " << F.Own.Begin << ".." << F.Own.End << ", projected " << F.Proj.Begin << ".."
+    << F.Proj.End << " (buffer zone " << this->Zone << " rows where a neighbour exists)";
 }
 
 //------------------------------------------------------------------------------
 std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
-  const StripeRequest& r, const CountFunction& count, std::string& error, std::ostream& plan)
+  const StripeRequest& r, const CountFunction& count, std::string& error, psl::StagePlan& plan)
 {
   this->Trace("PlanStripes (pixel counting)");
   // Replicated surfaces: the root alone renders the down-sampled count and broadcasts the
@@ -543,21 +544,22 @@ std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
       psl::BoundariesFromRowWeights(weights, shares, std::max(1, r.MinimumHeight));
     F.TotalEstimatedPixels = fullTotal;
     std::copy(bi.begin(), bi.end(), bb.begin());
-    plan << "balance: pixel counting ("
-         << (r.Distributed ? "every rank its pieces, summed" : "root") << ": " << cw << "x" << ch
-         << " unshaded " << method << " render, 1/" << f << " per dimension, " << total
-         << " covered; measured correction up to " << F.PixelBalancer.LargestCorrection()
-         << " px a rank)\n";
+    plan.Add("balance", psl::StageStatus::Note)
+      << "pixel counting (" << (r.Distributed ? "every rank its pieces, summed" : "root") << ": "
+      << cw << "x" << ch << " unshaded " << method << " render, 1/" << f << " per dimension, "
+      << total << " covered; measured correction up to " << F.PixelBalancer.LargestCorrection()
+      << " px a rank)";
   }
   else if (!r.Distributed)
   {
-    plan << "count: skipped (the root counts; every rank holds the whole scene)\n";
+    plan.Add("count", psl::StageStatus::Skipped)
+      << "skipped (the root counts; every rank holds the whole scene)";
   }
   this->WaitForAllRanks();
   ctrl->Broadcast(bb.data(), n + 1, 0);
   if (rank != 0)
   {
-    plan << "balance: pixel counting (boundaries from the root)\n";
+    plan.Add("balance", psl::StageStatus::Note) << "pixel counting (boundaries from the root)";
   }
   return std::vector<int>(bb.begin(), bb.end());
 }
@@ -663,7 +665,12 @@ int vtkPSLStripeCompositer::ExchangeField(
   const int n = ctrl->GetNumberOfProcesses();
   const int rank = ctrl->GetLocalProcessId();
   const double pack0 = psl::CpuSeconds();
-  F.PiecesOut.assign(n, std::vector<std::uint8_t>());
+  // (cleared, not reallocated: the pieces keep their capacity from frame to frame)
+  F.PiecesOut.resize(n);
+  for (auto& o : F.PiecesOut)
+  {
+    o.clear();
+  }
   if (projected)
   {
     this->PackPieces(field, reach, W, error);

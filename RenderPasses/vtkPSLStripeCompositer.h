@@ -66,6 +66,7 @@
 
 class vtkCamera;
 namespace psl {
+class StagePlan;
 struct BrickGrid;
 struct ProjectedField;
 struct RankReport;
@@ -154,7 +155,7 @@ public:
    * is empty); a failed count counts nothing. The plan's lines go to `plan`.
    */
   void PlanStripes(const StripeRequest& request, const CountFunction& count, std::string& error,
-    std::ostream& plan);
+    psl::StagePlan& plan);
 
   ///@{
   /// The stripe plan of the last PlanStripes().
@@ -312,7 +313,7 @@ private:
   bool Place(int rank, const std::uint8_t* data, std::size_t size);
   void WaitForAllRanks();
   std::vector<int> PixelCountBoundaries(
-    const StripeRequest& r, const CountFunction& count, std::string& error, std::ostream& plan);
+    const StripeRequest& r, const CountFunction& count, std::string& error, psl::StagePlan& plan);
   void PackPieces(
     const psl::ProjectedField& field, const psl::RowRange& reach, int width, std::string& error);
   int CompositePieces(psl::ProjectedField& field, int width, std::string& error);

@@ -15,6 +15,7 @@
 
 #include "psl_contrast.h"
 #include "psl_lic_reference.h"
+#include "psl_stage_plan.h"
 #include "psl_stripes.h"
 
 #include <algorithm>
@@ -55,7 +56,7 @@ bool vtkPSLStripeRenderer::Failed(const char* stage, std::string& error)
 
 //------------------------------------------------------------------------------
 bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRange& projRows,
-  psl::FieldMode mode, bool toStripeTarget, std::ostream& plan, std::string& error,
+  psl::FieldMode mode, bool toStripeTarget, psl::StagePlan& plan, std::string& error,
   std::string& warnings)
 {
   psl::RowRange own = ownRows, proj = projRows;
@@ -74,14 +75,16 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
     const char* why = noProps            ? "no LIC prop"
                       : (w < 1 || h < 1) ? "empty viewport"
                                          : "empty stripe";
-    plan << "projection: skipped (" << why << ")\nlic: skipped (" << why << ")\nshade: skipped ("
-         << why << ")\n";
+    for (const char* stage : { "projection", "lic", "shade" })
+    {
+      plan.Add(stage, psl::StageStatus::Skipped) << "skipped (" << why << ")";
+    }
     return false;
   }
   psl::gl::ClearErrors();
   if (this->Failed("projection", error))
   {
-    plan << "projection: failed (" << error << ")\n";
+    plan.Add("projection", psl::StageStatus::Failed) << "failed (" << error << ")";
     return false;
   }
   if (!this->AllocateTargets(w, proj.End - proj.Begin, h))
@@ -89,7 +92,7 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
     error = "could not allocate the LIC render targets (" + std::to_string(w) + "x" +
             std::to_string(proj.End - proj.Begin) + ")";
     vtkErrorMacro(<< error);
-    plan << "projection: failed (render targets)\n";
+    plan.Add("projection", psl::StageStatus::Failed) << "failed (render targets)";
     return false;
   }
   this->Tic();
@@ -108,20 +111,20 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
   if (this->Failed("lic", error) || this->Failed("glerror", error) ||
       psl::gl::CheckErrors("projection", error))
   {
-    plan << "lic: failed (" << error << ")\n";
+    plan.Add("lic", psl::StageStatus::Failed) << "failed (" << error << ")";
     return false;
   }
   psl::ShadeRequest shade;
   if (!this->LICStage(w, h, own, proj, shade, plan, warnings))
   {
-    plan << "shade: failed (LIC or shading shader)\n";
+    plan.Add("shade", psl::StageStatus::Failed) << "failed (LIC or shading shader)";
     error = "the LIC or shading shader did not compile";
     return false;
   }
   if (this->Failed("shade", error) || this->Failed("alloc", error) ||
       psl::gl::CheckErrors("lic", error))
   {
-    plan << "shade: failed (" << error << ")\n";
+    plan.Add("shade", psl::StageStatus::Failed) << "failed (" << error << ")";
     return false;
   }
   shade.Origin[0] = x0;
@@ -147,7 +150,7 @@ bool vtkPSLStripeRenderer::AllocateTargets(int w, int rows, int h)
 
 //------------------------------------------------------------------------------
 bool vtkPSLStripeRenderer::ProjectionStage(
-  const psl::RowRange& rows, psl::FieldMode mode, std::ostream& plan, std::string& error)
+  const psl::RowRange& rows, psl::FieldMode mode, psl::StagePlan& plan, std::string& error)
 {
   FrameInputs& in = this->Inputs;
   const psl::FrameSettings& S = in.Settings;
@@ -160,8 +163,9 @@ bool vtkPSLStripeRenderer::ProjectionStage(
     // bricked: the projected field was composited from the ranks' pieces
     this->Projection->UploadField(this->Field, w, fh);
     this->Toc("projection");
-    plan << "projection: composited from the bricks' pieces (" << w << "x" << fh << " rows "
-         << rows.Begin << ".." << rows.End << ")\n";
+    plan.Add("projection", psl::StageStatus::Ran)
+      << "composited from the bricks' pieces (" << w << "x" << fh << " rows " << rows.Begin << ".."
+      << rows.End << ")";
     return true;
   }
   vtkPSLProjectionStage::Request r;
@@ -194,7 +198,7 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   if (!this->Projection->Project(r, triangles, props, error))
   {
     vtkErrorMacro(<< error);
-    plan << "projection: failed (shader)\n";
+    plan.Add("projection", psl::StageStatus::Failed) << "failed (shader)";
     return false;
   }
   this->PropsDrawn = props;
@@ -205,21 +209,23 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   in.Lights();
   const int coloured = this->Projection->DrawColors(r);
   this->Toc("colors");
-  plan << "colors: ran (" << coloured << " prop(s) drawn by their own mappers)\n";
-  plan << "projection: ran (" << in.Actors.size() << " prop(s), " << triangles << " triangles, "
-       << (r.BricksOnly    ? std::to_string(volumes.size()) + " brick(s)"
-            : r.VolumeMode ? std::string("vector volume")
-                           : std::string("point vectors"))
-       << ", " << w << "x" << fh
-       << (fh != h ? " rows " + std::to_string(rows.Begin) + ".." + std::to_string(rows.End)
-                   : std::string())
-       << ")\n";
+  plan.Add("colors", psl::StageStatus::Ran)
+    << "ran (" << coloured << " prop(s) drawn by their own mappers)";
+  plan.Add("projection", psl::StageStatus::Ran)
+    << "ran (" << in.Actors.size() << " prop(s), " << triangles << " triangles, "
+    << (r.BricksOnly    ? std::to_string(volumes.size()) + " brick(s)"
+         : r.VolumeMode ? std::string("vector volume")
+                        : std::string("point vectors"))
+    << ", " << w << "x" << fh
+    << (fh != h ? " rows " + std::to_string(rows.Begin) + ".." + std::to_string(rows.End)
+                : std::string())
+    << ")";
   return true;
 }
 
 //------------------------------------------------------------------------------
 bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
-  const psl::RowRange& proj, psl::ShadeRequest& shade, std::ostream& plan, std::string& warnings)
+  const psl::RowRange& proj, psl::ShadeRequest& shade, psl::StagePlan& plan, std::string& warnings)
 {
   FrameInputs& in = this->Inputs;
   const psl::FrameSettings& S = in.Settings;
@@ -297,7 +303,7 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
 
 //------------------------------------------------------------------------------
 bool vtkPSLStripeRenderer::ShadeStage(
-  const psl::ShadeRequest& r, std::ostream& plan, std::string& error)
+  const psl::ShadeRequest& r, psl::StagePlan& plan, std::string& error)
 {
   FrameInputs& in = this->Inputs;
   const psl::FrameSettings& S = in.Settings;
@@ -305,17 +311,18 @@ bool vtkPSLStripeRenderer::ShadeStage(
   const bool ok = this->Shade->Shade(r);
   if (ok)
   {
-    plan << "shade: ran" << (r.ToStripeTarget ? " (into the stripe target)" : "") << "\n";
+    plan.Add("shade", psl::StageStatus::Ran)
+      << "ran" << (r.ToStripeTarget ? " (into the stripe target)" : "") << "";
   }
   else
   {
-    plan << "shade: failed (LIC or shading shader)\n";
+    plan.Add("shade", psl::StageStatus::Failed) << "failed (LIC or shading shader)";
     error = "the LIC or shading shader did not compile";
   }
   this->Toc("shade");
   if (ok && psl::gl::CheckErrors("shade", error))
   {
-    plan << "shade: failed (" << error << ")\n";
+    plan.Add("shade", psl::StageStatus::Failed) << "failed (" << error << ")";
     return false;
   }
   return ok;

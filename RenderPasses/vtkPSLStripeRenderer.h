@@ -46,6 +46,7 @@ class vtkPSLSurfaceGeometry;
 class vtkRenderer;
 class vtkWindow;
 namespace psl {
+class StagePlan;
 struct RowRange;
 struct ShadeRequest;
 }
@@ -88,7 +89,7 @@ public:
    * was drawn); warnings about the input go to `warnings` (one per line).
    */
   bool Render(const psl::RowRange& own, const psl::RowRange& proj, psl::FieldMode mode,
-    bool toStripeTarget, std::ostream& plan, std::string& error, std::string& warnings);
+    bool toStripeTarget, psl::StagePlan& plan, std::string& error, std::string& warnings);
 
   ///@{
   /// The parts: the LIC surfaces' geometry, the stages.
@@ -134,10 +135,10 @@ private:
 
   bool AllocateTargets(int w, int rows, int h);
   bool ProjectionStage(
-    const psl::RowRange& rows, psl::FieldMode mode, std::ostream& plan, std::string& error);
+    const psl::RowRange& rows, psl::FieldMode mode, psl::StagePlan& plan, std::string& error);
   bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,
-    psl::ShadeRequest& shade, std::ostream& plan, std::string& warnings);
-  bool ShadeStage(const psl::ShadeRequest& r, std::ostream& plan, std::string& error);
+    psl::ShadeRequest& shade, psl::StagePlan& plan, std::string& warnings);
+  bool ShadeStage(const psl::ShadeRequest& r, psl::StagePlan& plan, std::string& error);
   bool Failed(const char* stage, std::string& error);
 
   FrameInputs Inputs;

@@ -56,6 +56,7 @@
 #include "psl_noise.h"
 #include "psl_pixel_balancer.h"
 #include "psl_rank_report.h"
+#include "psl_stage_plan.h"
 #include "psl_stripes.h"
 #include "psl_tile_codec.h"
 
@@ -289,6 +290,11 @@ void vtkParallelSurfaceLICPass::GetLastContrastRange(double range[2])
   range[0] = this->Internals->Stripe->GetContrastRange()[0];
   range[1] = this->Internals->Stripe->GetContrastRange()[1];
 }
+const char* vtkParallelSurfaceLICPass::GetLastStageStatus(const char* stage)
+{
+  const psl::StageEntry* e = stage ? this->Internals->StagePlan.Find(stage) : nullptr;
+  return e ? psl::ToString(e->Status) : nullptr;
+}
 const char* vtkParallelSurfaceLICPass::GetLastStagePlan()
 {
   return this->Internals->Plan.c_str();
@@ -341,7 +347,8 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   I.Times.clear();
   I.CpuTimes.clear();
   I.Error.clear();
-  std::ostringstream plan;
+  psl::StagePlan& plan = I.StagePlan;
+  plan.Clear();
   vtkRenderer* ren = s->GetRenderer();
   auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!renWin)
@@ -388,22 +395,23 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   }
   else
   {
-    plan << "sort-first: off ("
-         << (!ctrl              ? "no controller"
-              : ranks <= 1      ? "one rank: no compositing, no MPI traffic"
-              : this->StripeSet ? "stripe set by SetStripe()"
-                                : "StripeCompositing off")
-         << ")\n";
+    plan.Add("sort-first", psl::StageStatus::Note)
+      << "off ("
+      << (!ctrl              ? "no controller"
+           : ranks <= 1      ? "one rank: no compositing, no MPI traffic"
+           : this->StripeSet ? "stripe set by SetStripe()"
+                             : "StripeCompositing off")
+      << ")";
     this->RenderSerial(ren, &s2, plan);
   }
   this->ReportWarnings();
-  I.Plan = plan.str();
+  I.Plan = plan.Text();
   I.Compositer->Trace("Render end");
 }
 
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::SplitProps(
-  const vtkRenderState* s, std::vector<vtkProp*>& others, std::ostream& plan)
+  const vtkRenderState* s, std::vector<vtkProp*>& others, psl::StagePlan& plan)
 {
   vtkInternals& I = *this->Internals;
   I.FrameWarnings.clear();
@@ -429,9 +437,10 @@ void vtkParallelSurfaceLICPass::SplitProps(
       {
         I.FrameWarnings += "Surface LIC skipped for a prop (drawn without LIC): " + why + ".\n";
       }
-      plan << (verdict == vtkPSLSurfaceGeometry::Verdict::NoPolygons ? "prop drawn without LIC: "
-                                                                     : "prop skipped: ")
-           << why << "\n";
+      const bool drawn = verdict == vtkPSLSurfaceGeometry::Verdict::NoPolygons;
+      plan.Add(drawn ? "prop drawn without LIC" : "prop skipped",
+        drawn ? psl::StageStatus::Note : psl::StageStatus::Skipped)
+        << why;
       others.push_back(prop);
       continue;
     }
@@ -456,7 +465,7 @@ void vtkParallelSurfaceLICPass::SplitProps(
 
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::RenderSerial(
-  vtkRenderer* ren, vtkRenderState* s2, std::ostream& plan)
+  vtkRenderer* ren, vtkRenderState* s2, psl::StagePlan& plan)
 {
   // one renderer: the delegate under the LIC, the stages on the whole viewport (or the stripe set
   // by SetStripe()), the fallback where they failed, the delegate over the LIC
@@ -505,7 +514,7 @@ void vtkParallelSurfaceLICPass::RenderSerial(
 
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::AddRemainder(
-  vtkActor* actor, std::vector<vtkProp*>& others, std::ostream& plan)
+  vtkActor* actor, std::vector<vtkProp*>& others, psl::StagePlan& plan)
 {
   vtkInternals& I = *this->Internals;
   const std::string lacking = I.Surfaces->GetInput()->BlocksLacking(actor);
@@ -521,10 +530,9 @@ void vtkParallelSurfaceLICPass::AddRemainder(
   {
     // lines, vertices and blocks without the vectors: drawn by the delegate with the actor's
     // mapper settings, as the Surface representation draws them
-    plan << "prop remainder drawn without LIC: "
-         << (lacking.empty() ? std::string("its lines and vertices")
-                             : lacking + " and any lines and vertices")
-         << "\n";
+    plan.Add("prop remainder drawn without LIC", psl::StageStatus::Note)
+      << (lacking.empty() ? std::string("its lines and vertices")
+                          : lacking + " and any lines and vertices");
     others.push_back(rest);
   }
 }
@@ -594,7 +602,7 @@ const char* vtkParallelSurfaceLICPass::GetLastWarning()
 
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
-  vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, std::ostream& plan)
+  vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, psl::StagePlan& plan)
 {
   // A failed frame still shows the LIC surfaces, drawn by their own mappers without LIC, in the
   // rows whose LIC failed (the other rows keep their LIC).
@@ -631,8 +639,8 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
       actor->RenderOpaqueGeometry(ren);
     }
   }
-  plan << "fallback: the LIC surfaces drawn without LIC in rows " << which.str()
-       << " (the frame failed there)\n";
+  plan.Add("fallback", psl::StageStatus::Ran)
+    << "the LIC surfaces drawn without LIC in rows " << which.str() << " (the frame failed there)";
 }
 
 //------------------------------------------------------------------------------
@@ -720,7 +728,7 @@ bool vtkParallelSurfaceLICPass::InjectedFailure(const char* stage, std::string& 
 
 //------------------------------------------------------------------------------
 bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::RowRange& own,
-  const psl::RowRange& proj, psl::FieldMode mode, bool toStripeTarget, std::ostream& plan,
+  const psl::RowRange& proj, psl::FieldMode mode, bool toStripeTarget, psl::StagePlan& plan,
   std::string& error)
 {
   vtkInternals& I = *this->Internals;
@@ -758,34 +766,17 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VectorArrayName: " << this->VectorArrayName << "\n";
   os << indent << "VectorVolume: " << this->VectorVolume << "\n";
   os << indent << "VolumeArrayName: " << this->VolumeArrayName << "\n";
-  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
-  os << indent << "StepSize: " << this->StepSize << "\n";
-  os << indent << "Integrator: " << this->Integrator << "\n";
-  os << indent << "Kernel: " << this->Kernel << "\n";
-  os << indent << "NormalizeVectors: " << this->NormalizeVectors << "\n";
-  os << indent << "MaxVectorMagnitude: " << this->MaxVectorMagnitude << "\n";
-  os << indent << "EnhancedLIC: " << this->EnhancedLIC << "\n";
-  os << indent << "EnhanceContrast: " << this->EnhanceContrast << "\n";
-  os << indent << "LIC contrast factors (low, high): " << this->LowLICContrastEnhancementFactor
-     << " " << this->HighLICContrastEnhancementFactor << "\n";
-  os << indent << "Color contrast factors (low, high): " << this->LowColorContrastEnhancementFactor
-     << " " << this->HighColorContrastEnhancementFactor << "\n";
-  os << indent << "ColorMode: " << this->ColorMode << "\n";
-  os << indent << "LICIntensity: " << this->LICIntensity << "\n";
-  os << indent << "NoiseSeed: " << this->NoiseSeed << "\n";
+  // the settings every rank of a frame shares (psl_frame_settings.h)
+#define PSL_PRINT(type, name) os << indent << #name ": " << this->name << "\n";
+  PSL_FRAME_SETTINGS(PSL_PRINT)
+#undef PSL_PRINT
   os << indent << "CaptureIntermediates: " << this->CaptureIntermediates << "\n";
   os << indent << "MeasureStageTimes: " << this->MeasureStageTimes << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "StripeCompositing: " << this->StripeCompositing << "\n";
-  os << indent << "LoadBalancing: " << this->LoadBalancing << "\n";
-  os << indent << "BufferZoneScale: " << this->BufferZoneScale << "\n";
-  os << indent << "MinimumStripeHeight: " << this->MinimumStripeHeight << "\n";
-  os << indent << "PixelCountFactor: " << this->PixelCountFactor << "\n";
   os << indent << "TimeBalanceDamping: " << this->TimeBalanceDamping << "\n";
   os << indent << "CompressStripes: " << this->GetCompressStripes() << "\n";
   os << indent << "SleepWhileWaiting: " << this->SleepWhileWaiting << "\n";
-  os << indent << "BrickedVectorField: " << this->BrickedVectorField << "\n";
-  os << indent << "DistributedSurfaces: " << this->DistributedSurfaces << "\n";
   os << indent << "OtherPropsOnEveryRank: " << this->OtherPropsOnEveryRank << "\n";
   os << indent << "Extra vector bricks: " << this->Internals->ExtraBricks.size() << "\n";
   os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
@@ -799,4 +790,8 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
             : std::string("whole viewport"))
      << "\n";
   os << indent << "LastStagePlan:\n" << this->Internals->Plan;
+  os << indent << "Stripe renderer:\n";
+  this->Internals->Stripe->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Compositer:\n";
+  this->Internals->Compositer->PrintSelf(os, indent.GetNextIndent());
 }

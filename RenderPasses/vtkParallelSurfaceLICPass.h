@@ -22,8 +22,8 @@
  *    sees the same value for a pixel) with a box or Hann kernel. Uncovered pixels are rejected by
  * an early depth test and cost almost nothing. Optionally a second "enhanced" pass convolves the
  *    high-pass filtered result of the first, and the result is contrast-stretched to the robust
- *    range of the covered pixels (a histogram; ReduceHistogram() is the hook through which a
- *    parallel subclass makes it global).
+ *    range of the covered pixels (a histogram, summed over the ranks in a parallel frame by
+ *    vtkPSLStripeCompositer::AllReduceHistogram()).
  * 3. **Shading.** The LIC intensity is blended with (or multiplied into) the lit surface colour
  * (drawn by the prop's own mapper), optionally with the colour's HSL lightness stretched, and
  *    written to the renderer's framebuffer together with the projection depth, so the LIC surface
@@ -56,10 +56,16 @@
  * vectors: the prop is drawn without LIC) are reported on every rank (GetLastWarning()). All
  * ranks must call Render() for the same frames.
  *
- * Limitations: LIC props must use a vtkPolyDataMapper (vtkPolyData input; polygons and strips are
- * drawn, lines and vertices are not); the vector volume must be axis aligned; LIC surfaces are
- * opaque and drawn after the delegate's props (translucent props in front of them are not blended
- * over them).
+ * The frame's parts: vtkPSLStripeRenderer runs the three stages (vtkPSLProjectionStage,
+ * vtkPSLLICStage, vtkPSLShadeStage) on a stripe; vtkPSLParallelFrame is the parallel frame, one
+ * step per collective of vtkPSLStripeCompositer, which makes every MPI call; vtkPSLSurfaceGeometry
+ * and vtkPSLSurfaceInput hold the LIC surfaces. This class makes no MPI call. Fault injection for
+ * tests: vtkPSLPassTesting.
+ *
+ * Limitations: LIC props must use a vtkPolyDataMapper (vtkPolyData or a composite of vtkPolyData:
+ * polygons and strips get LIC; lines, vertices and blocks without the vectors are drawn without
+ * LIC, as the Surface representation draws them); the vector volume must be axis aligned; LIC
+ * surfaces are opaque.
  */
 #ifndef vtkParallelSurfaceLICPass_h
 #define vtkParallelSurfaceLICPass_h
@@ -74,6 +80,7 @@
 #include <vector>  // for std::vector
 
 namespace psl {
+class StagePlan;
 struct BrickGrid;
 struct ContrastBounds;
 struct Extent;
@@ -242,7 +249,7 @@ public:
    * Contrast enhancement (ContrastModes). The LIC stretch maps the robust range of the covered
    * pixels' LIC intensities to [0, 1]; the colour stretch does the same to the HSL lightness of
    * the blended colour. The robust range is taken from a histogram of every rank's covered pixels
-   * (1024 bins, summed over the ranks by ReduceHistogram(), one small collective): from its 0.5%
+   * (1024 bins, summed over the ranks by the compositer, one small collective): from its 0.5%
    * to its 99.5% quantile, so that no single pixel decides it; the Low/High factors then trim a
    * fraction of it as the built-in's do: lo + Low (hi - lo) .. hi - High (hi - lo). Default
    * CONTRAST_LIC (true: CONTRAST_LIC, false: CONTRAST_OFF).
@@ -516,6 +523,14 @@ public:
    * The last frame: which stages ran or were skipped (and why), their times in seconds when
    * MeasureStageTimes is on, the number of covered pixels when intermediates were captured.
    */
+  /**
+   * The status of a stage in the last frame's plan: "ran", "skipped", "failed", "note" (an
+   * entry that informs, as the stripe's rows or the balancing), or null when the plan has no
+   * such stage ("projection", "lic", "shade", "colors", "contrast", "readback", "composite",
+   * "bricking", "balance", "stripe", "fallback", "frame", ...; the names of GetLastStagePlan()'s
+   * lines).
+   */
+  const char* GetLastStageStatus(const char* stage);
   const char* GetLastStagePlan();
   double GetLastStageTime(const char* stage);
 
@@ -570,11 +585,11 @@ private:
   // projected; `mode`: where the projected field comes from; `toStripeTarget`: shade into the
   // stripe target (a non-root rank's stripe) instead of the framebuffer.
   bool RenderLICStages(vtkRenderer* ren, const psl::RowRange& own, const psl::RowRange& proj,
-    psl::FieldMode mode, bool toStripeTarget, std::ostream& plan, std::string& error);
+    psl::FieldMode mode, bool toStripeTarget, psl::StagePlan& plan, std::string& error);
   // Sort the frame's props: the LIC actors (FrameActors) and the rest for the delegate.
-  void SplitProps(const vtkRenderState* s, std::vector<vtkProp*>& others, std::ostream& plan);
+  void SplitProps(const vtkRenderState* s, std::vector<vtkProp*>& others, psl::StagePlan& plan);
   // The one-rank frame (also a stripe set by SetStripe()).
-  void RenderSerial(vtkRenderer* ren, vtkRenderState* delegateState, std::ostream& plan);
+  void RenderSerial(vtkRenderer* ren, vtkRenderState* delegateState, psl::StagePlan& plan);
   void ReportWarnings();
   // The settings every rank of a parallel frame shares (psl_frame_settings.h), and their copy back.
   psl::FrameSettings CurrentSettings() const;
@@ -584,9 +599,9 @@ private:
   void RenderDelegate(const vtkRenderState* s, bool underLIC);
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
-  void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, std::ostream& plan);
+  void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, psl::StagePlan& plan);
   void DrawPlainSurfaces(
-    vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, std::ostream& plan);
+    vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, psl::StagePlan& plan);
   void CallReduceHistogram(unsigned long long* counts, int n);
   bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();

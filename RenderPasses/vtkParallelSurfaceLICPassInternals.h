@@ -21,6 +21,8 @@
 #include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
+#include "psl_stage_plan.h"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -38,7 +40,8 @@ public:
   vtkWeakPointer<vtkOpenGLRenderWindow> Context; // weak: the window may go first
   std::vector<vtkSmartPointer<vtkImageData>> ExtraBricks;
 
-  std::string Plan;
+  psl::StagePlan StagePlan;      // the last frame's stages, structured
+  std::string Plan;              // ... and as text
   std::string LastWarning;       // the last warning printed (a repeated one is printed once)
   std::string FrameWarnings;     // this rank's problems with the frame's input (one per line)
   std::string Warning;           // the frame's warnings (every rank's, in parallel frames)

@@ -27,6 +27,12 @@ add_executable(psl_unit_tests
 target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSurfaceLIC::Filters)
 add_test(NAME psl.unit COMMAND psl_unit_tests)
+# the representation's XML and its C++ settings list are generated from one table: up to date?
+find_program(PSL_PYTHON3 NAMES python3)
+if (PSL_PYTHON3)
+  add_test(NAME psl.plugin.generated
+    COMMAND "${PSL_PYTHON3}" "${PROJECT_SOURCE_DIR}/Plugin/make_representation_xml.py" --check)
+endif ()
 
 # ---- the compositer alone (no GL): vtkDummyController, then 2 and 3 MPI ranks ----
 # The MPI launcher and its flags come from find_package(MPI) (MPIEXEC_EXECUTABLE,

@@ -286,28 +286,16 @@ void vtkPSLRepresentation::ConfigurePass()
   DisableFXAA(rv, it->second);
   vtkParallelSurfaceLICPass* pass = it->second.Pass;
   pass->SetVectorArrayName(this->VectorArrayName.c_str());
-  pass->SetNumberOfSteps(this->NumberOfSteps);
-  pass->SetStepSize(this->StepSize);
-  pass->SetIntegrator(this->Integrator);
-  pass->SetKernel(this->Kernel);
+#define PSL_FORWARD(name, setter) pass->setter(this->name);
+  PSL_REPRESENTATION_FORWARDED(PSL_FORWARD)
+#undef PSL_FORWARD
+  // the settings that need a conversion
   pass->SetNormalizeVectors(this->NormalizeVectors != 0);
-  pass->SetMaxVectorMagnitude(this->MaxVectorMagnitude);
   pass->SetEnhancedLIC(this->EnhancedLIC != 0);
   // ParaView's values (0, 1, 3, 4) to the pass's modes (0 .. 3)
   const int contrast = this->EnhanceContrast;
   pass->SetEnhanceContrast(contrast >= 3 ? contrast - 1 : (contrast > 0 ? 1 : 0));
-  pass->SetLowLICContrastEnhancementFactor(this->LowLICContrastEnhancementFactor);
-  pass->SetHighLICContrastEnhancementFactor(this->HighLICContrastEnhancementFactor);
-  pass->SetLowColorContrastEnhancementFactor(this->LowColorContrastEnhancementFactor);
-  pass->SetHighColorContrastEnhancementFactor(this->HighColorContrastEnhancementFactor);
-  pass->SetColorMode(this->LICColorMode);
-  pass->SetLICIntensity(this->LICIntensity);
   pass->SetNoiseSeed(static_cast<unsigned int>(this->NoiseSeed));
-  pass->SetLoadBalancing(this->LoadBalancing);
-  pass->SetBufferZoneScale(this->BufferZoneScale);
-  pass->SetPixelCountFactor(this->PixelCountFactor);
-  pass->SetMinimumStripeHeight(this->MinimumStripeHeight);
-  pass->SetTimeBalanceDamping(this->TimeBalanceDamping);
   pass->SetCompressStripes(this->CompressStripes != 0);
   pass->SetStripeCompositing(this->StripeCompositing != 0);
   pass->SetDistributedSurfaces(this->Delivery == DISTRIBUTED);
@@ -364,29 +352,12 @@ void vtkPSLRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "VectorArrayName: " << this->VectorArrayName << "\n";
-  os << indent << "NumberOfSteps: " << this->NumberOfSteps << "\n";
-  os << indent << "StepSize: " << this->StepSize << "\n";
-  os << indent << "Integrator: " << this->Integrator << "\n";
-  os << indent << "Kernel: " << this->Kernel << "\n";
-  os << indent << "NormalizeVectors: " << this->NormalizeVectors << "\n";
-  os << indent << "MaxVectorMagnitude: " << this->MaxVectorMagnitude << "\n";
-  os << indent << "EnhancedLIC: " << this->EnhancedLIC << "\n";
-  os << indent << "EnhanceContrast: " << this->EnhanceContrast << "\n";
-  os << indent << "LIC contrast factors: " << this->LowLICContrastEnhancementFactor << " "
-     << this->HighLICContrastEnhancementFactor << "\n";
-  os << indent << "Color contrast factors: " << this->LowColorContrastEnhancementFactor << " "
-     << this->HighColorContrastEnhancementFactor << "\n";
-  os << indent << "LICColorMode: " << this->LICColorMode << "\n";
-  os << indent << "LICIntensity: " << this->LICIntensity << "\n";
-  os << indent << "NoiseSeed: " << this->NoiseSeed << "\n";
-  os << indent << "LoadBalancing: " << this->LoadBalancing << "\n";
-  os << indent << "BufferZoneScale: " << this->BufferZoneScale << "\n";
-  os << indent << "PixelCountFactor: " << this->PixelCountFactor << "\n";
-  os << indent << "MinimumStripeHeight: " << this->MinimumStripeHeight << "\n";
-  os << indent << "TimeBalanceDamping: " << this->TimeBalanceDamping << "\n";
-  os << indent << "CompressStripes: " << this->CompressStripes << "\n";
-  os << indent << "StripeCompositing: " << this->StripeCompositing << "\n";
+#define PSL_PRINT_CLAMPED(type, name, def, lo, hi) os << indent << #name ": " << this->name << "\n";
+#define PSL_PRINT_PLAIN(type, name, def) os << indent << #name ": " << this->name << "\n";
+  PSL_REPRESENTATION_CLAMPED(PSL_PRINT_CLAMPED)
+  PSL_REPRESENTATION_PLAIN(PSL_PRINT_PLAIN)
+#undef PSL_PRINT_CLAMPED
+#undef PSL_PRINT_PLAIN
   os << indent << "Delivery: " << (this->Delivery == REPLICATED ? "REPLICATED" : "DISTRIBUTED")
      << "\n";
-  os << indent << "LogFrames: " << this->LogFrames << "\n";
 }

@@ -26,6 +26,8 @@
 #include "PSLRepresentationModule.h" // for export macro
 #include "vtkGeometryRepresentationWithFaces.h"
 
+#include "vtkPSLRepresentationSettings.h" // the settings list
+
 #include <string> // for std::string
 
 class vtkParallelSurfaceLICPass;
@@ -59,60 +61,25 @@ public:
   ///@}
 
   ///@{
-  /// LIC settings, forwarded to the view's pass; defaults as vtkParallelSurfaceLICPass's.
-  vtkSetClampMacro(NumberOfSteps, int, 0, 1000);
-  vtkGetMacro(NumberOfSteps, int);
-  vtkSetMacro(StepSize, double);
-  vtkGetMacro(StepSize, double);
-  vtkSetClampMacro(Integrator, int, 0, 2);
-  vtkGetMacro(Integrator, int);
-  vtkSetClampMacro(Kernel, int, 0, 1);
-  vtkGetMacro(Kernel, int);
-  vtkSetMacro(NormalizeVectors, int);
-  vtkGetMacro(NormalizeVectors, int);
-  vtkSetMacro(MaxVectorMagnitude, double);
-  vtkGetMacro(MaxVectorMagnitude, double);
-  vtkSetMacro(EnhancedLIC, int);
-  vtkGetMacro(EnhancedLIC, int);
-  /// ParaView's EnhanceContrast values: 0 Off, 1 LIC Only, 3 Color Only, 4 LIC and Color.
-  vtkSetMacro(EnhanceContrast, int);
-  vtkGetMacro(EnhanceContrast, int);
-  vtkSetClampMacro(LowLICContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(LowLICContrastEnhancementFactor, double);
-  vtkSetClampMacro(HighLICContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(HighLICContrastEnhancementFactor, double);
-  vtkSetClampMacro(LowColorContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(LowColorContrastEnhancementFactor, double);
-  vtkSetClampMacro(HighColorContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(HighColorContrastEnhancementFactor, double);
-  vtkSetClampMacro(LICColorMode, int, 0, 1);
-  vtkGetMacro(LICColorMode, int);
-  vtkSetClampMacro(LICIntensity, double, 0.0, 1.0);
-  vtkGetMacro(LICIntensity, double);
-  vtkSetMacro(NoiseSeed, int);
-  vtkGetMacro(NoiseSeed, int);
-  ///@}
-
-  ///@{
-  /// Parallel settings, forwarded to the view's pass; defaults as vtkParallelSurfaceLICPass's.
-  vtkSetClampMacro(LoadBalancing, int, 0, 2);
-  vtkGetMacro(LoadBalancing, int);
-  vtkSetClampMacro(BufferZoneScale, double, 0.0, 16.0);
-  vtkGetMacro(BufferZoneScale, double);
-  vtkSetClampMacro(PixelCountFactor, int, 1, 64);
-  vtkGetMacro(PixelCountFactor, int);
-  vtkSetClampMacro(MinimumStripeHeight, int, 1, 1 << 20);
-  vtkGetMacro(MinimumStripeHeight, int);
-  vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
-  vtkGetMacro(TimeBalanceDamping, double);
-  vtkSetMacro(CompressStripes, int);
-  vtkGetMacro(CompressStripes, int);
   /**
-   * Off: no stripes; every rank renders the LIC of the surface it holds over the whole view
-   * (with REPLICATED delivery: the one-rank image on every rank, for reference). Default on.
+   * The LIC and parallel settings, forwarded to the view's pass; names, defaults and clamps come
+   * from the property table of Plugin/make_representation_xml.py (vtkPSLRepresentationSettings.h,
+   * generated with Representation.xml). Defaults as vtkParallelSurfaceLICPass's;
+   * EnhanceContrast takes ParaView's values: 0 Off, 1 LIC Only, 3 Color Only, 4 LIC and Color;
+   * StripeCompositing off: no stripes, every rank renders the LIC of the surface it holds over
+   * the whole view (with REPLICATED delivery: the one-rank image on every rank, for reference);
+   * LogFrames: log each frame's stage plan and per-rank stage times on the root (vtkLog, INFO).
    */
-  vtkSetMacro(StripeCompositing, int);
-  vtkGetMacro(StripeCompositing, int);
+#define PSL_DECLARE_CLAMPED(type, name, def, lo, hi)                                               \
+  vtkSetClampMacro(name, type, lo, hi);                                                            \
+  vtkGetMacro(name, type);
+#define PSL_DECLARE_PLAIN(type, name, def)                                                         \
+  vtkSetMacro(name, type);                                                                         \
+  vtkGetMacro(name, type);
+  PSL_REPRESENTATION_CLAMPED(PSL_DECLARE_CLAMPED)
+  PSL_REPRESENTATION_PLAIN(PSL_DECLARE_PLAIN)
+#undef PSL_DECLARE_CLAMPED
+#undef PSL_DECLARE_PLAIN
   ///@}
 
   ///@{
@@ -121,15 +88,6 @@ public:
    */
   void SetDelivery(int mode);
   vtkGetMacro(Delivery, int);
-  ///@}
-
-  ///@{
-  /**
-   * Log each frame's stage plan (which stages ran and why, the balancing chosen) and per-rank
-   * stage times on the root (vtkLog, verbosity INFO). Default off.
-   */
-  vtkSetMacro(LogFrames, int);
-  vtkGetMacro(LogFrames, int);
   ///@}
 
   /**
@@ -160,30 +118,13 @@ protected:
   void ConfigurePass();
 
   std::string VectorArrayName;
-  int NumberOfSteps = 40;
-  double StepSize = 0.25;
-  int Integrator = 1;
-  int Kernel = 0;
-  int NormalizeVectors = 1;
-  double MaxVectorMagnitude = 1e4;
-  int EnhancedLIC = 0;
-  int EnhanceContrast = 1;
-  double LowLICContrastEnhancementFactor = 0.0;
-  double HighLICContrastEnhancementFactor = 0.0;
-  double LowColorContrastEnhancementFactor = 0.0;
-  double HighColorContrastEnhancementFactor = 0.0;
-  int LICColorMode = 0;
-  double LICIntensity = 0.8;
-  int NoiseSeed = 1;
-  int LoadBalancing = 2;
-  double BufferZoneScale = 1.0;
-  int PixelCountFactor = 8;
-  int MinimumStripeHeight = 8;
-  double TimeBalanceDamping = 0.75;
-  int CompressStripes = 1;
-  int StripeCompositing = 1;
+#define PSL_MEMBER_CLAMPED(type, name, def, lo, hi) type name = def;
+#define PSL_MEMBER_PLAIN(type, name, def) type name = def;
+  PSL_REPRESENTATION_CLAMPED(PSL_MEMBER_CLAMPED)
+  PSL_REPRESENTATION_PLAIN(PSL_MEMBER_PLAIN)
+#undef PSL_MEMBER_CLAMPED
+#undef PSL_MEMBER_PLAIN
   int Delivery = DISTRIBUTED;
-  int LogFrames = 0;
   std::string PlanCopy;
   std::string WarningCopy;
   std::string SummaryCopy;

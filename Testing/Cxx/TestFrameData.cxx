@@ -7,6 +7,7 @@
 #include "psl_contrast.h"
 #include "psl_field.h"
 #include "psl_rank_report.h"
+#include "psl_stage_plan.h"
 
 #include <cmath>
 #include <limits>
@@ -139,4 +140,29 @@ TEST_CASE("blended lightness histogram: what the shading writes, uncovered pixel
     expect.Add(mode == 0 ? c + 0.5f * (1 - c) : std::min(1.0f, 1.5f * c));
     CHECK(h.Count == expect.Count);
   }
+}
+
+TEST_CASE("stage plan: structured entries and their text")
+{
+  StagePlan plan;
+  plan.Add("projection", StageStatus::Ran) << "ran (2 prop(s), " << 128 << " triangles)";
+  plan.Add("lic", StageStatus::Skipped);
+  plan.Add("stripe", StageStatus::Note) << "rows 0..10";
+  plan.Add("lic", StageStatus::Failed) << "failed (shader)";
+  REQUIRE(plan.Entries().size() == 4);
+  CHECK(plan.Entries()[0].Text == "ran (2 prop(s), 128 triangles)");
+  CHECK(plan.Entries()[1].Text == "skipped");
+  REQUIRE(plan.Find("lic") != nullptr);
+  CHECK(plan.Find("lic")->Status == StageStatus::Failed);
+  CHECK(plan.Find("shade") == nullptr);
+  CHECK(plan.Text() ==
+        "projection: ran (2 prop(s), 128 triangles)\nlic: skipped\nstripe: rows 0..10\nlic: failed "
+        "(shader)\n");
+  StagePlan sub;
+  sub.Add("shade", StageStatus::Ran);
+  plan.Append(sub);
+  CHECK(std::string(ToString(plan.Find("shade")->Status)) == "ran");
+  plan.Clear();
+  CHECK(plan.Entries().empty());
+  CHECK(plan.Text().empty());
 }

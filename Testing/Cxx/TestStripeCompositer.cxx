@@ -25,6 +25,7 @@
 #include "psl_field.h"
 #include "psl_lic_reference.h"
 #include "psl_rank_report.h"
+#include "psl_stage_plan.h"
 #include "psl_stripes.h"
 
 #include <cstring>
@@ -144,7 +145,7 @@ void TestPlanAndExchange(vtkPSLStripeCompositer* c)
   req.Height = H;
   req.Steps = 6;
   req.StepSize = 0.5;
-  std::ostringstream plan;
+  psl::StagePlan plan;
   std::string error;
   c->PlanStripes(req, nullptr, error, plan);
   const std::vector<int>& b = c->GetBoundaries();
@@ -156,8 +157,9 @@ void TestPlanAndExchange(vtkPSLStripeCompositer* c)
   Verdict(static_cast<int>(b.size()) == Ranks + 1 && b.front() == 0 && b.back() == H &&
             c->GetZone() == zone && c->GetOwnRows().Begin == own.Begin &&
             c->GetOwnRows().End == own.End && c->GetProjectedRows().Begin == proj.Begin &&
-            c->GetProjectedRows().End == proj.End,
-    "PlanStripes: static boundaries, own and projected rows, buffer zone");
+            c->GetProjectedRows().End == proj.End && plan.Find("balance") &&
+      plan.Find("balance")->Text == "static (equal heights)" && plan.Find("stripe"),
+    "PlanStripes: static boundaries, own and projected rows, buffer zone, the plan's entries");
 
   // every rank's field over the whole image; depth (r + 1 + ((x + y + 2 r) % 5)) / 16: the owner
   // of a pixel is the rank with the smallest depth, the lowest rank on a tie

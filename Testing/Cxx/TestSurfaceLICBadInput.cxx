@@ -80,6 +80,11 @@ int main(int, char*[])
     Check(SurfacePixels(sc) > 1000, "missing array: the surface is still drawn");
     Check(std::string(sc.Pass->GetLastStagePlan()).find("projection: skipped") != std::string::npos,
       "missing array: projection skipped in the stage plan");
+    const char* status = sc.Pass->GetLastStageStatus("projection");
+    Check(status && std::string(status) == "skipped" &&
+            std::string(sc.Pass->GetLastStageStatus("shade")) == "skipped" &&
+            !sc.Pass->GetLastStageStatus("no such stage"),
+      "missing array: the structured plan has projection and shade skipped");
 
     vtkNew<vtkDoubleArray> two;
     two->SetName("Two");

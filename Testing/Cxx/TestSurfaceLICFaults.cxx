@@ -205,8 +205,10 @@ int main(int argc, char* argv[])
         int w2, h2;
         const std::vector<float> img = ReadRGB(sc.Window, w2, h2);
         const double frac = SurfaceFraction(img, mask, w, rb, re);
+        const char* fallback = pass->GetLastStageStatus("fallback");
         plain = frac >= 0.95 &&
-                std::string(pass->GetLastStagePlan()).find("fallback:") != std::string::npos;
+                std::string(pass->GetLastStagePlan()).find("fallback:") != std::string::npos &&
+                fallback && std::string(fallback) == "ran";
         detail = "rows " + std::to_string(rb) + ".." + std::to_string(re) + ": " +
                  std::to_string(100 * frac) + "% of the surface drawn";
       }
