@@ -2,4 +2,5 @@
 # drawn by the view's vtkParallelSurfaceLICPass.
 vtk_module_add_module(ParallelSurfaceLIC::Representation
   CLASSES
-    vtkPSLRepresentation)
+    vtkPSLRepresentation
+    vtkPSLViewPass)
