@@ -93,6 +93,11 @@ foreach (scene IN ITEMS teapot slice)
   add_test(NAME psl.stripes.${scene} COMMAND TestSurfaceLICStripes --scene ${scene})
 endforeach ()
 
+# the LIC stage on its own, against the CPU reference (and a stripe against the whole image)
+add_executable(TestStages Cxx/TestStages.cxx)
+target_link_libraries(TestStages PRIVATE psl_test_scenes)
+add_test(NAME psl.stages COMMAND TestStages)
+
 add_executable(TestSurfaceLICBadInput Cxx/TestSurfaceLICBadInput.cxx)
 target_link_libraries(TestSurfaceLICBadInput PRIVATE psl_test_scenes)
 add_test(NAME psl.badinput COMMAND TestSurfaceLICBadInput)

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The LIC stage on its own (no pass, no geometry): the projected field of an analytic rotation
+// inside a disk is uploaded through the projection stage (FieldMode::FromField's path), the LIC
+// stage convolves it, and the result is compared with the CPU reference psl::ReferenceLIC on the
+// same field and noise:
+//  - the whole viewport, Euler / RK2 / RK4 with the box kernel and RK4 with Hann: mean error at
+//    most 0.5/255 and 99.9th percentile at most 4/255 over the covered pixels (the bounds of
+//    psl.reference);
+//  - a stripe (own rows 40..72 of 128, projected with 16-row buffer zones): its rows against the
+//    whole-viewport GPU result, at least 99.9% of covered pixels within 1/255 (the buffer zones
+//    and the noise offset make a stripe's LIC that of the whole image);
+//  - a stripe with no buffer zone (projected rows = own rows): streamlines leaving the stripe
+//    stop, so the rows near its borders must differ from the whole image (the check can fail).
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLLICStage.h"
+#include "vtkPSLProjectionStage.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTextureObject.h"
+
+#include "psl_field.h"
+#include "psl_image_metrics.h"
+#include "psl_lic_reference.h"
+#include "psl_noise.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+namespace {
+const int W = 160, H = 128;
+const unsigned int Seed = 7;
+
+// the analytic field: unit rotation about the centre inside a disk, zero (uncovered) outside
+void Field(psl::VectorImage& f, std::vector<float>& depth)
+{
+  f.Width = W;
+  f.Height = H;
+  f.Vectors.assign(2 * W * H, 0.0f);
+  f.Covered.assign(W * H, 0);
+  depth.assign(W * H, 1.0f);
+  for (int y = 0; y < H; ++y)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      const double dx = x + 0.5 - 0.5 * W, dy = y + 0.5 - 0.5 * H;
+      const double r = std::sqrt(dx * dx + dy * dy);
+      const int i = y * W + x;
+      if (r < 0.45 * H && r > 1.0)
+      {
+        f.Vectors[2 * i] = static_cast<float>(-dy / r);
+        f.Vectors[2 * i + 1] = static_cast<float>(dx / r);
+        f.Covered[i] = 1;
+        depth[i] = 0.5f;
+      }
+    }
+  }
+}
+
+// The LIC stage on rows proj (own rows own), read back: proj.End - proj.Begin rows.
+std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f,
+  const std::vector<float>& depth, int pb, int pe, int ob, int oe, int integrator, int kernel)
+{
+  const int fh = pe - pb;
+  vtkNew<vtkPSLProjectionStage> proj;
+  vtkNew<vtkPSLLICStage> lic;
+  std::vector<float> out;
+  if (!proj->Allocate(ctx, W, fh, H) ||
+      !lic->Allocate(ctx, W, proj->GetCapacity(), proj->GetDepthTexture()))
+  {
+    std::cout << "could not allocate the stages' targets\n";
+    return out;
+  }
+  psl::ProjectedField field;
+  field.Resize(static_cast<std::size_t>(W) * fh);
+  for (std::size_t k = 0, o = static_cast<std::size_t>(pb) * W; k < field.Depth.size(); ++k)
+  {
+    field.Vectors[2 * k] = f.Vectors[2 * (o + k)];
+    field.Vectors[2 * k + 1] = f.Vectors[2 * (o + k) + 1];
+    field.Depth[k] = depth[o + k];
+    field.Colors[4 * k] = field.Colors[4 * k + 1] = field.Colors[4 * k + 2] = 200;
+    field.Colors[4 * k + 3] = 255;
+  }
+  proj->UploadField(field, W, fh);
+  lic->UpdateNoise(W, H, Seed);
+  vtkPSLLICStage::Request r;
+  r.Vectors = proj->GetVectorTexture();
+  r.Width = W;
+  r.Height = H;
+  r.RowBegin = pb;
+  r.RowEnd = pe;
+  r.OwnBegin = ob;
+  r.OwnEnd = oe;
+  r.Integrator = integrator;
+  r.Kernel = kernel;
+  r.Steps = 20;
+  r.StepSize = 0.5;
+  if (!lic->Convolve(r, false))
+  {
+    std::cout << "the LIC shader did not compile\n";
+    return out;
+  }
+  vtkNew<vtkFloatArray> values;
+  lic->ReadAll(W, fh, values);
+  out.assign(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues());
+  proj->ReleaseGraphicsResources(ctx, false);
+  lic->ReleaseGraphicsResources(ctx, false);
+  return out;
+}
+}
+
+int main()
+{
+  vtkNew<vtkRenderWindow> win;
+  vtkNew<vtkRenderer> ren;
+  win->AddRenderer(ren);
+  win->SetSize(64, 64);
+  win->Render();
+  auto* ctx = vtkOpenGLRenderWindow::SafeDownCast(win);
+  if (!ctx)
+  {
+    std::cout << "no OpenGL render window\n";
+    return 1;
+  }
+  ctx->MakeCurrent();
+  psl::VectorImage f;
+  std::vector<float> depth;
+  Field(f, depth);
+  std::vector<std::uint8_t> bytes;
+  psl::FillNoise(bytes, 0, 0, W, H, Seed);
+  const std::vector<float> noise = psl::NoiseToFloat(bytes);
+  int failures = 0;
+  struct Case
+  {
+    const char* Name;
+    int Integrator, Kernel;
+  };
+  std::vector<float> whole;
+  for (const Case& c :
+    { Case{ "Euler", 0, 0 }, Case{ "RK2", 1, 0 }, Case{ "RK4", 2, 0 }, Case{ "RK4-Hann", 2, 1 } })
+  {
+    const std::vector<float> gpu = RunStage(ctx, f, depth, 0, H, 0, H, c.Integrator, c.Kernel);
+    psl::LICParams p;
+    p.Steps = 20;
+    p.StepSize = 0.5;
+    p.Method = static_cast<psl::Integrator>(c.Integrator);
+    p.Weights = static_cast<psl::Kernel>(c.Kernel);
+    std::vector<float> ref;
+    psl::ReferenceLIC(f, noise.data(), p, ref);
+    bool ok = gpu.size() == ref.size();
+    psl::ErrorStats st;
+    if (ok)
+    {
+      st = psl::CompareImages(gpu.data(), ref.data(), f.Covered.data(), W, H);
+      ok = st.Count > 5000 && !st.NonFinite && st.Mean <= 0.5 / 255 && st.P999 <= 4.0 / 255;
+    }
+    std::cout << "LIC stage alone, " << c.Name
+              << ", whole viewport vs CPU reference: " << st.ToString()
+              << (ok ? "  PASS" : "  FAIL") << "\n";
+    failures += ok ? 0 : 1;
+    if (c.Integrator == 1)
+    {
+      whole = gpu;
+    }
+  }
+  // a stripe with buffer zones, and one without, against the whole viewport (RK2)
+  const int ob = 40, oe = 72, zone = 16;
+  for (int z : { zone, 0 })
+  {
+    const int pb = ob - z, pe = oe + z;
+    const std::vector<float> stripe = RunStage(ctx, f, depth, pb, pe, ob, oe, 1, 0);
+    bool ok =
+      stripe.size() == static_cast<std::size_t>(W) * (pe - pb) && whole.size() == f.Covered.size();
+    psl::ErrorStats st;
+    if (ok)
+    {
+      const std::size_t o = static_cast<std::size_t>(ob - pb) * W;
+      st = psl::CompareImages(stripe.data() + o, whole.data() + static_cast<std::size_t>(ob) * W,
+        f.Covered.data() + static_cast<std::size_t>(ob) * W, W, oe - ob);
+      ok = z > 0 ? st.Count > 2000 && st.FractionWithin >= 0.999
+                 : st.Count > 2000 && st.Max > 8.0 / 255; // no zone: the borders must break
+    }
+    std::cout << "LIC stage alone, stripe rows " << ob << ".." << oe << ", buffer zone " << z
+              << " rows, vs the whole viewport: " << st.ToString()
+              << (z > 0 ? " (expected equal)" : " (expected to differ at the borders)")
+              << (ok ? "  PASS" : "  FAIL") << "\n";
+    failures += ok ? 0 : 1;
+  }
+  return failures == 0 ? 0 : 1;
+}
