@@ -351,3 +351,23 @@ if (PSL_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_link_options(fuzz_tile_decoder PRIVATE -fsanitize=fuzzer,address,undefined
     -fno-sanitize-recover=undefined)
 endif ()
+
+# Labels and processor counts, as VTK's test helpers set them: `ctest -L unit` (no display),
+# `-L gpu` (one process, a display), `-L mpi` (several ranks), `-L paraview` (pvbatch, pvserver,
+# the GUI); PROCESSORS is the rank count, so that `ctest -j N` does not oversubscribe the cores.
+get_property(psl_tests DIRECTORY PROPERTY TESTS)
+foreach (psl_test IN LISTS psl_tests)
+  if (psl_test MATCHES "^psl\\.(unit|plugin\\.generated|compositer\\.dummy)$")
+    set(psl_label unit)
+  elseif (psl_test MATCHES "^psl\\.(pv|plugin|install)")
+    set(psl_label paraview)
+  elseif (psl_test MATCHES "^psl\\.(mpi|compositer)\\.")
+    set(psl_label mpi)
+  else ()
+    set(psl_label gpu)
+  endif ()
+  set_tests_properties(${psl_test} PROPERTIES LABELS "ParallelSurfaceLIC;${psl_label}")
+  if (psl_test MATCHES "np([0-9]+)")
+    set_tests_properties(${psl_test} PROPERTIES PROCESSORS ${CMAKE_MATCH_1})
+  endif ()
+endforeach ()
