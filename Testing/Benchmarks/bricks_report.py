@@ -18,7 +18,8 @@ def model(fr):
     pr = fr["per_rank"]
     work = []
     for i, r in enumerate(pr):
-        w = r.get("noise", 0) + r.get("brick", 0) + r["projection"] + r["lic"] + r["shade"]
+        w = (r.get("noise", 0) + r.get("brick", 0) + r["projection"] + r.get("colors", 0) + r["lic"]
+             + r["shade"])
         w += r["delegate"] if i == 0 else r["readback"] + r["encode"]
         work.append(w)
     stripes = sum(r["bytes"] for r in pr[1:])

@@ -10,12 +10,13 @@ median over the repetitions is reported.
 
 Modelled frame time of a frame on N ranks (each rank's process CPU time, LP_NUM_THREADS=1):
   the root's pixel count (pixel counting only: every rank waits for the boundaries it gives)
-  + max over ranks of its work (non-root: noise + projection + lic + shade + readback + encode;
-    root: delegate + noise + projection + lic + shade)
+  + max over ranks of its work (non-root: noise + projection + colors + lic + shade + readback +
+    encode; root: delegate + noise + projection + colors + lic + shade; "colors", the mappers'
+    draw of the surface colours, is recorded since the refactoring of issue 13: older runs lack it)
   + root assembly (decode + composite)
   + bytes sent to the root / link bandwidth (800 MB/s InfiniBand as in the reference; 125 MB/s
     Gigabit Ethernet as a second column).
-One rank: delegate + noise + projection + lic + shade (no compositing). Speedup = mean frame time on one
+One rank: delegate + noise + projection + colors + lic + shade (no compositing). Speedup = mean frame time on one
 rank / mean on N (the reference quotes frames per second over the revolution). Load-balance
 efficiency = mean over frames of (mean / max of the per-rank LIC-stage time).
 """
@@ -35,10 +36,11 @@ def frame_model(fr, ranks, bandwidth):
     pr = fr["per_rank"]
     if ranks == 1:
         r = pr[0]
-        return r["delegate"] + r.get("noise", 0) + r["projection"] + r["lic"] + r["shade"], 0.0
+        return (r["delegate"] + r.get("noise", 0) + r["projection"] + r.get("colors", 0) + r["lic"]
+                + r["shade"]), 0.0
     work = []
     for i, r in enumerate(pr):
-        w = r.get("noise", 0) + r["projection"] + r["lic"] + r["shade"]
+        w = r.get("noise", 0) + r["projection"] + r.get("colors", 0) + r["lic"] + r["shade"]
         w += r["delegate"] if i == 0 else r["readback"] + r["encode"]
         work.append(w)
     count = pr[0]["count"]  # every rank waits for the root's pixel count (pixel counting only)
