@@ -10,12 +10,16 @@
 //    whole-viewport GPU result, at least 99.9% of covered pixels within 1/255 (the buffer zones
 //    and the noise offset make a stripe's LIC that of the whole image);
 //  - a stripe with no buffer zone (projected rows = own rows): streamlines leaving the stripe
-//    stop, so the rows near its borders must differ from the whole image (the check can fail).
+//    stop, so the rows near its borders must differ from the whole image (the check can fail);
+//  - the shade stage on that LIC and per-pixel colours, into its stripe target, blend and
+//    multiply, with a contrast stretch: every covered pixel equals the shading formula on the CPU
+//    (psl_shade_fs.glsl) within 1/255 plus rounding, uncovered pixels are not shaded.
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPSLLICStage.h"
 #include "vtkPSLProjectionStage.h"
+#include "vtkPSLShadeStage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTextureObject.h"
@@ -25,6 +29,7 @@
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -60,8 +65,18 @@ void Field(psl::VectorImage& f, std::vector<float>& depth)
 }
 
 // The LIC stage on rows proj (own rows own), read back: proj.End - proj.Begin rows.
+struct ShadeCheck
+{
+  int ColorMode = 0;
+  double Intensity = 0.8;
+  float Stretch[2] = { 0.0f, 1.0f };
+  std::vector<unsigned char> RGBA; // out: the shaded stripe
+  std::vector<float> Depth;        // out: its depth
+};
+
 std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f,
-  const std::vector<float>& depth, int pb, int pe, int ob, int oe, int integrator, int kernel)
+  const std::vector<float>& depth, int pb, int pe, int ob, int oe, int integrator, int kernel,
+  ShadeCheck* shade = nullptr)
 {
   const int fh = pe - pb;
   vtkNew<vtkPSLProjectionStage> proj;
@@ -80,7 +95,10 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
     field.Vectors[2 * k] = f.Vectors[2 * (o + k)];
     field.Vectors[2 * k + 1] = f.Vectors[2 * (o + k) + 1];
     field.Depth[k] = depth[o + k];
-    field.Colors[4 * k] = field.Colors[4 * k + 1] = field.Colors[4 * k + 2] = 200;
+    const std::size_t x = (o + k) % W, y = (o + k) / W;
+    field.Colors[4 * k] = static_cast<unsigned char>((7 * x) % 256);
+    field.Colors[4 * k + 1] = static_cast<unsigned char>((5 * y) % 256);
+    field.Colors[4 * k + 2] = 128;
     field.Colors[4 * k + 3] = 255;
   }
   proj->UploadField(field, W, fh);
@@ -105,6 +123,33 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
   vtkNew<vtkFloatArray> values;
   lic->ReadAll(W, fh, values);
   out.assign(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues());
+  vtkNew<vtkPSLShadeStage> shader;
+  if (shade && shader->Allocate(ctx, W, proj->GetCapacity(), proj->GetDepthTexture()))
+  {
+    psl::ShadeRequest q;
+    q.LIC = lic->GetLICTexture();
+    q.Colors = proj->GetColorTexture();
+    q.Depth = proj->GetDepthTexture();
+    q.Width = W;
+    q.RowBegin = pb;
+    q.RowEnd = pe;
+    q.OwnBegin = ob;
+    q.OwnEnd = oe;
+    q.Covered[2] = W;
+    q.Covered[3] = fh;
+    q.ToStripeTarget = true;
+    q.ColorMode = shade->ColorMode;
+    q.Intensity = shade->Intensity;
+    q.Stretch[0] = shade->Stretch[0];
+    q.Stretch[1] = shade->Stretch[1];
+    shade->RGBA.assign(static_cast<std::size_t>(4) * W * fh, 0);
+    shade->Depth.assign(static_cast<std::size_t>(W) * fh, 1.0f);
+    if (shader->Shade(q))
+    {
+      shader->ReadStripe(W, 0, fh, shade->RGBA.data(), shade->Depth.data());
+    }
+    shader->ReleaseGraphicsResources(ctx, false);
+  }
   proj->ReleaseGraphicsResources(ctx, false);
   lic->ReleaseGraphicsResources(ctx, false);
   return out;
@@ -186,6 +231,45 @@ int main()
               << " rows, vs the whole viewport: " << st.ToString()
               << (z > 0 ? " (expected equal)" : " (expected to differ at the borders)")
               << (ok ? "  PASS" : "  FAIL") << "\n";
+    failures += ok ? 0 : 1;
+  }
+  // the shade stage on the whole viewport's LIC: blend and multiply, with a stretch
+  for (int mode : { 0, 1 })
+  {
+    ShadeCheck sc;
+    sc.ColorMode = mode;
+    sc.Intensity = 0.6;
+    sc.Stretch[0] = 0.2f;
+    sc.Stretch[1] = 1.0f / 0.6f;
+    const std::vector<float> lic = RunStage(ctx, f, depth, 0, H, 0, H, 1, 0, &sc);
+    std::size_t checked = 0, bad = 0;
+    double worst = 0;
+    for (int i = 0; i < W * H && lic.size() == static_cast<std::size_t>(W) * H; ++i)
+    {
+      if (!f.Covered[i])
+      {
+        bad += sc.Depth[i] < 1.0f ? 1 : 0; // an uncovered pixel must not be shaded
+        continue;
+      }
+      const double L =
+        std::min(1.0, std::max(0.0, static_cast<double>((lic[i] - sc.Stretch[0]) * sc.Stretch[1])));
+      const double k = sc.Intensity;
+      const double c[3] = { ((7 * (i % W)) % 256) / 255.0, ((5 * (i / W)) % 256) / 255.0,
+        128 / 255.0 };
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        double o = mode == 1 ? c[ch] * (1.0 + k * (2.0 * L - 1.0)) : c[ch] + k * (L - c[ch]);
+        o = std::min(1.0, std::max(0.0, o));
+        const double e = std::abs(sc.RGBA[4 * i + ch] / 255.0 - o);
+        worst = std::max(worst, e);
+        bad += e > 1.01 / 255 ? 1 : 0;
+      }
+      ++checked;
+    }
+    const bool ok = checked > 5000 && bad == 0;
+    std::cout << "shade stage alone, " << (mode ? "multiply" : "blend")
+              << ", intensity 0.6, stretch 0.2..0.8: " << checked << " covered pixels, worst "
+              << 255 * worst << "/255, " << bad << " wrong" << (ok ? "  PASS" : "  FAIL") << "\n";
     failures += ok ? 0 : 1;
   }
   return failures == 0 ? 0 : 1;
