@@ -127,6 +127,20 @@ void ReadBack(vtkOpenGLRenderWindow* context, vtkOpenGLFramebufferObject* fbo, i
   st->PopReadFramebufferBinding();
 }
 
+bool AttachTargets(vtkOpenGLFramebufferObject* fbo, std::initializer_list<vtkTextureObject*> colors,
+  vtkTextureObject* depth)
+{
+  fbo->Bind();
+  unsigned int k = 0;
+  for (vtkTextureObject* t : colors)
+  {
+    fbo->AddColorAttachment(k++, t);
+  }
+  fbo->AddDepthAttachment(depth);
+  fbo->ActivateDrawBuffers(k);
+  return fbo->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+}
+
 void SetUpTexture(vtkTextureObject* t, vtkOpenGLRenderWindow* context, bool linear)
 {
   t->SetContext(context);

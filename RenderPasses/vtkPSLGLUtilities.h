@@ -13,6 +13,7 @@
 #include "vtk_glew.h"
 
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
@@ -84,6 +85,14 @@ void ReadRows(int w, int y0, int h, const std::vector<ReadRequest>& reads);
 /// Read w x h values of one attachment (or the depth) of `fbo` from row y0 into `out`.
 void ReadBack(vtkOpenGLRenderWindow* context, vtkOpenGLFramebufferObject* fbo, int attachment,
   GLenum format, int comps, int w, int h, vtkFloatArray* out, int y0 = 0);
+
+/**
+ * Bind `fbo` and attach `colors` (attachments 0, 1, ...) and `depth`, with every colour
+ * attachment a draw buffer; false if the framebuffer is incomplete. The caller saves and restores
+ * the framebuffer bindings.
+ */
+bool AttachTargets(vtkOpenGLFramebufferObject* fbo, std::initializer_list<vtkTextureObject*> colors,
+  vtkTextureObject* depth);
 
 /// Give a texture its context, clamp-to-edge wrapping and a linear or nearest filter.
 void SetUpTexture(vtkTextureObject* t, vtkOpenGLRenderWindow* context, bool linear);

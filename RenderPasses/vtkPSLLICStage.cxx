@@ -48,16 +48,8 @@ bool vtkPSLLICStage::Allocate(vtkOpenGLRenderWindow* context, int w, int h, vtkT
     this->HighPassFBO->SetContext(context);
     vtkOpenGLState* st = context->GetState();
     st->PushFramebufferBindings();
-    this->LICFBO->Bind();
-    this->LICFBO->AddColorAttachment(0, this->LICTex);
-    this->LICFBO->AddDepthAttachment(depth);
-    this->LICFBO->ActivateDrawBuffers(1);
-    ok = this->LICFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
-    this->HighPassFBO->Bind();
-    this->HighPassFBO->AddColorAttachment(0, this->HighPassTex);
-    this->HighPassFBO->AddDepthAttachment(depth);
-    this->HighPassFBO->ActivateDrawBuffers(1);
-    ok = ok && this->HighPassFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    ok = psl::gl::AttachTargets(this->LICFBO, { this->LICTex }, depth);
+    ok = psl::gl::AttachTargets(this->HighPassFBO, { this->HighPassTex }, depth) && ok;
     st->PopFramebufferBindings();
   }
   this->Allocated = ok;

@@ -451,25 +451,7 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   const double brickWall0 = psl::WallSeconds(), brickCpu0 = psl::CpuSeconds();
   const auto savedTimes = I.Times;
   const auto savedCpuTimes = I.CpuTimes;
-  bool projected = false;
-  if (!reach.Empty())
-  {
-    psl::StagePlan sub; // the brick projection's stages are not this frame's
-    std::string perr;
-    try
-    {
-      projected =
-        P->RenderLICStages(ren, reach, reach, psl::FieldMode::ProjectOnly, false, sub, perr);
-    }
-    catch (const std::exception& ex)
-    {
-      perr = std::string("exception: ") + ex.what();
-    }
-    if (!perr.empty() && error.empty())
-    {
-      error = perr;
-    }
-  }
+  const bool projected = this->ProjectPart(ren, reach, error);
   const double brickCpu1 = psl::CpuSeconds();
   // (3) the pieces to the stripes they reach, depth-composited into this stripe's field
   const int pieces = C->ExchangeField(I.Stripe->GetField(), reach, projected, W, error);
@@ -484,23 +466,50 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   I.CpuTimes["brick.composite"] += brickCpu - (brickCpu1 - brickCpu0) - C->GetLastPackCPUTime();
   I.Times["sync"] += C->GetLastWaitTime();
   I.CpuTimes["sync"] += C->GetLastWaitCPUTime();
-  std::ostream* entry = nullptr;
+  std::ostream& entry = plan.Add("bricking", psl::StageStatus::Ran);
   if (distributed)
   {
-    entry = &plan.Add("bricking", psl::StageStatus::Ran);
-    *entry << "ran (distributed surfaces: this rank's pieces";
+    entry << "ran (distributed surfaces: this rank's pieces";
   }
   else
   {
-    entry = &plan.Add("bricking", psl::StageStatus::Ran);
-    *entry << "ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
-           << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1]
-           << " x " << whole.Lo[2] << ".." << whole.Hi[2];
+    entry << "ran (" << mine.size() << " of " << grids.size() << " brick(s) here, whole "
+          << whole.Lo[0] << ".." << whole.Hi[0] << " x " << whole.Lo[1] << ".." << whole.Hi[1]
+          << " x " << whole.Lo[2] << ".." << whole.Hi[2];
   }
   const psl::RowRange proj = C->GetProjectedRows();
-  *entry << ", projected rows " << reach.Begin << ".." << reach.End << ", " << pieces
-         << " piece(s) composited into rows " << proj.Begin << ".." << proj.End << ", "
-         << C->GetLastPixelsTaken() << " pixels taken, " << C->GetLastPieceBytesSent()
-         << " bytes sent)";
+  entry << ", projected rows " << reach.Begin << ".." << reach.End << ", " << pieces
+        << " piece(s) composited into rows " << proj.Begin << ".." << proj.End << ", "
+        << C->GetLastPixelsTaken() << " pixels taken, " << C->GetLastPieceBytesSent()
+        << " bytes sent)";
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLParallelFrame::ProjectPart(
+  vtkRenderer* ren, const psl::RowRange& reach, std::string& error)
+{
+  // this rank's part of the field (its bricks, or its pieces of the surfaces), read back for the
+  // exchange; its stages are not this frame's plan
+  if (reach.Empty())
+  {
+    return false;
+  }
+  psl::StagePlan sub;
+  std::string perr;
+  bool projected = false;
+  try
+  {
+    projected =
+      P->RenderLICStages(ren, reach, reach, psl::FieldMode::ProjectOnly, false, sub, perr);
+  }
+  catch (const std::exception& ex)
+  {
+    perr = std::string("exception: ") + ex.what();
+  }
+  if (!perr.empty() && error.empty())
+  {
+    error = perr;
+  }
+  return projected;
 }

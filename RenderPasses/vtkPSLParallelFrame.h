@@ -49,6 +49,8 @@ private:
     vtkRenderer* ren, int& width, int& height, std::string& error, psl::StagePlan& plan);
   void PlanParallelStripes(
     vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
+  // Project this rank's part of the field (rows `reach`) for the exchange; false when nothing was.
+  bool ProjectPart(vtkRenderer* ren, const psl::RowRange& reach, std::string& error);
   bool ExchangeBrickPieces(
     vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
   int ExpectedReductions() const;

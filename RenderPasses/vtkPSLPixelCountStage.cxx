@@ -89,11 +89,7 @@ bool vtkPSLPixelCountStage::Allocate(int w, int h)
   this->FBO->SetContext(this->Context);
   vtkOpenGLState* st = this->Context->GetState();
   st->PushFramebufferBindings();
-  this->FBO->Bind();
-  this->FBO->AddColorAttachment(0, this->ColorTex);
-  this->FBO->AddDepthAttachment(this->DepthTex);
-  this->FBO->ActivateDrawBuffers(1);
-  ok = this->FBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  ok = psl::gl::AttachTargets(this->FBO, { this->ColorTex }, this->DepthTex);
   st->PopFramebufferBindings();
   if (ok)
   {

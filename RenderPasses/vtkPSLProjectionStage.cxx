@@ -151,17 +151,9 @@ bool vtkPSLProjectionStage::Allocate(vtkOpenGLRenderWindow* context, int w, int 
   this->ColorFBO->SetContext(context);
   vtkOpenGLState* st = context->GetState();
   st->PushFramebufferBindings();
-  this->ProjectionFBO->Bind();
-  this->ProjectionFBO->AddColorAttachment(0, this->VectorTex);
-  this->ProjectionFBO->AddColorAttachment(1, this->ColorTex);
-  this->ProjectionFBO->AddDepthAttachment(this->DepthTex);
-  this->ProjectionFBO->ActivateDrawBuffers(2);
-  ok = this->ProjectionFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
-  this->ColorFBO->Bind();
-  this->ColorFBO->AddColorAttachment(0, this->ColorTex);
-  this->ColorFBO->AddDepthAttachment(this->ColorDepthTex);
-  this->ColorFBO->ActivateDrawBuffers(1);
-  ok = ok && this->ColorFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  ok = psl::gl::AttachTargets(
+    this->ProjectionFBO, { this->VectorTex, this->ColorTex }, this->DepthTex);
+  ok = psl::gl::AttachTargets(this->ColorFBO, { this->ColorTex }, this->ColorDepthTex) && ok;
   st->PopFramebufferBindings();
   this->Allocated = ok;
   this->Size[0] = w;

@@ -41,11 +41,7 @@ bool vtkPSLShadeStage::Allocate(
     this->StripeFBO->SetContext(context);
     vtkOpenGLState* st = context->GetState();
     st->PushFramebufferBindings();
-    this->StripeFBO->Bind();
-    this->StripeFBO->AddColorAttachment(0, this->StripeColorTex);
-    this->StripeFBO->AddDepthAttachment(depth);
-    this->StripeFBO->ActivateDrawBuffers(1);
-    ok = this->StripeFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    ok = psl::gl::AttachTargets(this->StripeFBO, { this->StripeColorTex }, depth);
     st->PopFramebufferBindings();
   }
   this->Allocated = ok;

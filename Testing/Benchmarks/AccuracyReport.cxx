@@ -23,8 +23,8 @@
 // decomposition: the teapot (and the slice) rendered in 4 sort-first stripes in one process (what
 //   each rank renders, see TestSurfaceLICStripes) with buffer-zone scales 0 .. 1.5: difference of
 //   the assembled image from the one-rank image and the extra rows projected.
-#include "vtkPSLPassTesting.h"
 #include "PSLTestScenes.h"
+#include "vtkPSLPassTesting.h"
 
 #include "psl_flowfields.h"
 #include "psl_image_metrics.h"

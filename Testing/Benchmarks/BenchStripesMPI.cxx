@@ -101,9 +101,9 @@ int main(int argc, char* argv[])
     // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
-    const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "colors", "lic", "shade",
-      "readback", "encode", "decode", "composite", "brick.project", "brick.pack", "brick.composite",
-      "balance" };
+    const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
+      "shade", "readback", "encode", "decode", "composite", "brick.project", "brick.pack",
+      "brick.composite", "balance" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height

@@ -154,6 +154,51 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
   lic->ReleaseGraphicsResources(ctx, false);
   return out;
 }
+// The shade stage on the whole viewport's LIC: blend and multiply, with a stretch; failures.
+int CheckShadeStage(
+  vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f, const std::vector<float>& depth)
+{
+  int failures = 0;
+  for (int mode : { 0, 1 })
+  {
+    ShadeCheck sc;
+    sc.ColorMode = mode;
+    sc.Intensity = 0.6;
+    sc.Stretch[0] = 0.2f;
+    sc.Stretch[1] = 1.0f / 0.6f;
+    const std::vector<float> lic = RunStage(ctx, f, depth, 0, H, 0, H, 1, 0, &sc);
+    std::size_t checked = 0, bad = 0;
+    double worst = 0;
+    for (int i = 0; i < W * H && lic.size() == static_cast<std::size_t>(W) * H; ++i)
+    {
+      if (!f.Covered[i])
+      {
+        bad += sc.Depth[i] < 1.0f ? 1 : 0; // an uncovered pixel must not be shaded
+        continue;
+      }
+      const double L =
+        std::min(1.0, std::max(0.0, static_cast<double>((lic[i] - sc.Stretch[0]) * sc.Stretch[1])));
+      const double k = sc.Intensity;
+      const double c[3] = { ((7 * (i % W)) % 256) / 255.0, ((5 * (i / W)) % 256) / 255.0,
+        128 / 255.0 };
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        double o = mode == 1 ? c[ch] * (1.0 + k * (2.0 * L - 1.0)) : c[ch] + k * (L - c[ch]);
+        o = std::min(1.0, std::max(0.0, o));
+        const double e = std::abs(sc.RGBA[4 * i + ch] / 255.0 - o);
+        worst = std::max(worst, e);
+        bad += e > 1.01 / 255 ? 1 : 0;
+      }
+      ++checked;
+    }
+    const bool ok = checked > 5000 && bad == 0;
+    std::cout << "shade stage alone, " << (mode ? "multiply" : "blend")
+              << ", intensity 0.6, stretch 0.2..0.8: " << checked << " covered pixels, worst "
+              << 255 * worst << "/255, " << bad << " wrong" << (ok ? "  PASS" : "  FAIL") << "\n";
+    failures += ok ? 0 : 1;
+  }
+  return failures;
+}
 }
 
 int main()
@@ -233,44 +278,6 @@ int main()
               << (ok ? "  PASS" : "  FAIL") << "\n";
     failures += ok ? 0 : 1;
   }
-  // the shade stage on the whole viewport's LIC: blend and multiply, with a stretch
-  for (int mode : { 0, 1 })
-  {
-    ShadeCheck sc;
-    sc.ColorMode = mode;
-    sc.Intensity = 0.6;
-    sc.Stretch[0] = 0.2f;
-    sc.Stretch[1] = 1.0f / 0.6f;
-    const std::vector<float> lic = RunStage(ctx, f, depth, 0, H, 0, H, 1, 0, &sc);
-    std::size_t checked = 0, bad = 0;
-    double worst = 0;
-    for (int i = 0; i < W * H && lic.size() == static_cast<std::size_t>(W) * H; ++i)
-    {
-      if (!f.Covered[i])
-      {
-        bad += sc.Depth[i] < 1.0f ? 1 : 0; // an uncovered pixel must not be shaded
-        continue;
-      }
-      const double L =
-        std::min(1.0, std::max(0.0, static_cast<double>((lic[i] - sc.Stretch[0]) * sc.Stretch[1])));
-      const double k = sc.Intensity;
-      const double c[3] = { ((7 * (i % W)) % 256) / 255.0, ((5 * (i / W)) % 256) / 255.0,
-        128 / 255.0 };
-      for (int ch = 0; ch < 3; ++ch)
-      {
-        double o = mode == 1 ? c[ch] * (1.0 + k * (2.0 * L - 1.0)) : c[ch] + k * (L - c[ch]);
-        o = std::min(1.0, std::max(0.0, o));
-        const double e = std::abs(sc.RGBA[4 * i + ch] / 255.0 - o);
-        worst = std::max(worst, e);
-        bad += e > 1.01 / 255 ? 1 : 0;
-      }
-      ++checked;
-    }
-    const bool ok = checked > 5000 && bad == 0;
-    std::cout << "shade stage alone, " << (mode ? "multiply" : "blend")
-              << ", intensity 0.6, stretch 0.2..0.8: " << checked << " covered pixels, worst "
-              << 255 * worst << "/255, " << bad << " wrong" << (ok ? "  PASS" : "  FAIL") << "\n";
-    failures += ok ? 0 : 1;
-  }
+  failures += CheckShadeStage(ctx, f, depth);
   return failures == 0 ? 0 : 1;
 }

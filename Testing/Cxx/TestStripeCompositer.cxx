@@ -158,7 +158,7 @@ void TestPlanAndExchange(vtkPSLStripeCompositer* c)
             c->GetZone() == zone && c->GetOwnRows().Begin == own.Begin &&
             c->GetOwnRows().End == own.End && c->GetProjectedRows().Begin == proj.Begin &&
             c->GetProjectedRows().End == proj.End && plan.Find("balance") &&
-      plan.Find("balance")->Text == "static (equal heights)" && plan.Find("stripe"),
+            plan.Find("balance")->Text == "static (equal heights)" && plan.Find("stripe"),
     "PlanStripes: static boundaries, own and projected rows, buffer zone, the plan's entries");
 
   // every rank's field over the whole image; depth (r + 1 + ((x + y + 2 r) % 5)) / 16: the owner
