@@ -98,6 +98,11 @@ add_executable(TestStages Cxx/TestStages.cxx)
 target_link_libraries(TestStages PRIVATE psl_test_scenes)
 add_test(NAME psl.stages COMMAND TestStages)
 
+# the projection stage on its own: coverage, depth and image-space vectors against the CPU
+add_executable(TestProjectionStage Cxx/TestProjectionStage.cxx)
+target_link_libraries(TestProjectionStage PRIVATE psl_test_scenes)
+add_test(NAME psl.stages.projection COMMAND TestProjectionStage)
+
 add_executable(TestSurfaceLICBadInput Cxx/TestSurfaceLICBadInput.cxx)
 target_link_libraries(TestSurfaceLICBadInput PRIVATE psl_test_scenes)
 add_test(NAME psl.badinput COMMAND TestSurfaceLICBadInput)
