@@ -7,7 +7,9 @@
   vtkPSLRepresentation declares its members, setters and getters and hands them to the pass.
 Run after editing the tables:
   /usr/bin/python3 Plugin/make_representation_xml.py          (write both)
-  /usr/bin/python3 Plugin/make_representation_xml.py --check  (exit 1 if either is out of date)"""
+  /usr/bin/python3 Plugin/make_representation_xml.py --check  (exit 1 if either is out of date)
+Both also stop when a property's default differs between the table, the representation's member
+and the render pass's setting (RenderPasses/Core/psl_frame_settings.h, the pass's defaults)."""
 import os
 import sys
 
@@ -215,8 +217,43 @@ def write_or_check(path, text, check):
     return True
 
 
+def pass_defaults(here):
+    """The render pass's defaults: the X(type, Name, default) list of psl_frame_settings.h."""
+    import re
+    text = open(os.path.join(here, "..", "RenderPasses", "Core", "psl_frame_settings.h")).read()
+    values = {"true": 1.0, "false": 0.0}
+    out = {}
+    for name, value in re.findall(r"^  X\([\w ]+, (\w+), ([^)]+)\)", text, re.M):
+        value = value.strip().rstrip("uU")
+        out[name] = values[value] if value in values else float(value)
+    return out
+
+
+def defaults_agree(here):
+    """Each property's default is the same in the XML table, in the representation's member and
+    in the pass (psl_frame_settings.h) where the representation hands it to a pass setting."""
+    passes = pass_defaults(here)
+    ok = True
+    for kind, name, cmd, default, *_ in PROPS:
+        cxx = CXX.get(name)
+        if cxx is None:
+            continue
+        ctype, member, cdefault, clamp, setter = cxx
+        target = setter[3:] if setter else member
+        found = [("representation member " + member, float(cdefault))]
+        if target in passes:
+            found.append(("pass setting " + target, passes[target]))
+        for where, value in found:
+            if value != float(default):
+                print(f"default of {name}: {default} in the XML table, {value:g} in the {where}")
+                ok = False
+    return ok
+
+
 def main():
     check = "--check" in sys.argv[1:]
+    if not defaults_agree(os.path.dirname(os.path.abspath(__file__))):
+        sys.exit(1)
     vectors = '''      <StringVectorProperty name="SelectInputVectors" label="Vectors" command="SelectInputVectors"
         number_of_elements="5" element_types="0 0 0 0 2">
         <ArrayListDomain name="array_list" attribute_type="Vectors" input_domain_name="input_array_point_3">

@@ -39,9 +39,15 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLGLUtilities.cxx
     vtkPSLParallelFrame.cxx
     ${psl_shader_sources}
+  HEADERS
+    Core/psl_frame_settings.h
   PRIVATE_HEADERS
     vtkPSLGLUtilities.h
     vtkPSLParallelFrame.h
     vtkParallelSurfaceLICPassInternals.h
     ${psl_shader_headers})
 vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)
+# The pass's header holds its settings in a psl::FrameSettings (Core/psl_frame_settings.h, header
+# only for the module's users), so the module's users see that one Core header.
+vtk_module_include(ParallelSurfaceLIC::RenderPasses
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

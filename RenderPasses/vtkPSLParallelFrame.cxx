@@ -68,7 +68,7 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
   // ---- 3b. sort-last: project this rank's bricks or pieces, exchange, depth-composite ----
   bool bricked = false;
   bool errorEverywhere = false; // a failure in the exchange leaves pieces missing in any stripe
-  if (P->BrickedVectorField || P->DistributedSurfaces)
+  if (P->Settings.BrickedVectorField || P->Settings.DistributedSurfaces)
   {
     const bool before = error.empty();
     bricked = this->ExchangeBrickPieces(ren, W, H, error, plan);
@@ -136,7 +136,8 @@ void vtkPSLParallelFrame::BeginParallelFrame(
   P->CurrentSettings().Write(settings.data());
   bool differed = false;
   I.Tic(false);
-  I.Compositer->BeginFrame(ren->GetActiveCamera(), W, H, settings, P->LoadBalancing, differed);
+  I.Compositer->BeginFrame(
+    ren->GetActiveCamera(), W, H, settings, P->Settings.LoadBalancing, differed);
   I.Toc(false, "sync");
   if (differed)
   {
@@ -162,17 +163,17 @@ void vtkPSLParallelFrame::PlanParallelStripes(
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer::StripeRequest r;
-  r.Balancing = P->LoadBalancing;
-  r.Distributed = P->DistributedSurfaces;
+  r.Balancing = P->Settings.LoadBalancing;
+  r.Distributed = P->Settings.DistributedSurfaces;
   r.Width = W;
   r.Height = H;
-  r.MinimumHeight = P->MinimumStripeHeight;
-  r.PixelCountFactor = P->PixelCountFactor;
+  r.MinimumHeight = P->Settings.MinimumStripeHeight;
+  r.PixelCountFactor = P->Settings.PixelCountFactor;
   r.TimeBalanceDamping = P->TimeBalanceDamping;
-  r.Steps = P->NumberOfSteps;
-  r.StepSize = P->StepSize;
-  r.MaxVector = P->NormalizeVectors ? 1.0 : P->MaxVectorMagnitude;
-  r.BufferZoneScale = P->BufferZoneScale;
+  r.Steps = P->Settings.NumberOfSteps;
+  r.StepSize = P->Settings.StepSize;
+  r.MaxVector = P->Settings.NormalizeVectors ? 1.0 : P->Settings.MaxVectorMagnitude;
+  r.BufferZoneScale = P->Settings.BufferZoneScale;
   // the pixel count (root, or every rank with distributed surfaces) is the "count" stage; the
   // rest of the plan (its reduction and broadcast) is "sync"
   double countWall = 0, countCpu = 0;
@@ -199,11 +200,11 @@ void vtkPSLParallelFrame::PlanParallelStripes(
 int vtkPSLParallelFrame::ExpectedReductions() const
 {
   // one histogram reduction per stretch: the enhanced LIC's first pass, the LIC, the colour
-  return (P->EnhancedLIC ? 1 : 0) +
-         (P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC ||
-           P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR) +
-         (P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_COLOR ||
-           P->EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR);
+  return (P->Settings.EnhancedLIC ? 1 : 0) +
+         (P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC ||
+           P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR) +
+         (P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_COLOR ||
+           P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR);
 }
 
 //------------------------------------------------------------------------------
@@ -289,16 +290,16 @@ psl::RankReport vtkPSLParallelFrame::MakeReport(const psl::RowRange& own, const 
   rep.ProjEnd = proj.End;
   rep.CpuTimes = I.CpuTimes;
   rep.WallTimes = I.Times;
-  if (P->LoadBalancing == vtkParallelSurfaceLICPass::TIME_BASED && ran &&
+  if (P->Settings.LoadBalancing == vtkParallelSurfaceLICPass::TIME_BASED && ran &&
       static_cast<int>(I.Stripe->GetRowCoverage().size()) == own.End - own.Begin &&
       !I.Stripe->GetRowCoverage().empty() && I.Stripe->GetRowCoverage()[0] >= 0)
   {
     rep.Profile = I.Stripe->GetRowCoverage();
   }
   // memory: the vector field this rank holds (3D textures and host arrays) and its peak RSS
-  for (vtkImageData* v :
-    (P->BrickedVectorField ? P->LocalBricks()
-                           : std::vector<vtkImageData*>(P->VectorVolume ? 1 : 0, P->VectorVolume)))
+  for (vtkImageData* v : (P->Settings.BrickedVectorField
+                            ? P->LocalBricks()
+                            : std::vector<vtkImageData*>(P->VectorVolume ? 1 : 0, P->VectorVolume)))
   {
     int dims[3];
     v->GetDimensions(dims);
@@ -402,8 +403,8 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   const int rank = P->Controller->GetLocalProcessId();
   // Distributed surfaces: each rank projects its own pieces of the LIC surfaces, all of them
   // (with the whole vector volume, or point vectors), and the pieces are composited as below.
-  const bool distributed = P->DistributedSurfaces;
-  if (distributed && P->BrickedVectorField && rank == 0)
+  const bool distributed = P->Settings.DistributedSurfaces;
+  if (distributed && P->Settings.BrickedVectorField && rank == 0)
   {
     vtkWarningWithObjectMacro(P,
       "BrickedVectorField is ignored with DistributedSurfaces (a rank's surface "

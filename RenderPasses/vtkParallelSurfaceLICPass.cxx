@@ -226,8 +226,8 @@ bool vtkParallelSurfaceLICPass::UsesVectorVolume()
 {
   // a bricked rank may hold no brick itself: its stripe's field comes from the others
   return this->VectorVolume != nullptr ||
-         (this->BrickedVectorField && !this->Internals->ExtraBricks.empty()) ||
-         (this->BrickedVectorField && this->Controller &&
+         (this->Settings.BrickedVectorField && !this->Internals->ExtraBricks.empty()) ||
+         (this->Settings.BrickedVectorField && this->Controller &&
            this->Controller->GetNumberOfProcesses() > 1 && this->StripeCompositing &&
            !this->StripeSet);
 }
@@ -387,8 +387,8 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   // stage waits, so the LIC was charged to the next frame's projection, a "fixed" cost, and the
   // pixel-counting controller handed one rank the whole image every other frame).
   I.MeasureFrame =
-    this->MeasureStageTimes ||
-    (parallel && (this->LoadBalancing == TIME_BASED || this->LoadBalancing == PIXEL_COUNTING));
+    this->MeasureStageTimes || (parallel && (this->Settings.LoadBalancing == TIME_BASED ||
+                                              this->Settings.LoadBalancing == PIXEL_COUNTING));
   if (parallel)
   {
     vtkPSLParallelFrame(this).Render(s, &s2, plan);
@@ -646,20 +646,14 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
 //------------------------------------------------------------------------------
 psl::FrameSettings vtkParallelSurfaceLICPass::CurrentSettings() const
 {
-  psl::FrameSettings f;
-#define PSL_COPY_IN(type, name) f.name = this->name;
-  PSL_FRAME_SETTINGS(PSL_COPY_IN)
-#undef PSL_COPY_IN
-  return f;
+  return this->Settings;
 }
 
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::ApplySettings(const psl::FrameSettings& f)
 {
-  // (members, not the setters: no Modified() inside a frame)
-#define PSL_COPY_OUT(type, name) this->name = f.name;
-  PSL_FRAME_SETTINGS(PSL_COPY_OUT)
-#undef PSL_COPY_OUT
+  // (not the setters: no Modified() inside a frame)
+  this->Settings = f;
 }
 
 //------------------------------------------------------------------------------
@@ -743,7 +737,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
   in.Bricks = this->LocalBricks();
   in.VolumeMode = this->UsesVectorVolume();
   in.Measure = this->Measure();
-  in.MeasureCoverage = I.ParallelActive && this->LoadBalancing == TIME_BASED;
+  in.MeasureCoverage = I.ParallelActive && this->Settings.LoadBalancing == TIME_BASED;
   in.Capture = this->CaptureIntermediates;
   in.DebugLICOutput = this->DebugLICOutput;
   in.Fail = [this](const char* stage, std::string& e) { return this->InjectedFailure(stage, e); };
@@ -767,7 +761,7 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VectorVolume: " << this->VectorVolume << "\n";
   os << indent << "VolumeArrayName: " << this->VolumeArrayName << "\n";
   // the settings every rank of a frame shares (psl_frame_settings.h)
-#define PSL_PRINT(type, name) os << indent << #name ": " << this->name << "\n";
+#define PSL_PRINT(type, name, value) os << indent << #name ": " << this->Settings.name << "\n";
   PSL_FRAME_SETTINGS(PSL_PRINT)
 #undef PSL_PRINT
   os << indent << "CaptureIntermediates: " << this->CaptureIntermediates << "\n";

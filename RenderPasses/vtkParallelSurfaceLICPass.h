@@ -73,6 +73,43 @@
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkRenderPass.h"
 
+#include "psl_frame_settings.h" // for psl::FrameSettings
+
+// Set/Get of a setting kept in Settings (psl_frame_settings.h, where its default is): what
+// vtkSetMacro, vtkSetClampMacro and vtkGetMacro do for a member, on this->Settings.<name>.
+#define vtkPSLSettingGetMacro(name, type)                                                          \
+  virtual type Get##name()                                                                         \
+  {                                                                                                \
+    return this->Settings.name;                                                                    \
+  }
+#define vtkPSLSettingSetMacro(name, type)                                                          \
+  virtual void Set##name(type _arg)                                                                \
+  {                                                                                                \
+    if (this->Settings.name != _arg)                                                               \
+    {                                                                                              \
+      this->Settings.name = _arg;                                                                  \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }
+#define vtkPSLSettingClampMacro(name, type, lo, hi)                                                \
+  virtual void Set##name(type _arg)                                                                \
+  {                                                                                                \
+    const type _v = _arg < (lo) ? (lo) : (_arg > (hi) ? (hi) : _arg);                              \
+    if (this->Settings.name != _v)                                                                 \
+    {                                                                                              \
+      this->Settings.name = _v;                                                                    \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  virtual type Get##name##MinValue()                                                               \
+  {                                                                                                \
+    return (lo);                                                                                   \
+  }                                                                                                \
+  virtual type Get##name##MaxValue()                                                               \
+  {                                                                                                \
+    return (hi);                                                                                   \
+  }
+
 #include <iosfwd>  // for std::ostream
 #include <memory>  // for std::unique_ptr
 #include <string>  // for std::string
@@ -86,7 +123,6 @@ struct ContrastBounds;
 struct Extent;
 struct RankReport;
 struct ContrastHistogram;
-struct FrameSettings;
 struct RowRange;
 struct ShadeRequest;
 enum class FieldMode;
@@ -182,8 +218,8 @@ public:
   /**
    * Integration steps in each direction, clamped to [0, 1000]. Default 40.
    */
-  vtkSetClampMacro(NumberOfSteps, int, 0, 1000);
-  vtkGetMacro(NumberOfSteps, int);
+  vtkPSLSettingClampMacro(NumberOfSteps, int, 0, 1000);
+  vtkPSLSettingGetMacro(NumberOfSteps, int);
   ///@}
 
   ///@{
@@ -191,8 +227,8 @@ public:
    * Step size in pixels (with normalised vectors: pixels per step). Values that are not finite or
    * not positive are replaced by the default 0.25 at render time (with a warning).
    */
-  vtkSetMacro(StepSize, double);
-  vtkGetMacro(StepSize, double);
+  vtkPSLSettingSetMacro(StepSize, double);
+  vtkPSLSettingGetMacro(StepSize, double);
   ///@}
 
   ///@{
@@ -201,16 +237,16 @@ public:
    * image is as close to a converged LIC as RK4's (the LIC's quadrature of the noise, not the
    * streamline, limits the image) at 0.63x of RK4's LIC-stage time; see scripts/report-accuracy.
    */
-  vtkSetClampMacro(Integrator, int, EULER, RK4);
-  vtkGetMacro(Integrator, int);
+  vtkPSLSettingClampMacro(Integrator, int, EULER, RK4);
+  vtkPSLSettingGetMacro(Integrator, int);
   ///@}
 
   ///@{
   /**
    * Convolution kernel: BOX or HANN. Default BOX.
    */
-  vtkSetClampMacro(Kernel, int, BOX, HANN);
-  vtkGetMacro(Kernel, int);
+  vtkPSLSettingClampMacro(Kernel, int, BOX, HANN);
+  vtkPSLSettingGetMacro(Kernel, int);
   ///@}
 
   ///@{
@@ -218,11 +254,11 @@ public:
    * Normalise the image-space vectors to unit length (streamlines of equal length everywhere).
    * Default on. Off: vectors keep their image-space magnitude, clamped to MaxVectorMagnitude.
    */
-  vtkSetMacro(NormalizeVectors, bool);
-  vtkGetMacro(NormalizeVectors, bool);
+  vtkPSLSettingSetMacro(NormalizeVectors, bool);
+  vtkPSLSettingGetMacro(NormalizeVectors, bool);
   vtkBooleanMacro(NormalizeVectors, bool);
-  vtkSetMacro(MaxVectorMagnitude, double);
-  vtkGetMacro(MaxVectorMagnitude, double);
+  vtkPSLSettingSetMacro(MaxVectorMagnitude, double);
+  vtkPSLSettingGetMacro(MaxVectorMagnitude, double);
   ///@}
 
   ///@{
@@ -230,8 +266,8 @@ public:
    * Enhanced LIC: a second LIC pass over the high-pass filtered (sharpened), contrast-stretched
    * result of the first. Default off.
    */
-  vtkSetMacro(EnhancedLIC, bool);
-  vtkGetMacro(EnhancedLIC, bool);
+  vtkPSLSettingSetMacro(EnhancedLIC, bool);
+  vtkPSLSettingGetMacro(EnhancedLIC, bool);
   vtkBooleanMacro(EnhancedLIC, bool);
   ///@}
 
@@ -254,21 +290,21 @@ public:
    * fraction of it as the built-in's do: lo + Low (hi - lo) .. hi - High (hi - lo). Default
    * CONTRAST_LIC (true: CONTRAST_LIC, false: CONTRAST_OFF).
    */
-  vtkSetClampMacro(EnhanceContrast, int, CONTRAST_OFF, CONTRAST_LIC_AND_COLOR);
-  vtkGetMacro(EnhanceContrast, int);
+  vtkPSLSettingClampMacro(EnhanceContrast, int, CONTRAST_OFF, CONTRAST_LIC_AND_COLOR);
+  vtkPSLSettingGetMacro(EnhanceContrast, int);
   vtkBooleanMacro(EnhanceContrast, int);
   ///@}
 
   ///@{
   /// The Low/High factors of the LIC and of the colour stretch, each in [0, 1]. Default 0.
-  vtkSetClampMacro(LowLICContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(LowLICContrastEnhancementFactor, double);
-  vtkSetClampMacro(HighLICContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(HighLICContrastEnhancementFactor, double);
-  vtkSetClampMacro(LowColorContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(LowColorContrastEnhancementFactor, double);
-  vtkSetClampMacro(HighColorContrastEnhancementFactor, double, 0.0, 1.0);
-  vtkGetMacro(HighColorContrastEnhancementFactor, double);
+  vtkPSLSettingClampMacro(LowLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingGetMacro(LowLICContrastEnhancementFactor, double);
+  vtkPSLSettingClampMacro(HighLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingGetMacro(HighLICContrastEnhancementFactor, double);
+  vtkPSLSettingClampMacro(LowColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingGetMacro(LowColorContrastEnhancementFactor, double);
+  vtkPSLSettingClampMacro(HighColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingGetMacro(HighColorContrastEnhancementFactor, double);
   ///@}
 
   ///@{
@@ -276,18 +312,18 @@ public:
    * Shading: ColorMode BLEND (default) or MULTIPLY and the weight of the LIC in it, in [0, 1]
    * (default 0.8).
    */
-  vtkSetClampMacro(ColorMode, int, BLEND, MULTIPLY);
-  vtkGetMacro(ColorMode, int);
-  vtkSetClampMacro(LICIntensity, double, 0.0, 1.0);
-  vtkGetMacro(LICIntensity, double);
+  vtkPSLSettingClampMacro(ColorMode, int, BLEND, MULTIPLY);
+  vtkPSLSettingGetMacro(ColorMode, int);
+  vtkPSLSettingClampMacro(LICIntensity, double, 0.0, 1.0);
+  vtkPSLSettingGetMacro(LICIntensity, double);
   ///@}
 
   ///@{
   /**
    * Seed of the screen-anchored noise. Default 1.
    */
-  vtkSetMacro(NoiseSeed, unsigned int);
-  vtkGetMacro(NoiseSeed, unsigned int);
+  vtkPSLSettingSetMacro(NoiseSeed, unsigned int);
+  vtkPSLSettingGetMacro(NoiseSeed, unsigned int);
   ///@}
 
   ///@{
@@ -354,8 +390,8 @@ public:
   /**
    * How stripe heights are chosen: STATIC_STRIPES, TIME_BASED or PIXEL_COUNTING (default).
    */
-  vtkSetClampMacro(LoadBalancing, int, STATIC_STRIPES, PIXEL_COUNTING);
-  vtkGetMacro(LoadBalancing, int);
+  vtkPSLSettingClampMacro(LoadBalancing, int, STATIC_STRIPES, PIXEL_COUNTING);
+  vtkPSLSettingGetMacro(LoadBalancing, int);
   ///@}
 
   ///@{
@@ -363,8 +399,8 @@ public:
    * Scale of the buffer-zone height (1, the default, is the exact reach of the streamlines; 0
    * switches the zones off and shows the seams of the reference's Figure 2.2). Clamped to [0, 16].
    */
-  vtkSetClampMacro(BufferZoneScale, double, 0.0, 16.0);
-  vtkGetMacro(BufferZoneScale, double);
+  vtkPSLSettingClampMacro(BufferZoneScale, double, 0.0, 16.0);
+  vtkPSLSettingGetMacro(BufferZoneScale, double);
   ///@}
 
   ///@{
@@ -372,8 +408,8 @@ public:
    * Smallest height of a non-empty stripe, in rows (when the image has enough rows for every rank).
    * Default 8.
    */
-  vtkSetClampMacro(MinimumStripeHeight, int, 1, 1 << 20);
-  vtkGetMacro(MinimumStripeHeight, int);
+  vtkPSLSettingClampMacro(MinimumStripeHeight, int, 1, 1 << 20);
+  vtkPSLSettingGetMacro(MinimumStripeHeight, int);
   ///@}
 
   ///@{
@@ -384,8 +420,8 @@ public:
    * 800x800: 1.7 ms at 1/2, 0.57 at 1/5, 0.35 at 1/8); beyond 8 a surface a few pixels wide
    * drops out of the count (scripts/report-accuracy).
    */
-  vtkSetClampMacro(PixelCountFactor, int, 1, 64);
-  vtkGetMacro(PixelCountFactor, int);
+  vtkPSLSettingClampMacro(PixelCountFactor, int, 1, 64);
+  vtkPSLSettingGetMacro(PixelCountFactor, int);
   ///@}
 
   ///@{
@@ -452,8 +488,8 @@ public:
    * otherwise every rank's frame fails with the same message naming the offending brick. A rank
    * may hold no brick, or several (AddVectorBrick()). The root's setting is used on every rank.
    */
-  vtkSetMacro(BrickedVectorField, bool);
-  vtkGetMacro(BrickedVectorField, bool);
+  vtkPSLSettingSetMacro(BrickedVectorField, bool);
+  vtkPSLSettingGetMacro(BrickedVectorField, bool);
   vtkBooleanMacro(BrickedVectorField, bool);
   ///@}
 
@@ -468,8 +504,8 @@ public:
    * whole surfaces, and projects them within its stripe only). The root's setting is used on
    * every rank.
    */
-  vtkSetMacro(DistributedSurfaces, bool);
-  vtkGetMacro(DistributedSurfaces, bool);
+  vtkPSLSettingSetMacro(DistributedSurfaces, bool);
+  vtkPSLSettingGetMacro(DistributedSurfaces, bool);
   vtkBooleanMacro(DistributedSurfaces, bool);
   ///@}
 
@@ -538,40 +574,21 @@ protected:
   vtkParallelSurfaceLICPass();
   ~vtkParallelSurfaceLICPass() override;
 
+  /// The settings every rank of a parallel frame shares, with their defaults (one list).
+  psl::FrameSettings Settings;
   vtkMultiProcessController* Controller = nullptr;
   bool StripeCompositing = true;
-  int LoadBalancing = PIXEL_COUNTING;
-  double BufferZoneScale = 1.0;
-  int MinimumStripeHeight = 8;
-  int PixelCountFactor = 8;
   double TimeBalanceDamping = 0.75;
   std::string DebugFailStage;
   int DebugFailRank = -1;
   int DebugLICOutput = 0;
   int SleepWhileWaiting = -1;
-  bool BrickedVectorField = false;
-  bool DistributedSurfaces = false;
   bool OtherPropsOnEveryRank = false;
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;
   std::string VectorArrayName;
   std::string VolumeArrayName;
-  int NumberOfSteps = 40;
-  double StepSize = 0.25;
-  int Integrator = RK2;
-  int Kernel = BOX;
-  bool NormalizeVectors = true;
-  double MaxVectorMagnitude = 1e4;
-  bool EnhancedLIC = false;
-  int EnhanceContrast = CONTRAST_LIC;
-  double LowLICContrastEnhancementFactor = 0.0;
-  double HighLICContrastEnhancementFactor = 0.0;
-  double LowColorContrastEnhancementFactor = 0.0;
-  double HighColorContrastEnhancementFactor = 0.0;
-  int ColorMode = BLEND;
-  double LICIntensity = 0.8;
-  unsigned int NoiseSeed = 1;
   bool CaptureIntermediates = false;
   bool MeasureStageTimes = false;
   bool StripeSet = false;

@@ -4,7 +4,7 @@
 namespace psl {
 
 namespace {
-#define PSL_FRAME_SETTING_ONE(type, name) +1
+#define PSL_FRAME_SETTING_ONE(type, name, value) +1
 constexpr int SettingCount = 0 PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_ONE);
 #undef PSL_FRAME_SETTING_ONE
 
@@ -25,7 +25,7 @@ const int FrameSettings::Count = SettingCount;
 void FrameSettings::Write(double* out) const
 {
   int k = 0;
-#define PSL_FRAME_SETTING_WRITE(type, name) out[k++] = static_cast<double>(this->name);
+#define PSL_FRAME_SETTING_WRITE(type, name, value) out[k++] = static_cast<double>(this->name);
   PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_WRITE)
 #undef PSL_FRAME_SETTING_WRITE
 }
@@ -33,7 +33,7 @@ void FrameSettings::Write(double* out) const
 void FrameSettings::Read(const double* in)
 {
   int k = 0;
-#define PSL_FRAME_SETTING_READ(type, name) this->name = FromDouble<type>(in[k++]);
+#define PSL_FRAME_SETTING_READ(type, name, value) this->name = FromDouble<type>(in[k++]);
   PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_READ)
 #undef PSL_FRAME_SETTING_READ
 }
@@ -41,7 +41,7 @@ void FrameSettings::Read(const double* in)
 bool FrameSettings::operator==(const FrameSettings& o) const
 {
   bool same = true;
-#define PSL_FRAME_SETTING_SAME(type, name) same = same && this->name == o.name;
+#define PSL_FRAME_SETTING_SAME(type, name, value) same = same && this->name == o.name;
   PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_SAME)
 #undef PSL_FRAME_SETTING_SAME
   return same;

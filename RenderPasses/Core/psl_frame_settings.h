@@ -2,43 +2,49 @@
 /**
  * The LIC settings that every rank of a parallel frame must share: one list, one serialisation.
  *
- * PSL_FRAME_SETTINGS(X) expands X(type, Name) once per setting. The names are the render pass's
- * property names (vtkParallelSurfaceLICPass::Set<Name>), so the pass copies its members in and out
- * with the same list, and the root's settings travel to the other ranks as FrameSettings::Count
- * doubles (Write / Read) in the frame's first broadcast. Adding a setting here adds it to the
- * struct, the broadcast, the comparison and the pass's copy, with nothing else to edit.
+ * PSL_FRAME_SETTINGS(X) expands X(type, Name, default) once per setting. The names are the render
+ * pass's property names (vtkParallelSurfaceLICPass::Set<Name>): the pass keeps its values in one
+ * FrameSettings (its setters and getters read and write it), so the defaults here are the pass's
+ * defaults, and the root's settings travel to the other ranks as FrameSettings::Count doubles
+ * (Write / Read) in the frame's first broadcast. Adding a setting here adds it to the struct,
+ * the pass's storage and PrintSelf, the broadcast and the comparison; the pass's header declares
+ * its documented setter. Plugin/make_representation_xml.py --check compares the ParaView
+ * property defaults with the defaults here.
+ *
+ * Enumerations are stored as int: EnhanceContrast 1 is CONTRAST_LIC, LoadBalancing 2
+ * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX, ColorMode 0 BLEND.
  */
 #ifndef psl_frame_settings_h
 #define psl_frame_settings_h
 
 #define PSL_FRAME_SETTINGS(X)                                                                      \
-  X(int, NumberOfSteps)                                                                            \
-  X(double, StepSize)                                                                              \
-  X(bool, EnhancedLIC)                                                                             \
-  X(int, EnhanceContrast)                                                                          \
-  X(int, LoadBalancing)                                                                            \
-  X(double, BufferZoneScale)                                                                       \
-  X(int, MinimumStripeHeight)                                                                      \
-  X(int, PixelCountFactor)                                                                         \
-  X(bool, NormalizeVectors)                                                                        \
-  X(double, MaxVectorMagnitude)                                                                    \
-  X(bool, BrickedVectorField)                                                                      \
-  X(bool, DistributedSurfaces)                                                                     \
-  X(double, LowLICContrastEnhancementFactor)                                                       \
-  X(double, HighLICContrastEnhancementFactor)                                                      \
-  X(double, LowColorContrastEnhancementFactor)                                                     \
-  X(double, HighColorContrastEnhancementFactor)                                                    \
-  X(int, Integrator)                                                                               \
-  X(int, Kernel)                                                                                   \
-  X(int, ColorMode)                                                                                \
-  X(double, LICIntensity)                                                                          \
-  X(unsigned int, NoiseSeed)
+  X(int, NumberOfSteps, 40)                                                                        \
+  X(double, StepSize, 0.25)                                                                        \
+  X(bool, EnhancedLIC, false)                                                                      \
+  X(int, EnhanceContrast, 1)                                                                       \
+  X(int, LoadBalancing, 2)                                                                         \
+  X(double, BufferZoneScale, 1.0)                                                                  \
+  X(int, MinimumStripeHeight, 8)                                                                   \
+  X(int, PixelCountFactor, 8)                                                                      \
+  X(bool, NormalizeVectors, true)                                                                  \
+  X(double, MaxVectorMagnitude, 1e4)                                                               \
+  X(bool, BrickedVectorField, false)                                                               \
+  X(bool, DistributedSurfaces, false)                                                              \
+  X(double, LowLICContrastEnhancementFactor, 0.0)                                                  \
+  X(double, HighLICContrastEnhancementFactor, 0.0)                                                 \
+  X(double, LowColorContrastEnhancementFactor, 0.0)                                                \
+  X(double, HighColorContrastEnhancementFactor, 0.0)                                               \
+  X(int, Integrator, 1)                                                                            \
+  X(int, Kernel, 0)                                                                                \
+  X(int, ColorMode, 0)                                                                             \
+  X(double, LICIntensity, 0.8)                                                                     \
+  X(unsigned int, NoiseSeed, 1u)
 
 namespace psl {
 
 struct FrameSettings
 {
-#define PSL_FRAME_SETTING_FIELD(type, name) type name{};
+#define PSL_FRAME_SETTING_FIELD(type, name, value) type name = value;
   PSL_FRAME_SETTINGS(PSL_FRAME_SETTING_FIELD)
 #undef PSL_FRAME_SETTING_FIELD
 
