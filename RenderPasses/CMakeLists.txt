@@ -3,6 +3,9 @@
 set(psl_shaders
   psl_projection_vs
   psl_projection_fs
+  psl_vectors_vs
+  psl_vectors_fs
+  psl_image_velocity
   psl_quad_vs
   psl_lic_fs
   psl_highpass_fs

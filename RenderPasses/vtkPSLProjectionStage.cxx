@@ -3,17 +3,23 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLShaderProperty.h"
 #include "vtkOpenGLVertexArrayObject.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPSLGLUtilities.h"
 #include "vtkPSLSurfaceGeometry.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -22,12 +28,94 @@
 #include "psl_field.h"
 
 #include "psl_projection_fs.h"
+#include "psl_image_velocity.h"
 #include "psl_projection_vs.h"
+#include "psl_vectors_fs.h"
+#include "psl_vectors_vs.h"
 
 #include <algorithm>
+#include <string>
 #include <utility>
 
 namespace {
+
+// The uniforms of a surface's vector mapper (psl_vectors_*.glsl), set when its shader is bound.
+class VectorUniforms : public vtkCommand
+{
+public:
+  static VectorUniforms* New() { return new VectorUniforms; }
+  float MCVC[16] = {};
+  float NormalMCVC[9] = {};
+  float VCDC[16] = {};
+  float Viewport[2] = { 1, 1 };
+  int Normalize = 1;
+  float MaxMagnitude = 1;
+  void Execute(vtkObject*, unsigned long, void* callData) override
+  {
+    auto* program = static_cast<vtkShaderProgram*>(callData);
+    program->SetUniformMatrix4x4("pslMCVC", this->MCVC);
+    program->SetUniformMatrix3x3("pslNormalMCVC", this->NormalMCVC);
+    program->SetUniformMatrix4x4("pslVCDC", this->VCDC);
+    program->SetUniform2f("pslViewport", this->Viewport);
+    program->SetUniformi("pslNormalize", this->Normalize);
+    program->SetUniformf("pslMaxMagnitude", this->MaxMagnitude);
+  }
+};
+
+// A shader source with its "//PSL::ImageVelocity" line replaced by psl_image_velocity.glsl.
+std::string WithImageVelocity(const char* source)
+{
+  std::string s(source);
+  const std::string tag = "//PSL::ImageVelocity";
+  const std::size_t at = s.find(tag);
+  return at == std::string::npos ? s : s.replace(at, tag.size(), psl_image_velocity);
+}
+
+// The "//PSL::Dec" and "//PSL::Impl" parts of a replacement source.
+std::string Part(const char* source, bool impl)
+{
+  const std::string s = WithImageVelocity(source), mark = "//PSL::Impl";
+  const std::size_t at = s.find(mark);
+  return impl ? s.substr(at + mark.size()) : s.substr(0, at);
+}
+
+// The mapper that draws a point-vector surface's image-space vectors: a vtkOpenGLPolyDataMapper
+// of the surface's VectorInput, its lighting replaced by the projection (psl_vectors_*.glsl).
+void PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g)
+{
+  if (!g.VectorMapper)
+  {
+    vtkNew<vtkOpenGLPolyDataMapper> mapper;
+    mapper->ScalarVisibilityOff();
+    // positions as given, not shifted and scaled by each piece's own bounds: a distributed
+    // surface's pieces must rasterise exactly as the whole surface does
+    mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+    mapper->MapDataArrayToVertexAttribute(
+      "pslVectorMC", "pslVectors", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    mapper->MapDataArrayToVertexAttribute(
+      "pslNormalMC", "pslNormals", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->LightingOff(); // the vectors replace the lighting
+    auto* sp = vtkOpenGLShaderProperty::SafeDownCast(actor->GetShaderProperty());
+    sp->AddVertexShaderReplacement(
+      "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n" + Part(psl_vectors_vs, false), false);
+    sp->AddVertexShaderReplacement(
+      "//VTK::Normal::Impl", true, "//VTK::Normal::Impl\n" + Part(psl_vectors_vs, true), false);
+    sp->AddFragmentShaderReplacement(
+      "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n" + Part(psl_vectors_fs, false), false);
+    sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, Part(psl_vectors_fs, true), false);
+    vtkNew<VectorUniforms> uniforms;
+    mapper->AddObserver(vtkCommand::UpdateShaderEvent, uniforms);
+    g.VectorMapper = mapper;
+    g.VectorActor = actor;
+    g.VectorUniforms = uniforms;
+  }
+  if (g.VectorMapper->GetInput() != g.VectorInput)
+  {
+    g.VectorMapper->SetInputData(g.VectorInput);
+  }
+}
 // The normal matrix (inverse transpose of the model-view's 3x3), column-major.
 void NormalMatrix(vtkMatrix4x4* mcvc, float out[9])
 {
@@ -194,12 +282,19 @@ bool vtkPSLProjectionStage::Project(
   st->vtkglClearColor(0, 0, 0, 0);
   st->vtkglClearDepth(1.0);
   st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!r.VolumeMode && !r.OwnGeometry)
+  {
+    this->ProjectByMappers(r, triangles, props);
+    st->PopFramebufferBindings();
+    return true;
+  }
   const std::string defines = std::string("#define PSL_VECTOR_VOLUME ") +
                               (r.VolumeMode ? "1" : "0") + "\n#define PSL_NORMALIZE " +
                               (r.Normalize ? "1" : "0") + "\n#define PSL_BRICKED " +
                               (r.BricksOnly ? "1" : "0") + "\n";
   vtkShaderProgram* proj = this->Context->GetShaderCache()->ReadyShaderProgram(
-    psl_projection_vs, psl::gl::WithDefines(psl_projection_fs, defines).c_str(), "");
+    psl_projection_vs,
+    psl::gl::WithDefines(WithImageVelocity(psl_projection_fs).c_str(), defines).c_str(), "");
   if (!proj)
   {
     st->PopFramebufferBindings();
@@ -271,6 +366,46 @@ bool vtkPSLProjectionStage::Project(
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   st->PopFramebufferBindings();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& triangles, int& props)
+{
+  // the projected rows of the whole viewport's image, as DrawColors() draws them (so a stripe's
+  // pixels are the whole image's); vtkOpenGLPolyDataMapper draws each surface's triangles
+  vtkOpenGLState* st = this->Context->GetState();
+  st->vtkglViewport(0, -r.RowBegin, r.Width, r.Height);
+  st->vtkglScissor(0, 0, r.Width, r.RowEnd - r.RowBegin);
+  st->vtkglEnable(GL_SCISSOR_TEST);
+  st->vtkglEnable(GL_DEPTH_TEST);
+  st->vtkglDisable(GL_BLEND);
+  vtkCamera* cam = r.Renderer->GetActiveCamera();
+  float vcdc[16];
+  psl::gl::ToGL(cam->GetProjectionTransformMatrix(r.Renderer->GetTiledAspectRatio(), -1, 1), vcdc);
+  for (vtkActor* actor : *r.Actors)
+  {
+    vtkPSLSurfaceGeometry::Surface& g = r.Geometry->Build(actor, false, r.VectorArray);
+    if (g.IndexCount == 0 || !g.VectorInput)
+    {
+      continue;
+    }
+    PrepareVectorMapper(g);
+    auto* u = static_cast<VectorUniforms*>(g.VectorUniforms.GetPointer());
+    vtkNew<vtkMatrix4x4> mcvc;
+    vtkMatrix4x4::Multiply4x4(cam->GetModelViewTransformMatrix(), actor->GetMatrix(), mcvc);
+    psl::gl::ToGL(mcvc, u->MCVC);
+    NormalMatrix(mcvc, u->NormalMCVC);
+    std::copy(vcdc, vcdc + 16, u->VCDC);
+    u->Viewport[0] = static_cast<float>(r.Width);
+    u->Viewport[1] = static_cast<float>(r.Height);
+    u->Normalize = r.Normalize ? 1 : 0;
+    u->MaxMagnitude = static_cast<float>(r.MaxMagnitude);
+    g.VectorActor->SetUserMatrix(actor->GetMatrix());
+    g.VectorActor->RenderOpaqueGeometry(r.Renderer);
+    triangles += static_cast<std::size_t>(g.IndexCount / 3);
+    ++props;
+  }
+  st->vtkglDisable(GL_SCISSOR_TEST);
 }
 
 //------------------------------------------------------------------------------

@@ -7,8 +7,14 @@
  * own targets (Width x capacity, rows from RowBegin):
  *
  * - the vectors: each LIC surface's vectors (point vectors, or sampled from a 3D vector volume)
- *   projected onto the screen, with the window depth. Surfaces are drawn in runs of chunks that
- *   can reach the rows (and, for a brick, lie inside it);
+ *   projected onto the screen, with the window depth. Point vectors are drawn by a
+ *   vtkOpenGLPolyDataMapper per surface with shader replacements (Shaders/psl_vectors_*.glsl: the
+ *   vectors and normals as mapped vertex attributes, the lighting replaced by the projection), as
+ *   VTK's surface LIC mapper draws its vectors (the same cost as the stage's own buffers, which
+ *   Request::OwnGeometry keeps for the benchmark psl_bench_projection; docs/design.md). A
+ *   vector volume is sampled per fragment
+ *   by the stage's own shader (psl_projection_*.glsl), drawn from its own buffers in runs of
+ *   chunks that can reach the rows (and, for a brick, lie inside it);
  * - the colours: the LIC actors drawn by their own mappers (DrawColors()), so the surface has
  *   exactly the Surface representation's colours and lighting.
  *
@@ -65,6 +71,7 @@ public:
     double MaxMagnitude = 1.0;    ///< the magnitude mapped to full length when not normalised
     int Width = 0, Height = 0;    ///< the viewport
     int RowBegin = 0, RowEnd = 0; ///< the projected rows
+    bool OwnGeometry = false;     ///< point vectors by the stage's own buffers (benchmarks)
   };
 
   /**
@@ -126,6 +133,9 @@ private:
   void operator=(const vtkPSLProjectionStage&) = delete;
 
   void BindTargets();
+  // Point vectors: each surface drawn by its vector mapper (vtkOpenGLPolyDataMapper with shader
+  // replacements), into the bound targets.
+  void ProjectByMappers(const Request& r, std::size_t& triangles, int& props);
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkTextureObject> VectorTex;

@@ -5,6 +5,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -12,6 +13,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPSLSurfaceInput.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -95,6 +97,39 @@ void ComputeNormals(
       n[i + 2] = 1;
     }
   }
+}
+
+// The triangles with their normals and vectors as a polydata (for a mapper).
+vtkSmartPointer<vtkPolyData> VectorPolyData(const std::vector<float>& pts,
+  const std::vector<unsigned int>& tris, const std::vector<float>& nrm,
+  const std::vector<float>& vec)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(pts.size() / 3));
+  std::copy(pts.begin(), pts.end(), static_cast<float*>(points->GetVoidPointer(0)));
+  out->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(
+    static_cast<vtkIdType>(tris.size() / 3), static_cast<vtkIdType>(tris.size()));
+  for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
+  {
+    const vtkIdType ids[3] = { tris[t], tris[t + 1], tris[t + 2] };
+    cells->InsertNextCell(3, ids);
+  }
+  out->SetPolys(cells);
+  for (auto& a : { std::make_pair("pslNormals", &nrm), std::make_pair("pslVectors", &vec) })
+  {
+    vtkNew<vtkFloatArray> array;
+    array->SetName(a.first);
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(a.second->size() / 3));
+    std::copy(a.second->begin(), a.second->end(), array->GetPointer(0));
+    out->GetPointData()->AddArray(array);
+  }
+  out->GetPointData()->SetActiveNormals("pslNormals");
+  return out;
 }
 
 // The points, and the finite point normals of the input or computed ones.
@@ -358,6 +393,7 @@ vtkPSLSurfaceGeometry::Surface& vtkPSLSurfaceGeometry::Build(
   g.Indices->Upload(tris, vtkOpenGLBufferObject::ElementArrayBuffer);
   g.IndexCount = static_cast<int>(tris.size());
   g.ComputeChunks(pts, tris);
+  g.VectorInput = volumeMode ? nullptr : VectorPolyData(pts, tris, nrm, vec);
   // host copies for the CPU pixel count of small surfaces
   if (tris.size() / 3 <= CpuCountMaxTriangles)
   {
@@ -594,6 +630,13 @@ void vtkPSLSurfaceGeometry::ReleaseGraphicsResources(vtkWindow* w, bool contextL
     this->Volumes.clear();
     this->Input->Clear();
     return;
+  }
+  for (auto& s : this->Surfaces)
+  {
+    if (s.second->VectorMapper)
+    {
+      s.second->VectorMapper->ReleaseGraphicsResources(w);
+    }
   }
   this->ForgetAll();
   this->Input->ReleaseGraphicsResources(w);

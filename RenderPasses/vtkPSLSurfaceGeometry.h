@@ -22,6 +22,7 @@
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkNew.h"                // for vtkNew
 #include "vtkObject.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <array>  // for std::array
 #include <map>    // for std::map
@@ -35,11 +36,13 @@ struct Extent;
 struct RowRange;
 }
 class vtkActor;
+class vtkCommand;
 class vtkImageData;
 class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkPSLSurfaceInput;
 class vtkPolyData;
+class vtkPolyDataMapper;
 class vtkProp;
 class vtkTextureObject;
 class vtkWindow;
@@ -65,6 +68,13 @@ public:
     std::vector<float> HostPoints;           // kept up to CpuCountMaxTriangles triangles
     std::vector<unsigned int> HostTriangles; // (pixel counting on the CPU)
     std::vector<std::array<double, 6>> ChunkBounds;
+    /// Point-vector surfaces: the same triangles, normals and vectors ("pslNormals",
+    /// "pslVectors") as a polydata, which the projection stage draws with its own mapper
+    /// (VectorMapper, VectorActor: created and configured by vtkPSLProjectionStage).
+    vtkSmartPointer<vtkPolyData> VectorInput;
+    vtkSmartPointer<vtkPolyDataMapper> VectorMapper;
+    vtkSmartPointer<vtkActor> VectorActor;
+    vtkSmartPointer<vtkCommand> VectorUniforms; // sets the vector mapper's uniforms
 
     Surface();
     ~Surface();

@@ -28,6 +28,8 @@ uniform vec3 volumeDims;
 #endif
 
 
+//PSL::ImageVelocity
+
 bool finite3(vec3 v)
 {
   return !(any(isnan(v)) || any(isinf(v)));
@@ -83,46 +85,7 @@ void main()
   {
     v = vec3(0.0);
   }
-  // The tangential part is computed on the vector scaled to components in [-1, 1] (u = v / vm),
-  // so that no product over- or underflows whatever the magnitude (1e-30 .. 1e30); the
-  // image-space velocity is linear in it, so the magnitude vm is applied at the end.
-  float vm = max(max(abs(v.x), abs(v.y)), abs(v.z));
-  vec3 ut = vec3(0.0);
-  if (vm > 0.0)
-  {
-    vec3 u = v / vm;
-    ut = u - dot(u, n) * n;
-    // A vector along the normal leaves rounding noise as its tangential part, which normalisation
-    // would turn into streaks: a tangential part below 1e-4 of the vector is zero.
-    if (dot(ut, ut) <= 1e-8 * dot(u, u))
-    {
-      ut = vec3(0.0);
-    }
-  }
-
-  // Image-space velocity of the scaled vector: d/dt of the window coordinates of posVC + t ut.
-  vec4 c = VCDC * vec4(posVC, 1.0);
-  vec4 dc = VCDC * vec4(ut, 0.0);
-  vec2 d = (dc.xy * c.w - c.xy * dc.w) / (c.w * c.w);
-  d *= 0.5 * viewportSize * projScale;
-  if (any(isnan(d)) || any(isinf(d)))
-  {
-    d = vec2(0.0);
-  }
-#if PSL_NORMALIZE
-  float dm = max(abs(d.x), abs(d.y));
-  if (dm > 0.0)
-  {
-    d /= dm;
-    d /= length(d);
-  }
-#else
-  // the magnitude, clamped to maxMagnitude pixels per unit time
-  float dl = length(d);
-  if (dl > 0.0)
-  {
-    d *= min(vm, maxMagnitude / dl);
-  }
-#endif
+  vec2 d = pslImageVelocity(v, n, posVC, VCDC, viewportSize * projScale, PSL_NORMALIZE == 1,
+    maxMagnitude);
   gl_FragData[0] = vec4(d, 0.0, 1.0);
 }

@@ -1,0 +1,26 @@
+//PSL::Dec
+// Projection stage by the actor's mapper, fragment shader replacements (vtkPSLProjectionStage).
+// The mapper's lighting is replaced by what psl_projection_fs.glsl computes from point vectors:
+// the interpolated vector's part in the tangent plane, its image-space velocity in pixels (the
+// derivative of the window coordinates along it), normalised or clamped to pslMaxMagnitude;
+// non-finite values become zero. Output: gl_FragData[0].xy (RG32F).
+in vec3 pslVectorVC;
+in vec3 pslNormalVC;
+in vec3 pslPosVC;
+uniform mat4 pslVCDC;         // view to clip: the camera's projection of the whole viewport
+uniform vec2 pslViewport;     // pixels of the whole viewport
+uniform int pslNormalize;     // 1: unit length
+uniform float pslMaxMagnitude; // clamp of unnormalised vectors (pixels per unit time)
+//PSL::ImageVelocity
+bool pslFinite(vec3 v)
+{
+  return !(any(isnan(v)) || any(isinf(v)));
+}
+//PSL::Impl
+  vec3 pslN = pslNormalVC;
+  float pslNl = length(pslN);
+  pslN = (pslNl > 0.0 && pslFinite(pslN)) ? pslN / pslNl : vec3(0.0, 0.0, 1.0);
+  vec3 pslV = pslFinite(pslVectorVC) ? pslVectorVC : vec3(0.0);
+  vec2 pslD = pslImageVelocity(
+    pslV, pslN, pslPosVC, pslVCDC, pslViewport, pslNormalize == 1, pslMaxMagnitude);
+  gl_FragData[0] = vec4(pslD, 0.0, 1.0);
