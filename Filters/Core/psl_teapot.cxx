@@ -641,6 +641,131 @@ std::size_t TeapotTriangleCount(int resolution, bool includeBottom)
   return 2 * patches * r * r - poles * r;
 }
 
+namespace {
+// One Bezier patch sampled on the grid: welded vertex ids, analytic normals, valid samples (not
+// on a collapsed edge), its triangles and its border edges.
+struct PatchSamples
+{
+  std::vector<unsigned> ids;
+  std::vector<Vec3> normals;
+  std::vector<char> valid;
+  std::vector<std::array<unsigned, 3>> tris;
+  // The patch's border edges (grid boundary), directed as the triangles traverse them.
+  std::vector<std::array<unsigned, 2>> border;
+};
+
+// relation[p][q]: 0 unknown, +1 consistent, -1 opposite (q must be flipped relative to p), from
+// the border edges two patches share (consistent when they traverse it in opposite directions).
+std::vector<std::vector<int>> PatchRelations(const std::vector<PatchSamples>& samples)
+{
+  const int numPatches = static_cast<int>(samples.size());
+  struct EdgeUse
+  {
+    int patch;
+    bool forward; // traversed from the lower to the higher vertex id
+  };
+  std::unordered_map<std::uint64_t, std::vector<EdgeUse>> edges;
+  for (int p = 0; p < numPatches; ++p)
+  {
+    for (const auto& e : samples[p].border)
+    {
+      const unsigned a = e[0];
+      const unsigned b = e[1];
+      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+      edges[key].push_back(EdgeUse{ p, a < b });
+    }
+  }
+  std::vector<std::vector<int>> relation(numPatches, std::vector<int>(numPatches, 0));
+  for (const auto& entry : edges)
+  {
+    const std::vector<EdgeUse>& uses = entry.second;
+    for (std::size_t x = 0; x < uses.size(); ++x)
+    {
+      for (std::size_t y = x + 1; y < uses.size(); ++y)
+      {
+        if (uses[x].patch != uses[y].patch)
+        {
+          const int rel = uses[x].forward != uses[y].forward ? 1 : -1;
+          relation[uses[x].patch][uses[y].patch] = rel;
+          relation[uses[y].patch][uses[x].patch] = rel;
+        }
+      }
+    }
+  }
+  return relation;
+}
+
+// +1 (keep) or -1 (flip) per patch: consistent within each connected component, which is then
+// oriented outward (step 3).
+std::vector<int> OrientPatches(const std::vector<std::vector<int>>& relation,
+  const std::vector<PatchSamples>& samples, const std::vector<Vec3>& verts)
+{
+  const int numPatches = static_cast<int>(samples.size());
+  std::vector<int> sign(numPatches, 0); // +1 keep, -1 flip
+  for (int root = 0; root < numPatches; ++root)
+  {
+    if (sign[root] != 0)
+    {
+      continue;
+    }
+    // Flood the connected component of `root`.
+    std::vector<int> component{ root };
+    sign[root] = 1;
+    for (std::size_t c = 0; c < component.size(); ++c)
+    {
+      const int p = component[c];
+      for (int q = 0; q < numPatches; ++q)
+      {
+        if (relation[p][q] != 0 && sign[q] == 0)
+        {
+          sign[q] = sign[p] * relation[p][q];
+          component.push_back(q);
+        }
+      }
+    }
+    // 3. Orient the component outward: at the vertex that maximises d . p for the part's probe
+    //    direction d, the normal must point along d.
+    const double* d = PartOutwardProbe[PartOfPatch(root)];
+    const Vec3 dir{ d[0], d[1], d[2] };
+    double best = -std::numeric_limits<double>::infinity();
+    unsigned bestId = 0;
+    for (int p : component)
+    {
+      for (unsigned id : samples[p].ids)
+      {
+        const double h = Dot(verts[id], dir);
+        if (h > best)
+        {
+          best = h;
+          bestId = id;
+        }
+      }
+    }
+    double flux = 0.0;
+    for (int p : component)
+    {
+      const PatchSamples& s = samples[p];
+      for (std::size_t k = 0; k < s.ids.size(); ++k)
+      {
+        if (s.ids[k] == bestId && s.valid[k])
+        {
+          flux += sign[p] * Dot(s.normals[k], dir);
+        }
+      }
+    }
+    if (flux < 0.0)
+    {
+      for (int p : component)
+      {
+        sign[p] = -sign[p];
+      }
+    }
+  }
+
+  return sign;
+}
+}
+
 TriMesh TessellateTeapot(int resolution, bool includeBottom)
 {
   const int r = std::max(resolution, 1);
@@ -649,15 +774,6 @@ TriMesh TessellateTeapot(int resolution, bool includeBottom)
   const auto& patches = TeapotPatches();
 
   // 1. Sample every patch: positions, analytic normals (per patch parametrisation), welded ids.
-  struct PatchSamples
-  {
-    std::vector<unsigned> ids;
-    std::vector<Vec3> normals;
-    std::vector<char> valid;
-    std::vector<std::array<unsigned, 3>> tris;
-    // The patch's border edges (grid boundary), directed as the triangles traverse them.
-    std::vector<std::array<unsigned, 2>> border;
-  };
   std::vector<PatchSamples> samples(numPatches);
   Welder welder(1e-6);
   for (int p = 0; p < numPatches; ++p)
@@ -726,100 +842,8 @@ TriMesh TessellateTeapot(int resolution, bool includeBottom)
 
   // 2. Make the patch orientations consistent across shared seams. Two patches sharing an edge
   //    are consistently oriented when they traverse it in opposite directions.
-  struct EdgeUse
-  {
-    int patch;
-    bool forward; // traversed from the lower to the higher vertex id
-  };
-  std::unordered_map<std::uint64_t, std::vector<EdgeUse>> edges;
-  for (int p = 0; p < numPatches; ++p)
-  {
-    for (const auto& e : samples[p].border)
-    {
-      const unsigned a = e[0];
-      const unsigned b = e[1];
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-      edges[key].push_back(EdgeUse{ p, a < b });
-    }
-  }
-  // relation[p][q]: 0 unknown, +1 consistent, -1 opposite (q must be flipped relative to p).
-  std::vector<std::vector<int>> relation(numPatches, std::vector<int>(numPatches, 0));
-  for (const auto& entry : edges)
-  {
-    const std::vector<EdgeUse>& uses = entry.second;
-    for (std::size_t x = 0; x < uses.size(); ++x)
-    {
-      for (std::size_t y = x + 1; y < uses.size(); ++y)
-      {
-        if (uses[x].patch != uses[y].patch)
-        {
-          const int rel = uses[x].forward != uses[y].forward ? 1 : -1;
-          relation[uses[x].patch][uses[y].patch] = rel;
-          relation[uses[y].patch][uses[x].patch] = rel;
-        }
-      }
-    }
-  }
-  std::vector<int> sign(numPatches, 0); // +1 keep, -1 flip
-  for (int root = 0; root < numPatches; ++root)
-  {
-    if (sign[root] != 0)
-    {
-      continue;
-    }
-    // Flood the connected component of `root`.
-    std::vector<int> component{ root };
-    sign[root] = 1;
-    for (std::size_t c = 0; c < component.size(); ++c)
-    {
-      const int p = component[c];
-      for (int q = 0; q < numPatches; ++q)
-      {
-        if (relation[p][q] != 0 && sign[q] == 0)
-        {
-          sign[q] = sign[p] * relation[p][q];
-          component.push_back(q);
-        }
-      }
-    }
-    // 3. Orient the component outward: at the vertex that maximises d . p for the part's probe
-    //    direction d, the normal must point along d.
-    const double* d = PartOutwardProbe[PartOfPatch(root)];
-    const Vec3 dir{ d[0], d[1], d[2] };
-    double best = -std::numeric_limits<double>::infinity();
-    unsigned bestId = 0;
-    for (int p : component)
-    {
-      for (unsigned id : samples[p].ids)
-      {
-        const double h = Dot(verts[id], dir);
-        if (h > best)
-        {
-          best = h;
-          bestId = id;
-        }
-      }
-    }
-    double flux = 0.0;
-    for (int p : component)
-    {
-      const PatchSamples& s = samples[p];
-      for (std::size_t k = 0; k < s.ids.size(); ++k)
-      {
-        if (s.ids[k] == bestId && s.valid[k])
-        {
-          flux += sign[p] * Dot(s.normals[k], dir);
-        }
-      }
-    }
-    if (flux < 0.0)
-    {
-      for (int p : component)
-      {
-        sign[p] = -sign[p];
-      }
-    }
-  }
+  const std::vector<std::vector<int>> relation = PatchRelations(samples);
+  const std::vector<int> sign = OrientPatches(relation, samples, verts);
 
   // 4. Apply the orientation, accumulate the welded vertex normals, and emit the mesh.
   TriMesh mesh;
