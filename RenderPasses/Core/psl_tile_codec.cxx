@@ -416,9 +416,18 @@ std::vector<std::uint8_t> EncodeTile(
 }
 
 namespace {
-bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
-  std::vector<float>& values, std::vector<std::uint8_t>& mask, std::string& error, float fill,
-  const TileLimits& limits, TileScratch* scratch)
+// A message's header, read and checked against the limits and the message's size (everything
+// that needs no payload).
+struct ParsedHeader
+{
+  TileHeader H;
+  std::uint16_t Flags = 0;
+  std::uint32_t Crc = 0;
+  std::uint64_t Covered = 0, RawSize = 0, CompressedSize = 0, Pixels = 0, ValueBytes = 0;
+};
+
+bool ParseHeader(const std::uint8_t* data, std::size_t size, const TileLimits& limits,
+  ParsedHeader& p, std::string& error)
 {
   if (!data && size > 0)
   {
@@ -443,7 +452,7 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
             std::to_string(TileFormatVersion) + ")";
     return false;
   }
-  const std::uint16_t flags = Get16(data + 6);
+  const std::uint16_t flags = p.Flags = Get16(data + 6);
   if (flags & ~KnownFlags)
   {
     char buf[32];
@@ -451,18 +460,19 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
     error = std::string("unknown flags ") + buf;
     return false;
   }
-  TileHeader h;
+  TileHeader& h = p.H;
   h.X0 = GetI32(data + 8);
   h.Y0 = GetI32(data + 12);
   h.Width = GetI32(data + 16);
   h.Height = GetI32(data + 20);
   h.Channels = GetI32(data + 24);
-  const std::uint32_t crc = Get32(data + CrcOffset);
-  const std::uint64_t covered = Get64(data + 32);
-  const std::uint64_t rawSize = Get64(data + 40);
-  const std::uint64_t compressedSize = Get64(data + 48);
+  p.Crc = Get32(data + CrcOffset);
+  const std::uint64_t covered = p.Covered = Get64(data + 32);
+  const std::uint64_t rawSize = p.RawSize = Get64(data + 40);
+  const std::uint64_t compressedSize = p.CompressedSize = Get64(data + 48);
 
-  std::uint64_t pixels = 0, decodedBytes = 0;
+  std::uint64_t& pixels = p.Pixels;
+  std::uint64_t decodedBytes = 0;
   if (!CheckShape(h, limits, pixels, decodedBytes, error))
   {
     return false;
@@ -474,7 +484,8 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
     return false;
   }
   // covered <= pixels and CheckShape() bound pixels*channels*4, so this cannot overflow.
-  const std::uint64_t valueBytes = covered * static_cast<std::uint64_t>(h.Channels) * 4;
+  const std::uint64_t valueBytes = p.ValueBytes =
+    covered * static_cast<std::uint64_t>(h.Channels) * 4;
   const std::uint64_t cap = PayloadCap(limits);
   if (rawSize > cap)
   {
@@ -515,6 +526,23 @@ bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
             std::to_string(compressedSize) + " bytes to";
     return false;
   }
+  return true;
+}
+
+bool DecodeImpl(const std::uint8_t* data, std::size_t size, TileHeader& header,
+  std::vector<float>& values, std::vector<std::uint8_t>& mask, std::string& error, float fill,
+  const TileLimits& limits, TileScratch* scratch)
+{
+  ParsedHeader p;
+  if (!ParseHeader(data, size, limits, p, error))
+  {
+    return false;
+  }
+  const TileHeader& h = p.H;
+  const std::uint16_t flags = p.Flags;
+  const std::uint32_t crc = p.Crc;
+  const std::uint64_t covered = p.Covered, rawSize = p.RawSize, compressedSize = p.CompressedSize;
+  const std::uint64_t pixels = p.Pixels, valueBytes = p.ValueBytes;
 
   // The checksum covers every byte of the message (its own field read as zero).
   std::uint8_t head[TileMessageHeaderSize];
