@@ -27,8 +27,8 @@
 #include "psl_contrast.h"
 #include "psl_field.h"
 
-#include "psl_projection_fs.h"
 #include "psl_image_velocity.h"
+#include "psl_projection_fs.h"
 #include "psl_projection_vs.h"
 #include "psl_vectors_fs.h"
 #include "psl_vectors_vs.h"
@@ -269,10 +269,6 @@ bool vtkPSLProjectionStage::Project(
   props = 0;
   vtkOpenGLState* st = this->Context->GetState();
   const int w = r.Width, fh = r.RowEnd - r.RowBegin;
-  float wcvcF[16], vcdcF[16];
-  vtkNew<vtkMatrix4x4> vcdc;
-  psl::gl::FrameMatrices(r.Renderer, r.Height, r.RowBegin, r.RowEnd, vcdc, wcvcF, vcdcF);
-  vtkMatrix4x4* wcvc = r.Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
   psl::gl::SavedState saved(st);
   st->PushFramebufferBindings();
   this->BindTargets();
@@ -288,16 +284,31 @@ bool vtkPSLProjectionStage::Project(
     st->PopFramebufferBindings();
     return true;
   }
+  const bool ok = this->ProjectOwn(r, triangles, props, error);
+  st->PopFramebufferBindings();
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLProjectionStage::ProjectOwn(
+  const Request& r, std::size_t& triangles, int& props, std::string& error)
+{
+  // the stage's own shader and buffers (vector volumes, bricks; point vectors with OwnGeometry),
+  // into the bound and cleared targets, with a frustum restricted to the projected rows
+  float wcvcF[16], vcdcF[16];
+  vtkNew<vtkMatrix4x4> vcdc;
+  psl::gl::FrameMatrices(r.Renderer, r.Height, r.RowBegin, r.RowEnd, vcdc, wcvcF, vcdcF);
+  vtkMatrix4x4* wcvc = r.Renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  const int w = r.Width, fh = r.RowEnd - r.RowBegin;
+  vtkOpenGLState* st = this->Context->GetState();
   const std::string defines = std::string("#define PSL_VECTOR_VOLUME ") +
                               (r.VolumeMode ? "1" : "0") + "\n#define PSL_NORMALIZE " +
                               (r.Normalize ? "1" : "0") + "\n#define PSL_BRICKED " +
                               (r.BricksOnly ? "1" : "0") + "\n";
-  vtkShaderProgram* proj = this->Context->GetShaderCache()->ReadyShaderProgram(
-    psl_projection_vs,
+  vtkShaderProgram* proj = this->Context->GetShaderCache()->ReadyShaderProgram(psl_projection_vs,
     psl::gl::WithDefines(WithImageVelocity(psl_projection_fs).c_str(), defines).c_str(), "");
   if (!proj)
   {
-    st->PopFramebufferBindings();
     error = "the projection shader did not compile";
     return false;
   }
@@ -364,7 +375,6 @@ bool vtkPSLProjectionStage::Project(
   }
   this->VAO->Release();
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  st->PopFramebufferBindings();
   return true;
 }
 

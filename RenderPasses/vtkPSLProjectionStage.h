@@ -136,6 +136,8 @@ private:
   // Point vectors: each surface drawn by its vector mapper (vtkOpenGLPolyDataMapper with shader
   // replacements), into the bound targets.
   void ProjectByMappers(const Request& r, std::size_t& triangles, int& props);
+  // Vector volumes (and point vectors with OwnGeometry): the stage's own shader and buffers.
+  bool ProjectOwn(const Request& r, std::size_t& triangles, int& props, std::string& error);
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkTextureObject> VectorTex;
