@@ -6,6 +6,7 @@ set(psl_shaders
   psl_vectors_vs
   psl_vectors_fs
   psl_image_velocity
+  psl_vector_volume
   psl_quad_vs
   psl_lic_fs
   psl_highpass_fs

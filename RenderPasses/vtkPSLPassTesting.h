@@ -14,6 +14,16 @@
  *   the LIC; 1 or 2 the x or y displacement in pixels of each pixel's forward streamline after
  *   NumberOfSteps steps (or where it stopped), so that the GPU integrator's end points can be
  *   compared with an exact flow map. Local to this process.
+ * - SetCaptureIntermediates(): keep the last frame's intermediates in host memory: the projected
+ *   image-space vectors (2 components, GetCapturedVectors()), the projection depth
+ *   (GetCapturedDepth()) and the raw LIC intensity before the contrast stretch (-1 on uncovered
+ *   pixels, GetCapturedLIC()), of GetCapturedSize() pixels. Default off (no read-back).
+ * - SetStripe(): a sort-first stripe set by hand, as a rank of a parallel frame renders it (the
+ *   modelled frames of the benchmarks): the pass computes LIC for viewport rows
+ *   [ownBegin, ownEnd) only and projects rows [projBegin, projEnd) (the stripe plus its buffer
+ *   zones, see psl::ProjectedRows), so that a pixel gets the same projected vector as in a
+ *   whole-viewport render. Rows count from the bottom of the viewport; only the owned rows are
+ *   shaded into the framebuffer. ClearStripe(): the whole viewport again (the default).
  */
 #ifndef vtkPSLPassTesting_h
 #define vtkPSLPassTesting_h
@@ -22,6 +32,7 @@
 
 #include <string> // for std::string
 
+class vtkFloatArray;
 class vtkParallelSurfaceLICPass;
 
 class PSLRENDERPASSES_EXPORT vtkPSLPassTesting
@@ -30,6 +41,22 @@ public:
   static void InjectFailure(
     vtkParallelSurfaceLICPass* pass, const std::string& stage, int rank = -1);
   static void SetLICOutput(vtkParallelSurfaceLICPass* pass, int mode);
+
+  ///@{
+  /// The intermediates of the last frame (see the class description).
+  static void SetCaptureIntermediates(vtkParallelSurfaceLICPass* pass, bool on);
+  static vtkFloatArray* GetCapturedVectors(vtkParallelSurfaceLICPass* pass);
+  static vtkFloatArray* GetCapturedDepth(vtkParallelSurfaceLICPass* pass);
+  static vtkFloatArray* GetCapturedLIC(vtkParallelSurfaceLICPass* pass);
+  static void GetCapturedSize(vtkParallelSurfaceLICPass* pass, int size[2]);
+  ///@}
+
+  ///@{
+  /// A stripe set by hand (see the class description).
+  static void SetStripe(
+    vtkParallelSurfaceLICPass* pass, int ownBegin, int ownEnd, int projBegin, int projEnd);
+  static void ClearStripe(vtkParallelSurfaceLICPass* pass);
+  ///@}
 };
 
 #endif

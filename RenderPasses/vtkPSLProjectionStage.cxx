@@ -30,6 +30,7 @@
 #include "psl_image_velocity.h"
 #include "psl_projection_fs.h"
 #include "psl_projection_vs.h"
+#include "psl_vector_volume.h"
 #include "psl_vectors_fs.h"
 #include "psl_vectors_vs.h"
 
@@ -39,49 +40,129 @@
 
 namespace {
 
+using Volume = vtkPSLSurfaceGeometry::Volume;
+
+// Set the vector volume's uniforms (psl_vector_volume.glsl) of `program` for volume `vt` (its
+// texture active), or for none: zero vectors (the sample position is outside any volume).
+void SetVolumeUniforms(vtkShaderProgram* program, const Volume* vt, bool bricked)
+{
+  if (bricked && vt)
+  {
+    float lo[3], hi[3], last[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = static_cast<float>(vt->Own[2 * c]);
+      hi[c] = static_cast<float>(vt->Own[2 * c + 1]);
+      last[c] = vt->Last[c] ? 1.0f : 0.0f;
+    }
+    program->SetUniform3f("pslOwnLo", lo);
+    program->SetUniform3f("pslOwnHi", hi);
+    program->SetUniform3f("pslOwnLast", last);
+  }
+  if (vt && vt->Valid)
+  {
+    program->SetUniformi("pslVolumeTex", vt->Tex->GetTextureUnit());
+    program->SetUniform3f("pslVolumeOrigin", vt->Origin);
+    program->SetUniform3f("pslVolumeInvSpacing", vt->InvSpacing);
+    program->SetUniform3f("pslVolumeDims", vt->Dims);
+    return;
+  }
+  const double far[3] = { 1e30, 1e30, 1e30 };
+  const double one3[3] = { 1, 1, 1 };
+  program->SetUniform3f("pslVolumeOrigin", far);
+  program->SetUniform3f("pslVolumeInvSpacing", one3);
+  program->SetUniform3f("pslVolumeDims", one3);
+}
+
+// Volume v of the frame (its texture activated when valid), or null when the frame has none.
+Volume* ActivateVolume(const vtkPSLProjectionStage::Request& r, std::size_t v)
+{
+  Volume* vt = v < r.Volumes ? &r.Geometry->GetVolume(v) : nullptr;
+  if (vt && vt->Valid)
+  {
+    vt->Tex->Activate();
+  }
+  return vt;
+}
+
+void DeactivateVolume(Volume* vt)
+{
+  if (vt && vt->Valid)
+  {
+    vt->Tex->Deactivate();
+  }
+}
+
 // The uniforms of a surface's vector mapper (psl_vectors_*.glsl), set when its shader is bound.
 class VectorUniforms : public vtkCommand
 {
 public:
   static VectorUniforms* New() { return new VectorUniforms; }
   float MCVC[16] = {};
+  float MCWC[16] = {};
+  float WCVC[16] = {};
   float NormalMCVC[9] = {};
   float VCDC[16] = {};
   float Viewport[2] = { 1, 1 };
   int Normalize = 1;
   float MaxMagnitude = 1;
+  bool VolumeMode = false, Bricked = false;
+  const Volume* Vol = nullptr; // the volume of this draw (volume mode)
   void Execute(vtkObject*, unsigned long, void* callData) override
   {
     auto* program = static_cast<vtkShaderProgram*>(callData);
     program->SetUniformMatrix4x4("pslMCVC", this->MCVC);
+    program->SetUniformMatrix4x4("pslMCWC", this->MCWC);
     program->SetUniformMatrix3x3("pslNormalMCVC", this->NormalMCVC);
     program->SetUniformMatrix4x4("pslVCDC", this->VCDC);
     program->SetUniform2f("pslViewport", this->Viewport);
     program->SetUniformi("pslNormalize", this->Normalize);
     program->SetUniformf("pslMaxMagnitude", this->MaxMagnitude);
+    if (this->VolumeMode)
+    {
+      program->SetUniformMatrix4x4("pslWCVC", this->WCVC);
+      SetVolumeUniforms(program, this->Vol, this->Bricked);
+    }
   }
 };
 
-// A shader source with its "//PSL::ImageVelocity" line replaced by psl_image_velocity.glsl.
-std::string WithImageVelocity(const char* source)
+// A shader source with its "//PSL::ImageVelocity" and "//PSL::VectorVolume" lines replaced by
+// psl_image_velocity.glsl and psl_vector_volume.glsl.
+std::string WithSharedParts(const char* source)
 {
   std::string s(source);
-  const std::string tag = "//PSL::ImageVelocity";
-  const std::size_t at = s.find(tag);
-  return at == std::string::npos ? s : s.replace(at, tag.size(), psl_image_velocity);
+  for (const auto& part : { std::make_pair(std::string("//PSL::ImageVelocity"), psl_image_velocity),
+         std::make_pair(std::string("//PSL::VectorVolume"), psl_vector_volume) })
+  {
+    const std::size_t at = s.find(part.first);
+    if (at != std::string::npos)
+    {
+      s.replace(at, part.first.size(), part.second);
+    }
+  }
+  return s;
 }
 
 // The "//PSL::Dec" and "//PSL::Impl" parts of a replacement source.
 std::string Part(const char* source, bool impl)
 {
-  const std::string s = WithImageVelocity(source), mark = "//PSL::Impl";
+  const std::string s = WithSharedParts(source), mark = "//PSL::Impl";
   const std::size_t at = s.find(mark);
   return impl ? s.substr(at + mark.size()) : s.substr(0, at);
 }
 
-// The mapper that draws a point-vector surface's image-space vectors: a vtkOpenGLPolyDataMapper
-// of the surface's VectorInput, its lighting replaced by the projection (psl_vectors_*.glsl).
-void PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g)
+// The shader variants of the vector mapper: point vectors, a vector volume, a rank's bricks.
+enum VectorVariant
+{
+  PointVectors = 0,
+  VolumeVectors = 1,
+  BrickVectors = 2
+};
+
+// The mapper that draws a surface's image-space vectors: a vtkOpenGLPolyDataMapper of the
+// surface's VectorInput, its lighting replaced by the projection (psl_vectors_*.glsl) of the
+// shader variant `variant` (replaced when it changes).
+void PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g, int variant)
 {
   if (!g.VectorMapper)
   {
@@ -97,19 +178,27 @@ void PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g)
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->GetProperty()->LightingOff(); // the vectors replace the lighting
-    auto* sp = vtkOpenGLShaderProperty::SafeDownCast(actor->GetShaderProperty());
-    sp->AddVertexShaderReplacement(
-      "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n" + Part(psl_vectors_vs, false), false);
-    sp->AddVertexShaderReplacement(
-      "//VTK::Normal::Impl", true, "//VTK::Normal::Impl\n" + Part(psl_vectors_vs, true), false);
-    sp->AddFragmentShaderReplacement(
-      "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n" + Part(psl_vectors_fs, false), false);
-    sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, Part(psl_vectors_fs, true), false);
     vtkNew<VectorUniforms> uniforms;
     mapper->AddObserver(vtkCommand::UpdateShaderEvent, uniforms);
     g.VectorMapper = mapper;
     g.VectorActor = actor;
     g.VectorUniforms = uniforms;
+  }
+  if (g.VectorVariant != variant)
+  {
+    auto* sp = vtkOpenGLShaderProperty::SafeDownCast(g.VectorActor->GetShaderProperty());
+    sp->ClearAllShaderReplacements();
+    const std::string defines = std::string("#define PSL_VECTOR_VOLUME ") +
+                                (variant != PointVectors ? "1" : "0") + "\n#define PSL_BRICKED " +
+                                (variant == BrickVectors ? "1" : "0") + "\n";
+    sp->AddVertexShaderReplacement(
+      "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n" + Part(psl_vectors_vs, false), false);
+    sp->AddVertexShaderReplacement(
+      "//VTK::Normal::Impl", true, "//VTK::Normal::Impl\n" + Part(psl_vectors_vs, true), false);
+    sp->AddFragmentShaderReplacement("//VTK::Normal::Dec", true,
+      "//VTK::Normal::Dec\n" + defines + Part(psl_vectors_fs, false), false);
+    sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, Part(psl_vectors_fs, true), false);
+    g.VectorVariant = variant;
   }
   if (g.VectorMapper->GetInput() != g.VectorInput)
   {
@@ -136,45 +225,6 @@ void NormalMatrix(vtkMatrix4x4* mcvc, float out[9])
       out[c * 3 + r] = static_cast<float>(nm->GetElement(r, c));
     }
   }
-}
-
-// Bind volume v (or the "no volume" sentinel) to the projection program; the bound volume or null.
-vtkPSLSurfaceGeometry::Volume* BindVolume(
-  vtkShaderProgram* proj, const vtkPSLProjectionStage::Request& r, std::size_t v)
-{
-  vtkPSLSurfaceGeometry::Volume* vt = v < r.Volumes ? &r.Geometry->GetVolume(v) : nullptr;
-  if (r.BricksOnly)
-  {
-    float lo[3], hi[3], last[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      lo[c] = static_cast<float>(vt->Own[2 * c]);
-      hi[c] = static_cast<float>(vt->Own[2 * c + 1]);
-      last[c] = vt->Last[c] ? 1.0f : 0.0f;
-    }
-    proj->SetUniform3f("ownLo", lo);
-    proj->SetUniform3f("ownHi", hi);
-    proj->SetUniform3f("ownLast", last);
-  }
-  if (vt && vt->Valid)
-  {
-    vt->Tex->Activate();
-    proj->SetUniformi("volumeTex", vt->Tex->GetTextureUnit());
-    proj->SetUniform3f("volumeOrigin", vt->Origin);
-    proj->SetUniform3f("volumeInvSpacing", vt->InvSpacing);
-    proj->SetUniform3f("volumeDims", vt->Dims);
-    return vt;
-  }
-  if (r.VolumeMode)
-  {
-    // no usable volume: zero vectors (the sample position is outside any volume)
-    const double far[3] = { 1e30, 1e30, 1e30 };
-    const double one3[3] = { 1, 1, 1 };
-    proj->SetUniform3f("volumeOrigin", far);
-    proj->SetUniform3f("volumeInvSpacing", one3);
-    proj->SetUniform3f("volumeDims", one3);
-  }
-  return nullptr;
 }
 
 // Draw the runs of a surface's chunks that pass `wanted`; returns the triangles drawn.
@@ -278,7 +328,9 @@ bool vtkPSLProjectionStage::Project(
   st->vtkglClearColor(0, 0, 0, 0);
   st->vtkglClearDepth(1.0);
   st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!r.VolumeMode && !r.OwnGeometry)
+  const bool own =
+    r.Path == Request::DrawPath::Own || (r.Path == Request::DrawPath::Auto && r.BricksOnly);
+  if (!own)
   {
     this->ProjectByMappers(r, triangles, props);
     st->PopFramebufferBindings();
@@ -293,7 +345,7 @@ bool vtkPSLProjectionStage::Project(
 bool vtkPSLProjectionStage::ProjectOwn(
   const Request& r, std::size_t& triangles, int& props, std::string& error)
 {
-  // the stage's own shader and buffers (vector volumes, bricks; point vectors with OwnGeometry),
+  // the stage's own shader and buffers (bricks; any field with DrawPath::Own),
   // into the bound and cleared targets, with a frustum restricted to the projected rows
   float wcvcF[16], vcdcF[16];
   vtkNew<vtkMatrix4x4> vcdc;
@@ -306,7 +358,7 @@ bool vtkPSLProjectionStage::ProjectOwn(
                               (r.Normalize ? "1" : "0") + "\n#define PSL_BRICKED " +
                               (r.BricksOnly ? "1" : "0") + "\n";
   vtkShaderProgram* proj = this->Context->GetShaderCache()->ReadyShaderProgram(psl_projection_vs,
-    psl::gl::WithDefines(WithImageVelocity(psl_projection_fs).c_str(), defines).c_str(), "");
+    psl::gl::WithDefines(WithSharedParts(psl_projection_fs).c_str(), defines).c_str(), "");
   if (!proj)
   {
     error = "the projection shader did not compile";
@@ -359,17 +411,18 @@ bool vtkPSLProjectionStage::ProjectOwn(
     g.Indices->Bind();
     for (std::size_t v = 0; v < passes; ++v)
     {
-      vtkPSLSurfaceGeometry::Volume* bound = BindVolume(proj, r, v);
+      Volume* bound = ActivateVolume(r, v);
+      if (r.VolumeMode)
+      {
+        SetVolumeUniforms(proj, bound, r.BricksOnly);
+      }
       // the chunks that can reach the projected rows (bricked: and lie inside the brick)
       const double* own = r.BricksOnly ? r.Geometry->GetVolume(v).Own : nullptr;
       triangles += DrawChunks(g, [&](std::size_t c) {
         return g.ChunkVisible(c, mcdc->GetData()) &&
                (!own || g.ChunkInBox(c, mcwc->GetData(), own));
       });
-      if (bound)
-      {
-        bound->Tex->Deactivate();
-      }
+      DeactivateVolume(bound);
     }
     ++props;
   }
@@ -392,27 +445,42 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
   vtkCamera* cam = r.Renderer->GetActiveCamera();
   float vcdc[16];
   psl::gl::ToGL(cam->GetProjectionTransformMatrix(r.Renderer->GetTiledAspectRatio(), -1, 1), vcdc);
+  vtkMatrix4x4* wcvc = cam->GetModelViewTransformMatrix();
+  const int variant = !r.VolumeMode ? PointVectors : r.BricksOnly ? BrickVectors : VolumeVectors;
+  // one draw per volume: VectorVolume, or each of this rank's bricks (whose fragments only it
+  // projects); one with point vectors
+  const std::size_t passes = r.BricksOnly ? r.Volumes : 1;
   for (vtkActor* actor : *r.Actors)
   {
-    vtkPSLSurfaceGeometry::Surface& g = r.Geometry->Build(actor, false, r.VectorArray);
+    vtkPSLSurfaceGeometry::Surface& g = r.Geometry->Build(actor, r.VolumeMode, r.VectorArray);
     if (g.IndexCount == 0 || !g.VectorInput)
     {
       continue;
     }
-    PrepareVectorMapper(g);
+    PrepareVectorMapper(g, variant);
     auto* u = static_cast<VectorUniforms*>(g.VectorUniforms.GetPointer());
     vtkNew<vtkMatrix4x4> mcvc;
-    vtkMatrix4x4::Multiply4x4(cam->GetModelViewTransformMatrix(), actor->GetMatrix(), mcvc);
+    vtkMatrix4x4::Multiply4x4(wcvc, actor->GetMatrix(), mcvc);
     psl::gl::ToGL(mcvc, u->MCVC);
+    psl::gl::ToGL(actor->GetMatrix(), u->MCWC);
+    psl::gl::ToGL(wcvc, u->WCVC);
     NormalMatrix(mcvc, u->NormalMCVC);
     std::copy(vcdc, vcdc + 16, u->VCDC);
     u->Viewport[0] = static_cast<float>(r.Width);
     u->Viewport[1] = static_cast<float>(r.Height);
     u->Normalize = r.Normalize ? 1 : 0;
     u->MaxMagnitude = static_cast<float>(r.MaxMagnitude);
+    u->VolumeMode = r.VolumeMode;
+    u->Bricked = r.BricksOnly;
     g.VectorActor->SetUserMatrix(actor->GetMatrix());
-    g.VectorActor->RenderOpaqueGeometry(r.Renderer);
-    triangles += static_cast<std::size_t>(g.IndexCount / 3);
+    for (std::size_t v = 0; v < passes; ++v)
+    {
+      Volume* bound = r.VolumeMode ? ActivateVolume(r, v) : nullptr;
+      u->Vol = bound;
+      g.VectorActor->RenderOpaqueGeometry(r.Renderer);
+      DeactivateVolume(bound);
+      triangles += static_cast<std::size_t>(g.IndexCount / 3);
+    }
     ++props;
   }
   st->vtkglDisable(GL_SCISSOR_TEST);

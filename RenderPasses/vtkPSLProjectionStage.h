@@ -6,15 +6,14 @@
  * For the projected rows [RowBegin, RowEnd) of a Width x Height viewport it renders, into its
  * own targets (Width x capacity, rows from RowBegin):
  *
- * - the vectors: each LIC surface's vectors (point vectors, or sampled from a 3D vector volume)
- *   projected onto the screen, with the window depth. Point vectors are drawn by a
+ * - the vectors: each LIC surface's vectors (point vectors, or sampled per fragment from a 3D
+ *   vector volume) projected onto the screen, with the window depth. They are drawn by a
  *   vtkOpenGLPolyDataMapper per surface with shader replacements (Shaders/psl_vectors_*.glsl: the
  *   vectors and normals as mapped vertex attributes, the lighting replaced by the projection), as
- *   VTK's surface LIC mapper draws its vectors (the same cost as the stage's own buffers, which
- *   Request::OwnGeometry keeps for the benchmark psl_bench_projection; docs/design.md). A
- *   vector volume is sampled per fragment
- *   by the stage's own shader (psl_projection_*.glsl), drawn from its own buffers in runs of
- *   chunks that can reach the rows (and, for a brick, lie inside it);
+ *   VTK's surface LIC mapper draws its vectors, at the cost of the stage's own buffers. A rank's
+ *   bricks are drawn by the stage's own shader (psl_projection_*.glsl) from its own buffers, in
+ *   runs of the chunks that lie inside each brick and can reach the rows: the mapper would draw
+ *   the whole surface once per brick (2-3x the time; psl_bench_projection, docs/design.md);
  * - the colours: the LIC actors drawn by their own mappers (DrawColors()), so the surface has
  *   exactly the Surface representation's colours and lighting.
  *
@@ -71,7 +70,15 @@ public:
     double MaxMagnitude = 1.0;    ///< the magnitude mapped to full length when not normalised
     int Width = 0, Height = 0;    ///< the viewport
     int RowBegin = 0, RowEnd = 0; ///< the projected rows
-    bool OwnGeometry = false;     ///< point vectors by the stage's own buffers (benchmarks)
+    /// How the vectors are drawn: Auto (the mapper, bricks by the stage's own buffers), or
+    /// always by the Mapper or by the stage's Own buffers (for the benchmark).
+    enum class DrawPath
+    {
+      Auto,
+      Mapper,
+      Own
+    };
+    DrawPath Path = DrawPath::Auto;
   };
 
   /**
@@ -133,10 +140,10 @@ private:
   void operator=(const vtkPSLProjectionStage&) = delete;
 
   void BindTargets();
-  // Point vectors: each surface drawn by its vector mapper (vtkOpenGLPolyDataMapper with shader
-  // replacements), into the bound targets.
+  // Each surface drawn by its vector mapper (vtkOpenGLPolyDataMapper with shader replacements),
+  // into the bound targets.
   void ProjectByMappers(const Request& r, std::size_t& triangles, int& props);
-  // Vector volumes (and point vectors with OwnGeometry): the stage's own shader and buffers.
+  // A rank's bricks (any field with DrawPath::Own): the stage's own shader and buffers.
   bool ProjectOwn(const Request& r, std::size_t& triangles, int& props, std::string& error);
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;

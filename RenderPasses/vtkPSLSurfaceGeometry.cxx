@@ -393,7 +393,7 @@ vtkPSLSurfaceGeometry::Surface& vtkPSLSurfaceGeometry::Build(
   g.Indices->Upload(tris, vtkOpenGLBufferObject::ElementArrayBuffer);
   g.IndexCount = static_cast<int>(tris.size());
   g.ComputeChunks(pts, tris);
-  g.VectorInput = volumeMode ? nullptr : VectorPolyData(pts, tris, nrm, vec);
+  g.VectorInput = VectorPolyData(pts, tris, nrm, vec);
   // host copies for the CPU pixel count of small surfaces
   if (tris.size() / 3 <= CpuCountMaxTriangles)
   {

@@ -68,13 +68,15 @@ public:
     std::vector<float> HostPoints;           // kept up to CpuCountMaxTriangles triangles
     std::vector<unsigned int> HostTriangles; // (pixel counting on the CPU)
     std::vector<std::array<double, 6>> ChunkBounds;
-    /// Point-vector surfaces: the same triangles, normals and vectors ("pslNormals",
-    /// "pslVectors") as a polydata, which the projection stage draws with its own mapper
-    /// (VectorMapper, VectorActor: created and configured by vtkPSLProjectionStage).
+    /// The same triangles, normals and vectors ("pslNormals", "pslVectors"; zero vectors when
+    /// they come from a volume) as a polydata, which the projection stage draws with its own
+    /// mapper (VectorMapper, VectorActor: created and configured by vtkPSLProjectionStage for
+    /// the shader variant VectorVariant).
     vtkSmartPointer<vtkPolyData> VectorInput;
     vtkSmartPointer<vtkPolyDataMapper> VectorMapper;
     vtkSmartPointer<vtkActor> VectorActor;
     vtkSmartPointer<vtkCommand> VectorUniforms; // sets the vector mapper's uniforms
+    int VectorVariant = -1;                     // the replacements' variant (-1: none yet)
 
     Surface();
     ~Surface();

@@ -30,8 +30,8 @@
  *    composites with the other geometry through the ordinary depth test.
  *
  * The CPU function psl::ReferenceLIC (RenderPasses/Core/psl_lic_reference.h) is the specification
- * of the LIC stage; tests compare the two using the intermediates kept with
- * CaptureIntermediatesOn().
+ * of the LIC stage; tests compare the two using the intermediates that the testing interface
+ * (vtkPSLPassTesting::SetCaptureIntermediates()) keeps.
  *
  * Vectors that are NaN, Inf or zero never produce NaN pixels: the projection stage writes zero, and
  * a streamline stops where the field is zero, so the pixel gets the noise average collected so far.
@@ -326,23 +326,8 @@ public:
   vtkPSLSettingGetMacro(NoiseSeed, unsigned int);
   ///@}
 
-  ///@{
-  /**
-   * Keep the last frame's intermediates in host memory (for tests and diagnostics): the projected
-   * image-space vectors (2 components), the projection depth and the raw LIC intensity before the
-   * contrast stretch (-1 on uncovered pixels). Default off (no read-back).
-   */
-  vtkSetMacro(CaptureIntermediates, bool);
-  vtkGetMacro(CaptureIntermediates, bool);
-  vtkBooleanMacro(CaptureIntermediates, bool);
-  vtkFloatArray* GetCapturedVectors();
-  vtkFloatArray* GetCapturedDepth();
-  vtkFloatArray* GetCapturedLIC();
-  /// Width and height of the captured images.
-  void GetCapturedSize(int size[2]);
   /// Contrast range applied in the last frame (lo, hi); (0, 1) when none.
   void GetLastContrastRange(double range[2]);
-  ///@}
 
   ///@{
   /**
@@ -357,18 +342,6 @@ public:
 
   ///@{
   /**
-   * Sort-first stripe: this renderer computes LIC for viewport rows [ownBegin, ownEnd) only and
-   * projects rows [projBegin, projEnd) (the stripe plus its buffer zones, see
-   * psl::ProjectedRows), with a frustum restricted to those rows so that a pixel gets the same
-   * projected vector as in a whole-viewport render. Rows count from the bottom of the viewport.
-   * Only the owned rows are shaded into the framebuffer. Default: the whole viewport.
-   */
-  void SetStripe(int ownBegin, int ownEnd, int projBegin, int projEnd);
-  void ClearStripe();
-  ///@}
-
-  ///@{
-  /**
    * Controller of the ranks that render together. Default: the global controller at construction
    * (nullptr or one process: single-rank rendering, no compositing, no MPI traffic).
    */
@@ -379,7 +352,7 @@ public:
   ///@{
   /**
    * Sort-first stripes across the controller's ranks (see the class description). Default on.
-   * Ignored with one rank and while SetStripe() is in effect.
+   * Ignored with one rank and while a stripe is set by the testing interface (vtkPSLPassTesting).
    */
   vtkSetMacro(StripeCompositing, bool);
   vtkGetMacro(StripeCompositing, bool);
@@ -625,6 +598,15 @@ private:
   std::vector<vtkImageData*> LocalBricks();
   bool UsesVectorVolume();
   bool Measure() const;
+
+  // The testing interface (vtkPSLPassTesting): the intermediates kept in host memory and a stripe
+  // set by hand.
+  vtkFloatArray* GetCapturedVectors();
+  vtkFloatArray* GetCapturedDepth();
+  vtkFloatArray* GetCapturedLIC();
+  void GetCapturedSize(int size[2]);
+  void SetStripe(int ownBegin, int ownEnd, int projBegin, int projEnd);
+  void ClearStripe();
 
   friend class vtkPSLParallelFrame;
   friend class vtkPSLPassTesting; // the fault injection and debug output of the tests

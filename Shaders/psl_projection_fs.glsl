@@ -21,12 +21,8 @@ uniform vec2 projScale;      // sub-rectangle scale applied in VCDC (1,1 when un
 uniform float maxMagnitude;  // clamp for unnormalised vectors (pixels per unit time)
 
 #if PSL_VECTOR_VOLUME
-uniform sampler3D volumeTex;
-uniform vec3 volumeOrigin;
-uniform vec3 volumeInvSpacing;
-uniform vec3 volumeDims;
+//PSL::VectorVolume
 #endif
-
 
 //PSL::ImageVelocity
 
@@ -35,33 +31,10 @@ bool finite3(vec3 v)
   return !(any(isnan(v)) || any(isinf(v)));
 }
 
-#if PSL_BRICKED
-// Bricked vector field: this rank projects only the surface inside its brick, owned half-open
-// (lo <= p < hi, and p <= hi on the axes where the brick touches the volume's upper face), so
-// every fragment is projected by exactly one rank.
-uniform vec3 ownLo;
-uniform vec3 ownHi;
-uniform vec3 ownLast;
-bool owned(vec3 p)
-{
-  bvec3 aboveLo = greaterThanEqual(p, ownLo);
-  bvec3 belowHi = lessThan(p, ownHi);
-  bvec3 atHi = lessThanEqual(p, ownHi);
-  for (int a = 0; a < 3; ++a)
-  {
-    if (!aboveLo[a] || !(belowHi[a] || (ownLast[a] > 0.5 && atHi[a])))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-#endif
-
 void main()
 {
 #if PSL_BRICKED
-  if (!owned(posWC))
+  if (!pslOwned(posWC))
   {
     discard;
   }
@@ -71,13 +44,7 @@ void main()
   n = (nl > 0.0 && !isnan(nl) && !isinf(nl)) ? n / nl : vec3(0.0, 0.0, 1.0);
 
 #if PSL_VECTOR_VOLUME
-  vec3 ijk = (posWC - volumeOrigin) * volumeInvSpacing;
-  vec3 v = vec3(0.0);
-  if (all(greaterThanEqual(ijk, vec3(-1e-4))) && all(lessThanEqual(ijk, volumeDims - 1.0 + 1e-4)))
-  {
-    vec3 vWC = texture(volumeTex, (ijk + 0.5) / volumeDims).xyz;
-    v = finite3(vWC) ? (WCVC * vec4(vWC, 0.0)).xyz : vec3(0.0);
-  }
+  vec3 v = (WCVC * vec4(pslVolumeVectorWC(posWC), 0.0)).xyz;
 #else
   vec3 v = vectorVC;
 #endif

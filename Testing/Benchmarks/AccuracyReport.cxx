@@ -199,7 +199,7 @@ std::vector<float> DebugOutput(Scene& sc, int mode)
   vtkPSLPassTesting::SetLICOutput(sc.Pass, mode);
   sc.Window->Render();
   vtkPSLPassTesting::SetLICOutput(sc.Pass, 0);
-  vtkFloatArray* a = sc.Pass->GetCapturedLIC();
+  vtkFloatArray* a = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
   return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
 }
 
@@ -226,7 +226,7 @@ void IntegrationPart(std::ostream& js, int size, int reps)
         }
       },
       opt, sc);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->MeasureStageTimesOn();
     sc.Pass->SetNumberOfSteps(8);
     sc.Pass->SetStepSize(4);
@@ -262,7 +262,7 @@ void IntegrationPart(std::ostream& js, int size, int reps)
         sc.Pass->SetStepSize(h);
         sc.Pass->SetNumberOfSteps(n);
         const double t = TimedRender(sc, reps);
-        vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+        vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
         const psl::ErrorStats st =
           psl::CompareImages(lic->GetPointer(0), ref.data(), field.Covered.data(), size, size);
         const std::vector<float> dx = DebugOutput(sc, 1), dy = DebugOutput(sc, 2);
@@ -292,7 +292,7 @@ void ScenePart(std::ostream& js, int reps)
   opt.Width = opt.Height = 400;
   Scene sc;
   MakeScene("teapot", opt, sc);
-  sc.Pass->CaptureIntermediatesOn();
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
   sc.Pass->MeasureStageTimesOn();
   sc.Pass->SetEnhanceContrast(false);
   sc.Window->Render();
@@ -313,7 +313,7 @@ void ScenePart(std::ostream& js, int reps)
       sc.Pass->SetStepSize(h);
       sc.Pass->SetNumberOfSteps(n);
       const double t = TimedRender(sc, reps);
-      vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+      vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
       const psl::ErrorStats st = psl::CompareImages(
         lic->GetPointer(0), ref.data(), field.Covered.data(), field.Width, field.Height);
       js << (first ? "" : ", ") << "{\"method\": \"" << MethodName(m) << "\", \"step\": " << h
@@ -339,7 +339,7 @@ void DecompositionPart(std::ostream& js, int reps)
     Scene sc;
     MakeScene(name, opt, sc);
     sc.Pass->SetEnhanceContrast(false); // a global min/max needs the MPI reduction
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->MeasureStageTimesOn();
     sc.Window->Render();
     sc.Window->Render();
@@ -347,7 +347,7 @@ void DecompositionPart(std::ostream& js, int reps)
     const std::vector<float> full = ReadRGB(sc.Window, w, h);
     const double projFull = sc.Pass->GetLastStageTime("projection");
     std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h);
-    vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+    vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
     for (std::size_t k = 0; k < mask.size(); ++k)
     {
       mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
@@ -371,7 +371,7 @@ void DecompositionPart(std::ostream& js, int reps)
         const psl::RowRange own = psl::StripeRows(b, r);
         const psl::RowRange proj = psl::ProjectedRows(b, r, zone);
         projected += proj.Size();
-        sc.Pass->SetStripe(own.Begin, own.End, proj.Begin, proj.End);
+        vtkPSLPassTesting::SetStripe(sc.Pass, own.Begin, own.End, proj.Begin, proj.End);
         std::vector<double> t;
         for (int k = 0; k < reps; ++k)
         {
@@ -385,7 +385,7 @@ void DecompositionPart(std::ostream& js, int reps)
           img.begin() + 3 * static_cast<std::size_t>(own.End) * w,
           assembled.begin() + 3 * static_cast<std::size_t>(own.Begin) * w);
       }
-      sc.Pass->ClearStripe();
+      vtkPSLPassTesting::ClearStripe(sc.Pass);
       const psl::ErrorStats st =
         psl::CompareImages(assembled.data(), full.data(), mask.data(), w, h, 3);
       js << (first ? "" : ", ") << "{\"scale\": " << scale << ", \"zone_rows\": " << zone

@@ -27,6 +27,7 @@
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
 #include "vtkPSLFlowSource.h"
+#include "vtkPSLPassTesting.h"
 #include "vtkPSLStripeCompositer.h"
 #include "vtkSmartPointer.h"
 
@@ -144,11 +145,11 @@ int main(int argc, char* argv[])
       sc.Actor->GetOrientation(saved);
       sc.Actor->SetOrientation(lf.Orientation[0], lf.Orientation[1], lf.Orientation[2]);
       pass->StripeCompositingOff();
-      pass->CaptureIntermediatesOn();
+      vtkPSLPassTesting::SetCaptureIntermediates(pass, true);
       sc.Window->Render();
       int w1, h1;
       const std::vector<float> single = ReadRGB(sc.Window, w1, h1);
-      vtkFloatArray* depth = pass->GetCapturedDepth();
+      vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(pass);
       const int w = lf.Width, h = lf.Height;
       std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
       for (std::size_t k = 0;
@@ -162,7 +163,7 @@ int main(int argc, char* argv[])
       o << ", \"" << lf.Mode << "_seam\": {\"fraction_within_1\": " << st.FractionWithin
         << ", \"max\": " << st.Max * 255 << ", \"worst_band_mean\": " << st.WorstBandMean * 255
         << "}";
-      pass->CaptureIntermediatesOff();
+      vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
       pass->StripeCompositingOn();
       sc.Actor->SetOrientation(saved);
       if (bricked)

@@ -15,6 +15,7 @@
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLPassTesting.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
@@ -101,7 +102,7 @@ int main(int argc, char* argv[])
   {
     int r[4] = { 0, 0, 0, 0 };
     std::sscanf(stripe.c_str(), "%d,%d,%d,%d", &r[0], &r[1], &r[2], &r[3]);
-    sc.Pass->SetStripe(r[0], r[1], r[2], r[3]);
+    vtkPSLPassTesting::SetStripe(sc.Pass, r[0], r[1], r[2], r[3]);
   }
   auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(sc.Window);
   std::vector<double> wall, cpu;
@@ -122,10 +123,10 @@ int main(int argc, char* argv[])
   }
   // stage times of one extra, synchronised frame
   sc.Pass->MeasureStageTimesOn();
-  sc.Pass->CaptureIntermediatesOn();
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
   sc.Window->Render();
   std::size_t covered = 0;
-  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
   for (vtkIdType k = 0; k < depth->GetNumberOfValues(); ++k)
   {
     covered += depth->GetValue(k) < 1.0f ? 1 : 0;

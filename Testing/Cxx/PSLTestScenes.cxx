@@ -5,12 +5,14 @@
 #include "psl_noise.h"
 
 #include "vtkCamera.h"
+#include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
 #include "vtkImageDifference.h"
 #include "vtkLookupTable.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPSLFlowSource.h"
+#include "vtkPSLPassTesting.h"
 #include "vtkPSLTeapotSource.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
@@ -98,6 +100,29 @@ void SetDefaultCamera(vtkRenderer* ren)
   cam->SetViewUp(0, 0, 1);
   cam->SetViewAngle(30);
   ren->ResetCameraClippingRange();
+}
+
+psl::Extent ImageExtent(vtkImageData* image)
+{
+  int e[6];
+  image->GetExtent(e);
+  psl::Extent out;
+  for (int a = 0; a < 3; ++a)
+  {
+    out.Lo[a] = e[2 * a];
+    out.Hi[a] = e[2 * a + 1];
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> ExtractBrick(vtkImageData* image, const psl::Extent& e)
+{
+  vtkNew<vtkExtractVOI> voi;
+  voi->SetInputData(image);
+  voi->SetVOI(e.Lo[0], e.Hi[0], e.Lo[1], e.Hi[1], e.Lo[2], e.Hi[2]);
+  voi->Update();
+  vtkSmartPointer<vtkImageData> out = voi->GetOutput();
+  return out;
 }
 
 bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& sc)
@@ -245,12 +270,12 @@ bool ExactPlaneEnd(
 psl::VectorImage CapturedField(Scene& sc)
 {
   int size[2];
-  sc.Pass->GetCapturedSize(size);
+  vtkPSLPassTesting::GetCapturedSize(sc.Pass, size);
   psl::VectorImage f;
   f.Width = size[0];
   f.Height = size[1];
-  vtkFloatArray* vec = sc.Pass->GetCapturedVectors();
-  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+  vtkFloatArray* vec = vtkPSLPassTesting::GetCapturedVectors(sc.Pass);
+  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
   const std::size_t n = static_cast<std::size_t>(f.Width) * f.Height;
   if (vec->GetNumberOfValues() < static_cast<vtkIdType>(2 * n) ||
       depth->GetNumberOfValues() < static_cast<vtkIdType>(n))

@@ -13,6 +13,7 @@
 #ifndef PSLTestScenes_h
 #define PSLTestScenes_h
 
+#include "psl_bricks.h"
 #include "psl_lic_reference.h"
 
 #include "vtkActor.h"
@@ -52,6 +53,9 @@ struct SceneOptions
 /// Teapot (world coordinates, fits in [-0.9, 0.9]^3, +Z up) and the tornado volume on [-1,1]^3.
 vtkSmartPointer<vtkPolyData> MakeTeapot(int resolution);
 vtkSmartPointer<vtkImageData> MakeTornado(int n);
+/// The extent of an image as a psl::Extent, and the samples of extent `e` as a brick of its own.
+psl::Extent ImageExtent(vtkImageData* image);
+vtkSmartPointer<vtkImageData> ExtractBrick(vtkImageData* image, const psl::Extent& e);
 /// Resample the volume onto the surface's points (point vectors "Velocity").
 vtkSmartPointer<vtkPolyData> Probe(vtkPolyData* surface, vtkImageData* volume);
 
@@ -87,7 +91,7 @@ bool ExactPlaneEnd(
 void SetDefaultCamera(vtkRenderer* ren);
 
 /// The image-space vector field and coverage the last frame's projection stage produced
-/// (CaptureIntermediatesOn() before the frame).
+/// (vtkPSLPassTesting::SetCaptureIntermediates() before the frame).
 psl::VectorImage CapturedField(Scene& scene);
 
 /// The pass's screen-anchored noise for a w x h viewport, as floats in [0, 1].

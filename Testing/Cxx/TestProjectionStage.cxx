@@ -199,8 +199,10 @@ struct Projected
   bool Ok = false;
 };
 
+using DrawPath = vtkPSLProjectionStage::Request::DrawPath;
+
 Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
-  vtkImageData* volume, bool normalize, int pb, int pe)
+  vtkImageData* volume, bool normalize, int pb, int pe, DrawPath path = DrawPath::Auto)
 {
   Projected out;
   vtkNew<vtkPSLSurfaceGeometry> geometry;
@@ -231,6 +233,7 @@ Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
   r.Height = H;
   r.RowBegin = pb;
   r.RowEnd = pe;
+  r.Path = path;
   std::size_t triangles = 0;
   int props = 0;
   if (!stage->Project(r, triangles, props, error) || props != 1)
@@ -414,6 +417,15 @@ int main()
   failures +=
     vol.Ok ? Check("vector volume, normalised", Compare(vol, e, 0, H, true, 0), 0.05, 0.5, 1e-4)
            : 1;
+  // the stage's own buffers and shader (the default for bricks only), against the same reference
+  const Projected ownPoints = Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Own);
+  failures += ownPoints.Ok ? Check("point vectors, the stage's own buffers",
+                               Compare(ownPoints, e, 0, H, true, 0), 0.01, 0.1, 1e-4)
+                           : 1;
+  const Projected ownVol = Project(ctx, ren, actor, volume, true, 0, H, DrawPath::Own);
+  failures += ownVol.Ok ? Check("vector volume, the stage's own buffers",
+                            Compare(ownVol, e, 0, H, true, 0), 0.05, 0.5, 1e-4)
+                        : 1;
   const int pb = 30, pe = 82;
   const Projected stripe = Project(ctx, ren, actor, nullptr, true, pb, pe);
   failures += stripe.Ok ? Check("stripe rows 30..82 (40..72 and 10-row zones)",

@@ -9,6 +9,7 @@
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkPSLPassTesting.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 
@@ -48,7 +49,7 @@ std::size_t SurfacePixels(Scene& sc)
 
 bool CapturedFinite(Scene& sc)
 {
-  vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+  vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
   for (vtkIdType k = 0; k < lic->GetNumberOfValues(); ++k)
   {
     if (!std::isfinite(lic->GetValue(k)))
@@ -116,7 +117,7 @@ int main(int, char*[])
     sc.Surface->GetPointData()->AddArray(bad);
     sc.Surface->Modified();
     sc.Pass->SetVectorArrayName("Bad");
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     for (bool normalize : { true, false })
     {
       sc.Pass->SetNormalizeVectors(normalize);
@@ -131,7 +132,7 @@ int main(int, char*[])
   {
     Scene sc;
     MakeScene("teapot", opt, sc);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->AddObserver(vtkCommand::WarningEvent, cb);
     struct P
     {

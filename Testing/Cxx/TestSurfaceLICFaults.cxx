@@ -144,16 +144,16 @@ int main(int argc, char* argv[])
     if (Rank == 0)
     {
       pass->StripeCompositingOff();
-      pass->CaptureIntermediatesOn();
+      vtkPSLPassTesting::SetCaptureIntermediates(pass, true);
       sc.Window->Render();
       ref = ReadRGB(sc.Window, w, h);
-      vtkFloatArray* depth = pass->GetCapturedDepth();
+      vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(pass);
       mask.resize(static_cast<std::size_t>(w) * h);
       for (std::size_t k = 0; k < mask.size(); ++k)
       {
         mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
       }
-      pass->CaptureIntermediatesOff();
+      vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
       pass->StripeCompositingOn();
     }
 

@@ -28,7 +28,6 @@
 #include "psl_image_metrics.h"
 
 #include "vtkCamera.h"
-#include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
@@ -65,10 +64,10 @@ Reference RenderReference(Scene& sc)
     sc.Pass->BrickedVectorFieldOff();
   }
   sc.Pass->StripeCompositingOff();
-  sc.Pass->CaptureIntermediatesOn();
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
   sc.Window->Render();
   ref.Image = ReadRGB(sc.Window, ref.W, ref.H);
-  vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
   ref.Mask.assign(static_cast<std::size_t>(ref.W) * ref.H, 0);
   if (depth->GetNumberOfTuples() == static_cast<vtkIdType>(ref.Mask.size()))
   {
@@ -78,7 +77,7 @@ Reference RenderReference(Scene& sc)
     }
   }
   sc.Pass->GetLastContrastRange(ref.Range);
-  sc.Pass->CaptureIntermediatesOff();
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, false);
   sc.Pass->StripeCompositingOn();
   if (bricked)
   {
@@ -132,20 +131,9 @@ int main(int argc, char* argv[])
         ctrl->Finalize();
         return 1;
       }
-      int we[6];
-      sc.Volume->GetExtent(we);
-      psl::Extent whole;
-      for (int a = 0; a < 3; ++a)
-      {
-        whole.Lo[a] = we[2 * a];
-        whole.Hi[a] = we[2 * a + 1];
-      }
+      const psl::Extent whole = psltest::ImageExtent(sc.Volume);
       const psl::Extent mine = psl::SplitExtent(whole, n)[rank];
-      vtkNew<vtkExtractVOI> voi;
-      voi->SetInputData(sc.Volume);
-      voi->SetVOI(mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2]);
-      voi->Update();
-      Brick = voi->GetOutput();
+      Brick = psltest::ExtractBrick(sc.Volume, mine);
       WholeVolume = sc.Volume;
       pass->SetVectorVolume(Brick);
       pass->BrickedVectorFieldOn();
@@ -407,22 +395,8 @@ int main(int argc, char* argv[])
     // every rank, no hang, and a clean frame afterwards.
     if (bricked && n > 1)
     {
-      int we[6];
-      WholeVolume->GetExtent(we);
-      psl::Extent whole;
-      for (int a = 0; a < 3; ++a)
-      {
-        whole.Lo[a] = we[2 * a];
-        whole.Hi[a] = we[2 * a + 1];
-      }
-      auto extract = [&](const psl::Extent& e) {
-        vtkNew<vtkExtractVOI> voi;
-        voi->SetInputData(WholeVolume);
-        voi->SetVOI(e.Lo[0], e.Hi[0], e.Lo[1], e.Hi[1], e.Lo[2], e.Hi[2]);
-        voi->Update();
-        vtkSmartPointer<vtkImageData> out = voi->GetOutput();
-        return out;
-      };
+      const psl::Extent whole = psltest::ImageExtent(WholeVolume);
+      auto extract = [&](const psl::Extent& e) { return psltest::ExtractBrick(WholeVolume, e); };
       // 2n+1 bricks dealt round-robin, the last rank's given to rank 0
       const int pieces = 2 * n + 1;
       const std::vector<psl::Extent> bricks = psl::SplitExtent(whole, pieces);

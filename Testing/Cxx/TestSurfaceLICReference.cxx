@@ -11,6 +11,7 @@
 #include "psl_noise.h"
 
 #include "vtkFloatArray.h"
+#include "vtkPSLPassTesting.h"
 
 #include <cmath>
 #include <iostream>
@@ -45,7 +46,7 @@ int main(int argc, char* argv[])
   };
   const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
   int failures = 0;
-  sc.Pass->CaptureIntermediatesOn();
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
   sc.Pass->SetNumberOfSteps(40);
   sc.Pass->SetStepSize(0.25);
   for (const Case& c : cases)
@@ -55,14 +56,14 @@ int main(int argc, char* argv[])
     sc.Pass->SetEnhancedLIC(c.Enhanced);
     sc.Window->Render();
     int size[2];
-    sc.Pass->GetCapturedSize(size);
+    vtkPSLPassTesting::GetCapturedSize(sc.Pass, size);
     const int w = size[0], h = size[1];
     psl::VectorImage field;
     field.Width = w;
     field.Height = h;
-    vtkFloatArray* vec = sc.Pass->GetCapturedVectors();
-    vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
-    vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+    vtkFloatArray* vec = vtkPSLPassTesting::GetCapturedVectors(sc.Pass);
+    vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
+    vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
     field.Vectors.assign(vec->GetPointer(0), vec->GetPointer(0) + 2 * w * h);
     field.Covered.resize(static_cast<std::size_t>(w) * h);
     std::size_t covered = 0;
@@ -108,8 +109,8 @@ int main(int argc, char* argv[])
   sc.Pass->SetHighLICContrastEnhancementFactor(0.05);
   sc.Window->Render();
   {
-    vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
-    vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+    vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
+    vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
     std::vector<float> values(lic->GetPointer(0), lic->GetPointer(0) + lic->GetNumberOfValues());
     for (std::size_t k = 0; k < values.size(); ++k)
     {

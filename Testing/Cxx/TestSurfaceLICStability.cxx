@@ -66,9 +66,9 @@ struct Bound
 psl::ErrorStats Sane(Scene& sc, const std::string& name, const Bound& bound = Bound())
 {
   sc.Window->Render();
-  vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
-  bool finite = AllFinite(sc.Pass->GetCapturedVectors()) &&
-                AllFinite(sc.Pass->GetCapturedDepth()) && AllFinite(lic);
+  vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
+  bool finite = AllFinite(vtkPSLPassTesting::GetCapturedVectors(sc.Pass)) &&
+                AllFinite(vtkPSLPassTesting::GetCapturedDepth(sc.Pass)) && AllFinite(lic);
   bool inRange = true;
   for (vtkIdType k = 0; k < lic->GetNumberOfValues(); ++k)
   {
@@ -101,7 +101,7 @@ double DistanceFromNoise(Scene& sc)
 {
   const psl::VectorImage field = CapturedField(sc);
   const std::vector<float> noise = ScreenNoise(sc, field.Width, field.Height);
-  vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+  vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
   double worst = 0;
   std::size_t covered = 0;
   for (std::size_t k = 0; k < field.Covered.size(); ++k)
@@ -136,7 +136,7 @@ void FlowPlane(Scene& sc, psl::FlowField f, double rate, const psl::FlowParams& 
       }
     },
     Size(160, 160), sc);
-  sc.Pass->CaptureIntermediatesOn();
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
 }
 
 /// Max distance (pixels) of the GPU's forward end points (DebugLICOutput, the pass's current
@@ -148,12 +148,12 @@ double GPUEndPointError(Scene& sc, psl::FlowField f, double rate)
   {
     vtkPSLPassTesting::SetLICOutput(sc.Pass, c + 1);
     sc.Window->Render();
-    vtkFloatArray* a = sc.Pass->GetCapturedLIC();
+    vtkFloatArray* a = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
     d[c].assign(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
   }
   vtkPSLPassTesting::SetLICOutput(sc.Pass, 0);
   int size[2];
-  sc.Pass->GetCapturedSize(size);
+  vtkPSLPassTesting::GetCapturedSize(sc.Pass, size);
   const double T = sc.Pass->GetStepSize() * sc.Pass->GetNumberOfSteps();
   double worst = 0;
   for (int j = 8; j < size[1] - 8; j += 8)
@@ -245,7 +245,7 @@ int main(int, char*[])
           v[2] = 0;
         },
         Size(160, 160), sc);
-      sc.Pass->CaptureIntermediatesOn();
+      vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
       sc.Pass->SetNumberOfSteps(40);
       sc.Pass->SetStepSize(1.0);
       const std::string name = k > 0 ? "source" : "strongly contracting sink (k h = 3)";
@@ -312,7 +312,7 @@ int main(int, char*[])
     // zero field, a field that is zero on half the surface, vectors normal to the surface
     Scene sc;
     MakePlaneScene([](const double*, double v[3]) { v[0] = v[1] = v[2] = 0; }, Size(160, 160), sc);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetNormalizeVectors(true);
     Sane(sc, "zero field");
     Check(DistanceFromNoise(sc) <= 1e-5, "zero field: LIC = the noise at the pixel");
@@ -326,12 +326,12 @@ int main(int, char*[])
         v[2] = 0;
       },
       Size(160, 160), sc, 80);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetNormalizeVectors(true);
     Sane(sc, "field zero on half the surface");
     const psl::VectorImage field = CapturedField(sc);
     const std::vector<float> noise = ScreenNoise(sc, 160, 160);
-    vtkFloatArray* lic = sc.Pass->GetCapturedLIC();
+    vtkFloatArray* lic = vtkPSLPassTesting::GetCapturedLIC(sc.Pass);
     double worst = 0;
     for (int j = 0; j < 160; ++j)
     {
@@ -348,7 +348,7 @@ int main(int, char*[])
     Scene sc;
     MakePlaneScene(
       [](const double*, double v[3]) { v[0] = v[1] = 0, v[2] = 1; }, Size(160, 160), sc);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetNormalizeVectors(true);
     Sane(sc, "vectors normal to the plane");
     Check(DistanceFromNoise(sc) <= 1e-5, "vectors normal to the plane: LIC = noise");
@@ -370,7 +370,7 @@ int main(int, char*[])
     sc.Surface->GetPointData()->SetNormals(n);
     sc.Surface->Modified();
     sc.Pass->SetVectorArrayName("N");
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetEnhanceContrast(false);
     Sane(sc, "teapot with its normals as vectors");
     Check(DistanceFromNoise(sc) <= 1e-5, "teapot with its normals as vectors: LIC = noise");
@@ -386,7 +386,7 @@ int main(int, char*[])
         v[2] = 0;
       },
       Size(160, 160), sc, 160);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetStepSize(0.5);
     for (int m : { 0, 1, 2 })
     {
@@ -411,14 +411,15 @@ int main(int, char*[])
       Size(160, 160), wide, 80);
     for (Scene* s : { &unit, &wide })
     {
-      s->Pass->CaptureIntermediatesOn();
+      vtkPSLPassTesting::SetCaptureIntermediates(s->Pass, true);
       s->Pass->SetNormalizeVectors(true);
     }
     Sane(unit, "uniform unit field");
     Sane(wide, "magnitudes 1e-30 .. 1e30, normalised");
     const psl::VectorImage f = CapturedField(wide);
-    const psl::ErrorStats st = psl::CompareImages(wide.Pass->GetCapturedLIC()->GetPointer(0),
-      unit.Pass->GetCapturedLIC()->GetPointer(0), f.Covered.data(), 160, 160);
+    const psl::ErrorStats st =
+      psl::CompareImages(vtkPSLPassTesting::GetCapturedLIC(wide.Pass)->GetPointer(0),
+        vtkPSLPassTesting::GetCapturedLIC(unit.Pass)->GetPointer(0), f.Covered.data(), 160, 160);
     Check(st.FractionWithin >= 0.999,
       "magnitudes 1e-30 .. 1e30, normalised: the LIC of the same directions at unit magnitude: " +
         st.ToString());
@@ -441,7 +442,7 @@ int main(int, char*[])
         }
       },
       Size(160, 160), sc, 64);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     // where the field drops to zero within a pixel (at the blocks' edges) float and double
     // streamlines can stop a step apart: bounded in the mean and for 99% of the pixels
     Bound edge;
@@ -486,7 +487,7 @@ int main(int, char*[])
   {
     Scene sc;
     MakeScene("teapot", Size(200, 180), sc);
-    sc.Pass->CaptureIntermediatesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetEnhanceContrast(false);
     sc.Pass->SetNormalizeVectors(false);
     sc.Pass->SetMaxVectorMagnitude(1e30);

@@ -12,6 +12,7 @@
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
+#include "vtkPSLPassTesting.h"
 
 #include <iostream>
 
@@ -29,19 +30,19 @@ int main(int argc, char* argv[])
     return 1;
   }
   sc.Pass->SetEnhanceContrast(false); // a global min/max needs the MPI reduction
-  sc.Pass->CaptureIntermediatesOn();
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
   int failures = 0;
   const double azimuths[] = { 0.0, 40.0 };
   for (double az : azimuths)
   {
     sc.Renderer->GetActiveCamera()->Azimuth(az);
     sc.Renderer->ResetCameraClippingRange();
-    sc.Pass->ClearStripe();
+    vtkPSLPassTesting::ClearStripe(sc.Pass);
     sc.Window->Render();
     int w, h;
     const std::vector<float> full = ReadRGB(sc.Window, w, h);
     std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h);
-    vtkFloatArray* depth = sc.Pass->GetCapturedDepth();
+    vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
     for (std::size_t k = 0; k < mask.size(); ++k)
     {
       mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
@@ -57,7 +58,7 @@ int main(int argc, char* argv[])
         {
           const psl::RowRange own = psl::StripeRows(b, r);
           const psl::RowRange proj = psl::ProjectedRows(b, r, zones ? zone : 0);
-          sc.Pass->SetStripe(own.Begin, own.End, proj.Begin, proj.End);
+          vtkPSLPassTesting::SetStripe(sc.Pass, own.Begin, own.End, proj.Begin, proj.End);
           sc.Window->Render();
           int w2, h2;
           const std::vector<float> img = ReadRGB(sc.Window, w2, h2);
