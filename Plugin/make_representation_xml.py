@@ -9,7 +9,8 @@ Run after editing the tables:
   /usr/bin/python3 Plugin/make_representation_xml.py          (write both)
   /usr/bin/python3 Plugin/make_representation_xml.py --check  (exit 1 if either is out of date)
 Both also stop when a property's default differs between the table, the representation's member
-and the render pass's setting (RenderPasses/Core/psl_frame_settings.h, the pass's defaults)."""
+and the render pass's setting (RenderPasses/Core/psl_frame_settings.h, the pass's defaults), or
+when the pass's header documents a default other than that list's."""
 import os
 import sys
 
@@ -250,9 +251,61 @@ def defaults_agree(here):
     return ok
 
 
+def documented_defaults_agree(here):
+    """Every pass setting's doxygen block in vtkParallelSurfaceLICPass.h states its default
+    ("Default V", for every setting of the block, or "Defaults: Name V, Name V"), and that is the
+    default of psl_frame_settings.h (V: a number, on/off, or an enumerator of the header)."""
+    import re
+    passes = pass_defaults(here)
+    text = open(os.path.join(here, "..", "RenderPasses", "vtkParallelSurfaceLICPass.h")).read()
+    enums = {n: float(v) for n, v in re.findall(r"^\s+([A-Z][A-Z0-9_]+) = (\d+)", text, re.M)}
+    words = {"on": 1.0, "off": 0.0, "true": 1.0, "false": 0.0}
+
+    def value(word):
+        if word in words:
+            return words[word]
+        if word in enums:
+            return enums[word]
+        try:
+            return float(word)
+        except ValueError:
+            return None
+
+    ok = True
+    seen = set()
+    for block in re.findall(r"///@\{\n(.*?)///@\}", text, re.S):
+        names = re.findall(r"vtkPSLSetting(?:Set|Clamp)Macro\((\w+)", block)
+        prose = re.sub(r"\n\s*\*\s?", " ", block)
+        stated = {}
+        listed = re.search(r"Defaults: (.*?)\.(?:\s|$)", prose)
+        if listed:
+            for item in listed.group(1).split(","):
+                name, _, word = item.strip().partition(" ")
+                stated[name] = word.strip()
+        else:
+            single = re.search(r"Default (\S+?)[.;,:]?(?=\s)", prose)
+            for name in names:
+                stated[name] = single.group(1) if single else None
+        for name in names:
+            seen.add(name)
+            word = stated.get(name)
+            if word is None:
+                print(f"vtkParallelSurfaceLICPass.h does not state the default of {name}")
+                ok = False
+            elif name in passes and value(word) != passes[name]:
+                print(f"default of {name}: '{word}' in vtkParallelSurfaceLICPass.h, "
+                      f"{passes[name]:g} in psl_frame_settings.h")
+                ok = False
+    for name in sorted(set(passes) - seen):
+        print(f"psl_frame_settings.h's {name} has no setter block in vtkParallelSurfaceLICPass.h")
+        ok = False
+    return ok
+
+
 def main():
     check = "--check" in sys.argv[1:]
-    if not defaults_agree(os.path.dirname(os.path.abspath(__file__))):
+    here = os.path.dirname(os.path.abspath(__file__))
+    if not (defaults_agree(here) & documented_defaults_agree(here)):
         sys.exit(1)
     vectors = '''      <StringVectorProperty name="SelectInputVectors" label="Vectors" command="SelectInputVectors"
         number_of_elements="5" element_types="0 0 0 0 2">

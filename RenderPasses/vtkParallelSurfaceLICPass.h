@@ -224,8 +224,8 @@ public:
 
   ///@{
   /**
-   * Step size in pixels (with normalised vectors: pixels per step). Values that are not finite or
-   * not positive are replaced by the default 0.25 at render time (with a warning).
+   * Step size in pixels (with normalised vectors: pixels per step). Default 0.25; values that are
+   * not finite or not positive are replaced by it at render time (with a warning).
    */
   vtkPSLSettingSetMacro(StepSize, double);
   vtkPSLSettingGetMacro(StepSize, double);
@@ -252,7 +252,8 @@ public:
   ///@{
   /**
    * Normalise the image-space vectors to unit length (streamlines of equal length everywhere).
-   * Default on. Off: vectors keep their image-space magnitude, clamped to MaxVectorMagnitude.
+   * Off: vectors keep their image-space magnitude (pixels per unit time), clamped to
+   * MaxVectorMagnitude. Defaults: NormalizeVectors on, MaxVectorMagnitude 1e4.
    */
   vtkPSLSettingSetMacro(NormalizeVectors, bool);
   vtkPSLSettingGetMacro(NormalizeVectors, bool);
@@ -309,8 +310,8 @@ public:
 
   ///@{
   /**
-   * Shading: ColorMode BLEND (default) or MULTIPLY and the weight of the LIC in it, in [0, 1]
-   * (default 0.8).
+   * Shading: ColorMode BLEND or MULTIPLY and the weight of the LIC in it, in [0, 1]. Defaults:
+   * ColorMode BLEND, LICIntensity 0.8.
    */
   vtkPSLSettingClampMacro(ColorMode, int, BLEND, MULTIPLY);
   vtkPSLSettingGetMacro(ColorMode, int);
@@ -361,7 +362,8 @@ public:
 
   ///@{
   /**
-   * How stripe heights are chosen: STATIC_STRIPES, TIME_BASED or PIXEL_COUNTING (default).
+   * How stripe heights are chosen: STATIC_STRIPES, TIME_BASED or PIXEL_COUNTING. Default
+   * PIXEL_COUNTING.
    */
   vtkPSLSettingClampMacro(LoadBalancing, int, STATIC_STRIPES, PIXEL_COUNTING);
   vtkPSLSettingGetMacro(LoadBalancing, int);
@@ -369,8 +371,8 @@ public:
 
   ///@{
   /**
-   * Scale of the buffer-zone height (1, the default, is the exact reach of the streamlines; 0
-   * switches the zones off and shows the seams of the reference's Figure 2.2). Clamped to [0, 16].
+   * Scale of the buffer-zone height: 1 is the exact reach of the streamlines, 0 switches the zones
+   * off and shows the seams of the reference's Figure 2.2. Clamped to [0, 16]. Default 1.
    */
   vtkPSLSettingClampMacro(BufferZoneScale, double, 0.0, 16.0);
   vtkPSLSettingGetMacro(BufferZoneScale, double);

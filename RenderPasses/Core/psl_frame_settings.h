@@ -9,7 +9,7 @@
  * (Write / Read) in the frame's first broadcast. Adding a setting here adds it to the struct,
  * the pass's storage and PrintSelf, the broadcast and the comparison; the pass's header declares
  * its documented setter. Plugin/make_representation_xml.py --check compares the ParaView
- * property defaults with the defaults here.
+ * property defaults, and the defaults that the pass's header documents, with the defaults here.
  *
  * Enumerations are stored as int: EnhanceContrast 1 is CONTRAST_LIC, LoadBalancing 2
  * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX, ColorMode 0 BLEND.
