@@ -78,12 +78,15 @@ bool vtkPSLLICStage::UpdateNoise(int w, int h, unsigned int seed)
 }
 
 //------------------------------------------------------------------------------
-void vtkPSLLICStage::SetUpState(const Request& r)
+void vtkPSLLICStage::SetUpState(const Request& r, int margin)
 {
-  // the owned rows of the field (the buffer zones are read, not computed), covered pixels only
+  // the owned rows of the field and `margin` rows beyond them within the projected rows (the rest
+  // of the buffer zones is read, not computed), covered pixels only
   vtkOpenGLState* st = this->Context->GetState();
+  const int b = std::max(r.RowBegin, r.OwnBegin - margin),
+            e = std::min(r.RowEnd, r.OwnEnd + margin);
   st->vtkglViewport(0, 0, r.Width, r.RowEnd - r.RowBegin);
-  st->vtkglScissor(0, r.OwnBegin - r.RowBegin, r.Width, r.OwnEnd - r.OwnBegin);
+  st->vtkglScissor(0, b - r.RowBegin, r.Width, std::max(0, e - b));
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglDisable(GL_BLEND);
   st->vtkglDisable(GL_CULL_FACE);
@@ -93,12 +96,12 @@ void vtkPSLLICStage::SetUpState(const Request& r)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput)
+bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput, int steps, int margin)
 {
   vtkOpenGLState* st = this->Context->GetState();
   psl::gl::SavedState saved(st);
   st->PushFramebufferBindings();
-  this->SetUpState(r);
+  this->SetUpState(r, margin);
   this->LICFBO->Bind();
   this->LICFBO->ActivateDrawBuffers(1);
   st->vtkglDisable(GL_SCISSOR_TEST);
@@ -133,7 +136,7 @@ bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput)
   q->Program->SetUniform2f("noiseOffset", noiseOffset);
   q->Program->SetUniform2f("invNoiseSize", invNoiseSize);
   q->Program->SetUniform2f("fragOffset", zero2);
-  q->Program->SetUniformi("steps", r.Steps);
+  q->Program->SetUniformi("steps", steps);
   q->Program->SetUniformf("stepSize", static_cast<float>(r.StepSize));
   q->Program->SetUniformf("quadDepth", 1.0f);
   q->Render();
@@ -144,12 +147,12 @@ bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPSLLICStage::HighPass(const Request& r, const float stretch[2])
+bool vtkPSLLICStage::HighPass(const Request& r, const float stretch[2], int margin)
 {
   vtkOpenGLState* st = this->Context->GetState();
   psl::gl::SavedState saved(st);
   st->PushFramebufferBindings();
-  this->SetUpState(r);
+  this->SetUpState(r, margin);
   this->HighPassFBO->Bind();
   this->HighPassFBO->ActivateDrawBuffers(1);
   st->vtkglDisable(GL_SCISSOR_TEST);
@@ -218,7 +221,8 @@ bool vtkPSLLICStage::Run(
   out.Coverage.Box[1] = r.OwnBegin - r.RowBegin;
   out.Coverage.Box[2] = w;
   out.Coverage.Box[3] = r.OwnEnd - r.RowBegin;
-  bool ok = this->Convolve(r, false);
+  // the first pass also covers the rows the high-pass (enhanced) or the anti-aliasing reads
+  bool ok = this->Convolve(r, false, r.Steps, r.Margins.FirstPass);
   plan.Add("lic", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
     << (ok ? "ran" : "failed (shader)") << " (" << IntegratorName(r.Integrator) << ", " << r.Steps
     << " steps of " << r.StepSize << " px each way, " << (r.Kernel == 1 ? "Hann" : "box")
@@ -251,10 +255,13 @@ bool vtkPSLLICStage::Run(
     // the first pass is stretched to its full robust range (no factors), as the built-in does
     float stretch[2];
     StretchOf(licBounds(0.0, 0.0), stretch);
-    const bool high = this->HighPass(r, stretch);
-    ok = high && this->Convolve(r, true);
+    const bool high = this->HighPass(r, stretch, r.Margins.HighPass);
+    const int steps2 = psl::EnhancedSecondPassSteps(r.Steps);
+    ok = high && this->Convolve(r, true, steps2, r.Margins.SecondPass);
     plan.Add("enhanced lic", high && ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
-      << (high && ok ? "ran" : "failed") << " (high-pass + second LIC)";
+      << (high && ok ? "ran" : "failed") << " (high-pass 3x3, second LIC of " << steps2
+      << " steps each way; first pass computed " << r.Margins.FirstPass
+      << " rows beyond the stripe)";
   }
   else
   {

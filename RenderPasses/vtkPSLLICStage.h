@@ -7,7 +7,9 @@
  * stripes join without seams) along the projected vectors of the owned rows of a stripe, reading
  * the buffer zones around them. A quad at depth 1 tested GL_GREATER against the projection's
  * depth shades covered pixels only; uncovered ones keep -1. For the enhanced LIC, HighPass()
- * writes the high-pass filtered first result, which a second Convolve() takes as its input.
+ * writes the high-pass filtered first result, which a second Convolve() (half the steps) takes
+ * as its input. Each step computes the rows its successor reads (Request::Margins beyond the
+ * owned rows, within the projected rows), so a stripe's pixels are the whole image's.
  */
 #ifndef vtkPSLLICStage_h
 #define vtkPSLLICStage_h
@@ -19,6 +21,7 @@
 
 #include "psl_contrast.h" // for psl::ContrastBounds
 #include "psl_field.h"    // for psl::LICCoverage
+#include "psl_stripes.h"  // for psl::LICMargins
 
 #include <functional> // for std::function
 #include <iosfwd>     // for std::ostream
@@ -55,6 +58,7 @@ public:
     int Endpoint = 0;                    ///< debug output of the shader (0: the LIC)
     int Steps = 0;                       ///< steps each way
     double StepSize = 0.25;              ///< pixels per step
+    psl::LICMargins Margins;             ///< rows each step computes beyond the owned rows
   };
 
   /**
@@ -67,14 +71,16 @@ public:
   bool UpdateNoise(int width, int height, unsigned int seed);
 
   /**
-   * Convolve the noise (or, with `highPassInput`, the high-pass image) into the LIC target.
-   * False if the shader did not compile.
+   * Convolve the noise (or, with `highPassInput`, the high-pass image) with `steps` steps each
+   * way into the LIC target, on the owned rows and `margin` rows beyond them. False if the shader
+   * did not compile.
    */
-  bool Convolve(const Request& r, bool highPassInput);
+  bool Convolve(const Request& r, bool highPassInput, int steps, int margin);
 
   /// The high-pass filter of the LIC target (stretched by `stretch`: offset, scale) for the
-  /// enhanced LIC's second pass. False if the shader did not compile.
-  bool HighPass(const Request& r, const float stretch[2]);
+  /// enhanced LIC's second pass, on the owned rows and `margin` rows beyond them. False if the
+  /// shader did not compile.
+  bool HighPass(const Request& r, const float stretch[2], int margin);
 
   /// The contrast stretches of a LIC.
   struct ContrastRequest
@@ -129,7 +135,8 @@ private:
   vtkPSLLICStage(const vtkPSLLICStage&) = delete;
   void operator=(const vtkPSLLICStage&) = delete;
 
-  void SetUpState(const Request& r);
+  // the state of a quad over the owned rows and `margin` rows beyond them, covered pixels only
+  void SetUpState(const Request& r, int margin);
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkTextureObject> LICTex;      // R32F

@@ -170,10 +170,7 @@ void vtkPSLParallelFrame::PlanParallelStripes(
   r.MinimumHeight = P->Settings.MinimumStripeHeight;
   r.PixelCountFactor = P->Settings.PixelCountFactor;
   r.TimeBalanceDamping = P->TimeBalanceDamping;
-  r.Steps = P->Settings.NumberOfSteps;
-  r.StepSize = P->Settings.StepSize;
-  r.MaxVector = P->Settings.NormalizeVectors ? 1.0 : P->Settings.MaxVectorMagnitude;
-  r.BufferZoneScale = P->Settings.BufferZoneScale;
+  r.ZoneRows = psl::MarginsOf(P->Settings).Zone;
   // the pixel count (root, or every rank with distributed surfaces) is the "count" stage; the
   // rest of the plan (its reduction and broadcast) is "sync"
   double countWall = 0, countCpu = 0;

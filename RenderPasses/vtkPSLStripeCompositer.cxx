@@ -479,12 +479,7 @@ void vtkPSLStripeCompositer::PlanStripes(
   }
   this->Boundaries = b;
   F.Own = psl::StripeRows(b, rank);
-  psl::LICParams lp;
-  lp.Steps = r.Steps;
-  lp.StepSize = r.StepSize;
-  lp = psl::SanitizeParams(lp, 0.25);
-  this->Zone = psl::AlignUp(
-    psl::BufferZoneRows(lp.Steps, lp.StepSize, r.MaxVector, r.BufferZoneScale), BlockRows);
+  this->Zone = psl::AlignUp(std::max(0, r.ZoneRows), BlockRows);
   F.Proj = psl::ProjectedRows(b, rank, this->Zone);
   plan.Add("stripe", psl::StageStatus::Note)
     << "rows " << F.Own.Begin << ".." << F.Own.End << ", projected " << F.Proj.Begin << ".."

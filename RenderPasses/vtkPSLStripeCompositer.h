@@ -134,10 +134,7 @@ public:
     int MinimumHeight = 1;
     int PixelCountFactor = 4;
     double TimeBalanceDamping = 0.5;
-    int Steps = 40;         ///< the LIC's steps each way ...
-    double StepSize = 0.25; ///< ... and their size: the buffer zones' height
-    double MaxVector = 1.0; ///< the largest vector length in pixels per step
-    double BufferZoneScale = 1.0;
+    int ZoneRows = 0; ///< the LIC's buffer zone (psl::LICMargins::Zone), aligned to blocks here
   };
 
   /**

@@ -254,6 +254,7 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   r.Endpoint = in.DebugLICOutput;
   r.Steps = safe.Steps;
   r.StepSize = safe.StepSize;
+  r.Margins = psl::MarginsOf(S);
   vtkPSLLICStage::ContrastRequest c;
   c.Enhanced = S.EnhancedLIC;
   c.Mode = S.EnhanceContrast;

@@ -155,6 +155,22 @@ if (PSL_MPIEXEC)
   endforeach ()
 endif ()
 
+# ---- enhanced LIC (two passes): seam-free across stripes and bricks with the same bounds ----
+if (PSL_MPIEXEC)
+  foreach (np IN ITEMS 3 4)
+    foreach (scene IN ITEMS teapot slice)
+      add_test(NAME psl.mpi.enhanced.np${np}.${scene}
+        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
+                --scene ${scene} --enhanced)
+      set_tests_properties(psl.mpi.enhanced.np${np}.${scene} PROPERTIES TIMEOUT 300)
+    endforeach ()
+  endforeach ()
+  add_test(NAME psl.mpi.enhanced.bricked.np3.teapot
+    COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} 3 $<TARGET_FILE:TestSurfaceLICMPI>
+            --scene teapot --bricked --enhanced)
+  set_tests_properties(psl.mpi.enhanced.bricked.np3.teapot PROPERTIES TIMEOUT 300)
+endif ()
+
 # ---- benchmarks and demo (not tests) ----
 add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
 target_link_libraries(psl_bench PRIVATE psl_test_scenes)

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "psl_frame_settings.h"
 
+#include "psl_lic_reference.h"
+#include "psl_stripes.h"
+
 namespace psl {
 
 namespace {
@@ -21,6 +24,16 @@ bool FromDouble<bool>(double v)
 }
 
 const int FrameSettings::Count = SettingCount;
+
+LICMargins MarginsOf(const FrameSettings& s)
+{
+  LICParams p;
+  p.Steps = s.NumberOfSteps;
+  p.StepSize = s.StepSize;
+  p = SanitizeParams(p, 0.25);
+  return LICPipelineMargins(p.Steps, p.StepSize, s.NormalizeVectors ? 1.0 : s.MaxVectorMagnitude,
+    s.BufferZoneScale, s.EnhancedLIC, 0);
+}
 
 void FrameSettings::Write(double* out) const
 {

@@ -42,6 +42,8 @@
 
 namespace psl {
 
+struct LICMargins;
+
 struct FrameSettings
 {
 #define PSL_FRAME_SETTING_FIELD(type, name, value) type name = value;
@@ -62,6 +64,13 @@ struct FrameSettings
     return !(*this == o);
   }
 };
+
+/**
+ * The LIC pipeline's margins and buffer zone for `s` (psl::LICPipelineMargins, psl_stripes.h): the
+ * sanitised steps (psl::SanitizeParams, StepSize 0.25 where it is not usable), vmax 1 with
+ * normalised vectors and MaxVectorMagnitude otherwise, BufferZoneScale, EnhancedLIC.
+ */
+LICMargins MarginsOf(const FrameSettings& s);
 
 } // namespace psl
 

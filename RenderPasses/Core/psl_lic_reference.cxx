@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "psl_lic_reference.h"
 
+#include "psl_contrast.h"
+#include "psl_stripes.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -222,30 +225,36 @@ void HighPass(const std::vector<float>& img, int w, int h, std::vector<float>& o
       {
         continue;
       }
-      double sum = 0;
-      int n = 0;
-      for (int dj = -1; dj <= 1; ++dj)
+      double neighbours = 0;
+      bool complete = true;
+      for (int dj = -1; dj <= 1 && complete; ++dj)
       {
-        for (int di = -1; di <= 1; ++di)
+        for (int di = -1; di <= 1 && complete; ++di)
         {
           const int ii = i + di, jj = j + dj;
-          if (ii < 0 || jj < 0 || ii >= w || jj >= h)
-          {
-            continue;
-          }
-          const float u = img[static_cast<std::size_t>(jj) * w + ii];
-          if (u >= 0)
-          {
-            sum += u;
-            ++n;
-          }
+          const float u = ii < 0 || jj < 0 || ii >= w || jj >= h
+                            ? -1.0f
+                            : img[static_cast<std::size_t>(jj) * w + ii];
+          complete = u >= 0;
+          neighbours += (di != 0 || dj != 0) ? u : 0.0;
         }
       }
-      const double m = sum / n;
       out[static_cast<std::size_t>(j) * w + i] =
-        static_cast<float>(std::min(1.0, std::max(0.0, v + 2.0 * (v - m))));
+        complete ? static_cast<float>(std::min(1.0, std::max(0.0, 9.0 * v - neighbours))) : v;
     }
   }
+}
+
+void ReferenceEnhancedLIC(
+  const VectorImage& field, const float* noise, const LICParams& p, std::vector<float>& out)
+{
+  std::vector<float> first, hp;
+  ReferenceLIC(field, noise, p, first);
+  StretchCovered(first, 0.0, 0.0);
+  HighPass(first, field.Width, field.Height, hp);
+  LICParams second = p;
+  second.Steps = EnhancedSecondPassSteps(p.Steps);
+  ReferenceLIC(field, hp.data(), second, out);
 }
 
 std::vector<float> NoiseToFloat(const std::vector<std::uint8_t>& bytes)

@@ -90,11 +90,22 @@ bool CoveredRange(const std::vector<float>& img, double range[2]);
 void Stretch(std::vector<float>& img, const double range[2]);
 
 /**
- * High-pass (sharpening) filter used as input of the enhanced second LIC pass:
- * hp = clamp(v + 2 (v - m), 0, 1), m the mean of the covered pixels of the 3x3 neighbourhood.
- * Uncovered pixels stay -1.
+ * High-pass (sharpening) filter used as input of the enhanced second LIC pass, the built-in's
+ * 3x3 kernel [-1 -1 -1; -1 9 -1; -1 -1 -1] (the identity plus 8 times the difference to the
+ * neighbours' mean): hp = clamp(9 v - sum of the 8 neighbours, 0, 1). A pixel with a neighbour
+ * that is uncovered or outside the image keeps its value (unfiltered), as the built-in keeps
+ * pixels next to masked ones. Uncovered pixels stay -1.
  */
 void HighPass(const std::vector<float>& img, int w, int h, std::vector<float>& out);
+
+/**
+ * The enhanced LIC of `noise` along `field` (the specification of EnhancedLIC): the first pass
+ * (ReferenceLIC with `p`), stretched to its robust range of covered pixels without factors
+ * (StretchCovered(.., 0, 0)), high-pass filtered (HighPass), then convolved again along the same
+ * field with EnhancedSecondPassSteps(p.Steps) steps each way. Uncovered pixels get -1.
+ */
+void ReferenceEnhancedLIC(
+  const VectorImage& field, const float* noise, const LICParams& p, std::vector<float>& out);
 
 /// Noise bytes to floats in [0,1] (byte / 255).
 std::vector<float> NoiseToFloat(const std::vector<std::uint8_t>& bytes);

@@ -16,6 +16,31 @@ int BufferZoneRows(int steps, double stepSize, double vmax, double scale)
   return static_cast<int>(std::ceil(std::min(s, 1e7))) + 1;
 }
 
+LICMargins LICPipelineMargins(
+  int steps, double stepSize, double vmax, double scale, bool enhanced, int antiAliasPasses)
+{
+  LICMargins m;
+  if (!(scale > 0))
+  {
+    return m;
+  }
+  const int aa = std::max(0, antiAliasPasses);
+  const int first = BufferZoneRows(steps, stepSize, vmax, scale);
+  if (enhanced)
+  {
+    const int second = BufferZoneRows(EnhancedSecondPassSteps(steps), stepSize, vmax, scale);
+    m.SecondPass = aa;
+    m.HighPass = aa + second;
+    m.FirstPass = m.HighPass + 1;
+  }
+  else
+  {
+    m.FirstPass = aa;
+  }
+  m.Zone = m.FirstPass + first;
+  return m;
+}
+
 RowRange StripeRows(const std::vector<int>& b, int rank)
 {
   RowRange r;

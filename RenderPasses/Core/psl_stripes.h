@@ -43,6 +43,31 @@ struct RowRange
  */
 int BufferZoneRows(int steps, double stepSize, double vmax = 1.0, double scale = 1.0);
 
+/**
+ * The rows beyond the shaded rows that each step of the LIC pipeline must compute, and the zone
+ * of projected rows it needs, so that a stripe's pixels equal the whole image's. The steps, each
+ * reading the previous one's output up to its reach:
+ *   first LIC pass (reach BufferZoneRows(steps)) -> [enhanced: high-pass filter (1 row) ->
+ *   second LIC pass (reach BufferZoneRows(EnhancedSecondPassSteps(steps)))] -> anti-aliasing
+ *   (1 row a pass).
+ * With scale <= 0 (buffer zones off) every margin is 0.
+ */
+struct LICMargins
+{
+  int FirstPass = 0;  ///< rows beyond the shaded rows where the first pass is computed
+  int HighPass = 0;   ///< ... the high-pass filter (enhanced LIC)
+  int SecondPass = 0; ///< ... the second pass (enhanced LIC), the input of the anti-aliasing
+  int Zone = 0;       ///< projected rows (vectors) needed beyond the shaded rows
+};
+LICMargins LICPipelineMargins(
+  int steps, double stepSize, double vmax, double scale, bool enhanced, int antiAliasPasses);
+
+/// The steps each way of the enhanced LIC's second pass: half the first pass's, as the built-in.
+inline int EnhancedSecondPassSteps(int steps)
+{
+  return steps / 2;
+}
+
 /// Rows rank r owns.
 RowRange StripeRows(const std::vector<int>& boundaries, int rank);
 

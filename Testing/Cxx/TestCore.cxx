@@ -6,6 +6,7 @@
 #include "psl_image_metrics.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
+#include "psl_stripes.h"
 
 #include <cmath>
 #include <limits>
@@ -202,6 +203,43 @@ TEST_CASE("contrast stretch and high-pass", "[lic]")
   }
   std::vector<float> none = { -1.0f, -1.0f };
   REQUIRE_FALSE(CoveredRange(none, r));
+  // the built-in's kernel: 9 v - the 8 neighbours, clamped; pixels with an uncovered neighbour or
+  // on the image's edge keep their value
+  std::vector<float> bump(16, 0.5f);
+  bump[1 * 4 + 1] = 0.55f;
+  bump[2 * 4 + 2] = 0.45f;
+  bump[1 * 4 + 2] = 0.9f; // (2,1): 9 * 0.9 - (0.55 + 0.45 + 6 * 0.5) = 4.1 -> clamped to 1
+  HighPass(bump, 4, 4, hp);
+  REQUIRE(hp[1 * 4 + 1] == Approx(9 * 0.55 - (6 * 0.5 + 0.9 + 0.45)));
+  REQUIRE(hp[2 * 4 + 2] == Approx(0.0)); // 4.05 - (6 * 0.5 + 0.55 + 0.9) < 0: clamped
+  REQUIRE(hp[1 * 4 + 2] == Approx(1.0));
+  REQUIRE(hp[0] == Approx(0.5)); // on the edge: unfiltered
+  bump[2 * 4 + 3] = -1.0f;       // an uncovered neighbour of (2,2)
+  HighPass(bump, 4, 4, hp);
+  REQUIRE(hp[2 * 4 + 2] == Approx(0.45));
+  REQUIRE(hp[2 * 4 + 3] == -1.0f);
+}
+
+TEST_CASE("LIC pipeline margins", "[stripes]")
+{
+  // single pass: the streamlines' reach only; anti-aliasing adds one row a pass
+  LICMargins m = LICPipelineMargins(40, 0.25, 1.0, 1.0, false, 0);
+  REQUIRE(m.Zone == BufferZoneRows(40, 0.25));
+  REQUIRE(m.FirstPass == 0);
+  m = LICPipelineMargins(40, 0.25, 1.0, 1.0, false, 3);
+  REQUIRE(m.FirstPass == 3);
+  REQUIRE(m.Zone == 3 + 11);
+  // enhanced: the second pass's reach (20 steps: 6 rows) and the high-pass's row before the first
+  m = LICPipelineMargins(40, 0.25, 1.0, 1.0, true, 2);
+  REQUIRE(EnhancedSecondPassSteps(40) == 20);
+  REQUIRE(m.SecondPass == 2);
+  REQUIRE(m.HighPass == 2 + 6);
+  REQUIRE(m.FirstPass == 2 + 6 + 1);
+  REQUIRE(m.Zone == 2 + 6 + 1 + 11);
+  // buffer zones off
+  m = LICPipelineMargins(40, 0.25, 1.0, 0.0, true, 2);
+  REQUIRE(m.Zone == 0);
+  REQUIRE(m.FirstPass == 0);
 }
 
 TEST_CASE("image metrics", "[metrics]")

@@ -115,7 +115,7 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
   r.Kernel = kernel;
   r.Steps = 20;
   r.StepSize = 0.5;
-  if (!lic->Convolve(r, false))
+  if (!lic->Convolve(r, false, r.Steps, 0))
   {
     std::cout << "the LIC shader did not compile\n";
     return out;

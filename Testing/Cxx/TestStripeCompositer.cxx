@@ -143,16 +143,12 @@ void TestPlanAndExchange(vtkPSLStripeCompositer* c)
   req.Balancing = vtkPSLStripeCompositer::STATIC;
   req.Width = W;
   req.Height = H;
-  req.Steps = 6;
-  req.StepSize = 0.5;
+  req.ZoneRows = psl::BufferZoneRows(6, 0.5, 1.0, 1.0);
   psl::StagePlan plan;
   std::string error;
   c->PlanStripes(req, nullptr, error, plan);
   const std::vector<int>& b = c->GetBoundaries();
-  psl::LICParams lp;
-  lp.Steps = req.Steps;
-  lp.StepSize = req.StepSize;
-  const int zone = psl::AlignUp(psl::BufferZoneRows(lp.Steps, lp.StepSize, 1.0, 1.0), 2);
+  const int zone = psl::AlignUp(req.ZoneRows, 2);
   const psl::RowRange own = psl::StripeRows(b, Rank), proj = psl::ProjectedRows(b, Rank, zone);
   Verdict(static_cast<int>(b.size()) == Ranks + 1 && b.front() == 0 && b.back() == H &&
             c->GetZone() == zone && c->GetOwnRows().Begin == own.Begin &&

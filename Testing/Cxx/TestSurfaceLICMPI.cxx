@@ -20,6 +20,8 @@
 // 2n+1 bricks on n ranks (several per rank, one rank with none, a brick with its own origin);
 // bricks that overlap, leave a gap or have another spacing fail the frame on every rank with
 // the same message and draw the surfaces without LIC, and a valid split renders cleanly again.
+// With --enhanced the LIC is the enhanced LIC (two passes, a high-pass filter between them) with
+// the same bounds: the buffer zones cover both passes.
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
 #include "vtkPSLPassTesting.h"
@@ -122,6 +124,8 @@ int main(int argc, char* argv[])
     vtkParallelSurfaceLICPass* pass = sc.Pass;
     pass->SetMinimumStripeHeight(1);
     const bool bricked = HasFlag(argc, argv, "--bricked");
+    const bool enhanced = HasFlag(argc, argv, "--enhanced");
+    pass->SetEnhancedLIC(enhanced);
     if (bricked)
     {
       // each rank keeps only its brick of the vector volume (one shared sample layer per face)
@@ -178,11 +182,11 @@ int main(int argc, char* argv[])
       }
       double range[2];
       pass->GetLastContrastRange(range);
-      std::cout << sceneName << (bricked ? " bricked" : "") << " np " << n << " " << what << ": "
-                << st.ToString() << " contrast [" << range[0] << ", " << range[1]
-                << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1] << "] stripes ["
-                << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw << ")"
-                << (pass_ ? "  PASS" : "  FAIL") << std::endl;
+      std::cout << sceneName << (bricked ? " bricked" : "") << (enhanced ? " enhanced" : "")
+                << " np " << n << " " << what << ": " << st.ToString() << " contrast [" << range[0]
+                << ", " << range[1] << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1]
+                << "] stripes [" << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw
+                << ")" << (pass_ ? "  PASS" : "  FAIL") << std::endl;
       if (!pass_)
       {
         std::cout << pass->GetLastStagePlan();

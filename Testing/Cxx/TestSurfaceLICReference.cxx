@@ -81,13 +81,13 @@ int main(int argc, char* argv[])
     p.Method = static_cast<psl::Integrator>(c.Integrator);
     p.Weights = static_cast<psl::Kernel>(c.Kernel);
     std::vector<float> ref;
-    psl::ReferenceLIC(field, noise.data(), p, ref);
     if (c.Enhanced)
     {
-      psl::StretchCovered(ref, 0.0, 0.0); // the first pass: its robust range, no factors
-      std::vector<float> hp;
-      psl::HighPass(ref, w, h, hp);
-      psl::ReferenceLIC(field, hp.data(), p, ref);
+      psl::ReferenceEnhancedLIC(field, noise.data(), p, ref);
+    }
+    else
+    {
+      psl::ReferenceLIC(field, noise.data(), p, ref);
     }
     bool finite = true;
     for (vtkIdType k = 0; k < lic->GetNumberOfValues(); ++k)
