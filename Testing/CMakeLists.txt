@@ -119,14 +119,17 @@ target_link_libraries(TestSurfaceLICMPI PRIVATE psl_test_scenes VTK::ParallelMPI
 set(PSL_MPIEXEC_LAUNCH "${PSL_MPIEXEC}" ${psl_mpi_flags} -x DISPLAY)
 # each rank of a ParaView test opens the X display a little after the previous one
 set(PSL_STAGGER sh "${CMAKE_CURRENT_SOURCE_DIR}/Python/stagger.sh")
+# psl_add_mpi_lic_test(NAME NP ARGS...): TestSurfaceLICMPI on NP ranks; a hang is a failure
+function (psl_add_mpi_lic_test name np)
+  add_test(NAME ${name}
+    COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
+            ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction ()
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 1 2 3 4)
     foreach (scene IN ITEMS teapot slice)
-      add_test(NAME psl.mpi.np${np}.${scene}
-        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
-                --scene ${scene})
-      # a hang is a failure
-      set_tests_properties(psl.mpi.np${np}.${scene} PROPERTIES TIMEOUT 300)
+      psl_add_mpi_lic_test(psl.mpi.np${np}.${scene} ${np} --scene ${scene})
     endforeach ()
   endforeach ()
 endif ()
@@ -143,32 +146,18 @@ if (PSL_MPIEXEC)
   endforeach ()
 endif ()
 
-# ---- bricked vector field: each rank holds only its brick; sort-last compositing into stripes ----
+# ---- bricked vector field: each rank holds only its brick; sort-last compositing into stripes;
+# the enhanced LIC (two passes): seam-free across stripes and bricks with the same bounds ----
 if (PSL_MPIEXEC)
-  foreach (np IN ITEMS 2 3 4)
-    foreach (scene IN ITEMS teapot slice)
-      add_test(NAME psl.mpi.bricked.np${np}.${scene}
-        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
-                --scene ${scene} --bricked)
-      set_tests_properties(psl.mpi.bricked.np${np}.${scene} PROPERTIES TIMEOUT 300)
+  foreach (scene IN ITEMS teapot slice)
+    foreach (np IN ITEMS 2 3 4)
+      psl_add_mpi_lic_test(psl.mpi.bricked.np${np}.${scene} ${np} --scene ${scene} --bricked)
+    endforeach ()
+    foreach (np IN ITEMS 3 4)
+      psl_add_mpi_lic_test(psl.mpi.enhanced.np${np}.${scene} ${np} --scene ${scene} --enhanced)
     endforeach ()
   endforeach ()
-endif ()
-
-# ---- enhanced LIC (two passes): seam-free across stripes and bricks with the same bounds ----
-if (PSL_MPIEXEC)
-  foreach (np IN ITEMS 3 4)
-    foreach (scene IN ITEMS teapot slice)
-      add_test(NAME psl.mpi.enhanced.np${np}.${scene}
-        COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
-                --scene ${scene} --enhanced)
-      set_tests_properties(psl.mpi.enhanced.np${np}.${scene} PROPERTIES TIMEOUT 300)
-    endforeach ()
-  endforeach ()
-  add_test(NAME psl.mpi.enhanced.bricked.np3.teapot
-    COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} 3 $<TARGET_FILE:TestSurfaceLICMPI>
-            --scene teapot --bricked --enhanced)
-  set_tests_properties(psl.mpi.enhanced.bricked.np3.teapot PROPERTIES TIMEOUT 300)
+  psl_add_mpi_lic_test(psl.mpi.enhanced.bricked.np3.teapot 3 --scene teapot --bricked --enhanced)
 endif ()
 
 # ---- benchmarks and demo (not tests) ----
