@@ -58,7 +58,7 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Clamp of the projected velocity (pixels per unit time) when Normalize Vectors is off; it also sizes the buffer zones then. Default 10000.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="PSLEnhanceContrast" label="Enhance Contrast" command="SetEnhanceContrast"
+      <IntVectorProperty name="EnhanceContrast" label="Enhance Contrast" command="SetEnhanceContrast"
         number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum"><Entry text="Off" value="0" /><Entry text="LIC Only" value="1" /><Entry text="Color Only" value="3" /><Entry text="LIC and Color" value="4" /></EnumerationDomain>
         <Documentation>Stretch the LIC (LIC Only), the HSL lightness of the final colour (Color Only), or both, to the full range: the robust range (0.5% to 99.5% quantiles) of a histogram of every rank's covered pixels, trimmed by the Low/High factors. The built-in's modes and values; our default is LIC Only (the built-in's is Off). Default LIC Only.</Documentation>
@@ -83,12 +83,12 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Fraction of the lightness's robust range trimmed from its top before the colour stretch (0 to 1). Default 0.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="PSLEnhancedLIC" label="Enhanced (2-Pass) LIC" command="SetEnhancedLIC"
+      <IntVectorProperty name="EnhancedLIC" label="Enhanced (2-Pass) LIC" command="SetEnhancedLIC"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>A second LIC pass over the high-pass filtered first one, for crisper streaks. Not yet seam-free across stripes on several ranks. Default off.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="NoiseSeed" label="Noise Seed" command="SetNoiseSeed"
+      <IntVectorProperty name="NoiseGeneratorSeed" label="Noise Generator Seed" command="SetNoiseSeed"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />
         <Documentation>Seed of the white noise that the LIC convolves. Default 1.</Documentation>
@@ -185,13 +185,13 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
-          <Property name="PSLEnhanceContrast" />
+          <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
-          <Property name="PSLEnhancedLIC" />
-          <Property name="NoiseSeed" />
+          <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -255,13 +255,13 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
-          <Property name="PSLEnhanceContrast" />
+          <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
-          <Property name="PSLEnhancedLIC" />
-          <Property name="NoiseSeed" />
+          <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -325,13 +325,13 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
-          <Property name="PSLEnhanceContrast" />
+          <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
-          <Property name="PSLEnhancedLIC" />
-          <Property name="NoiseSeed" />
+          <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -395,13 +395,13 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
-          <Property name="PSLEnhanceContrast" />
+          <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
-          <Property name="PSLEnhancedLIC" />
-          <Property name="NoiseSeed" />
+          <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />

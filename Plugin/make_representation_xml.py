@@ -17,8 +17,9 @@ import sys
 # (xml type, name, command, default, domain, label, documentation); names shared with the
 # built-in Surface LIC representation are linked to its properties (same value, same Python name).
 SHARED = ["SelectInputVectors", "NumberOfSteps", "StepSize", "NormalizeVectors", "ColorMode",
-          "LICIntensity", "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
-          "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor"]
+          "LICIntensity", "EnhanceContrast", "LowLICContrastEnhancementFactor",
+          "HighLICContrastEnhancementFactor", "LowColorContrastEnhancementFactor",
+          "HighColorContrastEnhancementFactor", "EnhancedLIC", "NoiseGeneratorSeed"]
 
 PROPS = [
     ("Int", "NumberOfSteps", "SetNumberOfSteps", "40", '<IntRangeDomain name="range" min="0" max="1000" />',
@@ -37,7 +38,7 @@ PROPS = [
      "Convolution Kernel", "Weights of the noise samples along a streamline. Default Box."),
     ("Double", "MaxVectorMagnitude", "SetMaxVectorMagnitude", "10000", '<DoubleRangeDomain name="range" min="0" />',
      "Max Vector Magnitude", "Clamp of the projected velocity (pixels per unit time) when Normalize Vectors is off; it also sizes the buffer zones then. Default 10000."),
-    ("Int", "PSLEnhanceContrast", "SetEnhanceContrast", "1", '<EnumerationDomain name="enum"><Entry text="Off" value="0" /><Entry text="LIC Only" value="1" /><Entry text="Color Only" value="3" /><Entry text="LIC and Color" value="4" /></EnumerationDomain>',
+    ("Int", "EnhanceContrast", "SetEnhanceContrast", "1", '<EnumerationDomain name="enum"><Entry text="Off" value="0" /><Entry text="LIC Only" value="1" /><Entry text="Color Only" value="3" /><Entry text="LIC and Color" value="4" /></EnumerationDomain>',
      "Enhance Contrast", "Stretch the LIC (LIC Only), the HSL lightness of the final colour (Color Only), or both, to the full range: the robust range (0.5% to 99.5% quantiles) of a histogram of every rank's covered pixels, trimmed by the Low/High factors. The built-in's modes and values; our default is LIC Only (the built-in's is Off). Default LIC Only."),
     ("Double", "LowLICContrastEnhancementFactor", "SetLowLICContrastEnhancementFactor", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
      "Low LIC Contrast Enhancement Factor", "Fraction of the LIC's robust range trimmed from its bottom before the stretch (0 to 1). Default 0."),
@@ -47,10 +48,10 @@ PROPS = [
      "Low Color Contrast Enhancement Factor", "Fraction of the lightness's robust range trimmed from its bottom before the colour stretch (0 to 1). Default 0."),
     ("Double", "HighColorContrastEnhancementFactor", "SetHighColorContrastEnhancementFactor", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
      "High Color Contrast Enhancement Factor", "Fraction of the lightness's robust range trimmed from its top before the colour stretch (0 to 1). Default 0."),
-    ("Int", "PSLEnhancedLIC", "SetEnhancedLIC", "0", '<BooleanDomain name="bool" />',
+    ("Int", "EnhancedLIC", "SetEnhancedLIC", "0", '<BooleanDomain name="bool" />',
      "Enhanced (2-Pass) LIC", "A second LIC pass over the high-pass filtered first one, for crisper streaks. Not yet seam-free across stripes on several ranks. Default off."),
-    ("Int", "NoiseSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
-     "Noise Seed", "Seed of the white noise that the LIC convolves. Default 1."),
+    ("Int", "NoiseGeneratorSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
+     "Noise Generator Seed", "Seed of the white noise that the LIC convolves. Default 1."),
     ("Int", "LoadBalancing", "SetLoadBalancing", "2", '<EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>',
      "Load Balancing", "How the horizontal stripes of the ranks are sized: equal heights; from the last frame's measured per-rank times; or from a down-sampled count of covered pixels per row (each rank counts its own pieces, the root sums). Default Pixel counting."),
     ("Double", "BufferZoneScale", "SetBufferZoneScale", "1", '<DoubleRangeDomain name="range" min="0" max="16" />',
@@ -83,7 +84,7 @@ CXX = {
     "LICIntegrator": ("int", "Integrator", "1", ("0", "2"), "SetIntegrator"),
     "LICKernel": ("int", "Kernel", "0", ("0", "1"), "SetKernel"),
     "MaxVectorMagnitude": ("double", "MaxVectorMagnitude", "1e4", None, "SetMaxVectorMagnitude"),
-    "PSLEnhanceContrast": ("int", "EnhanceContrast", "1", None, None),
+    "EnhanceContrast": ("int", "EnhanceContrast", "1", None, None),
     "LowLICContrastEnhancementFactor": ("double", "LowLICContrastEnhancementFactor", "0.0",
                                         ("0.0", "1.0"), "SetLowLICContrastEnhancementFactor"),
     "HighLICContrastEnhancementFactor": ("double", "HighLICContrastEnhancementFactor", "0.0",
@@ -92,8 +93,8 @@ CXX = {
                                           ("0.0", "1.0"), "SetLowColorContrastEnhancementFactor"),
     "HighColorContrastEnhancementFactor": ("double", "HighColorContrastEnhancementFactor", "0.0",
                                            ("0.0", "1.0"), "SetHighColorContrastEnhancementFactor"),
-    "PSLEnhancedLIC": ("int", "EnhancedLIC", "0", None, None),
-    "NoiseSeed": ("int", "NoiseSeed", "1", None, None),
+    "EnhancedLIC": ("int", "EnhancedLIC", "0", None, None),
+    "NoiseGeneratorSeed": ("int", "NoiseSeed", "1", None, None),
     "LoadBalancing": ("int", "LoadBalancing", "2", ("0", "2"), "SetLoadBalancing"),
     "BufferZoneScale": ("double", "BufferZoneScale", "1.0", ("0.0", "16.0"), "SetBufferZoneScale"),
     "PixelCountFactor": ("int", "PixelCountFactor", "8", ("1", "64"), "SetPixelCountFactor"),
@@ -110,17 +111,17 @@ CXX = {
 GROUPS = [
     ("Parallel Surface LIC: Integrator", ["SelectInputVectors", "NumberOfSteps", "StepSize",
       "NormalizeVectors", "LICIntegrator", "LICKernel", "MaxVectorMagnitude"]),
-    ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "PSLEnhanceContrast",
+    ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "EnhanceContrast",
       "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
       "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor",
-      "PSLEnhancedLIC", "NoiseSeed"]),
+      "EnhancedLIC", "NoiseGeneratorSeed"]),
     ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
       "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",
       "StripeCompositing"]),
     ("Parallel Surface LIC: Diagnostics", ["LogFrames", "LastStagePlan", "LastWarning", "LastFrameSummary"]),
 ]
-ADVANCED = {"LICKernel", "MaxVectorMagnitude", "NoiseSeed", "PixelCountFactor",
-            "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes", "PSLEnhancedLIC",
+ADVANCED = {"LICKernel", "MaxVectorMagnitude", "NoiseGeneratorSeed", "PixelCountFactor",
+            "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes", "EnhancedLIC",
             "StripeCompositing"}
 
 
