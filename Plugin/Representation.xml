@@ -36,8 +36,13 @@
       <IntVectorProperty name="ColorMode" label="Color Mode" command="SetLICColorMode"
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum"><Entry text="Blend" value="0" /><Entry text="Multiply" value="1" /></EnumerationDomain>
-        <Documentation>How the LIC is combined with the surface colour: Blend mixes the colour with the LIC grey by LIC Intensity; Multiply scales the colour by the LIC. Default Blend.</Documentation>
+        <Documentation>How the LIC is combined with the surface colour, as the built-in: Blend mixes the colour with the LIC grey by LIC Intensity; Multiply scales the colour by the LIC plus Map Mode Bias, clamped to [0, 1] (LIC Intensity is not used). Default Blend.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MapModeBias" label="Map Mode Bias" command="SetMapModeBias"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-1" max="1" />
+        <Documentation>Color Mode Multiply: added to the LIC before it scales the colour (positive brightens, negative darkens; the built-in offers -0.25 to 0.25). Default 0.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="LICIntensity" label="LIC Intensity" command="SetLICIntensity"
         number_of_elements="1" default_values="0.8">
         <DoubleRangeDomain name="range" min="0" max="1" />
@@ -185,6 +190,7 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
+          <Property name="MapModeBias" exposed_name="PSLMapModeBias" />
           <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
@@ -255,6 +261,7 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
+          <Property name="MapModeBias" exposed_name="PSLMapModeBias" />
           <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
@@ -325,6 +332,7 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
+          <Property name="MapModeBias" exposed_name="PSLMapModeBias" />
           <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />
@@ -395,6 +403,7 @@
         <PropertyGroup label="Parallel Surface LIC: Rendering">
           <Property name="ColorMode" exposed_name="PSLColorMode" />
           <Property name="LICIntensity" exposed_name="PSLLICIntensity" />
+          <Property name="MapModeBias" exposed_name="PSLMapModeBias" />
           <Property name="EnhanceContrast" exposed_name="PSLEnhanceContrast" />
           <Property name="LowLICContrastEnhancementFactor" exposed_name="PSLLowLICContrastEnhancementFactor" />
           <Property name="HighLICContrastEnhancementFactor" exposed_name="PSLHighLICContrastEnhancementFactor" />

@@ -19,7 +19,7 @@ import sys
 SHARED = ["SelectInputVectors", "NumberOfSteps", "StepSize", "NormalizeVectors", "ColorMode",
           "LICIntensity", "EnhanceContrast", "LowLICContrastEnhancementFactor",
           "HighLICContrastEnhancementFactor", "LowColorContrastEnhancementFactor",
-          "HighColorContrastEnhancementFactor", "EnhancedLIC", "NoiseGeneratorSeed"]
+          "HighColorContrastEnhancementFactor", "EnhancedLIC", "NoiseGeneratorSeed", "MapModeBias"]
 
 PROPS = [
     ("Int", "NumberOfSteps", "SetNumberOfSteps", "40", '<IntRangeDomain name="range" min="0" max="1000" />',
@@ -29,7 +29,9 @@ PROPS = [
     ("Int", "NormalizeVectors", "SetNormalizeVectors", "1", '<BooleanDomain name="bool" />',
      "Normalize Vectors", "Integrate the unit image-space direction (streak length independent of the flow's speed). Off: the projected velocity, clamped to Max Vector Magnitude. Default on."),
     ("Int", "ColorMode", "SetLICColorMode", "0", '<EnumerationDomain name="enum"><Entry text="Blend" value="0" /><Entry text="Multiply" value="1" /></EnumerationDomain>',
-     "Color Mode", "How the LIC is combined with the surface colour: Blend mixes the colour with the LIC grey by LIC Intensity; Multiply scales the colour by the LIC. Default Blend."),
+     "Color Mode", "How the LIC is combined with the surface colour, as the built-in: Blend mixes the colour with the LIC grey by LIC Intensity; Multiply scales the colour by the LIC plus Map Mode Bias, clamped to [0, 1] (LIC Intensity is not used). Default Blend."),
+    ("Double", "MapModeBias", "SetMapModeBias", "0", '<DoubleRangeDomain name="range" min="-1" max="1" />',
+     "Map Mode Bias", "Color Mode Multiply: added to the LIC before it scales the colour (positive brightens, negative darkens; the built-in offers -0.25 to 0.25). Default 0."),
     ("Double", "LICIntensity", "SetLICIntensity", "0.8", '<DoubleRangeDomain name="range" min="0" max="1" />',
      "LIC Intensity", "Weight of the LIC against the surface colour (0 to 1). Default 0.8."),
     ("Int", "LICIntegrator", "SetIntegrator", "1", '<EnumerationDomain name="enum"><Entry text="Euler" value="0" /><Entry text="RK2" value="1" /><Entry text="RK4" value="2" /></EnumerationDomain>',
@@ -81,6 +83,7 @@ CXX = {
     "NormalizeVectors": ("int", "NormalizeVectors", "1", None, None),
     "ColorMode": ("int", "LICColorMode", "0", ("0", "1"), "SetColorMode"),
     "LICIntensity": ("double", "LICIntensity", "0.8", ("0.0", "1.0"), "SetLICIntensity"),
+    "MapModeBias": ("double", "MapModeBias", "0.0", ("-1.0", "1.0"), "SetMapModeBias"),
     "LICIntegrator": ("int", "Integrator", "1", ("0", "2"), "SetIntegrator"),
     "LICKernel": ("int", "Kernel", "0", ("0", "1"), "SetKernel"),
     "MaxVectorMagnitude": ("double", "MaxVectorMagnitude", "1e4", None, "SetMaxVectorMagnitude"),
@@ -111,7 +114,7 @@ CXX = {
 GROUPS = [
     ("Parallel Surface LIC: Integrator", ["SelectInputVectors", "NumberOfSteps", "StepSize",
       "NormalizeVectors", "LICIntegrator", "LICKernel", "MaxVectorMagnitude"]),
-    ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "EnhanceContrast",
+    ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "MapModeBias", "EnhanceContrast",
       "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
       "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor",
       "EnhancedLIC", "NoiseGeneratorSeed"]),

@@ -547,7 +547,7 @@ void vtkPSLProjectionStage::ReadField(psl::ProjectedField& field, int w, int fh)
 
 //------------------------------------------------------------------------------
 void vtkPSLProjectionStage::LightnessHistogram(const float* lic, int w, int y0, int rows,
-  const psl::ContrastBounds& licStretch, int colorMode, double intensity,
+  const psl::ContrastBounds& licStretch, int colorMode, double intensity, double bias,
   psl::ContrastHistogram& hist)
 {
   std::vector<unsigned char> rgba(static_cast<std::size_t>(4) * w * rows);
@@ -558,8 +558,8 @@ void vtkPSLProjectionStage::LightnessHistogram(const float* lic, int w, int y0, 
   psl::gl::ReadRows(w, y0, rows,
     { { [fbo]() { fbo->ActivateReadBuffer(1); }, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data() } });
   st->PopReadFramebufferBinding();
-  psl::BlendedLightnessHistogram(
-    lic, rgba.data(), static_cast<std::size_t>(w) * rows, licStretch, colorMode, intensity, hist);
+  psl::BlendedLightnessHistogram(lic, rgba.data(), static_cast<std::size_t>(w) * rows, licStretch,
+    colorMode, intensity, bias, hist);
 }
 
 //------------------------------------------------------------------------------

@@ -114,7 +114,7 @@ public:
    * stretched LIC values `lic` (-1: uncovered) as the shading does.
    */
   void LightnessHistogram(const float* lic, int w, int y0, int rows,
-    const psl::ContrastBounds& licStretch, int colorMode, double intensity,
+    const psl::ContrastBounds& licStretch, int colorMode, double intensity, double bias,
     psl::ContrastHistogram& hist);
 
   /// Read the vectors (2 components) or the depth of w x rows pixels into `out`.

@@ -106,6 +106,7 @@ bool vtkPSLShadeStage::Shade(const Request& r)
     q->Program->SetUniform2f("fragOffset", offset);
     q->Program->SetUniform2f("stretch", r.Stretch);
     q->Program->SetUniformf("licIntensity", static_cast<float>(r.Intensity));
+    q->Program->SetUniformf("mapModeBias", static_cast<float>(r.Bias));
     if (r.StretchLightness)
     {
       q->Program->SetUniform2f("lightStretch", r.LightStretch);

@@ -46,7 +46,8 @@ struct ShadeRequest
   int Covered[4] = { 0, 0, 0, 0 };    ///< covered box in field coordinates (x0, y0, x1, y1)
   bool ToStripeTarget = false;        ///< into the stripe target, not the framebuffer
   int ColorMode = 0;                  ///< 0 blend, 1 multiply
-  double Intensity = 0.8;             ///< LICIntensity
+  double Intensity = 0.8;             ///< LICIntensity (blend)
+  double Bias = 0.0;                  ///< MapModeBias (multiply)
   float Stretch[2] = { 0.0f, 1.0f };  ///< the LIC stretch (offset, scale)
   bool StretchLightness = false;      ///< colour contrast
   float LightStretch[2] = { 0.0f, 1.0f };

@@ -265,8 +265,8 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   c.MeasureCoverage = in.MeasureCoverage;
   c.Reduce = in.Reduce;
   c.Lightness = [&](const float* lic, const psl::ContrastBounds& s, psl::ContrastHistogram& hist) {
-    this->Projection->LightnessHistogram(
-      lic, w, own.Begin - proj.Begin, own.End - own.Begin, s, S.ColorMode, S.LICIntensity, hist);
+    this->Projection->LightnessHistogram(lic, w, own.Begin - proj.Begin, own.End - own.Begin, s,
+      S.ColorMode, S.LICIntensity, S.MapModeBias, hist);
   };
   vtkPSLLICStage::Result res;
   const bool ok = this->LIC->Run(r, c, res, plan);
@@ -297,6 +297,7 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   std::copy(res.Coverage.Box, res.Coverage.Box + 4, shade.Covered);
   shade.ColorMode = S.ColorMode;
   shade.Intensity = S.LICIntensity;
+  shade.Bias = S.MapModeBias;
   shade.StretchLightness = res.ColorStretch.Valid;
   vtkPSLLICStage::StretchOf(res.ColorStretch, shade.LightStretch);
   return ok;

@@ -161,7 +161,7 @@ public:
   enum ColorModeType
   {
     BLEND = 0,   ///< mix(surface colour, LIC grey, LICIntensity)
-    MULTIPLY = 1 ///< surface colour * mix(1, 2 LIC, LICIntensity)
+    MULTIPLY = 1 ///< surface colour * clamp(LIC + MapModeBias, 0, 1)
   };
 
   enum LoadBalancingType
@@ -310,13 +310,18 @@ public:
 
   ///@{
   /**
-   * Shading: ColorMode BLEND or MULTIPLY and the weight of the LIC in it, in [0, 1]. Defaults:
-   * ColorMode BLEND, LICIntensity 0.8.
+   * Shading (psl::ShadeColor, the built-in's): ColorMode BLEND mixes the lit surface colour with
+   * the LIC grey by LICIntensity, in [0, 1]; MULTIPLY scales the colour by the LIC plus
+   * MapModeBias, clamp(lic + bias, 0, 1), and ignores LICIntensity. MapModeBias is clamped to
+   * [-1, 1] (ParaView offers -0.25 .. 0.25). Defaults: ColorMode BLEND, LICIntensity 0.8,
+   * MapModeBias 0.
    */
   vtkPSLSettingClampMacro(ColorMode, int, BLEND, MULTIPLY);
   vtkPSLSettingGetMacro(ColorMode, int);
   vtkPSLSettingClampMacro(LICIntensity, double, 0.0, 1.0);
   vtkPSLSettingGetMacro(LICIntensity, double);
+  vtkPSLSettingClampMacro(MapModeBias, double, -1.0, 1.0);
+  vtkPSLSettingGetMacro(MapModeBias, double);
   ///@}
 
   ///@{

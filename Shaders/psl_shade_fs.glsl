@@ -1,7 +1,8 @@
 //VTK::System::Dec
 //VTK::Output::Dec
-// Shading stage: blends the LIC intensity with the lit surface colour and writes the projection
-// depth, so the LIC surface composites with the other geometry through the depth test.
+// Shading stage: blends the LIC intensity with the lit surface colour (psl::ShadeColor) and writes
+// the projection depth, so the LIC surface composites with the other geometry through the depth
+// test.
 //PSL::Defines
 // PSL_COLOR_MODE: 0 blend, 1 multiply. PSL_COLOR_CONTRAST: 1 stretches the HSL lightness of the
 // result (EnhanceContrast Color Only / LIC and Color). PSL_WRITE_DEPTH: 1 writes the projection depth (into the
@@ -12,7 +13,8 @@ uniform sampler2D colorTex;   // RGBA8 lit surface colour
 uniform sampler2D depthTex;   // projection depth
 uniform vec2 fragOffset;      // texel = gl_FragCoord.xy + fragOffset
 uniform vec2 stretch;         // (lo, 1 / (hi - lo)) or (0, 1)
-uniform float licIntensity;   // 0: plain surface, 1: LIC only
+uniform float licIntensity;   // blend: 0 plain surface, 1 LIC only
+uniform float mapModeBias;    // multiply: the colour times clamp(LIC + bias, 0, 1)
 #if PSL_COLOR_CONTRAST
 uniform vec2 lightStretch;    // HSL lightness (lo, 1 / (hi - lo)): psl::StretchLightness
 
@@ -64,8 +66,9 @@ void main()
   }
   float L = clamp((texelFetch(licTex, q, 0).r - stretch.x) * stretch.y, 0.0, 1.0);
   vec3 c = texelFetch(colorTex, q, 0).rgb;
+  // psl::ShadeColor
 #if PSL_COLOR_MODE == 1
-  vec3 o = c * mix(1.0, 2.0 * L, licIntensity);
+  vec3 o = c * clamp(L + mapModeBias, 0.0, 1.0);
 #else
   vec3 o = mix(c, vec3(L), licIntensity);
 #endif

@@ -9,6 +9,7 @@
 #define PSL_REPRESENTATION_CLAMPED(X) \
   X(int, NumberOfSteps, 40, 0, 1000) \
   X(int, LICColorMode, 0, 0, 1) \
+  X(double, MapModeBias, 0.0, -1.0, 1.0) \
   X(double, LICIntensity, 0.8, 0.0, 1.0) \
   X(int, Integrator, 1, 0, 2) \
   X(int, Kernel, 0, 0, 1) \
@@ -39,6 +40,7 @@
   X(NumberOfSteps, SetNumberOfSteps) \
   X(StepSize, SetStepSize) \
   X(LICColorMode, SetColorMode) \
+  X(MapModeBias, SetMapModeBias) \
   X(LICIntensity, SetLICIntensity) \
   X(Integrator, SetIntegrator) \
   X(Kernel, SetKernel) \

@@ -377,24 +377,42 @@ ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double 
   return b;
 }
 
-void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std::size_t n,
-  const ContrastBounds& licStretch, int colorMode, double intensity, ContrastHistogram& h)
+void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float bias)
 {
-  const float k = static_cast<float>(intensity);
+  if (colorMode == 1)
+  {
+    MapLICOntoLightness(rgb, lic, bias);
+  }
+  else
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] += intensity * (lic - rgb[c]);
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = std::min(1.0f, std::max(0.0f, rgb[c]));
+  }
+}
+
+void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std::size_t n,
+  const ContrastBounds& licStretch, int colorMode, double intensity, double bias,
+  ContrastHistogram& h)
+{
   for (std::size_t i = 0; i < n; ++i)
   {
     if (!(lic[i] >= 0))
     {
       continue;
     }
-    const float L = Stretch(lic[i], licStretch);
     float o[3];
     for (int c = 0; c < 3; ++c)
     {
-      const float col = rgba[4 * i + c] / 255.0f;
-      const float v = colorMode == 1 ? col * (1.0f + k * (2.0f * L - 1.0f)) : col + k * (L - col);
-      o[c] = std::min(1.0f, std::max(0.0f, v));
+      o[c] = rgba[4 * i + c] / 255.0f;
     }
+    ShadeColor(o, Stretch(lic[i], licStretch), colorMode, static_cast<float>(intensity),
+      static_cast<float>(bias));
     h.Add(Lightness(o));
   }
 }

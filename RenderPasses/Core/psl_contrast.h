@@ -174,14 +174,24 @@ void StretchLightness(float rgb[3], const ContrastBounds& b);
 void MapLICOntoLightness(float rgb[3], float lic, float bias);
 
 /**
+ * What the shading writes for a covered pixel (the specification of psl_shade_fs.glsl, the
+ * built-in's vtkSurfaceLICInterface_SC.glsl): the lit surface colour `rgb` and the stretched LIC
+ * value `lic` in [0, 1] combined by `colorMode`:
+ *  - 0 Blend: rgb + intensity (lic - rgb) (LICIntensity: 0 the surface, 1 the LIC grey);
+ *  - 1 Multiply: MapLICOntoLightness(rgb, lic, bias) (MapModeBias; LICIntensity is not used,
+ *    as in the built-in);
+ * each channel clamped to [0, 1].
+ */
+void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float bias);
+
+/**
  * The colour contrast's histogram: adds to h the HSL lightness of what the shading writes at each
- * of n pixels: the RGBA8 surface colour `rgba` blended with the stretched LIC value `lic`
- * (Stretch(lic, licStretch); pixels with lic < 0 or NaN are uncovered and skipped) by
- * `colorMode` (0 blend: c + k (L - c); 1 multiply: c (1 + k (2L - 1))), with k = `intensity`,
- * clamped to [0, 1].
+ * of n pixels: ShadeColor() of the RGBA8 surface colour `rgba` and the stretched LIC value `lic`
+ * (Stretch(lic, licStretch); pixels with lic < 0 or NaN are uncovered and skipped).
  */
 void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std::size_t n,
-  const ContrastBounds& licStretch, int colorMode, double intensity, ContrastHistogram& h);
+  const ContrastBounds& licStretch, int colorMode, double intensity, double bias,
+  ContrastHistogram& h);
 }
 
 #endif

@@ -38,6 +38,7 @@
   X(int, Kernel, 0)                                                                                \
   X(int, ColorMode, 0)                                                                             \
   X(double, LICIntensity, 0.8)                                                                     \
+  X(double, MapModeBias, 0.0)                                                                      \
   X(unsigned int, NoiseSeed, 1u)
 
 namespace psl {

@@ -291,5 +291,11 @@ TEST_CASE("frame settings: one list, a round trip through doubles, comparison", 
   CHECK(b.MaxVectorMagnitude == 1e30);
   b.LowLICContrastEnhancementFactor = 0.1;
   CHECK(b != a);
-  CHECK(psl::FrameSettings::Count == 21);
+  // one double per entry of the list
+  int entries = 0;
+#define PSL_COUNT_ENTRY(type, name, value) ++entries;
+  PSL_FRAME_SETTINGS(PSL_COUNT_ENTRY)
+#undef PSL_COUNT_ENTRY
+  CHECK(psl::FrameSettings::Count == entries);
+  CHECK(entries >= 22);
 }

@@ -124,20 +124,20 @@ TEST_CASE("LIC coverage: per-row counts and the covered box")
 
 TEST_CASE("blended lightness histogram: what the shading writes, uncovered pixels skipped")
 {
-  // a grey 128 pixel with LIC 1 (stretch identity), intensity 0.5: blend gives
-  // c + 0.5 (1 - c); multiply gives c (1 + 0.5 (2 - 1)) = 1.5 c
+  // a grey 128 pixel with LIC 0.6 (stretch identity), intensity 0.5, bias 0.2: blend gives
+  // c + 0.5 (0.6 - c); multiply (the built-in's map) c clamp(0.6 + 0.2, 0, 1) = 0.8 c
   const unsigned char rgba[8] = { 128, 128, 128, 255, 10, 20, 30, 255 };
-  const float lic[2] = { 1.0f, -1.0f };
+  const float lic[2] = { 0.6f, -1.0f };
   ContrastBounds identity;
   const float c = 128 / 255.0f;
   for (int mode = 0; mode < 2; ++mode)
   {
     ContrastHistogram h;
-    BlendedLightnessHistogram(lic, rgba, 2, identity, mode, 0.5, h);
+    BlendedLightnessHistogram(lic, rgba, 2, identity, mode, 0.5, 0.2, h);
     h.RecountTotal();
     CHECK(h.Total == 1);
     ContrastHistogram expect;
-    expect.Add(mode == 0 ? c + 0.5f * (1 - c) : std::min(1.0f, 1.5f * c));
+    expect.Add(mode == 0 ? c + 0.5f * (0.6f - c) : 0.8f * c);
     CHECK(h.Count == expect.Count);
   }
 }

@@ -20,6 +20,8 @@
 #include "vtkPSLLICStage.h"
 #include "vtkPSLProjectionStage.h"
 #include "vtkPSLShadeStage.h"
+
+#include "psl_contrast.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTextureObject.h"
@@ -69,6 +71,7 @@ struct ShadeCheck
 {
   int ColorMode = 0;
   double Intensity = 0.8;
+  double Bias = 0.0;
   float Stretch[2] = { 0.0f, 1.0f };
   std::vector<unsigned char> RGBA; // out: the shaded stripe
   std::vector<float> Depth;        // out: its depth
@@ -140,6 +143,7 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
     q.ToStripeTarget = true;
     q.ColorMode = shade->ColorMode;
     q.Intensity = shade->Intensity;
+    q.Bias = shade->Bias;
     q.Stretch[0] = shade->Stretch[0];
     q.Stretch[1] = shade->Stretch[1];
     shade->RGBA.assign(static_cast<std::size_t>(4) * W * fh, 0);
@@ -154,15 +158,17 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
   lic->ReleaseGraphicsResources(ctx, false);
   return out;
 }
-// The shade stage on the whole viewport's LIC: blend and multiply, with a stretch; failures.
+// The shade stage on the whole viewport's LIC against psl::ShadeColor: blend, and multiply with
+// and without MapModeBias, with a stretch; failures.
 int CheckShadeStage(
   vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f, const std::vector<float>& depth)
 {
   int failures = 0;
-  for (int mode : { 0, 1 })
+  for (int mode : { 0, 1, 2 })
   {
     ShadeCheck sc;
-    sc.ColorMode = mode;
+    sc.ColorMode = mode == 0 ? 0 : 1;
+    sc.Bias = mode == 2 ? -0.2 : 0.0;
     sc.Intensity = 0.6;
     sc.Stretch[0] = 0.2f;
     sc.Stretch[1] = 1.0f / 0.6f;
@@ -176,23 +182,23 @@ int CheckShadeStage(
         bad += sc.Depth[i] < 1.0f ? 1 : 0; // an uncovered pixel must not be shaded
         continue;
       }
-      const double L =
-        std::min(1.0, std::max(0.0, static_cast<double>((lic[i] - sc.Stretch[0]) * sc.Stretch[1])));
-      const double k = sc.Intensity;
-      const double c[3] = { ((7 * (i % W)) % 256) / 255.0, ((5 * (i / W)) % 256) / 255.0,
-        128 / 255.0 };
+      const float L = std::min(1.0f, std::max(0.0f, (lic[i] - sc.Stretch[0]) * sc.Stretch[1]));
+      float o[3] = { ((7 * (i % W)) % 256) / 255.0f, ((5 * (i / W)) % 256) / 255.0f, 128 / 255.0f };
+      psl::ShadeColor(
+        o, L, sc.ColorMode, static_cast<float>(sc.Intensity), static_cast<float>(sc.Bias));
       for (int ch = 0; ch < 3; ++ch)
       {
-        double o = mode == 1 ? c[ch] * (1.0 + k * (2.0 * L - 1.0)) : c[ch] + k * (L - c[ch]);
-        o = std::min(1.0, std::max(0.0, o));
-        const double e = std::abs(sc.RGBA[4 * i + ch] / 255.0 - o);
+        const double e = std::abs(sc.RGBA[4 * i + ch] / 255.0 - o[ch]);
         worst = std::max(worst, e);
         bad += e > 1.01 / 255 ? 1 : 0;
       }
       ++checked;
     }
     const bool ok = checked > 5000 && bad == 0;
-    std::cout << "shade stage alone, " << (mode ? "multiply" : "blend")
+    std::cout << "shade stage alone, "
+              << (mode == 0    ? "blend"
+                   : mode == 1 ? "multiply"
+                               : "multiply, MapModeBias -0.2")
               << ", intensity 0.6, stretch 0.2..0.8: " << checked << " covered pixels, worst "
               << 255 * worst << "/255, " << bad << " wrong" << (ok ? "  PASS" : "  FAIL") << "\n";
     failures += ok ? 0 : 1;
