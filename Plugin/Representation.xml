@@ -93,6 +93,11 @@
         <BooleanDomain name="bool" />
         <Documentation>A second LIC pass over the high-pass filtered first one, for crisper streaks. Not yet seam-free across stripes on several ranks. Default off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AntiAlias" label="Anti-Alias" command="SetAntiAlias"
+        number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="5" />
+        <Documentation>Smoothing passes over the LIC (a 3-tap filter each way, as the built-in's; each darkens by 1%), before the contrast stretch; seam-free across ranks (the buffer zones grow by a row a pass). More than 16 are clamped, with a warning. Default 0.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NoiseGeneratorSeed" label="Noise Generator Seed" command="SetNoiseSeed"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />
@@ -197,6 +202,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -268,6 +274,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -339,6 +346,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -410,6 +418,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

@@ -19,7 +19,8 @@ import sys
 SHARED = ["SelectInputVectors", "NumberOfSteps", "StepSize", "NormalizeVectors", "ColorMode",
           "LICIntensity", "EnhanceContrast", "LowLICContrastEnhancementFactor",
           "HighLICContrastEnhancementFactor", "LowColorContrastEnhancementFactor",
-          "HighColorContrastEnhancementFactor", "EnhancedLIC", "NoiseGeneratorSeed", "MapModeBias"]
+          "HighColorContrastEnhancementFactor", "EnhancedLIC", "NoiseGeneratorSeed", "MapModeBias",
+          "AntiAlias"]
 
 PROPS = [
     ("Int", "NumberOfSteps", "SetNumberOfSteps", "40", '<IntRangeDomain name="range" min="0" max="1000" />',
@@ -52,6 +53,8 @@ PROPS = [
      "High Color Contrast Enhancement Factor", "Fraction of the lightness's robust range trimmed from its top before the colour stretch (0 to 1). Default 0."),
     ("Int", "EnhancedLIC", "SetEnhancedLIC", "0", '<BooleanDomain name="bool" />',
      "Enhanced (2-Pass) LIC", "A second LIC pass over the high-pass filtered first one, for crisper streaks. Not yet seam-free across stripes on several ranks. Default off."),
+    ("Int", "AntiAlias", "SetAntiAlias", "0", '<IntRangeDomain name="range" min="0" max="5" />',
+     "Anti-Alias", "Smoothing passes over the LIC (a 3-tap filter each way, as the built-in's; each darkens by 1%), before the contrast stretch; seam-free across ranks (the buffer zones grow by a row a pass). More than 16 are clamped, with a warning. Default 0."),
     ("Int", "NoiseGeneratorSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
      "Noise Generator Seed", "Seed of the white noise that the LIC convolves. Default 1."),
     ("Int", "LoadBalancing", "SetLoadBalancing", "2", '<EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>',
@@ -97,6 +100,7 @@ CXX = {
     "HighColorContrastEnhancementFactor": ("double", "HighColorContrastEnhancementFactor", "0.0",
                                            ("0.0", "1.0"), "SetHighColorContrastEnhancementFactor"),
     "EnhancedLIC": ("int", "EnhancedLIC", "0", None, None),
+    "AntiAlias": ("int", "AntiAlias", "0", None, "SetAntiAlias"),
     "NoiseGeneratorSeed": ("int", "NoiseSeed", "1", None, None),
     "LoadBalancing": ("int", "LoadBalancing", "2", ("0", "2"), "SetLoadBalancing"),
     "BufferZoneScale": ("double", "BufferZoneScale", "1.0", ("0.0", "16.0"), "SetBufferZoneScale"),
@@ -117,7 +121,7 @@ GROUPS = [
     ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "MapModeBias", "EnhanceContrast",
       "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
       "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor",
-      "EnhancedLIC", "NoiseGeneratorSeed"]),
+      "EnhancedLIC", "AntiAlias", "NoiseGeneratorSeed"]),
     ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
       "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",
       "StripeCompositing"]),

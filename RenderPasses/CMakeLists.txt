@@ -10,6 +10,7 @@ set(psl_shaders
   psl_quad_vs
   psl_lic_fs
   psl_highpass_fs
+  psl_antialias_fs
   psl_shade_fs
   psl_count_vs
   psl_count_fs

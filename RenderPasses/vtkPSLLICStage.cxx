@@ -13,6 +13,7 @@
 #include "psl_noise.h"
 #include "psl_stage_plan.h"
 
+#include "psl_antialias_fs.h"
 #include "psl_highpass_fs.h"
 #include "psl_lic_fs.h"
 
@@ -179,6 +180,46 @@ bool vtkPSLLICStage::HighPass(const Request& r, const float stretch[2], int marg
 }
 
 //------------------------------------------------------------------------------
+bool vtkPSLLICStage::AntiAlias(const Request& r, int passes, int margin)
+{
+  vtkOpenGLState* st = this->Context->GetState();
+  psl::gl::SavedState saved(st);
+  st->PushFramebufferBindings();
+  this->SetUpState(r, margin);
+  vtkOpenGLQuadHelper* q = this->Quads->Get(this->Context, "antialias", psl_antialias_fs);
+  const float fieldSize[2] = { static_cast<float>(r.Width),
+    static_cast<float>(r.RowEnd - r.RowBegin) };
+  const float zero2[2] = { 0.0f, 0.0f };
+  for (int k = 0; q && k < 2 * passes; ++k)
+  {
+    // horizontal: the LIC into the scratch (cleared: uncovered), vertical: back into the LIC
+    const bool vertical = k % 2 == 1;
+    vtkTextureObject* src = vertical ? this->HighPassTex.GetPointer() : this->LICTex.GetPointer();
+    vtkOpenGLFramebufferObject* dst = vertical ? this->LICFBO : this->HighPassFBO;
+    dst->Bind();
+    dst->ActivateDrawBuffers(1);
+    if (!vertical)
+    {
+      st->vtkglDisable(GL_SCISSOR_TEST);
+      st->vtkglClearColor(-1, -1, -1, -1);
+      st->vtkglClear(GL_COLOR_BUFFER_BIT);
+      st->vtkglEnable(GL_SCISSOR_TEST);
+    }
+    const int direction[2] = { vertical ? 0 : 1, vertical ? 1 : 0 };
+    src->Activate();
+    q->Program->SetUniformi("licTex", src->GetTextureUnit());
+    q->Program->SetUniform2f("fieldSize", fieldSize);
+    q->Program->SetUniform2f("fragOffset", zero2);
+    q->Program->SetUniform2i("direction", direction);
+    q->Program->SetUniformf("quadDepth", 1.0f);
+    q->Render();
+    src->Deactivate();
+  }
+  st->PopFramebufferBindings();
+  return q != nullptr;
+}
+
+//------------------------------------------------------------------------------
 void vtkPSLLICStage::ReadOwnRows(const Request& r, vtkFloatArray* out)
 {
   psl::gl::ReadBack(this->Context, this->LICFBO, 0, GL_RED, 1, r.Width, r.OwnEnd - r.OwnBegin, out,
@@ -266,6 +307,18 @@ bool vtkPSLLICStage::Run(
   else
   {
     plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (EnhancedLIC off)";
+  }
+  if (ok && r.AntiAlias > 0)
+  {
+    // on the last pass's rows: the first's, or the enhanced second's
+    ok = this->AntiAlias(r, r.AntiAlias, c.Enhanced ? r.Margins.SecondPass : r.Margins.FirstPass);
+    plan.Add("anti-alias", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
+      << (ok ? "ran" : "failed") << " (" << r.AntiAlias << " pass(es) of the 3-tap filter)";
+  }
+  else
+  {
+    plan.Add("anti-alias", psl::StageStatus::Skipped)
+      << (r.AntiAlias > 0 ? "skipped (an earlier LIC step failed)" : "skipped (AntiAlias 0)");
   }
   const bool licContrast = c.Mode == 1 || c.Mode == 3;
   const bool colorContrast = c.Mode == 2 || c.Mode == 3;

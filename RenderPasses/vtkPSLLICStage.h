@@ -8,8 +8,9 @@
  * the buffer zones around them. A quad at depth 1 tested GL_GREATER against the projection's
  * depth shades covered pixels only; uncovered ones keep -1. For the enhanced LIC, HighPass()
  * writes the high-pass filtered first result, which a second Convolve() (half the steps) takes
- * as its input. Each step computes the rows its successor reads (Request::Margins beyond the
- * owned rows, within the projected rows), so a stripe's pixels are the whole image's.
+ * as its input. AntiAlias() smooths the last pass's result. Each step computes the rows its
+ * successor reads (Request::Margins beyond the owned rows, within the projected rows), so a
+ * stripe's pixels are the whole image's.
  */
 #ifndef vtkPSLLICStage_h
 #define vtkPSLLICStage_h
@@ -59,6 +60,7 @@ public:
     int Steps = 0;                       ///< steps each way
     double StepSize = 0.25;              ///< pixels per step
     psl::LICMargins Margins;             ///< rows each step computes beyond the owned rows
+    int AntiAlias = 0;                   ///< anti-aliasing passes (psl::AntiAlias)
   };
 
   /**
@@ -81,6 +83,13 @@ public:
   /// enhanced LIC's second pass, on the owned rows and `margin` rows beyond them. False if the
   /// shader did not compile.
   bool HighPass(const Request& r, const float stretch[2], int margin);
+
+  /**
+   * `passes` anti-aliasing passes over the LIC target (psl::AntiAlias), on the owned rows and
+   * `margin` rows beyond them (the high-pass target is the scratch). False if the shader did not
+   * compile.
+   */
+  bool AntiAlias(const Request& r, int passes, int margin);
 
   /// The contrast stretches of a LIC.
   struct ContrastRequest

@@ -255,6 +255,14 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   r.Steps = safe.Steps;
   r.StepSize = safe.StepSize;
   r.Margins = psl::MarginsOf(S);
+  r.AntiAlias = std::min(std::max(S.AntiAlias, 0), psl::MaxAntiAliasPasses);
+  if (r.AntiAlias != S.AntiAlias && S.AntiAlias > 0 &&
+      warnings.find("AntiAlias") == std::string::npos)
+  {
+    warnings += "AntiAlias " + std::to_string(S.AntiAlias) + " is more than " +
+                std::to_string(psl::MaxAntiAliasPasses) + " passes; using " +
+                std::to_string(r.AntiAlias) + ".\n";
+  }
   vtkPSLLICStage::ContrastRequest c;
   c.Enhanced = S.EnhancedLIC;
   c.Mode = S.EnhanceContrast;

@@ -326,6 +326,17 @@ public:
 
   ///@{
   /**
+   * Anti-aliasing passes over the LIC, after its last pass and before the contrast stretch, as
+   * the built-in's (psl::AntiAlias: a separable 3-tap smoothing, each pass darkening by 1%); the
+   * buffer zones grow by a row a pass. Values above psl::MaxAntiAliasPasses (16) are clamped at
+   * render time, with a warning; negative values mean 0. Default 0.
+   */
+  vtkPSLSettingSetMacro(AntiAlias, int);
+  vtkPSLSettingGetMacro(AntiAlias, int);
+  ///@}
+
+  ///@{
+  /**
    * Seed of the screen-anchored noise. Default 1.
    */
   vtkPSLSettingSetMacro(NoiseSeed, unsigned int);

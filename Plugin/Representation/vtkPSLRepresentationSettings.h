@@ -30,6 +30,7 @@
   X(double, MaxVectorMagnitude, 1e4) \
   X(int, EnhanceContrast, 1) \
   X(int, EnhancedLIC, 0) \
+  X(int, AntiAlias, 0) \
   X(int, NoiseSeed, 1) \
   X(int, CompressStripes, 1) \
   X(int, StripeCompositing, 1) \
@@ -49,6 +50,7 @@
   X(HighLICContrastEnhancementFactor, SetHighLICContrastEnhancementFactor) \
   X(LowColorContrastEnhancementFactor, SetLowColorContrastEnhancementFactor) \
   X(HighColorContrastEnhancementFactor, SetHighColorContrastEnhancementFactor) \
+  X(AntiAlias, SetAntiAlias) \
   X(LoadBalancing, SetLoadBalancing) \
   X(BufferZoneScale, SetBufferZoneScale) \
   X(PixelCountFactor, SetPixelCountFactor) \

@@ -4,6 +4,8 @@
 #include "psl_lic_reference.h"
 #include "psl_stripes.h"
 
+#include <algorithm>
+
 namespace psl {
 
 namespace {
@@ -32,7 +34,7 @@ LICMargins MarginsOf(const FrameSettings& s)
   p.StepSize = s.StepSize;
   p = SanitizeParams(p, 0.25);
   return LICPipelineMargins(p.Steps, p.StepSize, s.NormalizeVectors ? 1.0 : s.MaxVectorMagnitude,
-    s.BufferZoneScale, s.EnhancedLIC, 0);
+    s.BufferZoneScale, s.EnhancedLIC, std::min(std::max(s.AntiAlias, 0), MaxAntiAliasPasses));
 }
 
 void FrameSettings::Write(double* out) const

@@ -39,6 +39,7 @@
   X(int, ColorMode, 0)                                                                             \
   X(double, LICIntensity, 0.8)                                                                     \
   X(double, MapModeBias, 0.0)                                                                      \
+  X(int, AntiAlias, 0)                                                                             \
   X(unsigned int, NoiseSeed, 1u)
 
 namespace psl {
@@ -69,7 +70,8 @@ struct FrameSettings
 /**
  * The LIC pipeline's margins and buffer zone for `s` (psl::LICPipelineMargins, psl_stripes.h): the
  * sanitised steps (psl::SanitizeParams, StepSize 0.25 where it is not usable), vmax 1 with
- * normalised vectors and MaxVectorMagnitude otherwise, BufferZoneScale, EnhancedLIC.
+ * normalised vectors and MaxVectorMagnitude otherwise, BufferZoneScale, EnhancedLIC and the
+ * AntiAlias passes (clamped to [0, psl::MaxAntiAliasPasses]).
  */
 LICMargins MarginsOf(const FrameSettings& s);
 

@@ -245,6 +245,38 @@ void HighPass(const std::vector<float>& img, int w, int h, std::vector<float>& o
   }
 }
 
+void AntiAlias(std::vector<float>& img, int w, int h, int passes)
+{
+  const float side = 0.141421356f, centre = 0.707106781f;
+  std::vector<float> tmp(img.size());
+  passes = std::min(std::max(passes, 0), MaxAntiAliasPasses);
+  for (int k = 0; k < 2 * passes; ++k)
+  {
+    const bool vertical = k % 2 == 1;
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t at = static_cast<std::size_t>(j) * w + i;
+        const float v = img[at];
+        tmp[at] = v;
+        const int lo = vertical ? j - 1 : i - 1, hi = vertical ? j + 1 : i + 1;
+        if (v < 0 || lo < 0 || hi >= (vertical ? h : w))
+        {
+          continue;
+        }
+        const float a = vertical ? img[at - w] : img[at - 1];
+        const float b = vertical ? img[at + w] : img[at + 1];
+        if (a >= 0 && b >= 0)
+        {
+          tmp[at] = side * a + centre * v + side * b;
+        }
+      }
+    }
+    img.swap(tmp);
+  }
+}
+
 void ReferenceEnhancedLIC(
   const VectorImage& field, const float* noise, const LICParams& p, std::vector<float>& out)
 {

@@ -98,6 +98,18 @@ void Stretch(std::vector<float>& img, const double range[2]);
  */
 void HighPass(const std::vector<float>& img, int w, int h, std::vector<float>& out);
 
+/// The largest number of anti-aliasing passes (larger values are clamped, with a warning).
+constexpr int MaxAntiAliasPasses = 16;
+
+/**
+ * Anti-aliasing of a LIC image (the specification of AntiAlias, the built-in's): `passes` times
+ * (clamped to [0, MaxAntiAliasPasses]) a horizontal then a vertical 3-tap filter with weights
+ * (0.141421356, 0.707106781, 0.141421356) (their sum 0.99: each pass darkens by 1%, as the
+ * built-in). A pixel whose taps include an uncovered pixel or leave the image keeps its value.
+ * Uncovered pixels (< 0) stay.
+ */
+void AntiAlias(std::vector<float>& img, int w, int h, int passes);
+
 /**
  * The enhanced LIC of `noise` along `field` (the specification of EnhancedLIC): the first pass
  * (ReferenceLIC with `p`), stretched to its robust range of covered pixels without factors

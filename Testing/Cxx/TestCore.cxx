@@ -220,6 +220,38 @@ TEST_CASE("contrast stretch and high-pass", "[lic]")
   REQUIRE(hp[2 * 4 + 3] == -1.0f);
 }
 
+TEST_CASE("anti-aliasing", "[lic]")
+{
+  // 5x5 of 0.5, one pass: the horizontal pass scales inner columns by 0.99, the vertical inner rows
+  std::vector<float> img(25, 0.5f);
+  AntiAlias(img, 5, 5, 1);
+  const float s = 0.141421356f * 2 + 0.707106781f;
+  REQUIRE(img[2 * 5 + 2] == Approx(0.5 * s * s));
+  REQUIRE(img[2 * 5 + 0] == Approx(0.5 * s)); // left edge: only the vertical pass
+  REQUIRE(img[0] == Approx(0.5));             // corner: neither
+  // an uncovered neighbour keeps the pixel's value in that direction; uncovered pixels stay
+  std::vector<float> hole(25, 0.5f);
+  hole[2 * 5 + 3] = -1.0f;
+  AntiAlias(hole, 5, 5, 1);
+  REQUIRE(hole[2 * 5 + 3] == -1.0f);
+  // horizontal kept; vertical filtered, over the horizontally filtered pixels above and below
+  REQUIRE(hole[2 * 5 + 2] == Approx(2 * 0.141421356 * 0.5 * s + 0.707106781 * 0.5));
+  // more passes smooth a step; the pass count is clamped
+  std::vector<float> step(100), ref;
+  for (int k = 0; k < 100; ++k)
+  {
+    step[k] = (k % 10) < 5 ? 0.0f : 1.0f;
+  }
+  ref = step;
+  AntiAlias(step, 10, 10, 3);
+  REQUIRE(step[4] > 0.05f);
+  REQUIRE(step[5] < 0.95f);
+  std::vector<float> many = ref, clamped = ref;
+  AntiAlias(many, 10, 10, 1000);
+  AntiAlias(clamped, 10, 10, MaxAntiAliasPasses);
+  REQUIRE(many == clamped);
+}
+
 TEST_CASE("LIC pipeline margins", "[stripes]")
 {
   // single pass: the streamlines' reach only; anti-aliasing adds one row a pass

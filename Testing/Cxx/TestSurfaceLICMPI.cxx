@@ -20,8 +20,9 @@
 // 2n+1 bricks on n ranks (several per rank, one rank with none, a brick with its own origin);
 // bricks that overlap, leave a gap or have another spacing fail the frame on every rank with
 // the same message and draw the surfaces without LIC, and a valid split renders cleanly again.
-// With --enhanced the LIC is the enhanced LIC (two passes, a high-pass filter between them) with
-// the same bounds: the buffer zones cover both passes.
+// With --enhanced the LIC is the enhanced LIC (two passes, a high-pass filter between them), with
+// --antialias N followed by N anti-aliasing passes, with the same bounds: the buffer zones cover
+// every step.
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
 #include "vtkPSLPassTesting.h"
@@ -126,6 +127,9 @@ int main(int argc, char* argv[])
     const bool bricked = HasFlag(argc, argv, "--bricked");
     const bool enhanced = HasFlag(argc, argv, "--enhanced");
     pass->SetEnhancedLIC(enhanced);
+    const int antiAlias = std::stoi(Arg(argc, argv, "--antialias", "0"));
+    pass->SetAntiAlias(antiAlias);
+    pass->SetEnhanceContrast(std::stoi(Arg(argc, argv, "--contrast", "1")));
     if (bricked)
     {
       // each rank keeps only its brick of the vector volume (one shared sample layer per face)
@@ -183,8 +187,9 @@ int main(int argc, char* argv[])
       double range[2];
       pass->GetLastContrastRange(range);
       std::cout << sceneName << (bricked ? " bricked" : "") << (enhanced ? " enhanced" : "")
-                << " np " << n << " " << what << ": " << st.ToString() << " contrast [" << range[0]
-                << ", " << range[1] << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1]
+                << (antiAlias ? " antialias " + std::to_string(antiAlias) : std::string()) << " np "
+                << n << " " << what << ": " << st.ToString() << " contrast [" << range[0] << ", "
+                << range[1] << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1]
                 << "] stripes [" << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw
                 << ")" << (pass_ ? "  PASS" : "  FAIL") << std::endl;
       if (!pass_)

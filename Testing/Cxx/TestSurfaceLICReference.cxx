@@ -36,13 +36,17 @@ int main(int argc, char* argv[])
     int Integrator;
     int Kernel;
     bool Enhanced;
+    int AntiAlias;
   };
   const Case cases[] = {
-    { "Euler", vtkParallelSurfaceLICPass::EULER, vtkParallelSurfaceLICPass::BOX, false },
-    { "RK2", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX, false },
-    { "RK4", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::BOX, false },
-    { "RK4-Hann", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::HANN, false },
-    { "RK4-enhanced", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::BOX, true },
+    { "Euler", vtkParallelSurfaceLICPass::EULER, vtkParallelSurfaceLICPass::BOX, false, 0 },
+    { "RK2", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX, false, 0 },
+    { "RK4", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::BOX, false, 0 },
+    { "RK4-Hann", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::HANN, false, 0 },
+    { "RK4-enhanced", vtkParallelSurfaceLICPass::RK4, vtkParallelSurfaceLICPass::BOX, true, 0 },
+    { "RK2-antialias-3", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX, false, 3 },
+    { "RK2-enhanced-antialias-2", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX,
+      true, 2 },
   };
   const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
   int failures = 0;
@@ -54,6 +58,7 @@ int main(int argc, char* argv[])
     sc.Pass->SetIntegrator(c.Integrator);
     sc.Pass->SetKernel(c.Kernel);
     sc.Pass->SetEnhancedLIC(c.Enhanced);
+    sc.Pass->SetAntiAlias(c.AntiAlias);
     sc.Window->Render();
     int size[2];
     vtkPSLPassTesting::GetCapturedSize(sc.Pass, size);
@@ -89,6 +94,7 @@ int main(int argc, char* argv[])
     {
       psl::ReferenceLIC(field, noise.data(), p, ref);
     }
+    psl::AntiAlias(ref, w, h, c.AntiAlias);
     bool finite = true;
     for (vtkIdType k = 0; k < lic->GetNumberOfValues(); ++k)
     {
@@ -104,6 +110,7 @@ int main(int argc, char* argv[])
   // The contrast stretch (EnhanceContrast LIC Only with the built-in's factors) against its CPU
   // specification psl::StretchCovered on the GPU's own LIC values: the same bounds within 1/255.
   sc.Pass->SetEnhancedLIC(false);
+  sc.Pass->SetAntiAlias(0);
   sc.Pass->SetEnhanceContrast(vtkParallelSurfaceLICPass::CONTRAST_LIC);
   sc.Pass->SetLowLICContrastEnhancementFactor(0.1);
   sc.Pass->SetHighLICContrastEnhancementFactor(0.05);
