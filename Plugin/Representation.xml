@@ -98,6 +98,51 @@
         <IntRangeDomain name="range" min="0" max="5" />
         <Documentation>Smoothing passes over the LIC (a 3-tap filter each way, as the built-in's; each darkens by 1%), before the contrast stretch; seam-free across ranks (the buffer zones grow by a row a pass). More than 16 are clamped, with a warning. Default 0.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GenerateNoiseTexture" label="Generate Noise Texture" command="SetGenerateNoiseTexture"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Off: the LIC convolves screen-anchored white noise (Noise Generator Seed). On: the noise the following controls describe, as the built-in's generator, evaluated per screen pixel so that it is the same on every rank. Default off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NoiseType" label="Noise Type" command="SetNoiseType"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry text="Uniform" value="0" /><Entry text="Gaussian" value="1" /><Entry text="Perlin" value="2" /></EnumerationDomain>
+        <Documentation>Generated noise: uniform, Gaussian, or Perlin (octaves of Gaussian grains up to Noise Grain Size; the value range, levels and impulse controls do not apply). Default Gaussian.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NoiseTextureSize" label="Noise Texture Size" command="SetNoiseTextureSize"
+        number_of_elements="1" default_values="128">
+        <IntRangeDomain name="range" min="2" max="4096" />
+        <Documentation>Generated noise: the period of the pattern in pixels (the built-in tiles a texture of this size over the screen); 2 to 4096, clamped with a warning. Default 128.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NoiseGrainSize" label="Noise Grain Size" command="SetNoiseGrainSize"
+        number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="4096" />
+        <Documentation>Generated noise: pixels per grain (a block with one value); at most the texture size and the view, clamped with a warning. Default 2.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinNoiseValue" label="Min Noise Value" command="SetMinNoiseValue"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Generated noise: the lowest value. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxNoiseValue" label="Max Noise Value" command="SetMaxNoiseValue"
+        number_of_elements="1" default_values="0.8">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Generated noise: the highest value. Default 0.8.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfNoiseLevels" label="Number Of Noise Levels" command="SetNumberOfNoiseLevels"
+        number_of_elements="1" default_values="1024">
+        <IntRangeDomain name="range" min="1" max="4096" />
+        <Documentation>Generated noise: the number of values between the min and the max. Default 1024.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ImpulseNoiseProbability" label="Impulse Noise Probability" command="SetImpulseNoiseProbability"
+        number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Generated noise: the probability that a grain takes a value (otherwise the background value): below 1, sparse impulse noise. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ImpulseNoiseBackgroundValue" label="Impulse Noise Background Value" command="SetImpulseNoiseBackgroundValue"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Generated noise: the value of the grains without an impulse. Default 0.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NoiseGeneratorSeed" label="Noise Generator Seed" command="SetNoiseSeed"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />
@@ -209,6 +254,21 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Noise">
+          <Property name="GenerateNoiseTexture" exposed_name="PSLGenerateNoiseTexture" />
+          <Property name="NoiseType" exposed_name="PSLNoiseType" />
+          <Property name="NoiseTextureSize" exposed_name="PSLNoiseTextureSize" />
+          <Property name="NoiseGrainSize" exposed_name="PSLNoiseGrainSize" />
+          <Property name="MinNoiseValue" exposed_name="PSLMinNoiseValue" />
+          <Property name="MaxNoiseValue" exposed_name="PSLMaxNoiseValue" />
+          <Property name="NumberOfNoiseLevels" exposed_name="PSLNumberOfNoiseLevels" />
+          <Property name="ImpulseNoiseProbability" exposed_name="PSLImpulseNoiseProbability" />
+          <Property name="ImpulseNoiseBackgroundValue" exposed_name="PSLImpulseNoiseBackgroundValue" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
         <PropertyGroup label="Parallel Surface LIC: Parallel">
           <Property name="SurfaceDelivery" />
           <Property name="LoadBalancing" />
@@ -276,6 +336,21 @@
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Noise">
+          <Property name="GenerateNoiseTexture" exposed_name="PSLGenerateNoiseTexture" />
+          <Property name="NoiseType" exposed_name="PSLNoiseType" />
+          <Property name="NoiseTextureSize" exposed_name="PSLNoiseTextureSize" />
+          <Property name="NoiseGrainSize" exposed_name="PSLNoiseGrainSize" />
+          <Property name="MinNoiseValue" exposed_name="PSLMinNoiseValue" />
+          <Property name="MaxNoiseValue" exposed_name="PSLMaxNoiseValue" />
+          <Property name="NumberOfNoiseLevels" exposed_name="PSLNumberOfNoiseLevels" />
+          <Property name="ImpulseNoiseProbability" exposed_name="PSLImpulseNoiseProbability" />
+          <Property name="ImpulseNoiseBackgroundValue" exposed_name="PSLImpulseNoiseBackgroundValue" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -353,6 +428,21 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Noise">
+          <Property name="GenerateNoiseTexture" exposed_name="PSLGenerateNoiseTexture" />
+          <Property name="NoiseType" exposed_name="PSLNoiseType" />
+          <Property name="NoiseTextureSize" exposed_name="PSLNoiseTextureSize" />
+          <Property name="NoiseGrainSize" exposed_name="PSLNoiseGrainSize" />
+          <Property name="MinNoiseValue" exposed_name="PSLMinNoiseValue" />
+          <Property name="MaxNoiseValue" exposed_name="PSLMaxNoiseValue" />
+          <Property name="NumberOfNoiseLevels" exposed_name="PSLNumberOfNoiseLevels" />
+          <Property name="ImpulseNoiseProbability" exposed_name="PSLImpulseNoiseProbability" />
+          <Property name="ImpulseNoiseBackgroundValue" exposed_name="PSLImpulseNoiseBackgroundValue" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
         <PropertyGroup label="Parallel Surface LIC: Parallel">
           <Property name="SurfaceDelivery" />
           <Property name="LoadBalancing" />
@@ -420,6 +510,21 @@
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Noise">
+          <Property name="GenerateNoiseTexture" exposed_name="PSLGenerateNoiseTexture" />
+          <Property name="NoiseType" exposed_name="PSLNoiseType" />
+          <Property name="NoiseTextureSize" exposed_name="PSLNoiseTextureSize" />
+          <Property name="NoiseGrainSize" exposed_name="PSLNoiseGrainSize" />
+          <Property name="MinNoiseValue" exposed_name="PSLMinNoiseValue" />
+          <Property name="MaxNoiseValue" exposed_name="PSLMaxNoiseValue" />
+          <Property name="NumberOfNoiseLevels" exposed_name="PSLNumberOfNoiseLevels" />
+          <Property name="ImpulseNoiseProbability" exposed_name="PSLImpulseNoiseProbability" />
+          <Property name="ImpulseNoiseBackgroundValue" exposed_name="PSLImpulseNoiseBackgroundValue" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />

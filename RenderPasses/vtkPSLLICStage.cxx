@@ -61,17 +61,32 @@ bool vtkPSLLICStage::Allocate(vtkOpenGLRenderWindow* context, int w, int h, vtkT
 }
 
 //------------------------------------------------------------------------------
-bool vtkPSLLICStage::UpdateNoise(int w, int h, unsigned int seed)
+bool vtkPSLLICStage::UpdateNoise(int w, int h, unsigned int seed, const psl::NoiseParams* generated)
 {
-  if (this->NoiseSize[0] == w && this->NoiseSize[1] == h && this->NoiseSeed == seed)
+  if (this->NoiseSize[0] == w && this->NoiseSize[1] == h && this->NoiseSeed == seed &&
+      this->NoiseGenerated == (generated != nullptr) &&
+      (!generated || *generated == this->NoiseMade))
   {
     return false;
   }
-  std::vector<std::uint8_t> bytes;
-  psl::FillNoise(bytes, 0, 0, w, h, seed);
   psl::gl::SetUpTexture(this->NoiseTex, this->Context, true);
+  // (the texture keeps the formats of its last creation otherwise: R8 white noise, R32F generated)
+  this->NoiseTex->ResetFormatAndType();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_UNSIGNED_CHAR, bytes.data());
+  if (generated)
+  {
+    std::vector<float> values;
+    psl::FillGeneratedNoise(values, 0, 0, w, h, *generated);
+    this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_FLOAT, values.data());
+    this->NoiseMade = *generated;
+  }
+  else
+  {
+    std::vector<std::uint8_t> bytes;
+    psl::FillNoise(bytes, 0, 0, w, h, seed);
+    this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_UNSIGNED_CHAR, bytes.data());
+  }
+  this->NoiseGenerated = generated != nullptr;
   this->NoiseSize[0] = w;
   this->NoiseSize[1] = h;
   this->NoiseSeed = seed;

@@ -22,6 +22,7 @@
 
 #include "psl_contrast.h" // for psl::ContrastBounds
 #include "psl_field.h"    // for psl::LICCoverage
+#include "psl_noise.h"    // for psl::NoiseParams
 #include "psl_stripes.h"  // for psl::LICMargins
 
 #include <functional> // for std::function
@@ -69,8 +70,11 @@ public:
    */
   bool Allocate(vtkOpenGLRenderWindow* context, int width, int capacity, vtkTextureObject* depth);
 
-  /// The noise of the whole width x height viewport for `seed`; true when it was (re)made.
-  bool UpdateNoise(int width, int height, unsigned int seed);
+  /**
+   * The noise of the whole width x height viewport: the white noise of `seed`, or with
+   * `generated` that noise (psl::FillGeneratedNoise, R32F); true when it was (re)made.
+   */
+  bool UpdateNoise(int width, int height, unsigned int seed, const psl::NoiseParams* generated);
 
   /**
    * Convolve the noise (or, with `highPassInput`, the high-pass image) with `steps` steps each
@@ -159,6 +163,8 @@ private:
   vtkTextureObject* Depth = nullptr;
   int NoiseSize[2] = { 0, 0 };
   unsigned int NoiseSeed = 0;
+  bool NoiseGenerated = false;
+  psl::NoiseParams NoiseMade; // the generated noise's parameters
 };
 
 #endif

@@ -96,7 +96,9 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
     return false;
   }
   this->Tic();
-  this->LIC->UpdateNoise(w, h, S.NoiseSeed); // once per viewport size and seed
+  // once per viewport size and noise
+  const psl::NoiseParams noise = this->NoiseOf(w, h, warnings);
+  this->LIC->UpdateNoise(w, h, S.NoiseSeed, S.GenerateNoiseTexture ? &noise : nullptr);
   this->Toc("noise");
   if (!this->ProjectionStage(proj, mode, plan, error))
   {
@@ -221,6 +223,29 @@ bool vtkPSLStripeRenderer::ProjectionStage(
                 : std::string())
     << ")";
   return true;
+}
+
+//------------------------------------------------------------------------------
+psl::NoiseParams vtkPSLStripeRenderer::NoiseOf(int w, int h, std::string& warnings) const
+{
+  const psl::FrameSettings& S = this->Inputs.Settings;
+  psl::NoiseParams p;
+  p.Type = S.NoiseType;
+  p.TextureSize = S.NoiseTextureSize;
+  p.GrainSize = S.NoiseGrainSize;
+  p.Min = S.MinNoiseValue;
+  p.Max = S.MaxNoiseValue;
+  p.Levels = S.NumberOfNoiseLevels;
+  p.ImpulseProbability = S.ImpulseNoiseProbability;
+  p.ImpulseBackground = S.ImpulseNoiseBackgroundValue;
+  p.Seed = S.NoiseSeed;
+  std::string changed;
+  p = psl::SanitizeNoise(p, w, h, changed);
+  if (S.GenerateNoiseTexture && warnings.find(changed) == std::string::npos)
+  {
+    warnings += changed;
+  }
+  return p;
 }
 
 //------------------------------------------------------------------------------

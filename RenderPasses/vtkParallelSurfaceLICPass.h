@@ -343,6 +343,40 @@ public:
   vtkPSLSettingGetMacro(NoiseSeed, unsigned int);
   ///@}
 
+  ///@{
+  /**
+   * The generated noise (the built-in's noise controls, psl::NoiseParams): off, the LIC convolves
+   * the screen-anchored white noise of NoiseSeed; on, the noise of NoiseType (0 uniform, 1
+   * Gaussian, 2 Perlin) in grains of NoiseGrainSize pixels, repeating every NoiseTextureSize
+   * pixels, quantised to NumberOfNoiseLevels levels over [MinNoiseValue, MaxNoiseValue], a grain
+   * taking a value with probability ImpulseNoiseProbability and ImpulseNoiseBackgroundValue
+   * otherwise, seeded by NoiseSeed. Every value is evaluated per global pixel, so the noise is
+   * the same on every rank and stripe. Values out of range are clamped at render time with a
+   * warning (psl::SanitizeNoise). Defaults: GenerateNoiseTexture off, NoiseType 1,
+   * NoiseTextureSize 128, NoiseGrainSize 2, MinNoiseValue 0, MaxNoiseValue 0.8,
+   * NumberOfNoiseLevels 1024, ImpulseNoiseProbability 1, ImpulseNoiseBackgroundValue 0.
+   */
+  vtkPSLSettingSetMacro(GenerateNoiseTexture, bool);
+  vtkPSLSettingGetMacro(GenerateNoiseTexture, bool);
+  vtkBooleanMacro(GenerateNoiseTexture, bool);
+  vtkPSLSettingSetMacro(NoiseType, int);
+  vtkPSLSettingGetMacro(NoiseType, int);
+  vtkPSLSettingSetMacro(NoiseTextureSize, int);
+  vtkPSLSettingGetMacro(NoiseTextureSize, int);
+  vtkPSLSettingSetMacro(NoiseGrainSize, int);
+  vtkPSLSettingGetMacro(NoiseGrainSize, int);
+  vtkPSLSettingSetMacro(MinNoiseValue, double);
+  vtkPSLSettingGetMacro(MinNoiseValue, double);
+  vtkPSLSettingSetMacro(MaxNoiseValue, double);
+  vtkPSLSettingGetMacro(MaxNoiseValue, double);
+  vtkPSLSettingSetMacro(NumberOfNoiseLevels, int);
+  vtkPSLSettingGetMacro(NumberOfNoiseLevels, int);
+  vtkPSLSettingSetMacro(ImpulseNoiseProbability, double);
+  vtkPSLSettingGetMacro(ImpulseNoiseProbability, double);
+  vtkPSLSettingSetMacro(ImpulseNoiseBackgroundValue, double);
+  vtkPSLSettingGetMacro(ImpulseNoiseBackgroundValue, double);
+  ///@}
+
   /// Contrast range applied in the last frame (lo, hi); (0, 1) when none.
   void GetLastContrastRange(double range[2]);
 

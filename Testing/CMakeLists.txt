@@ -159,6 +159,7 @@ if (PSL_MPIEXEC)
     psl_add_mpi_lic_test(psl.mpi.enhanced.antialias.np4.${scene} 4 --scene ${scene} --enhanced
                          --antialias 2)
     psl_add_mpi_lic_test(psl.mpi.antialias.np3.${scene} 3 --scene ${scene} --antialias 2)
+    psl_add_mpi_lic_test(psl.mpi.noise.np3.${scene} 3 --scene ${scene} --perlin-noise)
   endforeach ()
   psl_add_mpi_lic_test(psl.mpi.enhanced.bricked.np3.teapot 3 --scene teapot --bricked --enhanced)
 endif ()

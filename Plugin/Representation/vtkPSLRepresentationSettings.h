@@ -31,6 +31,15 @@
   X(int, EnhanceContrast, 1) \
   X(int, EnhancedLIC, 0) \
   X(int, AntiAlias, 0) \
+  X(int, GenerateNoiseTexture, 0) \
+  X(int, NoiseType, 1) \
+  X(int, NoiseTextureSize, 128) \
+  X(int, NoiseGrainSize, 2) \
+  X(double, MinNoiseValue, 0.0) \
+  X(double, MaxNoiseValue, 0.8) \
+  X(int, NumberOfNoiseLevels, 1024) \
+  X(double, ImpulseNoiseProbability, 1.0) \
+  X(double, ImpulseNoiseBackgroundValue, 0.0) \
   X(int, NoiseSeed, 1) \
   X(int, CompressStripes, 1) \
   X(int, StripeCompositing, 1) \
@@ -51,6 +60,15 @@
   X(LowColorContrastEnhancementFactor, SetLowColorContrastEnhancementFactor) \
   X(HighColorContrastEnhancementFactor, SetHighColorContrastEnhancementFactor) \
   X(AntiAlias, SetAntiAlias) \
+  X(GenerateNoiseTexture, SetGenerateNoiseTexture) \
+  X(NoiseType, SetNoiseType) \
+  X(NoiseTextureSize, SetNoiseTextureSize) \
+  X(NoiseGrainSize, SetNoiseGrainSize) \
+  X(MinNoiseValue, SetMinNoiseValue) \
+  X(MaxNoiseValue, SetMaxNoiseValue) \
+  X(NumberOfNoiseLevels, SetNumberOfNoiseLevels) \
+  X(ImpulseNoiseProbability, SetImpulseNoiseProbability) \
+  X(ImpulseNoiseBackgroundValue, SetImpulseNoiseBackgroundValue) \
   X(LoadBalancing, SetLoadBalancing) \
   X(BufferZoneScale, SetBufferZoneScale) \
   X(PixelCountFactor, SetPixelCountFactor) \

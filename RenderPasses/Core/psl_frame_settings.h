@@ -40,7 +40,16 @@
   X(double, LICIntensity, 0.8)                                                                     \
   X(double, MapModeBias, 0.0)                                                                      \
   X(int, AntiAlias, 0)                                                                             \
-  X(unsigned int, NoiseSeed, 1u)
+  X(unsigned int, NoiseSeed, 1u)                                                                   \
+  X(bool, GenerateNoiseTexture, false)                                                             \
+  X(int, NoiseType, 1)                                                                             \
+  X(int, NoiseTextureSize, 128)                                                                    \
+  X(int, NoiseGrainSize, 2)                                                                        \
+  X(double, MinNoiseValue, 0.0)                                                                    \
+  X(double, MaxNoiseValue, 0.8)                                                                    \
+  X(int, NumberOfNoiseLevels, 1024)                                                                \
+  X(double, ImpulseNoiseProbability, 1.0)                                                          \
+  X(double, ImpulseNoiseBackgroundValue, 0.0)
 
 namespace psl {
 

@@ -11,6 +11,7 @@
 #define psl_noise_h
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace psl {
@@ -28,6 +29,48 @@ inline std::uint8_t NoiseByte(std::int32_t x, std::int32_t y, std::uint32_t seed
  * the global pixel rectangle [x0, x0+w) x [y0, y0+h).
  */
 void FillNoise(std::vector<std::uint8_t>& out, int x0, int y0, int w, int h, std::uint32_t seed);
+
+/**
+ * The generated noise (GenerateNoiseTexture, the built-in's noise controls), evaluated per global
+ * pixel, so that it stays screen-anchored and the same on every rank:
+ * - the pattern repeats every TextureSize pixels in x and y (the built-in tiles its texture);
+ * - a grain is a block of GrainSize x GrainSize pixels with one value;
+ * - Type 0 uniform, 1 Gaussian (the mean of 4 uniforms, rescaled to [0, 1]): a grain takes a
+ *   value with probability ImpulseProbability, else ImpulseBackground; the value is quantised to
+ *   Levels levels (level l of n: l / (n - 1); n = 1: the maximum) spread over [Min, Max];
+ * - Type 2 Perlin (the built-in's sum of octaves): log2(GrainSize) octaves (at least one) of
+ *   Gaussian grains of 2^k pixels, octave k weighted 0.1 + 0.9 / 2^(octaves - 1 - k), normalised
+ *   to [0, 1] (Min, Max, Levels and the impulse controls are not used, as in the built-in).
+ */
+struct NoiseParams
+{
+  int Type = 1;                  ///< 0 uniform, 1 Gaussian, 2 Perlin
+  int TextureSize = 128;         ///< period in pixels, [2, 4096]
+  int GrainSize = 2;             ///< pixels, [1, TextureSize]
+  double Min = 0.0, Max = 0.8;   ///< value range, in [0, 1]
+  int Levels = 1024;             ///< quantisation, [1, 4096]
+  double ImpulseProbability = 1; ///< [0, 1]
+  double ImpulseBackground = 0;  ///< [0, 1]
+  std::uint32_t Seed = 1;
+
+  bool operator==(const NoiseParams& o) const;
+  bool operator!=(const NoiseParams& o) const { return !(*this == o); }
+};
+
+/**
+ * `p` with every value in its range, for a w x h viewport: non-finite values take the defaults,
+ * others are clamped (TextureSize to [2, 4096], GrainSize to [1, min(TextureSize, max(w, h))],
+ * Levels to [1, 4096], Min and Max to [0, 1] and swapped when Min > Max). `warnings` gets a line
+ * for each value changed.
+ */
+NoiseParams SanitizeNoise(NoiseParams p, int w, int h, std::string& warnings);
+
+/// The generated noise value in [0, 1] of global pixel (x, y); `p` sanitised.
+float NoiseValue(std::int32_t x, std::int32_t y, const NoiseParams& p);
+
+/// Fill `out` (w*h, row 0 at the bottom) with NoiseValue() of [x0, x0+w) x [y0, y0+h).
+void FillGeneratedNoise(
+  std::vector<float>& out, int x0, int y0, int w, int h, const NoiseParams& p);
 }
 
 #endif

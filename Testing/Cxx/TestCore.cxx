@@ -8,8 +8,10 @@
 #include "psl_noise.h"
 #include "psl_stripes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace psl;
@@ -29,6 +31,109 @@ VectorImage UniformField(int w, int h, float vx, float vy)
   }
   return f;
 }
+}
+
+TEST_CASE("generated noise: the built-in's controls, per global pixel", "[noise]")
+{
+  std::string warnings;
+  NoiseParams p = SanitizeNoise(NoiseParams(), 400, 300, warnings);
+  REQUIRE(warnings.empty());
+  // anchored: a rank's rectangle holds the whole view's values; periodic in TextureSize
+  std::vector<float> full, part;
+  FillGeneratedNoise(full, 0, 0, 300, 200, p);
+  FillGeneratedNoise(part, 37, 150, 20, 10, p);
+  for (int j = 0; j < 10; ++j)
+  {
+    for (int i = 0; i < 20; ++i)
+    {
+      REQUIRE(part[j * 20 + i] == full[(j + 150) * 300 + i + 37]);
+    }
+  }
+  REQUIRE(NoiseValue(5, 9, p) == NoiseValue(5 + 128, 9 - 256, p));
+  // grains of 4x4 pixels; values in [Min, Max] on Levels levels
+  p.GrainSize = 4;
+  p.Levels = 5;
+  p.Min = 0.2;
+  p.Max = 0.6;
+  int distinct = 0;
+  std::vector<float> seen;
+  for (int y = 0; y < 64; ++y)
+  {
+    for (int x = 0; x < 64; ++x)
+    {
+      const float v = NoiseValue(x, y, p);
+      REQUIRE(v == NoiseValue(x - x % 4, y - y % 4, p));
+      REQUIRE(v >= 0.2f - 1e-6f);
+      REQUIRE(v <= 0.6f + 1e-6f);
+      if (std::find(seen.begin(), seen.end(), v) == seen.end())
+      {
+        seen.push_back(v);
+        ++distinct;
+      }
+    }
+  }
+  REQUIRE(distinct <= 5);
+  REQUIRE(distinct >= 3);
+  // impulse noise: about the probability's share of grains take a value, the rest the background
+  p = NoiseParams();
+  p.Type = 0;
+  p.GrainSize = 1;
+  p.ImpulseProbability = 0.1;
+  p.ImpulseBackground = 0.0;
+  p.Min = 0.5;
+  p.Max = 1.0;
+  int hits = 0;
+  for (int y = 0; y < 100; ++y)
+  {
+    for (int x = 0; x < 100; ++x)
+    {
+      hits += NoiseValue(x, y, p) > 0.0f ? 1 : 0;
+    }
+  }
+  REQUIRE(hits > 800);
+  REQUIRE(hits < 1200);
+  // Perlin: in [0, 1], smoother than white noise (neighbours closer)
+  p = NoiseParams();
+  p.Type = 2;
+  p.GrainSize = 16;
+  double dPerlin = 0, dWhite = 0;
+  NoiseParams white = p;
+  white.Type = 0;
+  white.GrainSize = 1;
+  for (int x = 0; x < 1000; ++x)
+  {
+    const float v = NoiseValue(x, 3, p);
+    REQUIRE(v >= 0.0f);
+    REQUIRE(v <= 1.0f);
+    dPerlin += std::abs(NoiseValue(x + 1, 3, p) - v);
+    dWhite += std::abs(NoiseValue(x + 1, 3, white) - NoiseValue(x, 3, white));
+  }
+  REQUIRE(dPerlin < 0.5 * dWhite);
+  // bad values: clamped or replaced, with a warning each
+  NoiseParams bad;
+  bad.TextureSize = 0;
+  bad.GrainSize = 1000000;
+  bad.Min = std::numeric_limits<double>::quiet_NaN();
+  bad.Levels = 0;
+  bad.ImpulseProbability = 7;
+  warnings.clear();
+  const NoiseParams fixed = SanitizeNoise(bad, 200, 100, warnings);
+  REQUIRE(fixed.TextureSize == 2);
+  REQUIRE(fixed.GrainSize == 2);
+  REQUIRE(fixed.Min == 0.0);
+  REQUIRE(fixed.Levels == 1);
+  REQUIRE(fixed.ImpulseProbability == 1.0);
+  REQUIRE(warnings.find("NoiseTextureSize") != std::string::npos);
+  REQUIRE(warnings.find("NoiseGrainSize") != std::string::npos);
+  REQUIRE(warnings.find("MinNoiseValue") != std::string::npos);
+  REQUIRE(warnings.find("NumberOfNoiseLevels") != std::string::npos);
+  REQUIRE(warnings.find("ImpulseNoiseProbability") != std::string::npos);
+  warnings.clear();
+  bad = NoiseParams();
+  bad.TextureSize = 4096;
+  bad.GrainSize = 1000;
+  REQUIRE(SanitizeNoise(bad, 200, 100, warnings).GrainSize == 200);
+  REQUIRE(warnings.find("larger than the view") != std::string::npos);
 }
 
 TEST_CASE("noise is deterministic and anchored in screen space", "[noise]")

@@ -105,7 +105,7 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
     field.Colors[4 * k + 3] = 255;
   }
   proj->UploadField(field, W, fh);
-  lic->UpdateNoise(W, H, Seed);
+  lic->UpdateNoise(W, H, Seed, nullptr);
   vtkPSLLICStage::Request r;
   r.Vectors = proj->GetVectorTexture();
   r.Width = W;

@@ -130,6 +130,11 @@ int main(int argc, char* argv[])
     const int antiAlias = std::stoi(Arg(argc, argv, "--antialias", "0"));
     pass->SetAntiAlias(antiAlias);
     pass->SetEnhanceContrast(std::stoi(Arg(argc, argv, "--contrast", "1")));
+    const bool perlin = HasFlag(argc, argv, "--perlin-noise");
+    pass->SetGenerateNoiseTexture(perlin); // Perlin grains of 8 px, repeating every 64
+    pass->SetNoiseType(2);
+    pass->SetNoiseGrainSize(8);
+    pass->SetNoiseTextureSize(64);
     if (bricked)
     {
       // each rank keeps only its brick of the vector volume (one shared sample layer per face)
@@ -187,11 +192,12 @@ int main(int argc, char* argv[])
       double range[2];
       pass->GetLastContrastRange(range);
       std::cout << sceneName << (bricked ? " bricked" : "") << (enhanced ? " enhanced" : "")
-                << (antiAlias ? " antialias " + std::to_string(antiAlias) : std::string()) << " np "
-                << n << " " << what << ": " << st.ToString() << " contrast [" << range[0] << ", "
-                << range[1] << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1]
-                << "] stripes [" << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw
-                << ")" << (pass_ ? "  PASS" : "  FAIL") << std::endl;
+                << (antiAlias ? " antialias " + std::to_string(antiAlias) : std::string())
+                << (perlin ? " perlin noise" : "") << " np " << n << " " << what << ": "
+                << st.ToString() << " contrast [" << range[0] << ", " << range[1]
+                << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1] << "] stripes ["
+                << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw << ")"
+                << (pass_ ? "  PASS" : "  FAIL") << std::endl;
       if (!pass_)
       {
         std::cout << pass->GetLastStagePlan();

@@ -37,6 +37,7 @@ int main(int argc, char* argv[])
     int Kernel;
     bool Enhanced;
     int AntiAlias;
+    int NoiseType = -1; ///< generated noise (-1: the white noise)
   };
   const Case cases[] = {
     { "Euler", vtkParallelSurfaceLICPass::EULER, vtkParallelSurfaceLICPass::BOX, false, 0 },
@@ -47,6 +48,12 @@ int main(int argc, char* argv[])
     { "RK2-antialias-3", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX, false, 3 },
     { "RK2-enhanced-antialias-2", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX,
       true, 2 },
+    { "RK2-generated-uniform-noise", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX,
+      false, 0, 0 },
+    { "RK2-generated-gaussian-noise", vtkParallelSurfaceLICPass::RK2,
+      vtkParallelSurfaceLICPass::BOX, false, 0, 1 },
+    { "RK2-generated-perlin-noise", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX,
+      false, 0, 2 },
   };
   const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
   int failures = 0;
@@ -59,6 +66,27 @@ int main(int argc, char* argv[])
     sc.Pass->SetKernel(c.Kernel);
     sc.Pass->SetEnhancedLIC(c.Enhanced);
     sc.Pass->SetAntiAlias(c.AntiAlias);
+    // generated noise: every control away from its default (grains of 3 px repeating every 96,
+    // 16 levels over [0.1, 0.9], 70% impulse probability on a 0.3 background)
+    psl::NoiseParams np;
+    np.Type = c.NoiseType;
+    np.TextureSize = 96;
+    np.GrainSize = c.NoiseType == 2 ? 8 : 3;
+    np.Min = 0.1;
+    np.Max = 0.9;
+    np.Levels = 16;
+    np.ImpulseProbability = 0.7;
+    np.ImpulseBackground = 0.3;
+    np.Seed = sc.Pass->GetNoiseSeed();
+    sc.Pass->SetGenerateNoiseTexture(c.NoiseType >= 0);
+    sc.Pass->SetNoiseType(np.Type);
+    sc.Pass->SetNoiseTextureSize(np.TextureSize);
+    sc.Pass->SetNoiseGrainSize(np.GrainSize);
+    sc.Pass->SetMinNoiseValue(np.Min);
+    sc.Pass->SetMaxNoiseValue(np.Max);
+    sc.Pass->SetNumberOfNoiseLevels(np.Levels);
+    sc.Pass->SetImpulseNoiseProbability(np.ImpulseProbability);
+    sc.Pass->SetImpulseNoiseBackgroundValue(np.ImpulseBackground);
     sc.Window->Render();
     int size[2];
     vtkPSLPassTesting::GetCapturedSize(sc.Pass, size);
@@ -77,9 +105,18 @@ int main(int argc, char* argv[])
       field.Covered[k] = depth->GetValue(k) < 1.0f ? 1 : 0;
       covered += field.Covered[k];
     }
-    std::vector<std::uint8_t> noiseBytes;
-    psl::FillNoise(noiseBytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
-    const std::vector<float> noise = psl::NoiseToFloat(noiseBytes);
+    std::vector<float> noise;
+    if (c.NoiseType >= 0)
+    {
+      std::string changed;
+      psl::FillGeneratedNoise(noise, 0, 0, w, h, psl::SanitizeNoise(np, w, h, changed));
+    }
+    else
+    {
+      std::vector<std::uint8_t> noiseBytes;
+      psl::FillNoise(noiseBytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
+      noise = psl::NoiseToFloat(noiseBytes);
+    }
     psl::LICParams p;
     p.Steps = sc.Pass->GetNumberOfSteps();
     p.StepSize = sc.Pass->GetStepSize();
@@ -111,6 +148,7 @@ int main(int argc, char* argv[])
   // specification psl::StretchCovered on the GPU's own LIC values: the same bounds within 1/255.
   sc.Pass->SetEnhancedLIC(false);
   sc.Pass->SetAntiAlias(0);
+  sc.Pass->SetGenerateNoiseTexture(false);
   sc.Pass->SetEnhanceContrast(vtkParallelSurfaceLICPass::CONTRAST_LIC);
   sc.Pass->SetLowLICContrastEnhancementFactor(0.1);
   sc.Pass->SetHighLICContrastEnhancementFactor(0.05);
