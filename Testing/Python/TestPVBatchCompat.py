@@ -1,0 +1,121 @@
+"""pvbatch test: a script written for the built-in "Surface LIC", run on "Parallel Surface LIC".
+
+    [mpirun -np N] pvbatch [--symmetric] TestPVBatchCompat.py PLUGIN OUTDIR
+
+The script sets the built-in's properties by their names (disp.X = value), as a script or a
+state file written for the built-in does; only the representation's name changes. For each
+property of the table below (the built-in's controls that ours implements): setting it reaches
+ours (the property of our sub-representation that ParaView links to the built-in's, exposed as
+PSL<name>, takes the value: no unknown or unlinked property), and the image changes against the frame before it
+(at least 1% of the covered pixels by more than 2/255). Properties that depend on another are set
+in that context (MapModeBias under ColorMode Multiply, the noise controls with
+GenerateNoiseTexture on, the contrast factors with their contrast mode), and restored afterwards.
+Not covered yet (not implemented): the masking controls (MaskOnSurface, MaskThreshold, MaskColor,
+MaskIntensity) and UseLICForLOD. Writes OUTDIR/compat.ok only if every check passes.
+
+Not registered with ctest yet: it fails today (issue 14, in progress) on EnhancedLIC (the
+built-in's default is 1, ours 0; setting 1 does not modify the built-in's property, so ParaView's
+link does not carry it to ours) and on MinNoiseValue, MaxNoiseValue, NumberOfNoiseLevels,
+ImpulseNoiseProbability and ImpulseNoiseBackgroundValue (no visible change in this sequence; not
+yet understood: the same change made alone in a fresh script does change the image).
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from paraview.simple import *  # noqa: F401,F403
+
+import psl_image_compare as pic
+import psl_pv_scene
+
+plugin, outdir = sys.argv[1], sys.argv[2]
+root, ranks = psl_pv_scene.start(plugin, outdir)
+GetSettingsProxy("RenderViewSettings").UseFXAA = 0
+view = CreateView("RenderView")
+sl, disp = psl_pv_scene.build_slice_scene(view)
+ColorBy(disp, ("POINTS", "RTData"))
+GetColorTransferFunction("RTData").RescaleTransferFunction(60.0, 280.0)
+
+# (name, value different from ParaView's default, context: settings made first, restored after)
+TABLE = [
+    ("NumberOfSteps", 12, {}),
+    ("StepSize", 0.6, {}),
+    ("NormalizeVectors", 0, {}),
+    ("LICIntensity", 0.4, {}),
+    ("EnhancedLIC", 1, {}),
+    ("ColorMode", "Multiply", {}),
+    ("MapModeBias", 0.2, {"ColorMode": "Multiply"}),
+    ("EnhanceContrast", "LIC and Color", {}),
+    ("LowLICContrastEnhancementFactor", 0.2, {"EnhanceContrast": "LIC Only"}),
+    ("HighLICContrastEnhancementFactor", 0.2, {"EnhanceContrast": "LIC Only"}),
+    ("LowColorContrastEnhancementFactor", 0.2, {"EnhanceContrast": "Color Only"}),
+    ("HighColorContrastEnhancementFactor", 0.2, {"EnhanceContrast": "Color Only"}),
+    ("AntiAlias", 2, {}),
+    ("GenerateNoiseTexture", 1, {}),
+    ("NoiseType", "Perlin", {"GenerateNoiseTexture": 1}),
+    ("NoiseTextureSize", 32, {"GenerateNoiseTexture": 1}),
+    ("NoiseGrainSize", 4, {"GenerateNoiseTexture": 1}),
+    ("MinNoiseValue", 0.4, {"GenerateNoiseTexture": 1}),
+    ("MaxNoiseValue", 0.5, {"GenerateNoiseTexture": 1}),
+    ("NumberOfNoiseLevels", 3, {"GenerateNoiseTexture": 1}),
+    ("ImpulseNoiseProbability", 0.2, {"GenerateNoiseTexture": 1}),
+    ("ImpulseNoiseBackgroundValue", 0.6,
+     {"GenerateNoiseTexture": 1, "ImpulseNoiseProbability": 0.5}),
+    ("NoiseGeneratorSeed", 7, {}),
+]
+
+
+def ours_value(name):
+    # our sub-representation's property of that name, exposed with a "PSL" prefix (the built-in
+    # exposes the name itself)
+    p = disp.SMProxy.GetProperty("PSL" + name)
+    if p is None:
+        return None
+    return [p.GetElement(i) for i in range(p.GetNumberOfElements())]
+
+
+def builtin_value(name):
+    p = disp.SMProxy.GetProperty(name)
+    return [p.GetElement(i) for i in range(p.GetNumberOfElements())]
+
+
+disp.Representation = "Parallel Surface LIC"
+count = [0]
+
+
+def shot():
+    count[0] += 1
+    return pic.read_png(psl_pv_scene.screenshot(view, outdir, "compat_%02d" % count[0]))
+
+
+def changed(a, b):
+    cov = (a.max(axis=2) > 0) | (b.max(axis=2) > 0)
+    import numpy as np
+    d = np.abs(a - b).max(axis=2)[cov]
+    return float((d > 2).mean()) if d.size else 0.0
+
+
+checks = []
+for name, value, context in TABLE:
+    saved = {k: disp.GetPropertyValue(k) for k in list(context) + [name]}
+    for k, v in context.items():
+        disp.SetPropertyWithName(k, v)
+    before = shot()
+    disp.SetPropertyWithName(name, value)
+    linked = ours_value(name)
+    after = shot()
+    frac = changed(before, after)
+    ok = linked is not None and linked == builtin_value(name) and frac >= 0.01
+    checks.append(("%s = %r (after %s)" % (name, value, context or "defaults"), ok,
+                   "ours %s, built-in %s, %.1f%% of covered pixels changed" % (
+                       linked, builtin_value(name), 100 * frac)))
+    for k, v in saved.items():
+        disp.SetPropertyWithName(k, v)
+if root:
+    failures = []
+    for what, ok, text in checks:
+        print("%-70s %s  %s" % (what, "PASS" if ok else "FAIL", text))
+        if not ok:
+            failures.append(what)
+    pic.write_verdict(os.path.join(outdir, "compat.ok"), failures,
+                      " (%d properties, %d rank(s))" % (len(TABLE), ranks))
