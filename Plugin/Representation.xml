@@ -64,9 +64,9 @@
         <Documentation>Clamp of the projected velocity (pixels per unit time) when Normalize Vectors is off; it also sizes the buffer zones then. Default 10000.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="EnhanceContrast" label="Enhance Contrast" command="SetEnhanceContrast"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum"><Entry text="Off" value="0" /><Entry text="LIC Only" value="1" /><Entry text="Color Only" value="3" /><Entry text="LIC and Color" value="4" /></EnumerationDomain>
-        <Documentation>Stretch the LIC (LIC Only), the HSL lightness of the final colour (Color Only), or both, to the full range: the robust range (0.5% to 99.5% quantiles) of a histogram of every rank's covered pixels, trimmed by the Low/High factors. The built-in's modes and values; our default is LIC Only (the built-in's is Off). Default LIC Only.</Documentation>
+        <Documentation>Stretch the LIC (LIC Only), the HSL lightness of the final colour (Color Only), or both, to the full range: the robust range (0.5% to 99.5% quantiles) of a histogram of every rank's covered pixels, trimmed by the Low/High factors. The built-in's modes, values and default (the link from the built-in's property carries only changes of its value, so the defaults must agree). Default Off.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LowLICContrastEnhancementFactor" label="Low LIC Contrast Enhancement Factor" command="SetLowLICContrastEnhancementFactor"
         number_of_elements="1" default_values="0">
@@ -89,9 +89,9 @@
         <Documentation>Fraction of the lightness's robust range trimmed from its top before the colour stretch (0 to 1). Default 0.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="EnhancedLIC" label="Enhanced (2-Pass) LIC" command="SetEnhancedLIC"
-        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>A second LIC pass over the high-pass filtered first one, for crisper streaks. Not yet seam-free across stripes on several ranks. Default off.</Documentation>
+        <Documentation>A second LIC pass (half the steps) over the high-pass filtered first one, for crisper streaks, as the built-in's; seam-free across ranks. Default on, as the built-in's (it costs about 1.5x the LIC stage).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AntiAlias" label="Anti-Alias" command="SetAntiAlias"
         number_of_elements="1" default_values="0">

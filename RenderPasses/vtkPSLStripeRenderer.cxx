@@ -96,6 +96,15 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
     return false;
   }
   this->Tic();
+  // settings that cannot change this frame's image: a warning and a line of the plan each
+  for (const std::string& why : psl::IneffectiveSettings(S))
+  {
+    plan.Add("settings", psl::StageStatus::Note) << "no effect: " << why;
+    if (warnings.find(why) == std::string::npos)
+    {
+      warnings += "No effect: " + why + ".\n";
+    }
+  }
   // once per viewport size and noise
   const psl::NoiseParams noise = this->NoiseOf(w, h, warnings);
   this->LIC->UpdateNoise(w, h, S.NoiseSeed, S.GenerateNoiseTexture ? &noise : nullptr);

@@ -264,8 +264,12 @@ public:
 
   ///@{
   /**
-   * Enhanced LIC: a second LIC pass over the high-pass filtered (sharpened), contrast-stretched
-   * result of the first. Default off.
+   * Enhanced LIC, as the built-in's (psl::ReferenceEnhancedLIC): a second LIC pass of half the
+   * steps over the high-pass filtered (sharpened), contrast-stretched result of the first, for
+   * crisper streaks; seam-free across stripes and bricks (the buffer zones cover both passes).
+   * Default on, as the built-in's: a script or state written for the built-in sets it by
+   * ParaView's link of the two properties only when it changes the built-in's value, so a
+   * different default would silently differ. It costs 1.47x the frame (docs/design.md).
    */
   vtkPSLSettingSetMacro(EnhancedLIC, bool);
   vtkPSLSettingGetMacro(EnhancedLIC, bool);
@@ -289,7 +293,9 @@ public:
    * (1024 bins, summed over the ranks by the compositer, one small collective): from its 0.5%
    * to its 99.5% quantile, so that no single pixel decides it; the Low/High factors then trim a
    * fraction of it as the built-in's do: lo + Low (hi - lo) .. hi - High (hi - lo). Default
-   * CONTRAST_LIC (true: CONTRAST_LIC, false: CONTRAST_OFF).
+   * CONTRAST_OFF, as the built-in's (true: CONTRAST_LIC, false: CONTRAST_OFF): ParaView's link
+   * carries a built-in script's setting to ours only when it changes the built-in's value, so a
+   * different default would silently differ.
    */
   vtkPSLSettingClampMacro(EnhanceContrast, int, CONTRAST_OFF, CONTRAST_LIC_AND_COLOR);
   vtkPSLSettingGetMacro(EnhanceContrast, int);

@@ -277,6 +277,12 @@ if (PSL_PVBATCH)
       psl_pv_test(psl.pv.pvbatch.colors.np${np} "${psl_colors}/colors"
         ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchColors.py"
         "${psl_plugin_file}" "${psl_colors}")
+      # a script written for the built-in Surface LIC: every property it sets reaches ours and
+      # changes the image; a setting without an effect is named in the warning and the plan
+      set(psl_compat "${psl_test_output}/pv_compat_np${np}")
+      psl_pv_test(psl.pv.pvbatch.compat.np${np} "${psl_compat}/compat"
+        ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchCompat.py"
+        "${psl_plugin_file}" "${psl_compat}")
       # ParaView behaviours: two LIC representations in a view, a split layout, switching
       # representations, Hide/Show, screenshots at 2x and transparent, a time series, a state file
       set(psl_beh "${psl_test_output}/pv_behaviours_np${np}")

@@ -28,8 +28,8 @@
   X(double, StepSize, 0.25) \
   X(int, NormalizeVectors, 1) \
   X(double, MaxVectorMagnitude, 1e4) \
-  X(int, EnhanceContrast, 1) \
-  X(int, EnhancedLIC, 0) \
+  X(int, EnhanceContrast, 0) \
+  X(int, EnhancedLIC, 1) \
   X(int, AntiAlias, 0) \
   X(int, GenerateNoiseTexture, 0) \
   X(int, NoiseType, 1) \

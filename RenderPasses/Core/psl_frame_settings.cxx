@@ -62,4 +62,56 @@ bool FrameSettings::operator==(const FrameSettings& o) const
   return same;
 }
 
+std::vector<std::string> IneffectiveSettings(const FrameSettings& s)
+{
+  const FrameSettings d;
+  std::vector<std::string> out;
+  const bool range = s.MinNoiseValue != d.MinNoiseValue || s.MaxNoiseValue != d.MaxNoiseValue;
+  const bool levels = s.NumberOfNoiseLevels != d.NumberOfNoiseLevels;
+  const bool impulse = s.ImpulseNoiseProbability != d.ImpulseNoiseProbability ||
+                       s.ImpulseNoiseBackgroundValue != d.ImpulseNoiseBackgroundValue;
+  const bool shape = s.NoiseType != d.NoiseType || s.NoiseTextureSize != d.NoiseTextureSize ||
+                     s.NoiseGrainSize != d.NoiseGrainSize;
+  const bool licStretch = s.EnhanceContrast == 1 || s.EnhanceContrast == 3;
+  const bool colorStretch = s.EnhanceContrast == 2 || s.EnhanceContrast == 3;
+  if (!s.GenerateNoiseTexture && (range || levels || impulse || shape))
+  {
+    out.emplace_back("the generated noise's controls (NoiseType, NoiseTextureSize, NoiseGrainSize, "
+                     "Min/MaxNoiseValue, NumberOfNoiseLevels, ImpulseNoise*) have no effect while "
+                     "GenerateNoiseTexture is off");
+  }
+  else if (s.GenerateNoiseTexture && s.NoiseType == 2 && (range || levels || impulse))
+  {
+    out.emplace_back("Min/MaxNoiseValue, NumberOfNoiseLevels and the impulse controls are not used "
+                     "by Perlin noise (NoiseType 2)");
+  }
+  else if (s.GenerateNoiseTexture && range && (licStretch || s.EnhancedLIC))
+  {
+    out.emplace_back(std::string("Min/MaxNoiseValue have no visible effect under ") +
+                     (licStretch ? "the LIC contrast stretch (EnhanceContrast LIC)"
+                                 : "the enhanced LIC's stretch of its first pass (EnhancedLIC)") +
+                     ": it maps the LIC's range to [0, 1] whatever the noise's");
+  }
+  if (s.MapModeBias != d.MapModeBias && s.ColorMode != 1)
+  {
+    out.emplace_back("MapModeBias applies to ColorMode Multiply only");
+  }
+  if (s.LICIntensity != d.LICIntensity && s.ColorMode == 1)
+  {
+    out.emplace_back("LICIntensity is not used by ColorMode Multiply (MapModeBias is)");
+  }
+  if (!licStretch &&
+      (s.LowLICContrastEnhancementFactor != 0 || s.HighLICContrastEnhancementFactor != 0))
+  {
+    out.emplace_back("the LIC contrast factors apply only when EnhanceContrast stretches the LIC");
+  }
+  if (!colorStretch &&
+      (s.LowColorContrastEnhancementFactor != 0 || s.HighColorContrastEnhancementFactor != 0))
+  {
+    out.emplace_back(
+      "the colour contrast factors apply only when EnhanceContrast stretches the colour");
+  }
+  return out;
+}
+
 } // namespace psl

@@ -11,17 +11,20 @@
  * its documented setter. Plugin/make_representation_xml.py --check compares the ParaView
  * property defaults, and the defaults that the pass's header documents, with the defaults here.
  *
- * Enumerations are stored as int: EnhanceContrast 1 is CONTRAST_LIC, LoadBalancing 2
+ * Enumerations are stored as int: EnhanceContrast 0 is CONTRAST_OFF, LoadBalancing 2
  * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX, ColorMode 0 BLEND.
  */
 #ifndef psl_frame_settings_h
 #define psl_frame_settings_h
 
+#include <string>
+#include <vector>
+
 #define PSL_FRAME_SETTINGS(X)                                                                      \
   X(int, NumberOfSteps, 40)                                                                        \
   X(double, StepSize, 0.25)                                                                        \
-  X(bool, EnhancedLIC, false)                                                                      \
-  X(int, EnhanceContrast, 1)                                                                       \
+  X(bool, EnhancedLIC, true)                                                                       \
+  X(int, EnhanceContrast, 0)                                                                       \
   X(int, LoadBalancing, 2)                                                                         \
   X(double, BufferZoneScale, 1.0)                                                                  \
   X(int, MinimumStripeHeight, 8)                                                                   \
@@ -83,6 +86,17 @@ struct FrameSettings
  * AntiAlias passes (clamped to [0, psl::MaxAntiAliasPasses]).
  */
 LICMargins MarginsOf(const FrameSettings& s);
+
+/**
+ * The settings of `s` that differ from their defaults but cannot change this frame's image, one
+ * sentence each: the generated noise's controls while GenerateNoiseTexture is off, the value
+ * range, levels and impulse controls under NoiseType Perlin (not used) or the range under the
+ * LIC contrast stretch or the enhanced LIC (whose first pass is stretched: a linear change of the
+ * noise is undone by either), MapModeBias under
+ * ColorMode Blend, LICIntensity under Multiply, and the contrast factors of a stretch that is
+ * off. The pass warns about each and lists them in the stage plan.
+ */
+std::vector<std::string> IneffectiveSettings(const FrameSettings& s);
 
 } // namespace psl
 

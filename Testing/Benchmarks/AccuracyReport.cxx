@@ -338,7 +338,10 @@ void DecompositionPart(std::ostream& js, int reps)
     opt.Width = opt.Height = 400;
     Scene sc;
     MakeScene(name, opt, sc);
-    sc.Pass->SetEnhanceContrast(false); // a global min/max needs the MPI reduction
+    // a global min/max (the contrast stretch, the enhanced LIC's first pass) needs the MPI
+    // reduction
+    sc.Pass->SetEnhanceContrast(false);
+    sc.Pass->SetEnhancedLIC(false);
     vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->MeasureStageTimesOn();
     sc.Window->Render();

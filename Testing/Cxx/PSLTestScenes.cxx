@@ -225,6 +225,7 @@ void MakePlaneScene(const PlaneField& field, const SceneOptions& opt, Scene& sc,
   sc.Pass->SetNormalizeVectors(false);
   sc.Pass->SetMaxVectorMagnitude(1e6);
   sc.Pass->SetEnhanceContrast(false);
+  sc.Pass->SetEnhancedLIC(false); // the single pass, whose specification is psl::ReferenceLIC
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(sc.Surface);
   mapper->ScalarVisibilityOff();

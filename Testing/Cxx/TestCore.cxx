@@ -357,6 +357,40 @@ TEST_CASE("anti-aliasing", "[lic]")
   REQUIRE(many == clamped);
 }
 
+TEST_CASE("settings that cannot have an effect are named", "[settings]")
+{
+  psl::FrameSettings s;
+  CHECK(psl::IneffectiveSettings(s).empty());
+  s.EnhancedLIC = false;
+  s.NoiseGrainSize = 8; // generated noise off
+  REQUIRE(psl::IneffectiveSettings(s).size() == 1);
+  CHECK(psl::IneffectiveSettings(s)[0].find("GenerateNoiseTexture") != std::string::npos);
+  s.GenerateNoiseTexture = true;
+  CHECK(psl::IneffectiveSettings(s).empty());
+  s.MaxNoiseValue = 0.5;
+  CHECK(psl::IneffectiveSettings(s).empty());
+  s.EnhanceContrast = 1; // under the LIC stretch
+  REQUIRE(psl::IneffectiveSettings(s).size() == 1);
+  CHECK(psl::IneffectiveSettings(s)[0].find("contrast") != std::string::npos);
+  s.EnhanceContrast = 0;
+  CHECK(psl::IneffectiveSettings(s).empty());
+  s.EnhancedLIC = true; // its first pass is stretched
+  CHECK(psl::IneffectiveSettings(s).size() == 1);
+  s.EnhancedLIC = false;
+  s.NoiseType = 2; // Perlin ignores the range
+  REQUIRE(psl::IneffectiveSettings(s).size() == 1);
+  CHECK(psl::IneffectiveSettings(s)[0].find("Perlin") != std::string::npos);
+  psl::FrameSettings c;
+  c.MapModeBias = 0.1;                       // blend
+  c.LowColorContrastEnhancementFactor = 0.1; // colour stretch off
+  CHECK(psl::IneffectiveSettings(c).size() == 2);
+  c.ColorMode = 1;
+  c.EnhanceContrast = 2;
+  CHECK(psl::IneffectiveSettings(c).empty());
+  c.LICIntensity = 0.5; // multiply ignores it
+  CHECK(psl::IneffectiveSettings(c).size() == 1);
+}
+
 TEST_CASE("LIC pipeline margins", "[stripes]")
 {
   // single pass: the streamlines' reach only; anti-aliasing adds one row a pass

@@ -372,6 +372,7 @@ int main(int, char*[])
     sc.Pass->SetVectorArrayName("N");
     vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetEnhanceContrast(false);
+    sc.Pass->SetEnhancedLIC(false); // (the single pass: zero vectors give the noise itself)
     Sane(sc, "teapot with its normals as vectors");
     Check(DistanceFromNoise(sc) <= 1e-5, "teapot with its normals as vectors: LIC = noise");
   }

@@ -29,7 +29,9 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  sc.Pass->SetEnhanceContrast(false); // a global min/max needs the MPI reduction
+  // a global min/max (the contrast stretch, the enhanced LIC's first pass) needs the MPI reduction
+  sc.Pass->SetEnhanceContrast(false);
+  sc.Pass->SetEnhancedLIC(false);
   vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
   int failures = 0;
   const double azimuths[] = { 0.0, 40.0 };

@@ -9,15 +9,12 @@ ours (the property of our sub-representation that ParaView links to the built-in
 PSL<name>, takes the value: no unknown or unlinked property), and the image changes against the frame before it
 (at least 1% of the covered pixels by more than 2/255). Properties that depend on another are set
 in that context (MapModeBias under ColorMode Multiply, the noise controls with
-GenerateNoiseTexture on, the contrast factors with their contrast mode), and restored afterwards.
+GenerateNoiseTexture on, the contrast factors with their contrast mode), each on a new display.
 Not covered yet (not implemented): the masking controls (MaskOnSurface, MaskThreshold, MaskColor,
 MaskIntensity) and UseLICForLOD. Writes OUTDIR/compat.ok only if every check passes.
 
-Not registered with ctest yet: it fails today (issue 14, in progress) on EnhancedLIC (the
-built-in's default is 1, ours 0; setting 1 does not modify the built-in's property, so ParaView's
-link does not carry it to ours) and on MinNoiseValue, MaxNoiseValue, NumberOfNoiseLevels,
-ImpulseNoiseProbability and ImpulseNoiseBackgroundValue (no visible change in this sequence; not
-yet understood: the same change made alone in a fresh script does change the image).
+Under the LIC contrast stretch a change of the noise's range is undone by the stretch: the pass
+says so (LastWarning, and a "settings" line of LastStagePlan), checked last.
 """
 import os
 import sys
@@ -42,7 +39,7 @@ TABLE = [
     ("StepSize", 0.6, {}),
     ("NormalizeVectors", 0, {}),
     ("LICIntensity", 0.4, {}),
-    ("EnhancedLIC", 1, {}),
+    ("EnhancedLIC", 0, {}),
     ("ColorMode", "Multiply", {}),
     ("MapModeBias", 0.2, {"ColorMode": "Multiply"}),
     ("EnhanceContrast", "LIC and Color", {}),
@@ -55,8 +52,10 @@ TABLE = [
     ("NoiseType", "Perlin", {"GenerateNoiseTexture": 1}),
     ("NoiseTextureSize", 32, {"GenerateNoiseTexture": 1}),
     ("NoiseGrainSize", 4, {"GenerateNoiseTexture": 1}),
-    ("MinNoiseValue", 0.4, {"GenerateNoiseTexture": 1}),
-    ("MaxNoiseValue", 0.5, {"GenerateNoiseTexture": 1}),
+    # (the range with the single pass: the enhanced LIC's stretch of its first pass undoes a
+    # linear change of the noise, as the built-in's does, and the pass says so, see below)
+    ("MinNoiseValue", 0.4, {"GenerateNoiseTexture": 1, "EnhancedLIC": 0}),
+    ("MaxNoiseValue", 0.5, {"GenerateNoiseTexture": 1, "EnhancedLIC": 0}),
     ("NumberOfNoiseLevels", 3, {"GenerateNoiseTexture": 1}),
     ("ImpulseNoiseProbability", 0.2, {"GenerateNoiseTexture": 1}),
     ("ImpulseNoiseBackgroundValue", 0.6,
@@ -79,7 +78,6 @@ def builtin_value(name):
     return [p.GetElement(i) for i in range(p.GetNumberOfElements())]
 
 
-disp.Representation = "Parallel Surface LIC"
 count = [0]
 
 
@@ -95,9 +93,19 @@ def changed(a, b):
     return float((d > 2).mean()) if d.size else 0.0
 
 
+def fresh_display():
+    """A new display of the slice as ours, coloured by RTData: every property at its default."""
+    global disp
+    Delete(disp)
+    disp = Show(sl, view)
+    disp.Representation = "Parallel Surface LIC"
+    disp.SelectInputVectors = ["POINTS", "V"]
+    ColorBy(disp, ("POINTS", "RTData"))
+
+
 checks = []
 for name, value, context in TABLE:
-    saved = {k: disp.GetPropertyValue(k) for k in list(context) + [name]}
+    fresh_display()
     for k, v in context.items():
         disp.SetPropertyWithName(k, v)
     before = shot()
@@ -109,8 +117,19 @@ for name, value, context in TABLE:
     checks.append(("%s = %r (after %s)" % (name, value, context or "defaults"), ok,
                    "ours %s, built-in %s, %.1f%% of covered pixels changed" % (
                        linked, builtin_value(name), 100 * frac)))
-    for k, v in saved.items():
-        disp.SetPropertyWithName(k, v)
+# a setting without an effect in this configuration is named in the warning and the plan
+fresh_display()
+disp.GenerateNoiseTexture = 1
+disp.EnhanceContrast = "LIC Only"
+disp.MaxNoiseValue = 0.5
+Render(view)
+disp.UpdatePropertyInformation()
+warning = disp.GetPropertyValue("LastWarning")
+plan = disp.GetPropertyValue("LastStagePlan")
+checks.append(("MaxNoiseValue under the LIC stretch: warned, in the stage plan",
+               "no visible effect under the LIC contrast stretch" in warning and
+               "settings: no effect: Min/MaxNoiseValue" in plan,
+               "warning %r" % warning.strip()[:90]))
 if root:
     failures = []
     for what, ok, text in checks:

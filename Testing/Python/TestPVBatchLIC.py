@@ -56,7 +56,7 @@ if args.representation == "Parallel Surface LIC":
         expect = {"NumberOfSteps": 40, "StepSize": 0.25, "LICIntensity": 0.8, "LoadBalancing": "Pixel counting",
                   "BufferZoneScale": 1.0, "PixelCountFactor": 8, "MinimumStripeHeight": 8,
                   "TimeBalanceDamping": 0.75, "CompressStripes": 1, "LICIntegrator": "RK2",
-                  "PSLEnhancedLIC": 0, "PSLEnhanceContrast": "LIC Only", "LogFrames": 0,
+                  "PSLEnhancedLIC": 1, "PSLEnhanceContrast": "Off", "LogFrames": 0,
                   "LowLICContrastEnhancementFactor": 0.0, "HighLICContrastEnhancementFactor": 0.0}
         probe_view = CreateView("RenderView")
         probe = Show(sl, probe_view)
