@@ -148,6 +148,11 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>Seed of the white noise that the LIC convolves. Default 1.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UseLICForLOD" label="Use LIC For LOD" command="SetUseLICForLOD"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Interactive (LOD) renders, as the built-in's: off draws the LIC surfaces plain (their colours and lighting, no LIC) while the camera moves; on draws the LIC in them too. Default off.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="LoadBalancing" label="Load Balancing" command="SetLoadBalancing"
         number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>
@@ -249,6 +254,7 @@
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
+          <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -336,6 +342,7 @@
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
+          <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -423,6 +430,7 @@
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
+          <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -510,6 +518,7 @@
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
+          <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />

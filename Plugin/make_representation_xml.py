@@ -20,7 +20,9 @@ SHARED = ["SelectInputVectors", "NumberOfSteps", "StepSize", "NormalizeVectors",
           "LICIntensity", "EnhanceContrast", "LowLICContrastEnhancementFactor",
           "HighLICContrastEnhancementFactor", "LowColorContrastEnhancementFactor",
           "HighColorContrastEnhancementFactor", "EnhancedLIC", "NoiseGeneratorSeed", "MapModeBias",
-          "AntiAlias", "GenerateNoiseTexture", "NoiseType", "NoiseTextureSize", "NoiseGrainSize", "MinNoiseValue", "MaxNoiseValue", "NumberOfNoiseLevels", "ImpulseNoiseProbability", "ImpulseNoiseBackgroundValue"]
+          "AntiAlias", "GenerateNoiseTexture", "NoiseType", "NoiseTextureSize", "NoiseGrainSize",
+          "MinNoiseValue", "MaxNoiseValue", "NumberOfNoiseLevels", "ImpulseNoiseProbability",
+          "ImpulseNoiseBackgroundValue", "UseLICForLOD"]
 
 PROPS = [
     ("Int", "NumberOfSteps", "SetNumberOfSteps", "40", '<IntRangeDomain name="range" min="0" max="1000" />',
@@ -75,6 +77,8 @@ PROPS = [
      "Impulse Noise Background Value", "Generated noise: the value of the grains without an impulse. Default 0."),
     ("Int", "NoiseGeneratorSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
      "Noise Generator Seed", "Seed of the white noise that the LIC convolves. Default 1."),
+    ("Int", "UseLICForLOD", "SetUseLICForLOD", "0", '<BooleanDomain name="bool" />',
+     "Use LIC For LOD", "Interactive (LOD) renders, as the built-in's: off draws the LIC surfaces plain (their colours and lighting, no LIC) while the camera moves; on draws the LIC in them too. Default off."),
     ("Int", "LoadBalancing", "SetLoadBalancing", "2", '<EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>',
      "Load Balancing", "How the horizontal stripes of the ranks are sized: equal heights; from the last frame's measured per-rank times; or from a down-sampled count of covered pixels per row (each rank counts its own pieces, the root sums). Default Pixel counting."),
     ("Double", "BufferZoneScale", "SetBufferZoneScale", "1", '<DoubleRangeDomain name="range" min="0" max="16" />',
@@ -140,6 +144,7 @@ CXX = {
     "StripeCompositing": ("int", "StripeCompositing", "1", None, None),
     "SurfaceDelivery": None,  # vtkPSLRepresentation::SetDelivery (it re-delivers the data)
     "LogFrames": ("int", "LogFrames", "0", None, None),
+    "UseLICForLOD": ("int", "UseLICForLOD", "0", None, None),
 }
 
 GROUPS = [
@@ -148,7 +153,7 @@ GROUPS = [
     ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "MapModeBias", "EnhanceContrast",
       "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
       "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor",
-      "EnhancedLIC", "AntiAlias", "NoiseGeneratorSeed"]),
+      "EnhancedLIC", "AntiAlias", "NoiseGeneratorSeed", "UseLICForLOD"]),
     ("Parallel Surface LIC: Noise", ["GenerateNoiseTexture", "NoiseType", "NoiseTextureSize", "NoiseGrainSize", "MinNoiseValue", "MaxNoiseValue", "NumberOfNoiseLevels", "ImpulseNoiseProbability", "ImpulseNoiseBackgroundValue"]),
     ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
       "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",

@@ -419,11 +419,18 @@ void vtkParallelSurfaceLICPass::SplitProps(
   I.FrameActors.clear();
   const bool volumeMode = this->UsesVectorVolume();
   I.Surfaces->GetInput()->SetVectorRequirement(!volumeMode, this->VectorArrayName);
+  // an interactive frame without LIC (UseLICForLOD off): the LIC props are plain surfaces
+  const bool plain = this->InteractiveRender && !this->UseLICForLOD;
+  if (plain)
+  {
+    plan.Add("interactive", psl::StageStatus::Note)
+      << "interactive render with UseLICForLOD off: the LIC props are drawn as plain surfaces";
+  }
   for (int k = 0; k < s->GetPropArrayCount(); ++k)
   {
     vtkProp* prop = s->GetPropArray()[k];
     vtkActor* actor = vtkActor::SafeDownCast(prop);
-    if (!actor || !I.LICProps->IsItemPresent(prop))
+    if (!actor || !I.LICProps->IsItemPresent(prop) || plain)
     {
       others.push_back(prop);
       continue;
@@ -772,6 +779,8 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompressStripes: " << this->GetCompressStripes() << "\n";
   os << indent << "SleepWhileWaiting: " << this->SleepWhileWaiting << "\n";
   os << indent << "OtherPropsOnEveryRank: " << this->OtherPropsOnEveryRank << "\n";
+  os << indent << "InteractiveRender: " << this->InteractiveRender << "\n";
+  os << indent << "UseLICForLOD: " << this->UseLICForLOD << "\n";
   os << indent << "Extra vector bricks: " << this->Internals->ExtraBricks.size() << "\n";
   os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
      << ")\n";

@@ -542,6 +542,23 @@ public:
 
   ///@{
   /**
+   * Interactive (LOD) renders, as the built-in's UseLICForLOD: when InteractiveRender is on (the
+   * caller says this frame is an interactive one; ParaView's representation does) and
+   * UseLICForLOD off, the LIC props are drawn as plain surfaces by the delegate (their mappers'
+   * colours and lighting, no LIC stage runs) and the stage plan says so; UseLICForLOD on draws
+   * the LIC in interactive frames too. Every rank must be told the same (ParaView decides LOD
+   * renders for all ranks alike). Defaults: InteractiveRender off, UseLICForLOD off.
+   */
+  vtkSetMacro(InteractiveRender, bool);
+  vtkGetMacro(InteractiveRender, bool);
+  vtkBooleanMacro(InteractiveRender, bool);
+  vtkSetMacro(UseLICForLOD, bool);
+  vtkGetMacro(UseLICForLOD, bool);
+  vtkBooleanMacro(UseLICForLOD, bool);
+  ///@}
+
+  ///@{
+  /**
    * Who draws the props that are not LIC props, in parallel frames. Off (the default): the root
    * draws them for the whole frame and the other ranks skip them (every rank holds the same
    * scene; the root's image is the result). On: every rank draws its own, for an image
@@ -615,6 +632,8 @@ protected:
   int DebugLICOutput = 0;
   int SleepWhileWaiting = -1;
   bool OtherPropsOnEveryRank = false;
+  bool InteractiveRender = false;
+  bool UseLICForLOD = false;
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;

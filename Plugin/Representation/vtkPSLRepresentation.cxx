@@ -134,6 +134,8 @@ int vtkPSLRepresentation::ProcessViewRequest(
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
+    // (ParaView marks interactive renders that use the LOD geometry, on every rank alike)
+    this->InteractiveRender = inInfo->Has(vtkPVRenderView::USE_LOD()) != 0;
     this->ConfigurePass();
   }
   return 1;
@@ -163,6 +165,8 @@ void vtkPSLRepresentation::ConfigurePass()
   pass->SetStripeCompositing(this->StripeCompositing != 0);
   pass->SetDistributedSurfaces(this->Delivery == DISTRIBUTED);
   pass->SetMeasureStageTimes(this->LogFrames != 0);
+  pass->SetUseLICForLOD(this->UseLICForLOD != 0);
+  pass->SetInteractiveRender(this->InteractiveRender);
   if (this->LogFrames && pass->GetLastNumberOfRanks() > 0)
   {
     vtkLog(INFO, "Parallel Surface LIC, last frame: " << this->GetLastFrameSummary() << "\n"

@@ -113,6 +113,7 @@ protected:
   void InstallPass();
   void UninstallPass();
   bool PassInstalled = false;
+  bool InteractiveRender = false; // this render uses the LOD geometry (ParaView's USE_LOD)
 
   /// Copy this representation's settings into the view's pass.
   void ConfigurePass();

@@ -41,6 +41,7 @@
   X(double, ImpulseNoiseProbability, 1.0) \
   X(double, ImpulseNoiseBackgroundValue, 0.0) \
   X(int, NoiseSeed, 1) \
+  X(int, UseLICForLOD, 0) \
   X(int, CompressStripes, 1) \
   X(int, StripeCompositing, 1) \
   X(int, LogFrames, 0)

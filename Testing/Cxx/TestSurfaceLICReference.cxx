@@ -69,14 +69,21 @@ int main(int argc, char* argv[])
     // generated noise: every control away from its default (grains of 3 px repeating every 96,
     // 16 levels over [0.1, 0.9], 70% impulse probability on a 0.3 background)
     psl::NoiseParams np;
-    np.Type = c.NoiseType;
-    np.TextureSize = 96;
-    np.GrainSize = c.NoiseType == 2 ? 8 : 3;
-    np.Min = 0.1;
-    np.Max = 0.9;
-    np.Levels = 16;
-    np.ImpulseProbability = 0.7;
-    np.ImpulseBackground = 0.3;
+    const bool generated = c.NoiseType >= 0;
+    np.Type = generated ? c.NoiseType : np.Type;
+    if (generated)
+    {
+      np.TextureSize = 96;
+      np.GrainSize = c.NoiseType == 2 ? 8 : 3;
+      if (c.NoiseType != 2) // (Perlin does not use them)
+      {
+        np.Min = 0.1;
+        np.Max = 0.9;
+        np.Levels = 16;
+        np.ImpulseProbability = 0.7;
+        np.ImpulseBackground = 0.3;
+      }
+    }
     np.Seed = sc.Pass->GetNoiseSeed();
     sc.Pass->SetGenerateNoiseTexture(c.NoiseType >= 0);
     sc.Pass->SetNoiseType(np.Type);
@@ -149,6 +156,9 @@ int main(int argc, char* argv[])
   sc.Pass->SetEnhancedLIC(false);
   sc.Pass->SetAntiAlias(0);
   sc.Pass->SetGenerateNoiseTexture(false);
+  sc.Pass->SetNoiseType(1); // the defaults (otherwise: "no effect" warnings)
+  sc.Pass->SetNoiseTextureSize(128);
+  sc.Pass->SetNoiseGrainSize(2);
   sc.Pass->SetEnhanceContrast(vtkParallelSurfaceLICPass::CONTRAST_LIC);
   sc.Pass->SetLowLICContrastEnhancementFactor(0.1);
   sc.Pass->SetHighLICContrastEnhancementFactor(0.05);
@@ -170,6 +180,46 @@ int main(int argc, char* argv[])
               << range[1] << ", CPU " << b.Lo << " .. " << b.Hi << (pass ? "  PASS" : "  FAIL")
               << "\n";
     failures += pass ? 0 : 1;
+  }
+  // Interactive renders (UseLICForLOD, as the built-in's): off, the LIC prop is drawn as the plain
+  // surface (the image of the same prop drawn without the LIC pass's LIC) and no LIC stage runs;
+  // on, the still frame's LIC.
+  {
+    int w = 0, h = 0;
+    sc.Window->Render();
+    const std::vector<float> still = psltest::ReadRGB(sc.Window, w, h);
+    sc.Pass->InteractiveRenderOn();
+    sc.Window->Render();
+    const std::vector<float> interactive = psltest::ReadRGB(sc.Window, w, h);
+    const std::string plan = sc.Pass->GetLastStagePlan();
+    sc.Pass->UseLICForLODOn();
+    sc.Window->Render();
+    const std::vector<float> withLIC = psltest::ReadRGB(sc.Window, w, h);
+    sc.Pass->UseLICForLODOff();
+    sc.Pass->InteractiveRenderOff();
+    sc.Pass->RemoveLICProp(sc.Actor);
+    sc.Window->Render();
+    const std::vector<float> plain = psltest::ReadRGB(sc.Window, w, h);
+    sc.Pass->AddLICProp(sc.Actor);
+    auto maxDiff = [](const std::vector<float>& a, const std::vector<float>& b) {
+      double m = a.size() == b.size() ? 0.0 : 1e9;
+      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
+      {
+        m = std::max(m, std::abs(static_cast<double>(a[k]) - b[k]));
+      }
+      return m;
+    };
+    const bool ok = maxDiff(interactive, plain) <= 1.0 / 255 &&
+                    maxDiff(interactive, still) > 16.0 / 255 &&
+                    maxDiff(withLIC, still) <= 1.0 / 255 &&
+                    plan.find("interactive render with UseLICForLOD off") != std::string::npos &&
+                    plan.find("lic: ran") == std::string::npos;
+    std::cout << sceneName << " interactive render: UseLICForLOD off draws the plain surface (max "
+              << 255 * maxDiff(interactive, plain) << "/255 from it, "
+              << 255 * maxDiff(interactive, still) << "/255 from the LIC), on the LIC (max "
+              << 255 * maxDiff(withLIC, still) << "/255 from the still frame)"
+              << (ok ? "  PASS" : "  FAIL") << "\n";
+    failures += ok ? 0 : 1;
   }
   std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastStagePlan();
   return failures == 0 ? 0 : 1;

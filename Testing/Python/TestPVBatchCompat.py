@@ -10,8 +10,10 @@ PSL<name>, takes the value: no unknown or unlinked property), and the image chan
 (at least 1% of the covered pixels by more than 2/255). Properties that depend on another are set
 in that context (MapModeBias under ColorMode Multiply, the noise controls with
 GenerateNoiseTexture on, the contrast factors with their contrast mode), each on a new display.
-Not covered yet (not implemented): the masking controls (MaskOnSurface, MaskThreshold, MaskColor,
-MaskIntensity) and UseLICForLOD. Writes OUTDIR/compat.ok only if every check passes.
+Not covered: the masking controls (MaskOnSurface, MaskThreshold, MaskColor, MaskIntensity; not
+implemented yet) and UseLICForLOD (implemented and linked; its effect on interactive renders is
+checked by psl.reference, since pvbatch's InteractiveRender() did not request LOD renders here).
+Writes OUTDIR/compat.ok only if every check passes.
 
 Under the LIC contrast stretch a change of the noise's range is undone by the stretch: the pass
 says so (LastWarning, and a "settings" line of LastStagePlan), checked last.
@@ -117,6 +119,12 @@ for name, value, context in TABLE:
     checks.append(("%s = %r (after %s)" % (name, value, context or "defaults"), ok,
                    "ours %s, built-in %s, %.1f%% of covered pixels changed" % (
                        linked, builtin_value(name), 100 * frac)))
+# UseLICForLOD: linked (its effect on interactive renders is psl.reference's)
+fresh_display()
+disp.UseLICForLOD = 1
+checks.append(("UseLICForLOD = 1 reaches ours", ours_value("UseLICForLOD") == [1],
+               "ours %s" % ours_value("UseLICForLOD")))
+
 # a setting without an effect in this configuration is named in the warning and the plan
 fresh_display()
 disp.GenerateNoiseTexture = 1
