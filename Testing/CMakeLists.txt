@@ -168,6 +168,8 @@ endif ()
 add_executable(psl_bench Benchmarks/BenchSurfaceLIC.cxx)
 target_link_libraries(psl_bench PRIVATE psl_test_scenes)
 # the projection stage's own geometry path against the actor's mapper with shader replacements
+add_executable(psl_bench_properties Benchmarks/BenchProperties.cxx)
+target_link_libraries(psl_bench_properties PRIVATE psl_test_scenes)
 add_executable(psl_bench_projection Benchmarks/BenchProjection.cxx)
 target_link_libraries(psl_bench_projection PRIVATE psl_test_scenes VTK::opengl)
 add_executable(psl_bench_stripes Benchmarks/BenchStripesMPI.cxx)
