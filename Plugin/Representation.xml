@@ -148,6 +148,26 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>Seed of the white noise that the LIC convolves. Default 1.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaskOnSurface" label="Mask On Surface" command="SetMaskOnSurface"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Masking, as the built-in's: compare the threshold with the magnitude of the vector's part along the surface in the screen plane (on) or of the vector itself (off). Default on.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaskThreshold" label="Mask Threshold" command="SetMaskThreshold"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Pixels whose vector magnitude is at most this get no LIC and are drawn in the mask colour (blended by Mask Intensity); with 0, the pixels without flow. In the data's units. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaskColor" label="Mask Color" command="SetMaskColor"
+        number_of_elements="3" default_values="0.5 0.5 0.5">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>The colour of masked pixels, blended with the surface colour by Mask Intensity. Default grey (0.5 0.5 0.5).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaskIntensity" label="Mask Intensity" command="SetMaskIntensity"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>The weight of the mask colour on masked pixels (0: the plain surface colour). Default 0.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseLICForLOD" label="Use LIC For LOD" command="SetUseLICForLOD"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -255,6 +275,10 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
+          <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
+          <Property name="MaskColor" exposed_name="PSLMaskColor" />
+          <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -343,6 +367,10 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
+          <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
+          <Property name="MaskColor" exposed_name="PSLMaskColor" />
+          <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -431,6 +459,10 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
+          <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
+          <Property name="MaskColor" exposed_name="PSLMaskColor" />
+          <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -519,6 +551,10 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
+          <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
+          <Property name="MaskColor" exposed_name="PSLMaskColor" />
+          <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />

@@ -22,7 +22,8 @@ SHARED = ["SelectInputVectors", "NumberOfSteps", "StepSize", "NormalizeVectors",
           "HighColorContrastEnhancementFactor", "EnhancedLIC", "NoiseGeneratorSeed", "MapModeBias",
           "AntiAlias", "GenerateNoiseTexture", "NoiseType", "NoiseTextureSize", "NoiseGrainSize",
           "MinNoiseValue", "MaxNoiseValue", "NumberOfNoiseLevels", "ImpulseNoiseProbability",
-          "ImpulseNoiseBackgroundValue", "UseLICForLOD"]
+          "ImpulseNoiseBackgroundValue", "UseLICForLOD", "MaskOnSurface", "MaskThreshold",
+          "MaskColor", "MaskIntensity"]
 
 PROPS = [
     ("Int", "NumberOfSteps", "SetNumberOfSteps", "40", '<IntRangeDomain name="range" min="0" max="1000" />',
@@ -77,6 +78,14 @@ PROPS = [
      "Impulse Noise Background Value", "Generated noise: the value of the grains without an impulse. Default 0."),
     ("Int", "NoiseGeneratorSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
      "Noise Generator Seed", "Seed of the white noise that the LIC convolves. Default 1."),
+    ("Int", "MaskOnSurface", "SetMaskOnSurface", "1", '<BooleanDomain name="bool" />',
+     "Mask On Surface", "Masking, as the built-in's: compare the threshold with the magnitude of the vector's part along the surface in the screen plane (on) or of the vector itself (off). Default on."),
+    ("Double", "MaskThreshold", "SetMaskThreshold", "0", '<DoubleRangeDomain name="range" min="0" />',
+     "Mask Threshold", "Pixels whose vector magnitude is at most this get no LIC and are drawn in the mask colour (blended by Mask Intensity); with 0, the pixels without flow. In the data's units. Default 0."),
+    ("Double", "MaskColor", "SetMaskColor", "0.5 0.5 0.5", '<DoubleRangeDomain name="range" min="0" max="1" />',
+     "Mask Color", "The colour of masked pixels, blended with the surface colour by Mask Intensity. Default grey (0.5 0.5 0.5)."),
+    ("Double", "MaskIntensity", "SetMaskIntensity", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
+     "Mask Intensity", "The weight of the mask colour on masked pixels (0: the plain surface colour). Default 0."),
     ("Int", "UseLICForLOD", "SetUseLICForLOD", "0", '<BooleanDomain name="bool" />',
      "Use LIC For LOD", "Interactive (LOD) renders, as the built-in's: off draws the LIC surfaces plain (their colours and lighting, no LIC) while the camera moves; on draws the LIC in them too. Default off."),
     ("Int", "LoadBalancing", "SetLoadBalancing", "2", '<EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>',
@@ -145,6 +154,10 @@ CXX = {
     "SurfaceDelivery": None,  # vtkPSLRepresentation::SetDelivery (it re-delivers the data)
     "LogFrames": ("int", "LogFrames", "0", None, None),
     "UseLICForLOD": ("int", "UseLICForLOD", "0", None, None),
+    "MaskOnSurface": ("int", "MaskOnSurface", "1", None, "SetMaskOnSurface"),
+    "MaskThreshold": ("double", "MaskThreshold", "0.0", None, "SetMaskThreshold"),
+    "MaskColor": None,  # vtkPSLRepresentation::SetMaskColor (three values)
+    "MaskIntensity": ("double", "MaskIntensity", "0.0", None, "SetMaskIntensity"),
 }
 
 GROUPS = [
@@ -153,7 +166,8 @@ GROUPS = [
     ("Parallel Surface LIC: Rendering", ["ColorMode", "LICIntensity", "MapModeBias", "EnhanceContrast",
       "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
       "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor",
-      "EnhancedLIC", "AntiAlias", "NoiseGeneratorSeed", "UseLICForLOD"]),
+      "EnhancedLIC", "AntiAlias", "NoiseGeneratorSeed", "UseLICForLOD", "MaskOnSurface",
+      "MaskThreshold", "MaskColor", "MaskIntensity"]),
     ("Parallel Surface LIC: Noise", ["GenerateNoiseTexture", "NoiseType", "NoiseTextureSize", "NoiseGrainSize", "MinNoiseValue", "MaxNoiseValue", "NumberOfNoiseLevels", "ImpulseNoiseProbability", "ImpulseNoiseBackgroundValue"]),
     ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
       "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",
@@ -169,7 +183,7 @@ def prop_xml(p):
     kind, name, cmd, default, domain, label, doc = p
     adv = ' panel_visibility="advanced"' if name in ADVANCED else ""
     return f'''      <{kind}VectorProperty name="{name}" label="{label}" command="{cmd}"
-        number_of_elements="1" default_values="{default}"{adv}>
+        number_of_elements="{len(default.split())}" default_values="{default}"{adv}>
         {domain}
         <Documentation>{doc}</Documentation>
       </{kind}VectorProperty>

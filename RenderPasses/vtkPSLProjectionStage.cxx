@@ -106,6 +106,8 @@ public:
   float Viewport[2] = { 1, 1 };
   int Normalize = 1;
   float MaxMagnitude = 1;
+  int MaskOnSurface = 1;
+  float MaskThreshold = 0;
   bool VolumeMode = false, Bricked = false;
   const Volume* Vol = nullptr; // the volume of this draw (volume mode)
   void Execute(vtkObject*, unsigned long, void* callData) override
@@ -118,6 +120,8 @@ public:
     program->SetUniform2f("pslViewport", this->Viewport);
     program->SetUniformi("pslNormalize", this->Normalize);
     program->SetUniformf("pslMaxMagnitude", this->MaxMagnitude);
+    program->SetUniformi("pslMaskOnSurface", this->MaskOnSurface);
+    program->SetUniformf("pslMaskThreshold", this->MaskThreshold);
     if (this->VolumeMode)
     {
       program->SetUniformMatrix4x4("pslWCVC", this->WCVC);
@@ -325,18 +329,26 @@ bool vtkPSLProjectionStage::Project(
   st->vtkglViewport(0, 0, w, fh);
   st->vtkglDepthFunc(GL_LESS);
   st->vtkglDepthMask(GL_TRUE);
-  st->vtkglClearColor(0, 0, 0, 0);
-  st->vtkglClearDepth(1.0);
-  st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // the vectors into attachment 0; each fragment's mask flag (psl_mask.h) into the alpha of the
+  // colours (attachment 1, drawn by DrawColors() before), whose RGB is kept: only the vectors and
+  // the depth are cleared
+  this->ProjectionFBO->ActivateDrawBuffers(2);
+  const float zero[4] = { 0, 0, 0, 0 }, far = 1.0f;
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_DEPTH, 0, &far);
+  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
   const bool own =
     r.Path == Request::DrawPath::Own || (r.Path == Request::DrawPath::Auto && r.BricksOnly);
+  bool ok = true;
   if (!own)
   {
     this->ProjectByMappers(r, triangles, props);
-    st->PopFramebufferBindings();
-    return true;
   }
-  const bool ok = this->ProjectOwn(r, triangles, props, error);
+  else
+  {
+    ok = this->ProjectOwn(r, triangles, props, error);
+  }
+  glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   st->PopFramebufferBindings();
   return ok;
 }
@@ -378,6 +390,8 @@ bool vtkPSLProjectionStage::ProjectOwn(
   proj->SetUniform2f("viewportSize", vpSize);
   proj->SetUniform2f("projScale", one2);
   proj->SetUniformf("maxMagnitude", static_cast<float>(r.MaxMagnitude));
+  proj->SetUniformi("pslMaskOnSurface", r.MaskOnSurface ? 1 : 0);
+  proj->SetUniformf("pslMaskThreshold", static_cast<float>(r.MaskThreshold));
   // one pass per volume: VectorVolume, or each of this rank's bricks, whose fragments only it
   // projects (half-open bounds); none with point vectors
   const std::size_t passes = r.BricksOnly ? r.Volumes : 1;
@@ -470,6 +484,8 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
     u->Viewport[1] = static_cast<float>(r.Height);
     u->Normalize = r.Normalize ? 1 : 0;
     u->MaxMagnitude = static_cast<float>(r.MaxMagnitude);
+    u->MaskOnSurface = r.MaskOnSurface ? 1 : 0;
+    u->MaskThreshold = static_cast<float>(r.MaskThreshold);
     u->VolumeMode = r.VolumeMode;
     u->Bricked = r.BricksOnly;
     g.VectorActor->SetUserMatrix(actor->GetMatrix());

@@ -70,6 +70,8 @@ public:
     double MaxMagnitude = 1.0;    ///< the magnitude mapped to full length when not normalised
     int Width = 0, Height = 0;    ///< the viewport
     int RowBegin = 0, RowEnd = 0; ///< the projected rows
+    bool MaskOnSurface = true;    ///< the mask flag's magnitude (psl::MaskMagnitude) ...
+    double MaskThreshold = 0;     ///< ... and threshold: masked where the magnitude <= it
     /// How the vectors are drawn: Auto (the mapper, bricks by the stage's own buffers), or
     /// always by the Mapper or by the stage's Own buffers (for the benchmark).
     enum class DrawPath
@@ -90,8 +92,9 @@ public:
   int GetCapacity() const { return this->Size[1]; }
 
   /**
-   * Project the vectors (see the class description). Returns false with `error` set when the
-   * shader did not compile. `triangles` and `props`: what was drawn.
+   * Project the vectors (see the class description), after DrawColors(): each fragment's mask
+   * flag (psl_mask.h: alpha 0 where masked) goes into the colours' alpha. Returns false with
+   * `error` set when the shader did not compile. `triangles` and `props`: what was drawn.
    */
   bool Project(const Request& r, std::size_t& triangles, int& props, std::string& error);
 

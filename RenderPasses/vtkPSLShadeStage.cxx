@@ -107,6 +107,8 @@ bool vtkPSLShadeStage::Shade(const Request& r)
     q->Program->SetUniform2f("stretch", r.Stretch);
     q->Program->SetUniformf("licIntensity", static_cast<float>(r.Intensity));
     q->Program->SetUniformf("mapModeBias", static_cast<float>(r.Bias));
+    q->Program->SetUniformf("maskIntensity", static_cast<float>(r.MaskIntensity));
+    q->Program->SetUniform3f("maskColor", r.MaskColor);
     if (r.StretchLightness)
     {
       q->Program->SetUniform2f("lightStretch", r.LightStretch);

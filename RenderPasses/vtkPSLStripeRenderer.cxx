@@ -204,6 +204,18 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   r.Height = h;
   r.RowBegin = rows.Begin;
   r.RowEnd = rows.End;
+  r.MaskOnSurface = S.MaskOnSurface;
+  std::string said; // (the LIC stage reports the mask's sanitised values)
+  r.MaskThreshold = this->MaskOf(said).Threshold;
+  this->Toc("projection");
+  // the colours first: the vector pass then writes each pixel's mask flag into their alpha. The
+  // mappers light with the renderer's lights (ParaView's light kit), which the delegate's lights
+  // pass sets up only where the delegate runs
+  this->Tic();
+  in.Lights();
+  const int coloured = this->Projection->DrawColors(r);
+  this->Toc("colors");
+  this->Tic();
   std::size_t triangles = 0;
   int props = 0;
   if (!this->Projection->Project(r, triangles, props, error))
@@ -214,12 +226,6 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   }
   this->PropsDrawn = props;
   this->Toc("projection");
-  this->Tic();
-  // the mappers light with the renderer's lights (ParaView's light kit), which the delegate's
-  // lights pass sets up only where the delegate runs
-  in.Lights();
-  const int coloured = this->Projection->DrawColors(r);
-  this->Toc("colors");
   plan.Add("colors", psl::StageStatus::Ran)
     << "ran (" << coloured << " prop(s) drawn by their own mappers)";
   plan.Add("projection", psl::StageStatus::Ran)
@@ -232,6 +238,26 @@ bool vtkPSLStripeRenderer::ProjectionStage(
                 : std::string())
     << ")";
   return true;
+}
+
+//------------------------------------------------------------------------------
+psl::MaskParams vtkPSLStripeRenderer::MaskOf(std::string& warnings) const
+{
+  const psl::FrameSettings& S = this->Inputs.Settings;
+  psl::MaskParams p;
+  p.OnSurface = S.MaskOnSurface;
+  p.Threshold = S.MaskThreshold;
+  p.Color[0] = S.MaskColorRed;
+  p.Color[1] = S.MaskColorGreen;
+  p.Color[2] = S.MaskColorBlue;
+  p.Intensity = S.MaskIntensity;
+  std::string changed;
+  p = psl::SanitizeMask(p, changed);
+  if (!changed.empty() && warnings.find(changed) == std::string::npos)
+  {
+    warnings += changed;
+  }
+  return p;
 }
 
 //------------------------------------------------------------------------------
@@ -340,6 +366,9 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   shade.ColorMode = S.ColorMode;
   shade.Intensity = S.LICIntensity;
   shade.Bias = S.MapModeBias;
+  const psl::MaskParams mask = this->MaskOf(warnings);
+  shade.MaskIntensity = mask.Intensity;
+  std::copy(mask.Color, mask.Color + 3, shade.MaskColor);
   shade.StretchLightness = res.ColorStretch.Valid;
   vtkPSLLICStage::StretchOf(res.ColorStretch, shade.LightStretch);
   return ok;

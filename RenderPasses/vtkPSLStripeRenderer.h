@@ -28,6 +28,7 @@
 #include "psl_clock.h"          // for psl::StageClock
 #include "psl_field.h"          // for psl::ProjectedField
 #include "psl_frame_settings.h" // for psl::FrameSettings
+#include "psl_mask.h"           // for psl::MaskParams
 #include "psl_noise.h"          // for psl::NoiseParams
 
 #include <functional> // for std::function
@@ -138,6 +139,8 @@ private:
   // The generated noise's parameters of the frame's settings for a w x h viewport, sanitised
   // (a line in `warnings` for each value changed, when GenerateNoiseTexture is on).
   psl::NoiseParams NoiseOf(int w, int h, std::string& warnings) const;
+  // The masking of the frame's settings, sanitised (a line in `warnings` for each value changed).
+  psl::MaskParams MaskOf(std::string& warnings) const;
   bool ProjectionStage(
     const psl::RowRange& rows, psl::FieldMode mode, psl::StagePlan& plan, std::string& error);
   bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,

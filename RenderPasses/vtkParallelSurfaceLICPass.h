@@ -542,6 +542,37 @@ public:
 
   ///@{
   /**
+   * Masking, as the built-in's (psl_mask.h): a pixel whose vector magnitude is at most
+   * MaskThreshold gets no LIC and is drawn in the lit surface colour blended with MaskColor by
+   * MaskIntensity. The magnitude is that of the tangential vector's screen part (MaskOnSurface
+   * on) or of the vector (off), in the data's units. A non-finite threshold is replaced by 0 at
+   * render time with a warning; the colour and the intensity are clamped to [0, 1]. Defaults:
+   * MaskOnSurface on, MaskThreshold 0, MaskColorRed 0.5, MaskColorGreen 0.5, MaskColorBlue 0.5,
+   * MaskIntensity 0.
+   */
+  vtkPSLSettingSetMacro(MaskOnSurface, bool);
+  vtkPSLSettingGetMacro(MaskOnSurface, bool);
+  vtkBooleanMacro(MaskOnSurface, bool);
+  vtkPSLSettingSetMacro(MaskThreshold, double);
+  vtkPSLSettingGetMacro(MaskThreshold, double);
+  vtkPSLSettingSetMacro(MaskColorRed, double);
+  vtkPSLSettingGetMacro(MaskColorRed, double);
+  vtkPSLSettingSetMacro(MaskColorGreen, double);
+  vtkPSLSettingGetMacro(MaskColorGreen, double);
+  vtkPSLSettingSetMacro(MaskColorBlue, double);
+  vtkPSLSettingGetMacro(MaskColorBlue, double);
+  void SetMaskColor(double r, double g, double b)
+  {
+    this->SetMaskColorRed(r);
+    this->SetMaskColorGreen(g);
+    this->SetMaskColorBlue(b);
+  }
+  vtkPSLSettingSetMacro(MaskIntensity, double);
+  vtkPSLSettingGetMacro(MaskIntensity, double);
+  ///@}
+
+  ///@{
+  /**
    * Interactive (LOD) renders, as the built-in's UseLICForLOD: when InteractiveRender is on (the
    * caller says this frame is an interactive one; ParaView's representation does) and
    * UseLICForLOD off, the LIC props are drawn as plain surfaces by the delegate (their mappers'

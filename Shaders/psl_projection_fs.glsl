@@ -19,6 +19,8 @@ uniform mat4 VCDC;
 uniform vec2 viewportSize;   // pixels of the full (unrestricted) viewport
 uniform vec2 projScale;      // sub-rectangle scale applied in VCDC (1,1 when unrestricted)
 uniform float maxMagnitude;  // clamp for unnormalised vectors (pixels per unit time)
+uniform int pslMaskOnSurface; // the mask flag (psl::MaskMagnitude, gl_FragData[1].a: 0 masked)
+uniform float pslMaskThreshold;
 
 #if PSL_VECTOR_VOLUME
 //PSL::VectorVolume
@@ -55,4 +57,7 @@ void main()
   vec2 d = pslImageVelocity(v, n, posVC, VCDC, viewportSize * projScale, PSL_NORMALIZE == 1,
     maxMagnitude);
   gl_FragData[0] = vec4(d, 0.0, 1.0);
+  vec3 t = v - dot(v, n) * n;
+  float m = pslMaskOnSurface == 1 ? length(t.xy) : length(v);
+  gl_FragData[1] = vec4(0.0, 0.0, 0.0, m > pslMaskThreshold ? 1.0 : 0.0);
 }

@@ -15,6 +15,8 @@ uniform vec2 fragOffset;      // texel = gl_FragCoord.xy + fragOffset
 uniform vec2 stretch;         // (lo, 1 / (hi - lo)) or (0, 1)
 uniform float licIntensity;   // blend: 0 plain surface, 1 LIC only
 uniform float mapModeBias;    // multiply: the colour times clamp(LIC + bias, 0, 1)
+uniform vec3 maskColor;       // masked pixels (colour alpha 0, written by the projection): ...
+uniform float maskIntensity;  // ... the lit colour blended with maskColor by maskIntensity
 #if PSL_COLOR_CONTRAST
 uniform vec2 lightStretch;    // HSL lightness (lo, 1 / (hi - lo)): psl::StretchLightness
 
@@ -65,7 +67,17 @@ void main()
     discard;
   }
   float L = clamp((texelFetch(licTex, q, 0).r - stretch.x) * stretch.y, 0.0, 1.0);
-  vec3 c = texelFetch(colorTex, q, 0).rgb;
+  vec4 ca = texelFetch(colorTex, q, 0);
+  vec3 c = ca.rgb;
+  if (ca.a < 0.5)
+  {
+    // masked (psl::MaskedColor): no LIC, no colour stretch (as the built-in)
+    gl_FragData[0] = vec4(clamp(mix(c, maskColor, maskIntensity), 0.0, 1.0), 1.0);
+#if PSL_WRITE_DEPTH
+    gl_FragDepth = d;
+#endif
+    return;
+  }
   // psl::ShadeColor
 #if PSL_COLOR_MODE == 1
   vec3 o = c * clamp(L + mapModeBias, 0.0, 1.0);

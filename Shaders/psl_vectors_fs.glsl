@@ -16,6 +16,8 @@ uniform mat4 pslVCDC;         // view to clip: the camera's projection of the wh
 uniform vec2 pslViewport;     // pixels of the whole viewport
 uniform int pslNormalize;     // 1: unit length
 uniform float pslMaxMagnitude; // clamp of unnormalised vectors (pixels per unit time)
+uniform int pslMaskOnSurface;  // the mask flag (psl::MaskMagnitude, gl_FragData[1].a: 0 masked)
+uniform float pslMaskThreshold;
 #if PSL_VECTOR_VOLUME
 //PSL::VectorVolume
 #endif
@@ -43,3 +45,6 @@ bool pslFinite(vec3 v)
   vec2 pslD = pslImageVelocity(
     pslV, pslN, pslPosVC, pslVCDC, pslViewport, pslNormalize == 1, pslMaxMagnitude);
   gl_FragData[0] = vec4(pslD, 0.0, 1.0);
+  vec3 pslT = pslV - dot(pslV, pslN) * pslN;
+  float pslM = pslMaskOnSurface == 1 ? length(pslT.xy) : length(pslV);
+  gl_FragData[1] = vec4(0.0, 0.0, 0.0, pslM > pslMaskThreshold ? 1.0 : 0.0);

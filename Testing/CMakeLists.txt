@@ -67,6 +67,9 @@ target_link_libraries(psl_test_scenes
          ${psl_vtk_test_modules})
 vtk_module_autoinit(TARGETS psl_test_scenes MODULES ${psl_vtk_test_modules})
 
+# the GPU tests' processes open the X display; one that loses the connection race with another
+# test's is run again (Testing/Cxx/retry_x.sh; any other failure is final)
+set(PSL_X_RETRY sh "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/retry_x.sh")
 set(psl_baselines "${PROJECT_SOURCE_DIR}/Data/Baselines")
 set(psl_test_output "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${psl_test_output}")
@@ -75,14 +78,14 @@ add_executable(TestSurfaceLICReference Cxx/TestSurfaceLICReference.cxx)
 target_link_libraries(TestSurfaceLICReference PRIVATE psl_test_scenes)
 foreach (scene IN ITEMS teapot slice)
   add_test(NAME psl.reference.${scene}
-    COMMAND TestSurfaceLICReference --scene ${scene} --output "${psl_test_output}")
+    COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICReference> --scene ${scene} --output "${psl_test_output}")
 endforeach ()
 
 add_executable(TestSurfaceLICImage Cxx/TestSurfaceLICImage.cxx)
 target_link_libraries(TestSurfaceLICImage PRIVATE psl_test_scenes)
 foreach (scene IN ITEMS teapot slice)
   add_test(NAME psl.image.${scene}
-    COMMAND TestSurfaceLICImage --scene ${scene}
+    COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICImage> --scene ${scene}
       --baseline "${psl_baselines}/TestSurfaceLIC_${scene}.png"
       --output "${psl_test_output}/TestSurfaceLIC_${scene}.png")
 endforeach ()
@@ -90,27 +93,28 @@ endforeach ()
 add_executable(TestSurfaceLICStripes Cxx/TestSurfaceLICStripes.cxx)
 target_link_libraries(TestSurfaceLICStripes PRIVATE psl_test_scenes)
 foreach (scene IN ITEMS teapot slice)
-  add_test(NAME psl.stripes.${scene} COMMAND TestSurfaceLICStripes --scene ${scene})
+  add_test(NAME psl.stripes.${scene}
+    COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICStripes> --scene ${scene})
 endforeach ()
 
 # the LIC stage on its own, against the CPU reference (and a stripe against the whole image)
 add_executable(TestStages Cxx/TestStages.cxx)
 target_link_libraries(TestStages PRIVATE psl_test_scenes)
-add_test(NAME psl.stages COMMAND TestStages)
+add_test(NAME psl.stages COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestStages>)
 
 # the projection stage on its own: coverage, depth and image-space vectors against the CPU
 add_executable(TestProjectionStage Cxx/TestProjectionStage.cxx)
 target_link_libraries(TestProjectionStage PRIVATE psl_test_scenes)
-add_test(NAME psl.stages.projection COMMAND TestProjectionStage)
+add_test(NAME psl.stages.projection COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestProjectionStage>)
 
 add_executable(TestSurfaceLICBadInput Cxx/TestSurfaceLICBadInput.cxx)
 target_link_libraries(TestSurfaceLICBadInput PRIVATE psl_test_scenes)
-add_test(NAME psl.badinput COMMAND TestSurfaceLICBadInput)
+add_test(NAME psl.badinput COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICBadInput>)
 
 add_executable(TestSurfaceLICStability Cxx/TestSurfaceLICStability.cxx)
 target_include_directories(TestSurfaceLICStability PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(TestSurfaceLICStability PRIVATE psl_test_scenes)
-add_test(NAME psl.stability COMMAND TestSurfaceLICStability)
+add_test(NAME psl.stability COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICStability>)
 
 # ---- sort-first stripes across MPI ranks ----
 add_executable(TestSurfaceLICMPI Cxx/TestSurfaceLICMPI.cxx)
@@ -122,7 +126,8 @@ set(PSL_STAGGER sh "${CMAKE_CURRENT_SOURCE_DIR}/Python/stagger.sh")
 # psl_add_mpi_lic_test(NAME NP ARGS...): TestSurfaceLICMPI on NP ranks; a hang is a failure
 function (psl_add_mpi_lic_test name np)
   add_test(NAME ${name}
-    COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICMPI>
+    COMMAND ${PSL_X_RETRY} "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np}
+            $<TARGET_FILE:TestSurfaceLICMPI>
             ${ARGN})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction ()
@@ -141,7 +146,8 @@ target_link_libraries(TestSurfaceLICFaults PRIVATE psl_test_scenes VTK::Parallel
 if (PSL_MPIEXEC)
   foreach (np IN ITEMS 1 2 3)
     add_test(NAME psl.mpi.faults.np${np}
-      COMMAND "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np} $<TARGET_FILE:TestSurfaceLICFaults>)
+      COMMAND ${PSL_X_RETRY} "${PSL_MPIEXEC}" ${psl_mpi_flags} ${MPIEXEC_NUMPROC_FLAG} ${np}
+              $<TARGET_FILE:TestSurfaceLICFaults>)
     set_tests_properties(psl.mpi.faults.np${np} PROPERTIES TIMEOUT 180)
   endforeach ()
 endif ()
@@ -160,8 +166,10 @@ if (PSL_MPIEXEC)
                          --antialias 2)
     psl_add_mpi_lic_test(psl.mpi.antialias.np3.${scene} 3 --scene ${scene} --antialias 2)
     psl_add_mpi_lic_test(psl.mpi.noise.np3.${scene} 3 --scene ${scene} --perlin-noise)
+    psl_add_mpi_lic_test(psl.mpi.mask.np3.${scene} 3 --scene ${scene} --mask 0.05)
   endforeach ()
   psl_add_mpi_lic_test(psl.mpi.enhanced.bricked.np3.teapot 3 --scene teapot --bricked --enhanced)
+  psl_add_mpi_lic_test(psl.mpi.mask.bricked.np3.teapot 3 --scene teapot --bricked --mask 0.05)
 endif ()
 
 # ---- benchmarks and demo (not tests) ----

@@ -166,6 +166,7 @@ void vtkPSLRepresentation::ConfigurePass()
   pass->SetDistributedSurfaces(this->Delivery == DISTRIBUTED);
   pass->SetMeasureStageTimes(this->LogFrames != 0);
   pass->SetUseLICForLOD(this->UseLICForLOD != 0);
+  pass->SetMaskColor(this->MaskColor[0], this->MaskColor[1], this->MaskColor[2]);
   pass->SetInteractiveRender(this->InteractiveRender);
   if (this->LogFrames && pass->GetLastNumberOfRanks() > 0)
   {
@@ -227,4 +228,6 @@ void vtkPSLRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 #undef PSL_PRINT_PLAIN
   os << indent << "Delivery: " << (this->Delivery == REPLICATED ? "REPLICATED" : "DISTRIBUTED")
      << "\n";
+  os << indent << "MaskColor: " << this->MaskColor[0] << " " << this->MaskColor[1] << " "
+     << this->MaskColor[2] << "\n";
 }

@@ -61,6 +61,13 @@ public:
   ///@}
 
   ///@{
+  /// The colour of masked pixels (MaskColor, the built-in's; vtkParallelSurfaceLICPass). Default
+  /// grey (0.5, 0.5, 0.5).
+  vtkSetVector3Macro(MaskColor, double);
+  vtkGetVector3Macro(MaskColor, double);
+  ///@}
+
+  ///@{
   /**
    * The LIC and parallel settings, forwarded to the view's pass; names, defaults and clamps come
    * from the property table of Plugin/make_representation_xml.py (vtkPSLRepresentationSettings.h,
@@ -114,6 +121,7 @@ protected:
   void UninstallPass();
   bool PassInstalled = false;
   bool InteractiveRender = false; // this render uses the LOD geometry (ParaView's USE_LOD)
+  double MaskColor[3] = { 0.5, 0.5, 0.5 };
 
   /// Copy this representation's settings into the view's pass.
   void ConfigurePass();

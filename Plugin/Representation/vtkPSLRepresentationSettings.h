@@ -41,6 +41,9 @@
   X(double, ImpulseNoiseProbability, 1.0) \
   X(double, ImpulseNoiseBackgroundValue, 0.0) \
   X(int, NoiseSeed, 1) \
+  X(int, MaskOnSurface, 1) \
+  X(double, MaskThreshold, 0.0) \
+  X(double, MaskIntensity, 0.0) \
   X(int, UseLICForLOD, 0) \
   X(int, CompressStripes, 1) \
   X(int, StripeCompositing, 1) \
@@ -70,6 +73,9 @@
   X(NumberOfNoiseLevels, SetNumberOfNoiseLevels) \
   X(ImpulseNoiseProbability, SetImpulseNoiseProbability) \
   X(ImpulseNoiseBackgroundValue, SetImpulseNoiseBackgroundValue) \
+  X(MaskOnSurface, SetMaskOnSurface) \
+  X(MaskThreshold, SetMaskThreshold) \
+  X(MaskIntensity, SetMaskIntensity) \
   X(LoadBalancing, SetLoadBalancing) \
   X(BufferZoneScale, SetBufferZoneScale) \
   X(PixelCountFactor, SetPixelCountFactor) \

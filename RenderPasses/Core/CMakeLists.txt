@@ -1,6 +1,7 @@
 # psl_core: the plain C++17 core of the project (no GL, VTK or MPI). Unit-tested with Catch2.
 add_library(psl_core STATIC
   psl_noise.cxx
+  psl_mask.cxx
   psl_lic_reference.cxx
   psl_image_metrics.cxx
   psl_stripes.cxx

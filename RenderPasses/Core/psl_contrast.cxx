@@ -402,7 +402,7 @@ void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std:
 {
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (!(lic[i] >= 0))
+    if (!(lic[i] >= 0) || rgba[4 * i + 3] < 128)
     {
       continue;
     }

@@ -187,7 +187,8 @@ void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float b
 /**
  * The colour contrast's histogram: adds to h the HSL lightness of what the shading writes at each
  * of n pixels: ShadeColor() of the RGBA8 surface colour `rgba` and the stretched LIC value `lic`
- * (Stretch(lic, licStretch); pixels with lic < 0 or NaN are uncovered and skipped).
+ * (Stretch(lic, licStretch); pixels with lic < 0 or NaN are uncovered and skipped, and masked
+ * pixels, alpha below 128, are left out as the built-in leaves them out).
  */
 void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std::size_t n,
   const ContrastBounds& licStretch, int colorMode, double intensity, double bias,

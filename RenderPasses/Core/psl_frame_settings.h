@@ -52,7 +52,13 @@
   X(double, MaxNoiseValue, 0.8)                                                                    \
   X(int, NumberOfNoiseLevels, 1024)                                                                \
   X(double, ImpulseNoiseProbability, 1.0)                                                          \
-  X(double, ImpulseNoiseBackgroundValue, 0.0)
+  X(double, ImpulseNoiseBackgroundValue, 0.0)                                                      \
+  X(bool, MaskOnSurface, true)                                                                     \
+  X(double, MaskThreshold, 0.0)                                                                    \
+  X(double, MaskColorRed, 0.5)                                                                     \
+  X(double, MaskColorGreen, 0.5)                                                                   \
+  X(double, MaskColorBlue, 0.5)                                                                    \
+  X(double, MaskIntensity, 0.0)
 
 namespace psl {
 

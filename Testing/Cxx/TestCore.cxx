@@ -5,6 +5,7 @@
 #include "psl_frame_settings.h"
 #include "psl_image_metrics.h"
 #include "psl_lic_reference.h"
+#include "psl_mask.h"
 #include "psl_noise.h"
 #include "psl_stripes.h"
 
@@ -389,6 +390,43 @@ TEST_CASE("settings that cannot have an effect are named", "[settings]")
   CHECK(psl::IneffectiveSettings(c).empty());
   c.LICIntensity = 0.5; // multiply ignores it
   CHECK(psl::IneffectiveSettings(c).size() == 1);
+}
+
+TEST_CASE("masking: the magnitude, the flag, the colour, bad values", "[mask]")
+{
+  // a vector along the normal has no tangential part; a vector in the screen plane keeps it
+  const double n[3] = { 0, 0, 1 }, along[3] = { 0, 0, 2 }, inPlane[3] = { 3, 4, 0 };
+  CHECK(psl::MaskMagnitude(along, n, true) == Approx(0.0).margin(1e-12));
+  CHECK(psl::MaskMagnitude(along, n, false) == Approx(2.0));
+  CHECK(psl::MaskMagnitude(inPlane, n, true) == Approx(5.0));
+  // a tilted surface: the tangential part's screen x and y only
+  const double tilted[3] = { 0, 0.6, 0.8 }, v[3] = { 1, 0, 0 };
+  CHECK(psl::MaskMagnitude(v, tilted, true) == Approx(1.0));
+  CHECK(psl::Masked(0.0, 0.0)); // the default threshold masks pixels without flow
+  CHECK_FALSE(psl::Masked(1e-9, 0.0));
+  CHECK(psl::Masked(std::numeric_limits<double>::quiet_NaN(), 1.0));
+  psl::MaskParams p;
+  p.Intensity = 0.5;
+  p.Color[0] = 1.0;
+  p.Color[1] = 0.0;
+  p.Color[2] = 0.0;
+  float rgb[3] = { 0.2f, 0.4f, 0.6f };
+  psl::MaskedColor(rgb, p);
+  CHECK(rgb[0] == Approx(0.6));
+  CHECK(rgb[1] == Approx(0.2));
+  CHECK(rgb[2] == Approx(0.3));
+  std::string warnings;
+  psl::MaskParams bad;
+  bad.Threshold = std::numeric_limits<double>::quiet_NaN();
+  bad.Intensity = 3;
+  bad.Color[1] = -1;
+  const psl::MaskParams fixed = psl::SanitizeMask(bad, warnings);
+  CHECK(fixed.Threshold == 0.0);
+  CHECK(fixed.Intensity == 1.0);
+  CHECK(fixed.Color[1] == 0.0);
+  CHECK(warnings.find("MaskThreshold") != std::string::npos);
+  CHECK(warnings.find("MaskIntensity") != std::string::npos);
+  CHECK(warnings.find("MaskColor green") != std::string::npos);
 }
 
 TEST_CASE("LIC pipeline margins", "[stripes]")

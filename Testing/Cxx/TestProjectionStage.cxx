@@ -34,6 +34,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "psl_field.h"
+#include "psl_mask.h"
 
 #include <algorithm>
 #include <cmath>
@@ -110,6 +111,7 @@ struct Expected
   std::vector<int> Inside;     // 1 inside, 0 outside, -1 too close to the edge to say
   std::vector<double> Depth;   // window depth
   std::vector<double> Vectors; // 2 per pixel, not normalised
+  std::vector<double> Mask[2]; // psl::MaskMagnitude: of the vector [0], on the surface [1]
 };
 
 void Window(const double P[16], const double p[3], double win[3])
@@ -136,6 +138,16 @@ Expected Reference(vtkRenderer* ren)
   e.Inside.assign(W * H, 0);
   e.Depth.assign(W * H, 1.0);
   e.Vectors.assign(2 * W * H, 0.0);
+  e.Mask[0].assign(W * H, 0.0);
+  e.Mask[1].assign(W * H, 0.0);
+  vtkMatrix4x4* view = cam->GetViewTransformMatrix();
+  auto toView = [&](const double a[3], double out[3]) {
+    for (int r = 0; r < 3; ++r)
+    {
+      out[r] = view->GetElement(r, 0) * a[0] + view->GetElement(r, 1) * a[1] +
+               view->GetElement(r, 2) * a[2];
+    }
+  };
   for (int y = 0; y < H; ++y)
   {
     for (int x = 0; x < W; ++x)
@@ -171,6 +183,11 @@ Expected Reference(vtkRenderer* ren)
       }
       double v[3], win[3], a[3], b[3];
       Field(p, v);
+      double vView[3], nView[3];
+      toView(v, vView);
+      toView(n, nView);
+      e.Mask[0][i] = psl::MaskMagnitude(vView, nView, false);
+      e.Mask[1][i] = psl::MaskMagnitude(vView, nView, true);
       const double vn = Dot(v, n);
       const double h = 1e-5;
       for (int c = 0; c < 3; ++c)
@@ -202,7 +219,8 @@ struct Projected
 using DrawPath = vtkPSLProjectionStage::Request::DrawPath;
 
 Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
-  vtkImageData* volume, bool normalize, int pb, int pe, DrawPath path = DrawPath::Auto)
+  vtkImageData* volume, bool normalize, int pb, int pe, DrawPath path = DrawPath::Auto,
+  int maskOnSurface = 1, double maskThreshold = 0.0)
 {
   Projected out;
   vtkNew<vtkPSLSurfaceGeometry> geometry;
@@ -234,14 +252,16 @@ Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
   r.RowBegin = pb;
   r.RowEnd = pe;
   r.Path = path;
+  r.MaskOnSurface = maskOnSurface != 0;
+  r.MaskThreshold = maskThreshold;
   std::size_t triangles = 0;
   int props = 0;
+  stage->DrawColors(r); // (first: the projection writes the mask flag into the colours' alpha)
   if (!stage->Project(r, triangles, props, error) || props != 1)
   {
     std::cout << "projection failed: " << error << "\n";
     return out;
   }
-  stage->DrawColors(r);
   vtkNew<vtkFloatArray> v, d;
   stage->ReadVectors(W, fh, v);
   stage->ReadDepth(W, fh, d);
@@ -402,6 +422,8 @@ int main()
   }
   failures += Check("point vectors, normalised", Compare(whole, e, 0, H, true, 0), 0.01, 0.1, 1e-4);
   failures += CheckColors(whole, rendered);
+  // (the own buffers' pass must keep the colours too)
+  failures += CheckColors(Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Own), rendered);
   const Stats rotated = Compare(whole, e, 0, H, true, 2.0);
   const bool fails = rotated.MeanAngle > 0.5;
   std::printf("projection stage, a reference rotated by 2 degrees: direction error mean %.3f deg "
@@ -417,6 +439,46 @@ int main()
   failures +=
     vol.Ok ? Check("vector volume, normalised", Compare(vol, e, 0, H, true, 0), 0.05, 0.5, 1e-4)
            : 1;
+  // the mask flag (the colours' alpha) against psl::MaskMagnitude: a threshold at the median of
+  // the covered pixels' magnitudes masks about half of them, both ways of measuring, both paths
+  for (int onSurface : { 1, 0 })
+  {
+    std::vector<double> m;
+    for (int i = 0; i < W * H; ++i)
+    {
+      if (e.Inside[i] == 1)
+      {
+        m.push_back(e.Mask[onSurface][i]);
+      }
+    }
+    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
+    const double threshold = m[m.size() / 2];
+    for (DrawPath path : { DrawPath::Mapper, DrawPath::Own })
+    {
+      const Projected pm =
+        Project(ctx, ren, actor, nullptr, true, 0, H, path, onSurface, threshold);
+      int checked = 0, masked = 0, wrong = 0;
+      for (int i = 0; i < W * H && pm.Ok; ++i)
+      {
+        const double mi = e.Mask[onSurface][i];
+        if (e.Inside[i] != 1 || std::abs(mi - threshold) <= 1e-3 * threshold)
+        {
+          continue; // (a magnitude at the threshold may go either way in float)
+        }
+        const bool flagged = pm.Field.Colors[4 * i + 3] < 128;
+        masked += flagged ? 1 : 0;
+        wrong += flagged != psl::Masked(mi, threshold) ? 1 : 0;
+        ++checked;
+      }
+      const bool ok =
+        pm.Ok && checked > 5000 && wrong == 0 && masked > checked / 3 && masked < 2 * checked / 3;
+      std::printf("projection stage, mask flag (MaskOnSurface %d, threshold %.4g, %s): %d of %d "
+                  "covered pixels masked, %d wrong  %s\n",
+        onSurface, threshold, path == DrawPath::Own ? "own buffers" : "mapper", masked, checked,
+        wrong, ok ? "PASS" : "FAIL");
+      failures += ok ? 0 : 1;
+    }
+  }
   // the stage's own buffers and shader (the default for bricks only), against the same reference
   const Projected ownPoints = Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Own);
   failures += ownPoints.Ok ? Check("point vectors, the stage's own buffers",

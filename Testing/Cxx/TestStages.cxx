@@ -22,6 +22,7 @@
 #include "vtkPSLShadeStage.h"
 
 #include "psl_contrast.h"
+#include "psl_mask.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTextureObject.h"
@@ -72,6 +73,8 @@ struct ShadeCheck
   int ColorMode = 0;
   double Intensity = 0.8;
   double Bias = 0.0;
+  bool MaskSome = false; // every third pixel masked, drawn in MaskColor by MaskIntensity
+  psl::MaskParams Mask;
   float Stretch[2] = { 0.0f, 1.0f };
   std::vector<unsigned char> RGBA; // out: the shaded stripe
   std::vector<float> Depth;        // out: its depth
@@ -102,7 +105,8 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
     field.Colors[4 * k] = static_cast<unsigned char>((7 * x) % 256);
     field.Colors[4 * k + 1] = static_cast<unsigned char>((5 * y) % 256);
     field.Colors[4 * k + 2] = 128;
-    field.Colors[4 * k + 3] = 255;
+    // (the projection's mask flag: alpha 0 masks; ShadeCheck::MaskSome masks every third pixel)
+    field.Colors[4 * k + 3] = shade && shade->MaskSome && (x + y) % 3 == 0 ? 0 : 255;
   }
   proj->UploadField(field, W, fh);
   lic->UpdateNoise(W, H, Seed, nullptr);
@@ -144,6 +148,8 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
     q.ColorMode = shade->ColorMode;
     q.Intensity = shade->Intensity;
     q.Bias = shade->Bias;
+    q.MaskIntensity = shade->Mask.Intensity;
+    std::copy(shade->Mask.Color, shade->Mask.Color + 3, q.MaskColor);
     q.Stretch[0] = shade->Stretch[0];
     q.Stretch[1] = shade->Stretch[1];
     shade->RGBA.assign(static_cast<std::size_t>(4) * W * fh, 0);
@@ -158,17 +164,22 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
   lic->ReleaseGraphicsResources(ctx, false);
   return out;
 }
-// The shade stage on the whole viewport's LIC against psl::ShadeColor: blend, and multiply with
-// and without MapModeBias, with a stretch; failures.
+// The shade stage on the whole viewport's LIC against psl::ShadeColor and psl::MaskedColor: blend,
+// multiply with and without MapModeBias, masked pixels, with a stretch; failures.
 int CheckShadeStage(
   vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f, const std::vector<float>& depth)
 {
   int failures = 0;
-  for (int mode : { 0, 1, 2 })
+  for (int mode : { 0, 1, 2, 3 })
   {
     ShadeCheck sc;
-    sc.ColorMode = mode == 0 ? 0 : 1;
+    sc.ColorMode = mode == 1 || mode == 2 ? 1 : 0;
     sc.Bias = mode == 2 ? -0.2 : 0.0;
+    sc.MaskSome = mode == 3;
+    sc.Mask.Intensity = 0.7;
+    sc.Mask.Color[0] = 1.0;
+    sc.Mask.Color[1] = 0.2;
+    sc.Mask.Color[2] = 0.0;
     sc.Intensity = 0.6;
     sc.Stretch[0] = 0.2f;
     sc.Stretch[1] = 1.0f / 0.6f;
@@ -184,8 +195,16 @@ int CheckShadeStage(
       }
       const float L = std::min(1.0f, std::max(0.0f, (lic[i] - sc.Stretch[0]) * sc.Stretch[1]));
       float o[3] = { ((7 * (i % W)) % 256) / 255.0f, ((5 * (i / W)) % 256) / 255.0f, 128 / 255.0f };
-      psl::ShadeColor(
-        o, L, sc.ColorMode, static_cast<float>(sc.Intensity), static_cast<float>(sc.Bias));
+      const int x = i % W, y = i / W;
+      if (sc.MaskSome && (x + y) % 3 == 0)
+      {
+        psl::MaskedColor(o, sc.Mask);
+      }
+      else
+      {
+        psl::ShadeColor(
+          o, L, sc.ColorMode, static_cast<float>(sc.Intensity), static_cast<float>(sc.Bias));
+      }
       for (int ch = 0; ch < 3; ++ch)
       {
         const double e = std::abs(sc.RGBA[4 * i + ch] / 255.0 - o[ch]);
@@ -198,7 +217,8 @@ int CheckShadeStage(
     std::cout << "shade stage alone, "
               << (mode == 0    ? "blend"
                    : mode == 1 ? "multiply"
-                               : "multiply, MapModeBias -0.2")
+                   : mode == 2 ? "multiply, MapModeBias -0.2"
+                               : "blend, a third masked (MaskIntensity 0.7)")
               << ", intensity 0.6, stretch 0.2..0.8: " << checked << " covered pixels, worst "
               << 255 * worst << "/255, " << bad << " wrong" << (ok ? "  PASS" : "  FAIL") << "\n";
     failures += ok ? 0 : 1;

@@ -130,6 +130,11 @@ int main(int argc, char* argv[])
     const int antiAlias = std::stoi(Arg(argc, argv, "--antialias", "0"));
     pass->SetAntiAlias(antiAlias);
     pass->SetEnhanceContrast(std::stoi(Arg(argc, argv, "--contrast", "1")));
+    // --mask T: pixels of vector magnitude up to T drawn in red (the flag travels with the field)
+    const double mask = std::stod(Arg(argc, argv, "--mask", "0"));
+    pass->SetMaskThreshold(mask);
+    pass->SetMaskIntensity(mask > 0 ? 1.0 : 0.0);
+    pass->SetMaskColor(1.0, 0.0, 0.0);
     const bool perlin = HasFlag(argc, argv, "--perlin-noise");
     pass->SetGenerateNoiseTexture(perlin); // Perlin grains of 8 px, repeating every 64
     pass->SetNoiseType(2);
@@ -193,11 +198,12 @@ int main(int argc, char* argv[])
       pass->GetLastContrastRange(range);
       std::cout << sceneName << (bricked ? " bricked" : "") << (enhanced ? " enhanced" : "")
                 << (antiAlias ? " antialias " + std::to_string(antiAlias) : std::string())
-                << (perlin ? " perlin noise" : "") << " np " << n << " " << what << ": "
-                << st.ToString() << " contrast [" << range[0] << ", " << range[1]
-                << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1] << "] stripes ["
-                << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw << ")"
-                << (pass_ ? "  PASS" : "  FAIL") << std::endl;
+                << (perlin ? " perlin noise" : "")
+                << (mask > 0 ? " mask " + std::to_string(mask) : std::string()) << " np " << n
+                << " " << what << ": " << st.ToString() << " contrast [" << range[0] << ", "
+                << range[1] << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1]
+                << "] stripes [" << Boundaries(pass) << "] bytes " << bytes << " (raw " << raw
+                << ")" << (pass_ ? "  PASS" : "  FAIL") << std::endl;
       if (!pass_)
       {
         std::cout << pass->GetLastStagePlan();

@@ -7,7 +7,7 @@ vectors) rendered with, in turn: a vector array that does not exist, vectors giv
 vectors with NaN and Inf components, absurd parameters (10^5 steps, a negative step size, a
 down-sampling factor of 64, a minimum stripe height taller than the view), absurd values of the
 built-in's controls (NoiseTextureSize 0 and 10^6, a NoiseGrainSize larger than the view,
-AntiAlias 100: each warned about by every rank, clamped), a 7x3 view, and an
+AntiAlias 100, MaskThreshold NaN: each warned about by every rank, clamped or replaced), a 7x3 view, and an
 input that is empty on every rank. Every frame must complete (ctest's time-out catches a hang); the
 surface must still be drawn where it has points (at least 90% of the good LIC image's covered
 pixels, a plain surface where the vectors are unusable); the empty input leaves only the
@@ -110,26 +110,28 @@ for name, value, said, first in (
         ("NoiseTextureSize", 1000000, "NoiseTextureSize 1000000 is outside", {}),
         ("NoiseGrainSize", 100000, "NoiseGrainSize 100000 is outside", {}),
         ("NoiseGrainSize", 1000, "larger than the view", {"NoiseTextureSize": 4096}),
-        ("AntiAlias", 100, "AntiAlias 100 is more than 16", {})):
+        ("AntiAlias", 100, "AntiAlias 100 is more than 16", {}),
+        ("MaskThreshold", float("nan"), "is not a finite number; using 0", {})):
     disp.GenerateNoiseTexture = 1
     for k, v in first.items():
         disp.SetPropertyWithName(k, v)
     disp.SetPropertyWithName(name, value)
-    path = shot("%s_%d" % (name, value))
+    path = shot("%s_%s" % (name, value))
     disp.UpdatePropertyInformation()
     warning = disp.GetPropertyValue("LastWarning")
     seen = warning.count(said)
-    expect_surface("%s %d" % (name, value), path)
+    expect_surface("%s %s" % (name, value), path)
     if root:
         ok = seen >= ranks
-        print("%s %d: warned by %d of %d rank(s) %s" % (name, value, seen, ranks,
+        print("%s %s: warned by %d of %d rank(s) %s" % (name, value, seen, ranks,
                                                          "PASS" if ok else "FAIL"))
         if not ok:
-            failures.append("%s %d: %d of %d ranks warned (%r)" % (name, value, seen, ranks,
+            failures.append("%s %s: %d of %d ranks warned (%r)" % (name, value, seen, ranks,
                                                                    warning[:200]))
     disp.NoiseTextureSize = 128
     disp.NoiseGrainSize = 2
     disp.AntiAlias = 0
+    disp.MaskThreshold = 0.0
     disp.GenerateNoiseTexture = 0
 
 # a tiny view

@@ -10,9 +10,8 @@ PSL<name>, takes the value: no unknown or unlinked property), and the image chan
 (at least 1% of the covered pixels by more than 2/255). Properties that depend on another are set
 in that context (MapModeBias under ColorMode Multiply, the noise controls with
 GenerateNoiseTexture on, the contrast factors with their contrast mode), each on a new display.
-Not covered: the masking controls (MaskOnSurface, MaskThreshold, MaskColor, MaskIntensity; not
-implemented yet) and UseLICForLOD (implemented and linked; its effect on interactive renders is
-checked by psl.reference, since pvbatch's InteractiveRender() did not request LOD renders here).
+UseLICForLOD is checked for the link only: its effect on interactive renders is checked by
+psl.reference, since pvbatch's InteractiveRender() did not request LOD renders here.
 Writes OUTDIR/compat.ok only if every check passes.
 
 Under the LIC contrast stretch a change of the noise's range is undone by the stretch: the pass
@@ -63,6 +62,11 @@ TABLE = [
     ("ImpulseNoiseBackgroundValue", 0.6,
      {"GenerateNoiseTexture": 1, "ImpulseNoiseProbability": 0.5}),
     ("NoiseGeneratorSeed", 7, {}),
+    # masking: the slice's swirl has magnitudes from 0 at the centre to about 60 at the corners
+    ("MaskThreshold", 20.0, {"MaskIntensity": 1.0}),
+    ("MaskIntensity", 0.8, {"MaskThreshold": 20.0}),
+    ("MaskColor", [1.0, 0.0, 0.0], {"MaskThreshold": 20.0, "MaskIntensity": 1.0}),
+    ("MaskOnSurface", 0, {"MaskThreshold": 40.0, "MaskIntensity": 1.0}),
 ]
 
 
