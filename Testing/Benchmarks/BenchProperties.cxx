@@ -44,6 +44,8 @@ void Defaults(vtkParallelSurfaceLICPass* p)
   p->SetIntegrator(d.Integrator);
   p->SetKernel(d.Kernel);
   p->SetNumberOfSteps(d.NumberOfSteps);
+  p->SetMaskThreshold(d.MaskThreshold);
+  p->SetMaskIntensity(d.MaskIntensity);
 }
 }
 
@@ -77,6 +79,11 @@ int main(int argc, char* argv[])
     { "LICIntegrator Euler", [](P* p) { p->SetIntegrator(P::EULER); } },
     { "LICIntegrator RK4", [](P* p) { p->SetIntegrator(P::RK4); } },
     { "LICKernel Hann", [](P* p) { p->SetKernel(P::HANN); } },
+    { "MaskThreshold 0.05, MaskIntensity 1",
+      [](P* p) {
+        p->SetMaskThreshold(0.05);
+        p->SetMaskIntensity(1.0);
+      } },
     { "NumberOfSteps 20", [](P* p) { p->SetNumberOfSteps(20); } },
     { "NumberOfSteps 80", [](P* p) { p->SetNumberOfSteps(80); } },
   };
