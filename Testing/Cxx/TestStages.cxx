@@ -73,7 +73,8 @@ struct ShadeCheck
   int ColorMode = 0;
   double Intensity = 0.8;
   double Bias = 0.0;
-  bool MaskSome = false; // every third pixel masked, drawn in MaskColor by MaskIntensity
+  bool MaskSome = false;         // every third pixel masked, drawn in MaskColor by MaskIntensity
+  psl::ContrastBounds Lightness; // the colour contrast's bounds (applied when Valid)
   psl::MaskParams Mask;
   float Stretch[2] = { 0.0f, 1.0f };
   std::vector<unsigned char> RGBA; // out: the shaded stripe
@@ -152,6 +153,8 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
     std::copy(shade->Mask.Color, shade->Mask.Color + 3, q.MaskColor);
     q.Stretch[0] = shade->Stretch[0];
     q.Stretch[1] = shade->Stretch[1];
+    q.StretchLightness = shade->Lightness.Valid;
+    vtkPSLLICStage::StretchOf(shade->Lightness, q.LightStretch);
     shade->RGBA.assign(static_cast<std::size_t>(4) * W * fh, 0);
     shade->Depth.assign(static_cast<std::size_t>(W) * fh, 1.0f);
     if (shader->Shade(q))
@@ -164,18 +167,22 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
   lic->ReleaseGraphicsResources(ctx, false);
   return out;
 }
-// The shade stage on the whole viewport's LIC against psl::ShadeColor and psl::MaskedColor: blend,
-// multiply with and without MapModeBias, masked pixels, with a stretch; failures.
+// The shade stage on the whole viewport's LIC against psl::ShadeColor, psl::MaskedColor and
+// psl::StretchLightness: blend, multiply with and without MapModeBias, masked pixels, the colour
+// contrast, with a LIC stretch; failures.
 int CheckShadeStage(
   vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f, const std::vector<float>& depth)
 {
   int failures = 0;
-  for (int mode : { 0, 1, 2, 3 })
+  for (int mode : { 0, 1, 2, 3, 4 })
   {
     ShadeCheck sc;
     sc.ColorMode = mode == 1 || mode == 2 ? 1 : 0;
     sc.Bias = mode == 2 ? -0.2 : 0.0;
     sc.MaskSome = mode == 3;
+    sc.Lightness.Valid = mode == 4; // the colour contrast (HSL lightness stretched to 0.2..0.7)
+    sc.Lightness.Lo = 0.2;
+    sc.Lightness.Hi = 0.7;
     sc.Mask.Intensity = 0.7;
     sc.Mask.Color[0] = 1.0;
     sc.Mask.Color[1] = 0.2;
@@ -204,6 +211,7 @@ int CheckShadeStage(
       {
         psl::ShadeColor(
           o, L, sc.ColorMode, static_cast<float>(sc.Intensity), static_cast<float>(sc.Bias));
+        psl::StretchLightness(o, sc.Lightness);
       }
       for (int ch = 0; ch < 3; ++ch)
       {
@@ -218,7 +226,8 @@ int CheckShadeStage(
               << (mode == 0    ? "blend"
                    : mode == 1 ? "multiply"
                    : mode == 2 ? "multiply, MapModeBias -0.2"
-                               : "blend, a third masked (MaskIntensity 0.7)")
+                   : mode == 3 ? "blend, a third masked (MaskIntensity 0.7)"
+                               : "blend, colour contrast (lightness 0.2..0.7 stretched)")
               << ", intensity 0.6, stretch 0.2..0.8: " << checked << " covered pixels, worst "
               << 255 * worst << "/255, " << bad << " wrong" << (ok ? "  PASS" : "  FAIL") << "\n";
     failures += ok ? 0 : 1;
