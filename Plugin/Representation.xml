@@ -18,6 +18,15 @@
         </ArrayListDomain>
         <Documentation>The point vector array (3 components) whose flow the LIC shows. For a surface inside a 3D vector volume, first resample the volume's vectors onto the surface (Resample With Dataset).</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="PSLSelectMaskArray" label="Mask Array" command="SelectMaskArray"
+        number_of_elements="5" element_types="0 0 0 0 2" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>With Masking "Mask Array" (PSLMasking; "Masking" and "SelectMaskArray" are the 3D Glyphs representation's names): the point array (one component) whose value is compared with Mask Threshold; a surface without it is masked by its vectors, with a warning.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="NumberOfSteps" label="Number Of Steps" command="SetNumberOfSteps"
         number_of_elements="1" default_values="40">
         <IntRangeDomain name="range" min="0" max="1000" />
@@ -168,6 +177,11 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>The weight of the mask colour on masked pixels (0: the plain surface colour). Default 0.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PSLMasking" label="Masking" command="SetMasking"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry text="Vector Magnitude" value="0" /><Entry text="Mask Array" value="1" /></EnumerationDomain>
+        <Documentation>What Mask Threshold is compared with: the vector magnitude (the built-in's masking, see Mask On Surface) or the value of the Mask Array. Default Vector Magnitude.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseLICForLOD" label="Use LIC For LOD" command="SetUseLICForLOD"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -279,6 +293,8 @@
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />
           <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
+          <Property name="PSLMasking" />
+          <Property name="PSLSelectMaskArray" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -371,6 +387,8 @@
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />
           <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
+          <Property name="PSLMasking" />
+          <Property name="PSLSelectMaskArray" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -463,6 +481,8 @@
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />
           <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
+          <Property name="PSLMasking" />
+          <Property name="PSLSelectMaskArray" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -555,6 +575,8 @@
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />
           <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
+          <Property name="PSLMasking" />
+          <Property name="PSLSelectMaskArray" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />

@@ -86,6 +86,8 @@ PROPS = [
      "Mask Color", "The colour of masked pixels, blended with the surface colour by Mask Intensity. Default grey (0.5 0.5 0.5)."),
     ("Double", "MaskIntensity", "SetMaskIntensity", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
      "Mask Intensity", "The weight of the mask colour on masked pixels (0: the plain surface colour). Default 0."),
+    ("Int", "PSLMasking", "SetMasking", "0", '<EnumerationDomain name="enum"><Entry text="Vector Magnitude" value="0" /><Entry text="Mask Array" value="1" /></EnumerationDomain>',
+     "Masking", "What Mask Threshold is compared with: the vector magnitude (the built-in's masking, see Mask On Surface) or the value of the Mask Array. Default Vector Magnitude."),
     ("Int", "UseLICForLOD", "SetUseLICForLOD", "0", '<BooleanDomain name="bool" />',
      "Use LIC For LOD", "Interactive (LOD) renders, as the built-in's: off draws the LIC surfaces plain (their colours and lighting, no LIC) while the camera moves; on draws the LIC in them too. Default off."),
     ("Int", "LoadBalancing", "SetLoadBalancing", "2", '<EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>',
@@ -158,6 +160,7 @@ CXX = {
     "MaskThreshold": ("double", "MaskThreshold", "0.0", None, "SetMaskThreshold"),
     "MaskColor": None,  # vtkPSLRepresentation::SetMaskColor (three values)
     "MaskIntensity": ("double", "MaskIntensity", "0.0", None, "SetMaskIntensity"),
+    "PSLMasking": ("int", "Masking", "0", None, "SetMasking"),
 }
 
 GROUPS = [
@@ -167,7 +170,7 @@ GROUPS = [
       "LowLICContrastEnhancementFactor", "HighLICContrastEnhancementFactor",
       "LowColorContrastEnhancementFactor", "HighColorContrastEnhancementFactor",
       "EnhancedLIC", "AntiAlias", "NoiseGeneratorSeed", "UseLICForLOD", "MaskOnSurface",
-      "MaskThreshold", "MaskColor", "MaskIntensity"]),
+      "MaskThreshold", "MaskColor", "MaskIntensity", "PSLMasking", "PSLSelectMaskArray"]),
     ("Parallel Surface LIC: Noise", ["GenerateNoiseTexture", "NoiseType", "NoiseTextureSize", "NoiseGrainSize", "MinNoiseValue", "MaxNoiseValue", "NumberOfNoiseLevels", "ImpulseNoiseProbability", "ImpulseNoiseBackgroundValue"]),
     ("Parallel Surface LIC: Parallel", ["SurfaceDelivery", "LoadBalancing", "BufferZoneScale",
       "PixelCountFactor", "MinimumStripeHeight", "TimeBalanceDamping", "CompressStripes",
@@ -372,6 +375,16 @@ def main():
         <Documentation>The point vector array (3 components) whose flow the LIC shows. For a surface inside a 3D vector volume, first resample the volume's vectors onto the surface (Resample With Dataset).</Documentation>
       </StringVectorProperty>
 '''
+    mask_array = '''      <StringVectorProperty name="PSLSelectMaskArray" label="Mask Array" command="SelectMaskArray"
+        number_of_elements="5" element_types="0 0 0 0 2" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>With Masking "Mask Array" (PSLMasking; "Masking" and "SelectMaskArray" are the 3D Glyphs representation's names): the point array (one component) whose value is compared with Mask Threshold; a surface without it is masked by its vectors, with a warning.</Documentation>
+      </StringVectorProperty>
+'''
     info = '''      <StringVectorProperty name="LastStagePlan" label="Last Stage Plan" command="GetLastStagePlan"
         information_only="1" panel_visibility="advanced">
         <SimpleStringInformationHelper />
@@ -400,7 +413,7 @@ def main():
         vtkParallelSurfaceLICPass: sort-first stripes with buffer zones across the rendering
         ranks, the projected vectors of distributed pieces depth-composited into the stripes.
       </Documentation>
-{vectors}{body}{info}    </RepresentationProxy>
+{vectors}{mask_array}{body}{info}    </RepresentationProxy>
 '''
     for base in ("GeometryRepresentation", "UnstructuredGridRepresentation",
                  "UniformGridRepresentation", "StructuredGridRepresentation"):

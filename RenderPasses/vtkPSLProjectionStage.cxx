@@ -18,6 +18,7 @@
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPSLGLUtilities.h"
 #include "vtkPSLSurfaceGeometry.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
@@ -107,6 +108,7 @@ public:
   int Normalize = 1;
   float MaxMagnitude = 1;
   int MaskOnSurface = 1;
+  int MaskByArray = 0;
   float MaskThreshold = 0;
   bool VolumeMode = false, Bricked = false;
   const Volume* Vol = nullptr; // the volume of this draw (volume mode)
@@ -122,6 +124,7 @@ public:
     program->SetUniformf("pslMaxMagnitude", this->MaxMagnitude);
     program->SetUniformi("pslMaskOnSurface", this->MaskOnSurface);
     program->SetUniformf("pslMaskThreshold", this->MaskThreshold);
+    program->SetUniformi("pslMaskByArray", this->MaskByArray);
     if (this->VolumeMode)
     {
       program->SetUniformMatrix4x4("pslWCVC", this->WCVC);
@@ -179,6 +182,8 @@ void PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g, int variant)
       "pslVectorMC", "pslVectors", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
     mapper->MapDataArrayToVertexAttribute(
       "pslNormalMC", "pslNormals", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    mapper->MapDataArrayToVertexAttribute(
+      "pslMaskMC", "pslMask", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->GetProperty()->LightingOff(); // the vectors replace the lighting
@@ -486,6 +491,10 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
     u->MaxMagnitude = static_cast<float>(r.MaxMagnitude);
     u->MaskOnSurface = r.MaskOnSurface ? 1 : 0;
     u->MaskThreshold = static_cast<float>(r.MaskThreshold);
+    u->MaskByArray =
+      r.MaskByArray && g.MaskProblem.empty() && g.VectorInput->GetPointData()->GetArray("pslMask")
+        ? 1
+        : 0;
     u->VolumeMode = r.VolumeMode;
     u->Bricked = r.BricksOnly;
     g.VectorActor->SetUserMatrix(actor->GetMatrix());

@@ -72,6 +72,7 @@ public:
     int RowBegin = 0, RowEnd = 0; ///< the projected rows
     bool MaskOnSurface = true;    ///< the mask flag's magnitude (psl::MaskMagnitude) ...
     double MaskThreshold = 0;     ///< ... and threshold: masked where the magnitude <= it
+    bool MaskByArray = false;     ///< compare the surface's mask array instead (mapper path)
     /// How the vectors are drawn: Auto (the mapper, bricks by the stage's own buffers), or
     /// always by the Mapper or by the stage's Own buffers (for the benchmark).
     enum class DrawPath

@@ -205,6 +205,7 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   r.RowBegin = rows.Begin;
   r.RowEnd = rows.End;
   r.MaskOnSurface = S.MaskOnSurface;
+  r.MaskByArray = S.Masking == 1;
   std::string said; // (the LIC stage reports the mask's sanitised values)
   r.MaskThreshold = this->MaskOf(said).Threshold;
   this->Toc("projection");
@@ -238,6 +239,28 @@ bool vtkPSLStripeRenderer::ProjectionStage(
                 : std::string())
     << ")";
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeRenderer::MaskArrayWarnings(std::string& warnings)
+{
+  const psl::FrameSettings& S = this->Inputs.Settings;
+  if (S.Masking != 1)
+  {
+    return;
+  }
+  auto add = [&](const std::string& line) {
+    if (warnings.find(line) == std::string::npos)
+    {
+      warnings += line;
+    }
+  };
+  if (S.BrickedVectorField && !S.DistributedSurfaces)
+  {
+    add("Masking by array is not available with a bricked vector field: the bricks' surfaces are "
+        "masked by their vectors.\n");
+  }
+  // (a surface without a usable mask array: vtkParallelSurfaceLICPass::CheckMaskArray)
 }
 
 //------------------------------------------------------------------------------
@@ -315,6 +338,7 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   r.Steps = safe.Steps;
   r.StepSize = safe.StepSize;
   r.Margins = psl::MarginsOf(S);
+  this->MaskArrayWarnings(warnings);
   r.AntiAlias = std::min(std::max(S.AntiAlias, 0), psl::MaxAntiAliasPasses);
   if (r.AntiAlias != S.AntiAlias && S.AntiAlias > 0 &&
       warnings.find("AntiAlias") == std::string::npos)

@@ -141,6 +141,8 @@ private:
   psl::NoiseParams NoiseOf(int w, int h, std::string& warnings) const;
   // The masking of the frame's settings, sanitised (a line in `warnings` for each value changed).
   psl::MaskParams MaskOf(std::string& warnings) const;
+  // The warning that a bricked field cannot be masked by the mask array (Masking 1).
+  void MaskArrayWarnings(std::string& warnings);
   bool ProjectionStage(
     const psl::RowRange& rows, psl::FieldMode mode, psl::StagePlan& plan, std::string& error);
   bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,

@@ -365,7 +365,8 @@ vtkPSLSurfaceGeometry::Surface& vtkPSLSurfaceGeometry::Build(
   const vtkMTimeType t =
     std::max<vtkMTimeType>({ pd->GetMTime(), mapper->GetMTime(), actor->GetProperty()->GetMTime(),
       mapper->GetLookupTable() ? mapper->GetLookupTable()->GetMTime() : vtkMTimeType(0) });
-  const std::string arrayKey = volumeMode ? std::string() : "vectors:" + vectorArray;
+  const std::string arrayKey =
+    (volumeMode ? std::string() : "vectors:" + vectorArray) + "|mask:" + this->MaskArrayName;
   if (g.BuildTime != 0 && g.BuildTime >= t && g.ArrayKey == arrayKey)
   {
     return g;
@@ -394,6 +395,31 @@ vtkPSLSurfaceGeometry::Surface& vtkPSLSurfaceGeometry::Build(
   g.IndexCount = static_cast<int>(tris.size());
   g.ComputeChunks(pts, tris);
   g.VectorInput = VectorPolyData(pts, tris, nrm, vec);
+  g.MaskProblem.clear();
+  if (!this->MaskArrayName.empty())
+  {
+    vtkDataArray* m = pd->GetPointData()->GetArray(this->MaskArrayName.c_str());
+    if (!m)
+    {
+      g.MaskProblem = "it has no point array '" + this->MaskArrayName + "'";
+    }
+    else if (m->GetNumberOfComponents() != 1)
+    {
+      g.MaskProblem = "its mask array '" + this->MaskArrayName + "' has " +
+                      std::to_string(m->GetNumberOfComponents()) + " components, not 1";
+    }
+    else
+    {
+      vtkNew<vtkFloatArray> mask;
+      mask->SetName("pslMask");
+      mask->SetNumberOfTuples(np);
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        mask->SetValue(i, static_cast<float>(m->GetComponent(i, 0)));
+      }
+      g.VectorInput->GetPointData()->AddArray(mask);
+    }
+  }
   // host copies for the CPU pixel count of small surfaces
   if (tris.size() / 3 <= CpuCountMaxTriangles)
   {

@@ -77,6 +77,9 @@ public:
     vtkSmartPointer<vtkActor> VectorActor;
     vtkSmartPointer<vtkCommand> VectorUniforms; // sets the vector mapper's uniforms
     int VectorVariant = -1;                     // the replacements' variant (-1: none yet)
+    /// With a mask array (SetMaskArray()): empty when VectorInput holds it as "pslMask", else
+    /// why not (missing, or not one component).
+    std::string MaskProblem;
 
     Surface();
     ~Surface();
@@ -127,6 +130,13 @@ public:
    */
   Verdict Classify(
     vtkActor* actor, bool volumeMode, const std::string& vectorArray, std::string& why);
+
+  /**
+   * The point array whose values mask (masking by array, vtkParallelSurfaceLICPass::Masking):
+   * copied into each surface's VectorInput as "pslMask" when it has one component; empty (the
+   * default): none.
+   */
+  void SetMaskArray(const std::string& name) { this->MaskArrayName = name; }
 
   /// The GPU surface of a LIC actor, built or rebuilt when its input changed.
   Surface& Build(vtkActor* actor, bool volumeMode, const std::string& vectorArray);
@@ -189,6 +199,7 @@ private:
   void operator=(const vtkPSLSurfaceGeometry&) = delete;
 
   vtkNew<vtkPSLSurfaceInput> Input;
+  std::string MaskArrayName;
   std::map<vtkProp*, std::unique_ptr<Surface>> Surfaces;
   std::vector<std::unique_ptr<Volume>> Volumes; // [0]: VectorVolume, then extra bricks
 };

@@ -419,6 +419,8 @@ void vtkParallelSurfaceLICPass::SplitProps(
   I.FrameActors.clear();
   const bool volumeMode = this->UsesVectorVolume();
   I.Surfaces->GetInput()->SetVectorRequirement(!volumeMode, this->VectorArrayName);
+  // the mask array, copied with each surface (its geometry is rebuilt when it changes)
+  I.Surfaces->SetMaskArray(this->Settings.Masking == 1 ? this->MaskArrayName : std::string());
   // an interactive frame without LIC (UseLICForLOD off): the LIC props are plain surfaces
   const bool plain = this->InteractiveRender && !this->UseLICForLOD;
   if (plain)
@@ -453,6 +455,7 @@ void vtkParallelSurfaceLICPass::SplitProps(
     }
     I.FrameActors.push_back(actor);
     this->AddRemainder(actor, others, plan);
+    this->CheckMaskArray(actor);
   }
   // visible LIC props with an empty surface (the renderer leaves a prop without bounds out of
   // the prop list)
@@ -467,6 +470,35 @@ void vtkParallelSurfaceLICPass::SplitProps(
       vtkPolyData* pd = I.SurfaceOf(actor);
       I.EmptyLICProps += (!pd || pd->GetNumberOfPoints() == 0) ? 1 : 0;
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::CheckMaskArray(vtkActor* actor)
+{
+  // masking by array: a LIC surface without a one-component point array of that name is masked
+  // by its vectors (the projection's uniform follows the surface's geometry), with a warning
+  if (this->Settings.Masking != 1)
+  {
+    return;
+  }
+  vtkInternals& I = *this->Internals;
+  vtkPolyData* pd = I.SurfaceOf(actor);
+  vtkDataArray* m = pd ? pd->GetPointData()->GetArray(this->MaskArrayName.c_str()) : nullptr;
+  std::string why;
+  if (!m && pd && pd->GetNumberOfPoints() > 0)
+  {
+    why = "it has no point array '" + this->MaskArrayName + "'";
+  }
+  else if (m && m->GetNumberOfComponents() != 1)
+  {
+    why = "its mask array '" + this->MaskArrayName + "' has " +
+          std::to_string(m->GetNumberOfComponents()) + " components, not 1";
+  }
+  if (!why.empty())
+  {
+    I.FrameWarnings +=
+      "Masking by array: a LIC prop is masked by its vectors instead (" + why + ").\n";
   }
 }
 

@@ -573,6 +573,21 @@ public:
 
   ///@{
   /**
+   * What the mask threshold is compared with: MASK_BY_VECTORS (0, the built-in's) the vector
+   * magnitude (MaskOnSurface), or MASK_BY_ARRAY (1) the value of the point array MaskArrayName
+   * (one component) of the LIC surfaces, masked where it is at most MaskThreshold. A surface
+   * without that array (or with one of another size) is masked by its vectors, with a warning;
+   * so are a rank's bricks (their projection does not carry the array). Defaults: Masking 0,
+   * MaskArrayName empty.
+   */
+  vtkPSLSettingClampMacro(Masking, int, 0, 1);
+  vtkPSLSettingGetMacro(Masking, int);
+  vtkSetStdStringFromCharMacro(MaskArrayName);
+  vtkGetCharFromStdStringMacro(MaskArrayName);
+  ///@}
+
+  ///@{
+  /**
    * Interactive (LOD) renders, as the built-in's UseLICForLOD: when InteractiveRender is on (the
    * caller says this frame is an interactive one; ParaView's representation does) and
    * UseLICForLOD off, the LIC props are drawn as plain surfaces by the delegate (their mappers'
@@ -665,6 +680,7 @@ protected:
   bool OtherPropsOnEveryRank = false;
   bool InteractiveRender = false;
   bool UseLICForLOD = false;
+  std::string MaskArrayName;
 
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;
@@ -698,6 +714,8 @@ private:
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
   void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, psl::StagePlan& plan);
+  // Masking by array: warn when a LIC actor's surface lacks a usable mask array.
+  void CheckMaskArray(vtkActor* actor);
   void DrawPlainSurfaces(
     vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, psl::StagePlan& plan);
   void CallReduceHistogram(unsigned long long* counts, int n);

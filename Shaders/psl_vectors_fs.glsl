@@ -18,6 +18,8 @@ uniform int pslNormalize;     // 1: unit length
 uniform float pslMaxMagnitude; // clamp of unnormalised vectors (pixels per unit time)
 uniform int pslMaskOnSurface;  // the mask flag (psl::MaskMagnitude, gl_FragData[1].a: 0 masked)
 uniform float pslMaskThreshold;
+uniform int pslMaskByArray;    // 1: the mask array's value is compared instead
+in float pslMaskValue;
 #if PSL_VECTOR_VOLUME
 //PSL::VectorVolume
 #endif
@@ -46,5 +48,7 @@ bool pslFinite(vec3 v)
     pslV, pslN, pslPosVC, pslVCDC, pslViewport, pslNormalize == 1, pslMaxMagnitude);
   gl_FragData[0] = vec4(pslD, 0.0, 1.0);
   vec3 pslT = pslV - dot(pslV, pslN) * pslN;
-  float pslM = pslMaskOnSurface == 1 ? length(pslT.xy) : length(pslV);
+  float pslM = pslMaskByArray == 1 ? pslMaskValue
+    : pslMaskOnSurface == 1        ? length(pslT.xy)
+                                   : length(pslV);
   gl_FragData[1] = vec4(0.0, 0.0, 0.0, pslM > pslMaskThreshold ? 1.0 : 0.0);

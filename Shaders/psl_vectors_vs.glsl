@@ -5,6 +5,8 @@
 // mapper's lighting).
 in vec3 pslVectorMC;
 in vec3 pslNormalMC;
+in float pslMaskMC;         // the mask array (masking by array; 0 when not mapped)
+out float pslMaskValue;
 out vec3 pslVectorVC;
 out vec3 pslNormalVC;
 out vec3 pslPosVC;
@@ -18,4 +20,5 @@ uniform mat3 pslNormalMCVC; // inverse transpose of its linear part
   vec4 pslW = pslMCWC * vertexMC;
   pslPosWC = pslW.xyz / pslW.w;
   pslNormalVC = pslNormalMCVC * pslNormalMC;
+  pslMaskValue = pslMaskMC;
   pslVectorVC = (pslMCVC * vec4(pslVectorMC, 0.0)).xyz;

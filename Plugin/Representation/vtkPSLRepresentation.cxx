@@ -34,6 +34,17 @@ void vtkPSLRepresentation::SelectInputVectors(int, int, int, int, const char* na
 }
 
 //------------------------------------------------------------------------------
+void vtkPSLRepresentation::SelectMaskArray(int, int, int, int, const char* name)
+{
+  const std::string n = name ? name : "";
+  if (n != this->MaskArrayName)
+  {
+    this->MaskArrayName = n;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPSLRepresentation::SetDelivery(int mode)
 {
   mode = mode == REPLICATED ? REPLICATED : DISTRIBUTED;
@@ -151,6 +162,7 @@ void vtkPSLRepresentation::ConfigurePass()
     return;
   }
   pass->SetVectorArrayName(this->VectorArrayName.c_str());
+  pass->SetMaskArrayName(this->MaskArrayName.c_str());
 #define PSL_FORWARD(name, setter) pass->setter(this->name);
   PSL_REPRESENTATION_FORWARDED(PSL_FORWARD)
 #undef PSL_FORWARD

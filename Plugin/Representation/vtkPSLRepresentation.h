@@ -58,6 +58,8 @@ public:
    * Default: the active point vectors.
    */
   void SelectInputVectors(int, int, int, int attributeMode, const char* name);
+  /// The mask array (Masking "Mask Array"; the same signature; only the name is used).
+  void SelectMaskArray(int, int, int, int attributeMode, const char* name);
   ///@}
 
   ///@{
@@ -127,6 +129,7 @@ protected:
   void ConfigurePass();
 
   std::string VectorArrayName;
+  std::string MaskArrayName;
 #define PSL_MEMBER_CLAMPED(type, name, def, lo, hi) type name = def;
 #define PSL_MEMBER_PLAIN(type, name, def) type name = def;
   PSL_REPRESENTATION_CLAMPED(PSL_MEMBER_CLAMPED)

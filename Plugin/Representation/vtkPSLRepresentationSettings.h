@@ -44,6 +44,7 @@
   X(int, MaskOnSurface, 1) \
   X(double, MaskThreshold, 0.0) \
   X(double, MaskIntensity, 0.0) \
+  X(int, Masking, 0) \
   X(int, UseLICForLOD, 0) \
   X(int, CompressStripes, 1) \
   X(int, StripeCompositing, 1) \
@@ -76,6 +77,7 @@
   X(MaskOnSurface, SetMaskOnSurface) \
   X(MaskThreshold, SetMaskThreshold) \
   X(MaskIntensity, SetMaskIntensity) \
+  X(Masking, SetMasking) \
   X(LoadBalancing, SetLoadBalancing) \
   X(BufferZoneScale, SetBufferZoneScale) \
   X(PixelCountFactor, SetPixelCountFactor) \

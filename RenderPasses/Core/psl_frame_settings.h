@@ -58,7 +58,8 @@
   X(double, MaskColorRed, 0.5)                                                                     \
   X(double, MaskColorGreen, 0.5)                                                                   \
   X(double, MaskColorBlue, 0.5)                                                                    \
-  X(double, MaskIntensity, 0.0)
+  X(double, MaskIntensity, 0.0)                                                                    \
+  X(int, Masking, 0)
 
 namespace psl {
 

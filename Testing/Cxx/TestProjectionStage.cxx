@@ -112,6 +112,7 @@ struct Expected
   std::vector<double> Depth;   // window depth
   std::vector<double> Vectors; // 2 per pixel, not normalised
   std::vector<double> Mask[2]; // psl::MaskMagnitude: of the vector [0], on the surface [1]
+  std::vector<double> S;       // the plane parameter s (the mask array "M")
 };
 
 void Window(const double P[16], const double p[3], double win[3])
@@ -140,6 +141,7 @@ Expected Reference(vtkRenderer* ren)
   e.Vectors.assign(2 * W * H, 0.0);
   e.Mask[0].assign(W * H, 0.0);
   e.Mask[1].assign(W * H, 0.0);
+  e.S.assign(W * H, 0.0);
   vtkMatrix4x4* view = cam->GetViewTransformMatrix();
   auto toView = [&](const double a[3], double out[3]) {
     for (int r = 0; r < 3; ++r)
@@ -188,6 +190,7 @@ Expected Reference(vtkRenderer* ren)
       toView(n, nView);
       e.Mask[0][i] = psl::MaskMagnitude(vView, nView, false);
       e.Mask[1][i] = psl::MaskMagnitude(vView, nView, true);
+      e.S[i] = s;
       const double vn = Dot(v, n);
       const double h = 1e-5;
       for (int c = 0; c < 3; ++c)
@@ -220,7 +223,7 @@ using DrawPath = vtkPSLProjectionStage::Request::DrawPath;
 
 Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
   vtkImageData* volume, bool normalize, int pb, int pe, DrawPath path = DrawPath::Auto,
-  int maskOnSurface = 1, double maskThreshold = 0.0)
+  int maskOnSurface = 1, double maskThreshold = 0.0, const char* maskArray = nullptr)
 {
   Projected out;
   vtkNew<vtkPSLSurfaceGeometry> geometry;
@@ -254,6 +257,8 @@ Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
   r.Path = path;
   r.MaskOnSurface = maskOnSurface != 0;
   r.MaskThreshold = maskThreshold;
+  r.MaskByArray = maskArray != nullptr;
+  geometry->SetMaskArray(maskArray ? maskArray : "");
   std::size_t triangles = 0;
   int props = 0;
   stage->DrawColors(r); // (first: the projection writes the mask flag into the colours' alpha)
@@ -377,6 +382,20 @@ int main()
   plane->Update();
   vtkPolyData* pd = plane->GetOutput();
   pd->GetPointData()->AddArray(FieldArray(pd));
+  {
+    // the mask array "M": the plane parameter s of each point
+    vtkNew<vtkFloatArray> m;
+    m->SetName("M");
+    m->SetNumberOfTuples(pd->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    {
+      double p[3], s = 0, t = 0;
+      pd->GetPoint(i, p);
+      Params(p, s, t);
+      m->SetValue(i, static_cast<float>(s));
+    }
+    pd->GetPointData()->AddArray(m);
+  }
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(pd);
   mapper->ScalarVisibilityOff();
@@ -478,6 +497,34 @@ int main()
         wrong, ok ? "PASS" : "FAIL");
       failures += ok ? 0 : 1;
     }
+  }
+  // masking by array: the plane parameter s as the point array "M" (linear, so interpolated
+  // exactly), threshold 0.4: masked where s <= 0.4; a missing array masks by the vectors instead
+  {
+    const Projected pa =
+      Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Mapper, 1, 0.4, "M");
+    const Projected none =
+      Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Mapper, 1, 0.4, "NoSuchArray");
+    int checked = 0, masked = 0, wrong = 0, maskedWithout = 0;
+    for (int i = 0; i < W * H && pa.Ok && none.Ok; ++i)
+    {
+      if (e.Inside[i] != 1 || std::abs(e.S[i] - 0.4) <= 2e-3)
+      {
+        continue;
+      }
+      const bool flagged = pa.Field.Colors[4 * i + 3] < 128;
+      masked += flagged ? 1 : 0;
+      wrong += flagged != psl::Masked(e.S[i], 0.4) ? 1 : 0;
+      maskedWithout += none.Field.Colors[4 * i + 3] < 128 ? 1 : 0;
+      ++checked;
+    }
+    const bool ok = checked > 5000 && wrong == 0 && masked > checked / 5 &&
+                    masked < 3 * checked / 5 && maskedWithout == 0;
+    std::printf(
+      "projection stage, masking by the point array s <= 0.4: %d of %d covered pixels "
+      "masked, %d wrong; a missing array: %d masked (by the vectors, all above 0.4)  %s\n",
+      masked, checked, wrong, maskedWithout, ok ? "PASS" : "FAIL");
+    failures += ok ? 0 : 1;
   }
   // the stage's own buffers and shader (the default for bricks only), against the same reference
   const Projected ownPoints = Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Own);

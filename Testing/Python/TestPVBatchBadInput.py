@@ -7,7 +7,8 @@ vectors) rendered with, in turn: a vector array that does not exist, vectors giv
 vectors with NaN and Inf components, absurd parameters (10^5 steps, a negative step size, a
 down-sampling factor of 64, a minimum stripe height taller than the view), absurd values of the
 built-in's controls (NoiseTextureSize 0 and 10^6, a NoiseGrainSize larger than the view,
-AntiAlias 100, MaskThreshold NaN: each warned about by every rank, clamped or replaced), a 7x3 view, and an
+AntiAlias 100, MaskThreshold NaN, a mask array that is missing or has 3 components: each warned
+about by every rank, clamped or replaced), a 7x3 view, and an
 input that is empty on every rank. Every frame must complete (ctest's time-out catches a hang); the
 surface must still be drawn where it has points (at least 90% of the good LIC image's covered
 pixels, a plain surface where the vectors are unusable); the empty input leaves only the
@@ -111,12 +112,16 @@ for name, value, said, first in (
         ("NoiseGrainSize", 100000, "NoiseGrainSize 100000 is outside", {}),
         ("NoiseGrainSize", 1000, "larger than the view", {"NoiseTextureSize": 4096}),
         ("AntiAlias", 100, "AntiAlias 100 is more than 16", {}),
-        ("MaskThreshold", float("nan"), "is not a finite number; using 0", {})):
+        ("MaskThreshold", float("nan"), "is not a finite number; using 0", {}),
+        ("PSLSelectMaskArray", ["POINTS", "NoSuchMask"], "it has no point array 'NoSuchMask'",
+         {"PSLMasking": "Mask Array"}),
+        ("PSLSelectMaskArray", ["POINTS", "V"], "'V' has 3 components, not 1",
+         {"PSLMasking": "Mask Array"})):
     disp.GenerateNoiseTexture = 1
     for k, v in first.items():
         disp.SetPropertyWithName(k, v)
     disp.SetPropertyWithName(name, value)
-    path = shot("%s_%s" % (name, value))
+    path = shot(("%s_%s" % (name, value)).translate(str.maketrans("", "", "[]' ,\"")))
     disp.UpdatePropertyInformation()
     warning = disp.GetPropertyValue("LastWarning")
     seen = warning.count(said)
@@ -132,6 +137,7 @@ for name, value, said, first in (
     disp.NoiseGrainSize = 2
     disp.AntiAlias = 0
     disp.MaskThreshold = 0.0
+    disp.PSLMasking = "Vector Magnitude"
     disp.GenerateNoiseTexture = 0
 
 # a tiny view

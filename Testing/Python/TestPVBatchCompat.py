@@ -15,7 +15,10 @@ psl.reference, since pvbatch's InteractiveRender() did not request LOD renders h
 Writes OUTDIR/compat.ok only if every check passes.
 
 Under the LIC contrast stretch a change of the noise's range is undone by the stretch: the pass
-says so (LastWarning, and a "settings" line of LastStagePlan), checked last.
+says so (LastWarning, and a "settings" line of LastStagePlan), checked last. Ours beyond the
+built-in: masking by a point array (PSLMasking, PSLSelectMaskArray: "Masking" and
+"SelectMaskArray" are the 3D Glyphs representation's names), and a missing mask array warned
+about.
 """
 import os
 import sys
@@ -128,6 +131,29 @@ fresh_display()
 disp.UseLICForLOD = 1
 checks.append(("UseLICForLOD = 1 reaches ours", ours_value("UseLICForLOD") == [1],
                "ours %s" % ours_value("UseLICForLOD")))
+
+# ours beyond the built-in: masking by a point array (RTData <= 150 in red), and a missing one
+# (masked by the vectors instead, with a warning on every rank)
+fresh_display()
+before = shot()
+disp.MaskThreshold = 150.0
+disp.MaskIntensity = 1.0
+disp.MaskColor = [1.0, 0.0, 0.0]
+disp.PSLMasking = "Mask Array"
+disp.PSLSelectMaskArray = ["POINTS", "RTData"]
+by_array = shot()
+frac = changed(before, by_array)
+checks.append(("Masking by the point array RTData (<= 150)", frac >= 0.05,
+               "%.1f%% of covered pixels changed" % (100 * frac)))
+disp.PSLSelectMaskArray = ["POINTS", "NoSuchArray"]
+Render(view)
+disp.UpdatePropertyInformation()
+warning = disp.GetPropertyValue("LastWarning")
+# (ranks whose piece of the slice is empty have nothing to mask; psl.pv.pvbatch.np3.badinput
+# checks every rank's warning on a surface that every rank holds a piece of)
+checks.append(("Masking by a missing array: warned",
+               warning.count("it has no point array 'NoSuchArray'") >= 1,
+               "warning %r" % warning.strip()[:90]))
 
 # a setting without an effect in this configuration is named in the warning and the plan
 fresh_display()
