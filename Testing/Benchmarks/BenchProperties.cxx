@@ -101,7 +101,8 @@ int main(int argc, char* argv[])
         const auto t0 = std::chrono::steady_clock::now();
         sc.Window->Render();
         vtkOpenGLRenderWindow::SafeDownCast(sc.Window)->WaitForCompletion();
-        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double t =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (k >= 2)
         {
           l.push_back(sc.Pass->GetLastStageTime("lic"));

@@ -372,6 +372,82 @@ int CheckColors(const Projected& g, vtkUnsignedCharArray* rgba)
 }
 }
 
+// The mask flag (the colours' alpha) against psl::MaskMagnitude and masking by a point array;
+// the number of failed checks.
+int CheckMasks(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor, const Expected& e)
+{
+  int failures = 0;
+  // the mask flag (the colours' alpha) against psl::MaskMagnitude: a threshold at the median of
+  // the covered pixels' magnitudes masks about half of them, both ways of measuring, both paths
+  for (int onSurface : { 1, 0 })
+  {
+    std::vector<double> m;
+    for (int i = 0; i < W * H; ++i)
+    {
+      if (e.Inside[i] == 1)
+      {
+        m.push_back(e.Mask[onSurface][i]);
+      }
+    }
+    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
+    const double threshold = m[m.size() / 2];
+    for (DrawPath path : { DrawPath::Mapper, DrawPath::Own })
+    {
+      const Projected pm =
+        Project(ctx, ren, actor, nullptr, true, 0, H, path, onSurface, threshold);
+      int checked = 0, masked = 0, wrong = 0;
+      for (int i = 0; i < W * H && pm.Ok; ++i)
+      {
+        const double mi = e.Mask[onSurface][i];
+        if (e.Inside[i] != 1 || std::abs(mi - threshold) <= 1e-3 * threshold)
+        {
+          continue; // (a magnitude at the threshold may go either way in float)
+        }
+        const bool flagged = pm.Field.Colors[4 * i + 3] < 128;
+        masked += flagged ? 1 : 0;
+        wrong += flagged != psl::Masked(mi, threshold) ? 1 : 0;
+        ++checked;
+      }
+      const bool ok =
+        pm.Ok && checked > 5000 && wrong == 0 && masked > checked / 3 && masked < 2 * checked / 3;
+      std::printf("projection stage, mask flag (MaskOnSurface %d, threshold %.4g, %s): %d of %d "
+                  "covered pixels masked, %d wrong  %s\n",
+        onSurface, threshold, path == DrawPath::Own ? "own buffers" : "mapper", masked, checked,
+        wrong, ok ? "PASS" : "FAIL");
+      failures += ok ? 0 : 1;
+    }
+  }
+  // masking by array: the plane parameter s as the point array "M" (linear, so interpolated
+  // exactly), threshold 0.4: masked where s <= 0.4; a missing array masks by the vectors instead
+  {
+    const Projected pa =
+      Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Mapper, 1, 0.4, "M");
+    const Projected none =
+      Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Mapper, 1, 0.4, "NoSuchArray");
+    int checked = 0, masked = 0, wrong = 0, maskedWithout = 0;
+    for (int i = 0; i < W * H && pa.Ok && none.Ok; ++i)
+    {
+      if (e.Inside[i] != 1 || std::abs(e.S[i] - 0.4) <= 2e-3)
+      {
+        continue;
+      }
+      const bool flagged = pa.Field.Colors[4 * i + 3] < 128;
+      masked += flagged ? 1 : 0;
+      wrong += flagged != psl::Masked(e.S[i], 0.4) ? 1 : 0;
+      maskedWithout += none.Field.Colors[4 * i + 3] < 128 ? 1 : 0;
+      ++checked;
+    }
+    const bool ok = checked > 5000 && wrong == 0 && masked > checked / 5 &&
+                    masked < 3 * checked / 5 && maskedWithout == 0;
+    std::printf(
+      "projection stage, masking by the point array s <= 0.4: %d of %d covered pixels "
+      "masked, %d wrong; a missing array: %d masked (by the vectors, all above 0.4)  %s\n",
+      masked, checked, wrong, maskedWithout, ok ? "PASS" : "FAIL");
+    failures += ok ? 0 : 1;
+  }
+  return failures;
+}
+
 int main()
 {
   vtkNew<vtkPlaneSource> plane;
@@ -458,74 +534,7 @@ int main()
   failures +=
     vol.Ok ? Check("vector volume, normalised", Compare(vol, e, 0, H, true, 0), 0.05, 0.5, 1e-4)
            : 1;
-  // the mask flag (the colours' alpha) against psl::MaskMagnitude: a threshold at the median of
-  // the covered pixels' magnitudes masks about half of them, both ways of measuring, both paths
-  for (int onSurface : { 1, 0 })
-  {
-    std::vector<double> m;
-    for (int i = 0; i < W * H; ++i)
-    {
-      if (e.Inside[i] == 1)
-      {
-        m.push_back(e.Mask[onSurface][i]);
-      }
-    }
-    std::nth_element(m.begin(), m.begin() + m.size() / 2, m.end());
-    const double threshold = m[m.size() / 2];
-    for (DrawPath path : { DrawPath::Mapper, DrawPath::Own })
-    {
-      const Projected pm =
-        Project(ctx, ren, actor, nullptr, true, 0, H, path, onSurface, threshold);
-      int checked = 0, masked = 0, wrong = 0;
-      for (int i = 0; i < W * H && pm.Ok; ++i)
-      {
-        const double mi = e.Mask[onSurface][i];
-        if (e.Inside[i] != 1 || std::abs(mi - threshold) <= 1e-3 * threshold)
-        {
-          continue; // (a magnitude at the threshold may go either way in float)
-        }
-        const bool flagged = pm.Field.Colors[4 * i + 3] < 128;
-        masked += flagged ? 1 : 0;
-        wrong += flagged != psl::Masked(mi, threshold) ? 1 : 0;
-        ++checked;
-      }
-      const bool ok =
-        pm.Ok && checked > 5000 && wrong == 0 && masked > checked / 3 && masked < 2 * checked / 3;
-      std::printf("projection stage, mask flag (MaskOnSurface %d, threshold %.4g, %s): %d of %d "
-                  "covered pixels masked, %d wrong  %s\n",
-        onSurface, threshold, path == DrawPath::Own ? "own buffers" : "mapper", masked, checked,
-        wrong, ok ? "PASS" : "FAIL");
-      failures += ok ? 0 : 1;
-    }
-  }
-  // masking by array: the plane parameter s as the point array "M" (linear, so interpolated
-  // exactly), threshold 0.4: masked where s <= 0.4; a missing array masks by the vectors instead
-  {
-    const Projected pa =
-      Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Mapper, 1, 0.4, "M");
-    const Projected none =
-      Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Mapper, 1, 0.4, "NoSuchArray");
-    int checked = 0, masked = 0, wrong = 0, maskedWithout = 0;
-    for (int i = 0; i < W * H && pa.Ok && none.Ok; ++i)
-    {
-      if (e.Inside[i] != 1 || std::abs(e.S[i] - 0.4) <= 2e-3)
-      {
-        continue;
-      }
-      const bool flagged = pa.Field.Colors[4 * i + 3] < 128;
-      masked += flagged ? 1 : 0;
-      wrong += flagged != psl::Masked(e.S[i], 0.4) ? 1 : 0;
-      maskedWithout += none.Field.Colors[4 * i + 3] < 128 ? 1 : 0;
-      ++checked;
-    }
-    const bool ok = checked > 5000 && wrong == 0 && masked > checked / 5 &&
-                    masked < 3 * checked / 5 && maskedWithout == 0;
-    std::printf(
-      "projection stage, masking by the point array s <= 0.4: %d of %d covered pixels "
-      "masked, %d wrong; a missing array: %d masked (by the vectors, all above 0.4)  %s\n",
-      masked, checked, wrong, maskedWithout, ok ? "PASS" : "FAIL");
-    failures += ok ? 0 : 1;
-  }
+  failures += CheckMasks(ctx, ren, actor, e);
   // the stage's own buffers and shader (the default for bricks only), against the same reference
   const Projected ownPoints = Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Own);
   failures += ownPoints.Ok ? Check("point vectors, the stage's own buffers",

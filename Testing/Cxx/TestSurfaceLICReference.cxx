@@ -18,6 +18,53 @@
 
 using namespace psltest;
 
+// Interactive renders (UseLICForLOD) of the scene; the number of failed checks.
+int CheckInteractive(psltest::Scene& sc, const std::string& sceneName)
+{
+  int failures = 0;
+  // Interactive renders (UseLICForLOD, as the built-in's): off, the LIC prop is drawn as the plain
+  // surface (the image of the same prop drawn without the LIC pass's LIC) and no LIC stage runs;
+  // on, the still frame's LIC.
+  {
+    int w = 0, h = 0;
+    sc.Window->Render();
+    const std::vector<float> still = psltest::ReadRGB(sc.Window, w, h);
+    sc.Pass->InteractiveRenderOn();
+    sc.Window->Render();
+    const std::vector<float> interactive = psltest::ReadRGB(sc.Window, w, h);
+    const std::string plan = sc.Pass->GetLastStagePlan();
+    sc.Pass->UseLICForLODOn();
+    sc.Window->Render();
+    const std::vector<float> withLIC = psltest::ReadRGB(sc.Window, w, h);
+    sc.Pass->UseLICForLODOff();
+    sc.Pass->InteractiveRenderOff();
+    sc.Pass->RemoveLICProp(sc.Actor);
+    sc.Window->Render();
+    const std::vector<float> plain = psltest::ReadRGB(sc.Window, w, h);
+    sc.Pass->AddLICProp(sc.Actor);
+    auto maxDiff = [](const std::vector<float>& a, const std::vector<float>& b) {
+      double m = a.size() == b.size() ? 0.0 : 1e9;
+      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
+      {
+        m = std::max(m, std::abs(static_cast<double>(a[k]) - b[k]));
+      }
+      return m;
+    };
+    const bool ok = maxDiff(interactive, plain) <= 1.0 / 255 &&
+                    maxDiff(interactive, still) > 16.0 / 255 &&
+                    maxDiff(withLIC, still) <= 1.0 / 255 &&
+                    plan.find("interactive render with UseLICForLOD off") != std::string::npos &&
+                    plan.find("lic: ran") == std::string::npos;
+    std::cout << sceneName << " interactive render: UseLICForLOD off draws the plain surface (max "
+              << 255 * maxDiff(interactive, plain) << "/255 from it, "
+              << 255 * maxDiff(interactive, still) << "/255 from the LIC), on the LIC (max "
+              << 255 * maxDiff(withLIC, still) << "/255 from the still frame)"
+              << (ok ? "  PASS" : "  FAIL") << "\n";
+    failures += ok ? 0 : 1;
+  }
+  return failures;
+}
+
 int main(int argc, char* argv[])
 {
   const std::string sceneName = Arg(argc, argv, "--scene", "teapot");
@@ -181,46 +228,7 @@ int main(int argc, char* argv[])
               << "\n";
     failures += pass ? 0 : 1;
   }
-  // Interactive renders (UseLICForLOD, as the built-in's): off, the LIC prop is drawn as the plain
-  // surface (the image of the same prop drawn without the LIC pass's LIC) and no LIC stage runs;
-  // on, the still frame's LIC.
-  {
-    int w = 0, h = 0;
-    sc.Window->Render();
-    const std::vector<float> still = psltest::ReadRGB(sc.Window, w, h);
-    sc.Pass->InteractiveRenderOn();
-    sc.Window->Render();
-    const std::vector<float> interactive = psltest::ReadRGB(sc.Window, w, h);
-    const std::string plan = sc.Pass->GetLastStagePlan();
-    sc.Pass->UseLICForLODOn();
-    sc.Window->Render();
-    const std::vector<float> withLIC = psltest::ReadRGB(sc.Window, w, h);
-    sc.Pass->UseLICForLODOff();
-    sc.Pass->InteractiveRenderOff();
-    sc.Pass->RemoveLICProp(sc.Actor);
-    sc.Window->Render();
-    const std::vector<float> plain = psltest::ReadRGB(sc.Window, w, h);
-    sc.Pass->AddLICProp(sc.Actor);
-    auto maxDiff = [](const std::vector<float>& a, const std::vector<float>& b) {
-      double m = a.size() == b.size() ? 0.0 : 1e9;
-      for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
-      {
-        m = std::max(m, std::abs(static_cast<double>(a[k]) - b[k]));
-      }
-      return m;
-    };
-    const bool ok = maxDiff(interactive, plain) <= 1.0 / 255 &&
-                    maxDiff(interactive, still) > 16.0 / 255 &&
-                    maxDiff(withLIC, still) <= 1.0 / 255 &&
-                    plan.find("interactive render with UseLICForLOD off") != std::string::npos &&
-                    plan.find("lic: ran") == std::string::npos;
-    std::cout << sceneName << " interactive render: UseLICForLOD off draws the plain surface (max "
-              << 255 * maxDiff(interactive, plain) << "/255 from it, "
-              << 255 * maxDiff(interactive, still) << "/255 from the LIC), on the LIC (max "
-              << 255 * maxDiff(withLIC, still) << "/255 from the still frame)"
-              << (ok ? "  PASS" : "  FAIL") << "\n";
-    failures += ok ? 0 : 1;
-  }
+  failures += CheckInteractive(sc, sceneName);
   std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastStagePlan();
   return failures == 0 ? 0 : 1;
 }
