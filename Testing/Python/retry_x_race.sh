@@ -2,7 +2,9 @@
 # Runs a ParaView test command; if it fails only because a process could not open the X display
 # ("bad X server connection": several ranks connecting to one Xvfb at the same moment sometimes
 # lose that race on this machine), runs it again, at most 8 times in all. Any other failure is
-# final. The verdict is the file OK (written by the test script).
+# final, except ParaView's vtkPVRenderView::Render assertion (the ranks disagree about
+# distributed rendering; seen once in a fresh-clone run), which is reported as "PV-ASSERT" and
+# run again. The verdict is the file OK (written by the test script).
 # An attempt that runs longer than PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most
 # about 20) is a hang: its processes, their states and kernel wait channels are printed, they are
 # killed, and the command is run again; every hang is reported in the log as "HANG", with the
@@ -50,6 +52,14 @@ for attempt in 1 2 3 4 5 6 7 8; do
   if [ -f "$OK" ]; then
     rm -f "$LOG"
     exit 0
+  fi
+  # ParaView's own disagreement between the ranks about distributed rendering, before our pass
+  # draws (the same family as the rare delivery hang): reported as PV-ASSERT and run again
+  if grep -q "vtkPVRenderView::Render(bool, bool): Assertion" "$LOG"; then
+    rm -f "$LOG"
+    echo "PV-ASSERT: attempt $attempt: ParaView's vtkPVRenderView::Render assertion (the ranks"
+    echo "disagree about distributed rendering); running again"
+    continue
   fi
   if ! grep -q "bad X server connection" "$LOG"; then
     rm -f "$LOG"
