@@ -300,10 +300,21 @@ bool vtkPSLLICStage::Run(
     hist.RecountTotal();
     return psl::RobustBounds(hist, low, high);
   };
+  // the owned rows' surface colours and mask flags, read once (masked pixels show no LIC, so they
+  // stay out of the stretches as the built-in's)
+  const unsigned char* colors = nullptr;
+  auto ownColors = [&]() {
+    if (!colors && c.Colors)
+    {
+      colors = c.Colors();
+    }
+    return colors;
+  };
+  const std::size_t ownPixels = static_cast<std::size_t>(w) * rows;
   auto licBounds = [&](double low, double high) {
     readLIC();
     psl::ContrastHistogram hist;
-    psl::LICHistogramOf(licRows->GetPointer(0), static_cast<std::size_t>(w) * rows, hist);
+    psl::LICHistogramOf(licRows->GetPointer(0), ownColors(), ownPixels, hist);
     return globalBounds(hist, low, high);
   };
   if (ok && c.Enhanced)
@@ -356,7 +367,12 @@ bool vtkPSLLICStage::Run(
   if (ok && colorContrast)
   {
     psl::ContrastHistogram hist;
-    c.Lightness(licRows->GetPointer(0), out.LICStretch, hist);
+    const unsigned char* rgba = ownColors();
+    if (rgba)
+    {
+      psl::BlendedLightnessHistogram(licRows->GetPointer(0), rgba, ownPixels, out.LICStretch,
+        c.ColorMode, c.Intensity, c.Bias, hist);
+    }
     out.ColorStretch = globalBounds(hist, c.LowColor, c.HighColor);
     plan.Add("color contrast", psl::StageStatus::Ran)
       << "ran (HSL lightness of the blended colour over all ranks, " << BoundsText(out.ColorStretch)

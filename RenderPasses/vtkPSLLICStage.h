@@ -104,10 +104,12 @@ public:
     bool MeasureCoverage = false; ///< read the covered pixels per row even without a stretch
     /// Sums histogram counts over the ranks (a collective in parallel frames).
     std::function<void(unsigned long long* counts, int n)> Reduce;
-    /// Adds the lightness of the blended colour of the owned rows (LIC values `lic`) to `hist`.
-    std::function<void(
-      const float* lic, const psl::ContrastBounds& licStretch, psl::ContrastHistogram& hist)>
-      Lightness;
+    /// The shading's blend of the LIC and the colour (for the colour contrast's lightness).
+    int ColorMode = 0;
+    double Intensity = 0.8, Bias = 0.0;
+    /// The RGBA8 surface colours of the owned rows, alpha below 128 where masked (read back from
+    /// the projection stage when a stretch first needs them, at most once a frame).
+    std::function<const unsigned char*()> Colors;
   };
 
   /// What Run() found.
@@ -120,7 +122,8 @@ public:
 
   /**
    * The stage: the LIC (the enhanced LIC's two passes), then the global robust ranges of the
-   * stretches (one reduction each, always in this order: enhanced LIC's first pass, LIC, colour).
+   * stretches (one reduction each, always in this order: enhanced LIC's first pass, LIC, colour),
+   * each over the covered pixels that are not masked.
    * False if a shader did not compile. The stage plan's lines go to `plan`.
    */
   bool Run(const Request& r, const ContrastRequest& c, Result& out, psl::StagePlan& plan);

@@ -2,6 +2,7 @@
 #include "vtkPSLPassTesting.h"
 
 #include "vtkParallelSurfaceLICPass.h"
+#include "vtkParallelSurfaceLICPassInternals.h"
 
 #include <algorithm>
 
@@ -50,4 +51,11 @@ void vtkPSLPassTesting::SetStripe(
 void vtkPSLPassTesting::ClearStripe(vtkParallelSurfaceLICPass* pass)
 {
   pass->ClearStripe();
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLPassTesting::SetHistogramReduction(
+  vtkParallelSurfaceLICPass* pass, std::function<void(unsigned long long*, int)> reduce)
+{
+  pass->Internals->TestReduction = std::move(reduce);
 }

@@ -24,13 +24,20 @@
  *   zones, see psl::ProjectedRows), so that a pixel gets the same projected vector as in a
  *   whole-viewport render. Rows count from the bottom of the viewport; only the owned rows are
  *   shaded into the framebuffer. ClearStripe(): the whole viewport again (the default).
+ * - SetHistogramReduction(): a stand-in for the sum over the ranks of the contrast histograms
+ *   (the enhanced LIC's first-pass stretch, the LIC and colour contrast), so that stripes
+ *   rendered one after another in one process can be given the histograms a parallel frame's
+ *   ranks would share. The function gets each reduction's counts in frame order and replaces
+ *   them with the global counts. An empty function restores the default (the counts of this
+ *   process, or the compositer's reduction inside a parallel frame).
  */
 #ifndef vtkPSLPassTesting_h
 #define vtkPSLPassTesting_h
 
 #include "PSLRenderPassesModule.h" // for export macro
 
-#include <string> // for std::string
+#include <functional> // for std::function
+#include <string>     // for std::string
 
 class vtkFloatArray;
 class vtkParallelSurfaceLICPass;
@@ -57,6 +64,8 @@ public:
     vtkParallelSurfaceLICPass* pass, int ownBegin, int ownEnd, int projBegin, int projEnd);
   static void ClearStripe(vtkParallelSurfaceLICPass* pass);
   ///@}
+  static void SetHistogramReduction(
+    vtkParallelSurfaceLICPass* pass, std::function<void(unsigned long long* counts, int n)> reduce);
 };
 
 #endif

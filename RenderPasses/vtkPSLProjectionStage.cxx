@@ -571,11 +571,9 @@ void vtkPSLProjectionStage::ReadField(psl::ProjectedField& field, int w, int fh)
 }
 
 //------------------------------------------------------------------------------
-void vtkPSLProjectionStage::LightnessHistogram(const float* lic, int w, int y0, int rows,
-  const psl::ContrastBounds& licStretch, int colorMode, double intensity, double bias,
-  psl::ContrastHistogram& hist)
+void vtkPSLProjectionStage::ReadColors(int w, int y0, int rows, std::vector<unsigned char>& rgba)
 {
-  std::vector<unsigned char> rgba(static_cast<std::size_t>(4) * w * rows);
+  rgba.resize(static_cast<std::size_t>(4) * w * std::max(rows, 0));
   vtkOpenGLState* st = this->Context->GetState();
   st->PushReadFramebufferBinding();
   this->ProjectionFBO->Bind(GL_READ_FRAMEBUFFER);
@@ -583,8 +581,6 @@ void vtkPSLProjectionStage::LightnessHistogram(const float* lic, int w, int y0, 
   psl::gl::ReadRows(w, y0, rows,
     { { [fbo]() { fbo->ActivateReadBuffer(1); }, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data() } });
   st->PopReadFramebufferBinding();
-  psl::BlendedLightnessHistogram(lic, rgba.data(), static_cast<std::size_t>(w) * rows, licStretch,
-    colorMode, intensity, bias, hist);
 }
 
 //------------------------------------------------------------------------------

@@ -113,13 +113,10 @@ public:
   void ReadField(psl::ProjectedField& field, int w, int rows);
 
   /**
-   * Add the HSL lightness of the blended colour (what the shading writes) of the covered pixels
-   * of `rows` rows from row y0 to `hist`: the surface colours are read back and blended with the
-   * stretched LIC values `lic` (-1: uncovered) as the shading does.
+   * Read the RGBA8 surface colours of `rows` rows from row y0 back into `rgba` (alpha below 128:
+   * masked), after Project() and DrawColors().
    */
-  void LightnessHistogram(const float* lic, int w, int y0, int rows,
-    const psl::ContrastBounds& licStretch, int colorMode, double intensity, double bias,
-    psl::ContrastHistogram& hist);
+  void ReadColors(int w, int y0, int rows, std::vector<unsigned char>& rgba);
 
   /// Read the vectors (2 components) or the depth of w x rows pixels into `out`.
   void ReadVectors(int w, int rows, vtkFloatArray* out);

@@ -356,9 +356,12 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   c.HighColor = S.HighColorContrastEnhancementFactor;
   c.MeasureCoverage = in.MeasureCoverage;
   c.Reduce = in.Reduce;
-  c.Lightness = [&](const float* lic, const psl::ContrastBounds& s, psl::ContrastHistogram& hist) {
-    this->Projection->LightnessHistogram(lic, w, own.Begin - proj.Begin, own.End - own.Begin, s,
-      S.ColorMode, S.LICIntensity, S.MapModeBias, hist);
+  c.ColorMode = S.ColorMode;
+  c.Intensity = S.LICIntensity;
+  c.Bias = S.MapModeBias;
+  c.Colors = [&]() {
+    this->Projection->ReadColors(w, own.Begin - proj.Begin, own.End - own.Begin, this->OwnColors);
+    return this->OwnColors.data();
   };
   vtkPSLLICStage::Result res;
   const bool ok = this->LIC->Run(r, c, res, plan);

@@ -159,6 +159,7 @@ private:
   psl::ProjectedField Field;
   psl::StageClock Clock;
   std::vector<int> RowCoverage;
+  std::vector<unsigned char> OwnColors; // the owned rows' surface colours, for the stretches
   double ContrastRange[2] = { 0, 1 };
   int PropsDrawn = 0;
   vtkNew<vtkFloatArray> CapturedVectors;

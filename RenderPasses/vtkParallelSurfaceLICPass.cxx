@@ -702,7 +702,11 @@ void vtkParallelSurfaceLICPass::CallReduceHistogram(unsigned long long* counts, 
   // time is not the stage's)
   vtkInternals& I = *this->Internals;
   const double w0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
-  if (I.ParallelActive)
+  if (I.TestReduction)
+  {
+    I.TestReduction(counts, n);
+  }
+  else if (I.ParallelActive)
   {
     I.Compositer->AllReduceHistogram(counts, n);
   }

@@ -23,6 +23,7 @@
 
 #include "psl_stage_plan.h"
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -54,6 +55,8 @@ public:
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;
   bool ParallelActive = false; // inside a parallel frame: the contrast reductions are collective
+  // the testing interface's stand-in for the reduction over the ranks (vtkPSLPassTesting)
+  std::function<void(unsigned long long*, int)> TestReduction;
   // Working buffers of a parallel frame, reused from frame to frame: steady-state frames allocate
   // nothing (fresh multi-megabyte blocks would be page-faulted in again every frame once glibc
   // serves them with mmap, as it does after a process freed blocks above its mmap threshold).

@@ -300,6 +300,27 @@ void LICHistogramOf(const float* lic, std::size_t n, ContrastHistogram& h)
   }
 }
 
+void LICHistogramOf(
+  const float* lic, const unsigned char* rgba, std::size_t n, ContrastHistogram& h)
+{
+  if (!rgba)
+  {
+    LICHistogramOf(lic, n, h);
+    return;
+  }
+  if (!lic)
+  {
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (lic[k] >= 0.0f && rgba[4 * k + 3] >= 128)
+    {
+      h.Add(lic[k]);
+    }
+  }
+}
+
 void RGBToHSL(const float rgb[3], float hsl[3])
 {
   double d[3];
@@ -362,10 +383,11 @@ void MapLICOntoLightness(float rgb[3], float lic, float bias)
     rgb[c] = static_cast<float>(f * rgb[c]);
   }
 }
-ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double highFactor)
+ContrastBounds StretchCovered(
+  std::vector<float>& img, double lowFactor, double highFactor, const unsigned char* rgba)
 {
   ContrastHistogram h;
-  LICHistogramOf(img.data(), img.size(), h);
+  LICHistogramOf(img.data(), rgba, img.size(), h);
   const ContrastBounds b = RobustBounds(h, lowFactor, highFactor);
   for (float& v : img)
   {

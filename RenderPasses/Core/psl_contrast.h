@@ -137,11 +137,22 @@ float Stretch(float v, const ContrastBounds& b);
 void LICHistogramOf(const float* lic, std::size_t n, ContrastHistogram& h);
 
 /**
+ * The same, leaving out the masked pixels too (`rgba`: the RGBA8 surface colours, whose alpha
+ * below 128 flags a masked pixel), as the built-in leaves masked fragments out of its stretches:
+ * a masked pixel shows no LIC. With rgba null, LICHistogramOf(lic, n, h).
+ */
+void LICHistogramOf(
+  const float* lic, const unsigned char* rgba, std::size_t n, ContrastHistogram& h);
+
+/**
  * The specification of the pass's LIC contrast stretch on one image (the CPU reference): the
  * robust bounds of the histogram of its covered (non-negative) values with the given factors,
  * applied to every covered value (uncovered ones are left as they are). Returns the bounds.
+ * With `rgba` (the surface colours, see LICHistogramOf()), masked pixels are left out of the
+ * histogram (and stretched all the same).
  */
-ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double highFactor);
+ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double highFactor,
+  const unsigned char* rgba = nullptr);
 
 /**
  * RGB -> HSL, all components in [0, 1] (H in [0, 1), a fraction of the colour wheel; red 0,

@@ -21,8 +21,10 @@
 // scene: the same for the teapot in the tornado volume (normalised vectors, kernel length 10 px,
 //   as the defaults 40 x 0.25), image error against RK4 with 1000 steps of 0.01 px.
 // decomposition: the teapot (and the slice) rendered in 4 sort-first stripes in one process (what
-//   each rank renders, see TestSurfaceLICStripes) with buffer-zone scales 0 .. 1.5: difference of
-//   the assembled image from the one-rank image and the extra rows projected.
+//   each rank renders, see TestSurfaceLICStripes) with buffer-zone scales 0 .. 1.5, with the
+//   enhanced LIC off and on (its first-pass stretch from the histograms of all stripes, as the
+//   ranks share them): difference of the assembled image from the one-rank image and the extra
+//   rows projected.
 #include "PSLTestScenes.h"
 #include "vtkPSLPassTesting.h"
 
@@ -40,6 +42,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 using namespace psltest;
@@ -328,78 +331,168 @@ void ScenePart(std::ostream& js, int reps)
   js << "]}";
 }
 
+// The contrast histograms summed as over the ranks, for stripes rendered one after another in one
+// process. Sweep k renders every stripe with the global counts of reductions 0 .. k-1 known and
+// keeps each stripe's counts of reduction k (a later reduction depends on the earlier ones'
+// results: the enhanced LIC's first-pass stretch changes the second pass). Once a sweep makes no
+// reduction beyond the known ones, its stripes are what the ranks of a parallel frame render.
+class ModelledReduction
+{
+public:
+  void StartFrame(int stripe)
+  {
+    this->Stripe = stripe;
+    this->Call = 0;
+  }
+  void Reduce(unsigned long long* counts, int n)
+  {
+    const std::size_t k = this->Call++;
+    this->Calls = std::max(this->Calls, this->Call);
+    if (k < this->Known.size())
+    {
+      std::copy(this->Known[k].begin(), this->Known[k].end(), counts);
+    }
+    else if (k == this->Known.size())
+    {
+      this->Pending[this->Stripe].assign(counts, counts + n);
+    }
+  }
+  /// Whether another sweep is needed (the global counts of one more reduction are now known).
+  bool EndSweep()
+  {
+    if (this->Calls <= this->Known.size())
+    {
+      return false;
+    }
+    std::vector<unsigned long long> sum;
+    for (const auto& p : this->Pending)
+    {
+      sum.resize(std::max(sum.size(), p.second.size()), 0);
+      for (std::size_t i = 0; i < p.second.size(); ++i)
+      {
+        sum[i] += p.second[i];
+      }
+    }
+    this->Known.push_back(sum);
+    this->Pending.clear();
+    return true;
+  }
+
+private:
+  std::vector<std::vector<unsigned long long>> Known;
+  std::map<int, std::vector<unsigned long long>> Pending;
+  int Stripe = 0;
+  std::size_t Call = 0, Calls = 0;
+};
+
+// The image of `ranks` static sort-first stripes with `zone` rows of buffer zone, rendered one
+// after another and assembled; the rows projected over all stripes and the sum of the stripes'
+// median projection times.
+std::vector<float> RenderStripes(
+  Scene& sc, int ranks, int zone, int reps, int& projected, double& projTime)
+{
+  int w, h;
+  ReadRGB(sc.Window, w, h);
+  const std::vector<int> b = psl::StaticBoundaries(h, ranks);
+  auto reduction = std::make_shared<ModelledReduction>();
+  vtkPSLPassTesting::SetHistogramReduction(
+    sc.Pass, [reduction](unsigned long long* c, int n) { reduction->Reduce(c, n); });
+  std::vector<float> assembled;
+  do
+  {
+    assembled.assign(3 * static_cast<std::size_t>(w) * h, 0.0f);
+    projected = 0;
+    projTime = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      const psl::RowRange own = psl::StripeRows(b, r);
+      const psl::RowRange proj = psl::ProjectedRows(b, r, zone);
+      projected += proj.Size();
+      vtkPSLPassTesting::SetStripe(sc.Pass, own.Begin, own.End, proj.Begin, proj.End);
+      std::vector<double> t;
+      for (int k = 0; k < reps; ++k)
+      {
+        reduction->StartFrame(r);
+        sc.Window->Render();
+        t.push_back(sc.Pass->GetLastStageTime("projection"));
+      }
+      projTime += Median(t);
+      int w2, h2;
+      const std::vector<float> img = ReadRGB(sc.Window, w2, h2);
+      std::copy(img.begin() + 3 * static_cast<std::size_t>(own.Begin) * w,
+        img.begin() + 3 * static_cast<std::size_t>(own.End) * w,
+        assembled.begin() + 3 * static_cast<std::size_t>(own.Begin) * w);
+    }
+  } while (reduction->EndSweep());
+  vtkPSLPassTesting::SetHistogramReduction(sc.Pass, nullptr);
+  vtkPSLPassTesting::ClearStripe(sc.Pass);
+  return assembled;
+}
+
+// One scene's decomposition error against the buffer-zone scale.
+void DecompositionScene(std::ostream& js, const char* name, bool enhanced, int reps)
+{
+  SceneOptions opt;
+  opt.Width = opt.Height = 400;
+  Scene sc;
+  MakeScene(name, opt, sc);
+  sc.Pass->SetEnhancedLIC(enhanced);
+  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
+  sc.Pass->MeasureStageTimesOn();
+  sc.Window->Render();
+  sc.Window->Render();
+  int w, h;
+  const std::vector<float> full = ReadRGB(sc.Window, w, h);
+  const double projFull = sc.Pass->GetLastStageTime("projection");
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h);
+  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
+  for (std::size_t k = 0; k < mask.size(); ++k)
+  {
+    mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+  }
+  js << "{\"scene\": \"" << name << "\", \"enhanced\": " << (enhanced ? "true" : "false")
+     << ", \"height\": " << h << ", \"projection_ms_one_rank\": " << Num(projFull * 1e3)
+     << ", \"runs\": [";
+  bool first = true;
+  const int ranks = 4;
+  for (double scale : { 0.0, 0.25, 0.5, 1.0, 1.5 })
+  {
+    // the pass's zone for the whole LIC pipeline (both enhanced passes), rounded up to
+    // llvmpipe's 2-row blocks as the compositer does; the pass's margins follow the scale too
+    sc.Pass->SetBufferZoneScale(scale);
+    const int zone = psl::AlignUp(psl::LICPipelineMargins(sc.Pass->GetNumberOfSteps(),
+                                    sc.Pass->GetStepSize(), 1.0, scale, enhanced, 0)
+                                    .Zone,
+      2);
+    int projected = 0;
+    double projTime = 0;
+    const std::vector<float> assembled = RenderStripes(sc, ranks, zone, reps, projected, projTime);
+    const psl::ErrorStats st =
+      psl::CompareImages(assembled.data(), full.data(), mask.data(), w, h, 3);
+    js << (first ? "" : ", ") << "{\"scale\": " << scale << ", \"zone_rows\": " << zone
+       << ", \"rows_projected\": " << projected << ", \"extra_rows\": " << projected - h
+       << ", \"projection_ms_sum\": " << Num(projTime * 1e3) << ", \"image\": " << StatsJSON(st)
+       << "}";
+    first = false;
+    std::cerr << name << (enhanced ? " (enhanced)" : "") << " zone scale " << scale << " (" << zone
+              << " rows): extra rows " << projected - h << ", " << st.ToString() << "\n";
+  }
+  js << "]}";
+}
+
 void DecompositionPart(std::ostream& js, int reps)
 {
+  // EnhanceContrast at its default, off
   js << "\"decomposition\": {\"stripes\": 4, \"scenes\": [";
-  bool firstScene = true;
-  for (const char* name : { "teapot", "slice" })
+  bool first = true;
+  for (bool enhanced : { false, true })
   {
-    SceneOptions opt;
-    opt.Width = opt.Height = 400;
-    Scene sc;
-    MakeScene(name, opt, sc);
-    // a global min/max (the contrast stretch, the enhanced LIC's first pass) needs the MPI
-    // reduction
-    sc.Pass->SetEnhanceContrast(false);
-    sc.Pass->SetEnhancedLIC(false);
-    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
-    sc.Pass->MeasureStageTimesOn();
-    sc.Window->Render();
-    sc.Window->Render();
-    int w, h;
-    const std::vector<float> full = ReadRGB(sc.Window, w, h);
-    const double projFull = sc.Pass->GetLastStageTime("projection");
-    std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h);
-    vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
-    for (std::size_t k = 0; k < mask.size(); ++k)
+    for (const char* name : { "teapot", "slice" })
     {
-      mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
-    }
-    js << (firstScene ? "" : ", ") << "{\"scene\": \"" << name << "\", \"height\": " << h
-       << ", \"projection_ms_one_rank\": " << Num(projFull * 1e3) << ", \"runs\": [";
-    firstScene = false;
-    bool first = true;
-    const int ranks = 4;
-    const std::vector<int> b = psl::StaticBoundaries(h, ranks);
-    for (double scale : { 0.0, 0.25, 0.5, 1.0, 1.5 })
-    {
-      // as the pass: rounded up to llvmpipe's 2-row blocks
-      const int zone = psl::AlignUp(
-        psl::BufferZoneRows(sc.Pass->GetNumberOfSteps(), sc.Pass->GetStepSize(), 1.0, scale), 2);
-      std::vector<float> assembled(full.size(), 0.0f);
-      int projected = 0;
-      double projTime = 0;
-      for (int r = 0; r < ranks; ++r)
-      {
-        const psl::RowRange own = psl::StripeRows(b, r);
-        const psl::RowRange proj = psl::ProjectedRows(b, r, zone);
-        projected += proj.Size();
-        vtkPSLPassTesting::SetStripe(sc.Pass, own.Begin, own.End, proj.Begin, proj.End);
-        std::vector<double> t;
-        for (int k = 0; k < reps; ++k)
-        {
-          sc.Window->Render();
-          t.push_back(sc.Pass->GetLastStageTime("projection"));
-        }
-        projTime += Median(t);
-        int w2, h2;
-        const std::vector<float> img = ReadRGB(sc.Window, w2, h2);
-        std::copy(img.begin() + 3 * static_cast<std::size_t>(own.Begin) * w,
-          img.begin() + 3 * static_cast<std::size_t>(own.End) * w,
-          assembled.begin() + 3 * static_cast<std::size_t>(own.Begin) * w);
-      }
-      vtkPSLPassTesting::ClearStripe(sc.Pass);
-      const psl::ErrorStats st =
-        psl::CompareImages(assembled.data(), full.data(), mask.data(), w, h, 3);
-      js << (first ? "" : ", ") << "{\"scale\": " << scale << ", \"zone_rows\": " << zone
-         << ", \"rows_projected\": " << projected << ", \"extra_rows\": " << projected - h
-         << ", \"projection_ms_sum\": " << Num(projTime * 1e3) << ", \"image\": " << StatsJSON(st)
-         << "}";
+      js << (first ? "" : ", ");
       first = false;
-      std::cerr << name << " zone scale " << scale << " (" << zone << " rows): extra rows "
-                << projected - h << ", " << st.ToString() << "\n";
+      DecompositionScene(js, name, enhanced, reps);
     }
-    js << "]}";
   }
   js << "]}";
 }

@@ -78,6 +78,10 @@ def integration_tables(acc, lines, summary):
     lines.append("")
 
 
+def scene_label(s):
+    return s["scene"] + (", enhanced LIC" if s.get("enhanced") else "")
+
+
 def decomposition_table(acc, lines, summary):
     dec = acc["decomposition"]
     lines.append("### Decomposition error: %d sort-first stripes against one rank (400x400, 40 "
@@ -91,11 +95,12 @@ def decomposition_table(acc, lines, summary):
         for r in s["runs"]:
             im = r["image"]
             lines.append("| %s | %g | %d | %d (%.0f%%) | %.2fx | %.4f%% | %.0f | %.3f | %.4f |" % (
-                s["scene"], r["scale"], r["zone_rows"], r["extra_rows"],
+                scene_label(s), r["scale"], r["zone_rows"], r["extra_rows"],
                 100.0 * r["extra_rows"] / s["height"],
                 r["projection_ms_sum"] / s["projection_ms_one_rank"], 100 * im["within_1"],
                 im["max"], im["worst_band"], im["mean"]))
-            summary["decomposition"].append(dict(scene=s["scene"], **r))
+            summary["decomposition"].append(dict(scene=s["scene"], enhanced=s.get("enhanced", False),
+                                                 **r))
     lines.append("")
 
 
@@ -236,11 +241,11 @@ def plots(d, acc, summary):
     for s in acc["decomposition"]["scenes"]:
         sc = [r["scale"] for r in s["runs"]]
         ax[0].semilogy(sc, [max(1e-3, r["image"]["worst_band"]) for r in s["runs"]], "o-",
-                       label=s["scene"] + ": worst 8-row band")
+                       label=scene_label(s) + ": worst 8-row band")
         ax[0].semilogy(sc, [max(1e-3, r["image"]["max"]) for r in s["runs"]], "s:",
-                       label=s["scene"] + ": max")
+                       label=scene_label(s) + ": max")
         ax[1].plot(sc, [100.0 * r["extra_rows"] / s["height"] for r in s["runs"]], "o-",
-                   label=s["scene"])
+                   label=scene_label(s))
     ax[0].axhline(0.25, color="k", lw=0.6, ls="--")
     ax[0].set_xlabel("BufferZoneScale")
     ax[0].set_ylabel("difference from one rank (1/255)")

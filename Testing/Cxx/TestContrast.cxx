@@ -159,6 +159,32 @@ TEST_CASE("histogram merge equals the histogram of the union", "[contrast]")
   REQUIRE(SameCounts(hl, hu));
 }
 
+TEST_CASE("the LIC histogram leaves masked pixels out", "[contrast]")
+{
+  // alpha below 128 flags a masked pixel (the projection's mask flag); uncovered pixels (-1) and
+  // NaN stay out as before; no colours: every covered pixel counts
+  const std::vector<float> lic = { 0.1f, 0.9f, 0.5f, -1.0f, std::nanf(""), 0.7f };
+  const std::vector<unsigned char> rgba = { 9, 9, 9, 255, 9, 9, 9, 0, 9, 9, 9, 127, 9, 9, 9, 0, 9,
+    9, 9, 255, 9, 9, 9, 128 };
+  ContrastHistogram masked, expected, all, allExpected;
+  LICHistogramOf(lic.data(), rgba.data(), lic.size(), masked);
+  expected.Add(0.1f);
+  expected.Add(0.7f);
+  REQUIRE(SameCounts(masked, expected));
+  LICHistogramOf(lic.data(), nullptr, lic.size(), all);
+  LICHistogramOf(lic.data(), lic.size(), allExpected);
+  REQUIRE(SameCounts(all, allExpected));
+  REQUIRE(all.Total == 4);
+  // the specification's stretch: bounds from the unmasked pixels, applied to every covered one
+  std::vector<float> img = lic;
+  const ContrastBounds b = StretchCovered(img, 0.0, 0.0, rgba.data());
+  REQUIRE(b.Valid);
+  REQUIRE(b.Lo == Approx(0.1).margin(1.0 / ContrastHistogram::Bins));
+  REQUIRE(b.Hi == Approx(0.7).margin(1.0 / ContrastHistogram::Bins));
+  REQUIRE(img[1] == 1.0f); // masked, stretched and clamped all the same
+  REQUIRE(img[3] == -1.0f);
+}
+
 TEST_CASE("robust bounds of a uniform ramp are its quantiles", "[contrast]")
 {
   const int n = 100000;

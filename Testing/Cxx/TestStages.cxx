@@ -31,6 +31,7 @@
 #include "psl_image_metrics.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
+#include "psl_stage_plan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -81,9 +82,16 @@ struct ShadeCheck
   std::vector<float> Depth;        // out: its depth
 };
 
+// The LIC stage's whole run with its stretches (RunStage's `contrast`): the request and the result.
+struct ContrastCheck
+{
+  vtkPSLLICStage::ContrastRequest Request;
+  vtkPSLLICStage::Result Result;
+};
+
 std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f,
   const std::vector<float>& depth, int pb, int pe, int ob, int oe, int integrator, int kernel,
-  ShadeCheck* shade = nullptr)
+  ShadeCheck* shade = nullptr, ContrastCheck* contrast = nullptr)
 {
   const int fh = pe - pb;
   vtkNew<vtkPSLProjectionStage> proj;
@@ -123,7 +131,9 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
   r.Kernel = kernel;
   r.Steps = 20;
   r.StepSize = 0.5;
-  if (!lic->Convolve(r, false, r.Steps, 0))
+  psl::StagePlan plan;
+  if (contrast ? !lic->Run(r, contrast->Request, contrast->Result, plan)
+               : !lic->Convolve(r, false, r.Steps, 0))
   {
     std::cout << "the LIC shader did not compile\n";
     return out;
@@ -236,6 +246,50 @@ int CheckShadeStage(
 }
 }
 
+// The LIC stretch leaves masked pixels out (as the built-in's): the pixels with the brightest 30%
+// of the LIC masked, the stage's robust range against psl::StretchCovered with the same mask, and
+// far from the range without the mask (so that a stage ignoring the mask fails).
+int CheckMaskedContrast(
+  vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f, const std::vector<float>& depth)
+{
+  std::vector<float> values = RunStage(ctx, f, depth, 0, H, 0, H, 1, 0);
+  std::vector<float> covered;
+  for (float v : values)
+  {
+    if (v >= 0)
+    {
+      covered.push_back(v);
+    }
+  }
+  if (values.size() != f.Covered.size() || covered.size() < 1000)
+  {
+    std::cout << "masked LIC contrast: the LIC stage produced no image  FAIL\n";
+    return 1;
+  }
+  std::nth_element(covered.begin(), covered.begin() + covered.size() * 7 / 10, covered.end());
+  const float cut = covered[covered.size() * 7 / 10];
+  std::vector<unsigned char> rgba(4 * values.size(), 255);
+  for (std::size_t k = 0; k < values.size(); ++k)
+  {
+    rgba[4 * k + 3] = values[k] > cut ? 0 : 255;
+  }
+  ContrastCheck c;
+  c.Request.Mode = 1; // LIC Only, the full robust range
+  c.Request.Reduce = [](unsigned long long*, int) {};
+  c.Request.Colors = [&rgba]() { return rgba.data(); };
+  RunStage(ctx, f, depth, 0, H, 0, H, 1, 0, nullptr, &c);
+  std::vector<float> unmasked = values;
+  const psl::ContrastBounds cpu = psl::StretchCovered(values, 0.0, 0.0, rgba.data());
+  const psl::ContrastBounds all = psl::StretchCovered(unmasked, 0.0, 0.0);
+  const psl::ContrastBounds& gpu = c.Result.LICStretch;
+  const bool ok = gpu.Valid && cpu.Valid && std::abs(gpu.Lo - cpu.Lo) <= 1.0 / 255 &&
+                  std::abs(gpu.Hi - cpu.Hi) <= 1.0 / 255 && all.Hi - cpu.Hi > 8.0 / 255;
+  std::cout << "LIC stage's contrast with the brightest 30% masked: GPU " << gpu.Lo << " .. "
+            << gpu.Hi << ", CPU " << cpu.Lo << " .. " << cpu.Hi << " (unmasked " << all.Lo << " .. "
+            << all.Hi << ")" << (ok ? "  PASS" : "  FAIL") << "\n";
+  return ok ? 0 : 1;
+}
+
 int main()
 {
   vtkNew<vtkRenderWindow> win;
@@ -314,5 +368,6 @@ int main()
     failures += ok ? 0 : 1;
   }
   failures += CheckShadeStage(ctx, f, depth);
+  failures += CheckMaskedContrast(ctx, f, depth);
   return failures == 0 ? 0 : 1;
 }

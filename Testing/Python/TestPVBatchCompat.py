@@ -10,8 +10,9 @@ PSL<name>, takes the value: no unknown or unlinked property), and the image chan
 (at least 1% of the covered pixels by more than 2/255). Properties that depend on another are set
 in that context (MapModeBias under ColorMode Multiply, the noise controls with
 GenerateNoiseTexture on, the contrast factors with their contrast mode), each on a new display.
-UseLICForLOD is checked for the link only: its effect on interactive renders is checked by
-psl.reference, since pvbatch's InteractiveRender() did not request LOD renders here.
+UseLICForLOD is checked on interactive renders (psl_pv_scene.interactive_shot: an LOD render, as
+a mouse drag makes): off, the surface is drawn plain and the stage plan says so; on, the LIC is
+drawn, so the interactive image changes.
 Writes OUTDIR/compat.ok only if every check passes.
 
 Under the LIC contrast stretch a change of the noise's range is undone by the stretch: the pass
@@ -126,11 +127,22 @@ for name, value, context in TABLE:
     checks.append(("%s = %r (after %s)" % (name, value, context or "defaults"), ok,
                    "ours %s, built-in %s, %.1f%% of covered pixels changed" % (
                        linked, builtin_value(name), 100 * frac)))
-# UseLICForLOD: linked (its effect on interactive renders is psl.reference's)
+# UseLICForLOD: its effect is on interactive (LOD) renders
 fresh_display()
+before = psl_pv_scene.interactive_shot(view)
+disp.UpdatePropertyInformation()
+plain = "UseLICForLOD off: the LIC props are drawn as plain surfaces" in disp.GetPropertyValue(
+    "LastStagePlan")
 disp.UseLICForLOD = 1
-checks.append(("UseLICForLOD = 1 reaches ours", ours_value("UseLICForLOD") == [1],
-               "ours %s" % ours_value("UseLICForLOD")))
+after = psl_pv_scene.interactive_shot(view)
+disp.UpdatePropertyInformation()
+lic = "lic: ran" in disp.GetPropertyValue("LastStagePlan")
+frac = changed(before, after)
+view.LODThreshold = 20.0  # ParaView's default again
+checks.append(("UseLICForLOD = 1 (interactive render)",
+               ours_value("UseLICForLOD") == [1] and plain and lic and frac >= 0.01,
+               "ours %s, plain surface before: %s, LIC after: %s, %.1f%% of covered pixels "
+               "changed" % (ours_value("UseLICForLOD"), plain, lic, 100 * frac)))
 
 # ours beyond the built-in: masking by a point array (RTData <= 150 in red), and a missing one
 # (masked by the vectors instead, with a warning on every rank)

@@ -112,3 +112,24 @@ def screenshot(view, outdir, name, resolution=None):
     path = os.path.join(outdir, name + ".png")
     SaveScreenshot(path, view, ImageResolution=resolution or SIZE)
     return path
+
+
+def interactive_shot(view):
+    """An interactive (LOD) render of `view`, as a mouse drag in the GUI makes one, and this
+    process's window read back as a numpy array (rows from the bottom; the composited image on
+    the root). LODThreshold 0 makes every interactive render use the LOD geometry: ParaView's
+    default (20 MB) keeps small data at full resolution, and the representation is then never
+    asked for an LOD render."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    view.LODThreshold = 0.0
+    view.SMProxy.InteractiveRender()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.ShouldRerenderOff()  # the interactive frame, not a still render for the capture
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    image = grab.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
+    return pixels.reshape(h, w, -1)[:, :, :3].astype(float)
