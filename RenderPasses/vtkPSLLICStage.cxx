@@ -10,6 +10,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 
+#include "psl_lic_reference.h"
 #include "psl_noise.h"
 #include "psl_stage_plan.h"
 
@@ -124,8 +125,11 @@ bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput, int steps, i
   st->vtkglClearColor(-1, -1, -1, -1);
   st->vtkglClear(GL_COLOR_BUFFER_BIT);
   st->vtkglEnable(GL_SCISSOR_TEST);
+  // the enhanced LIC's second pass smooths with the Hann window: the first pass's ripple alone
+  // moves the texture (a second ripple would add its own motion)
+  const int kernel = highPassInput && r.Kernel == 2 ? 1 : r.Kernel;
   const std::string defines = "#define PSL_INTEGRATOR " + std::to_string(r.Integrator) +
-                              "\n#define PSL_KERNEL " + std::to_string(r.Kernel) +
+                              "\n#define PSL_KERNEL " + std::to_string(kernel) +
                               "\n#define PSL_ENDPOINT " + std::to_string(r.Endpoint) + "\n";
   vtkOpenGLQuadHelper* q =
     this->Quads->Get(this->Context, "lic" + defines, psl::gl::WithDefines(psl_lic_fs, defines));
@@ -154,6 +158,10 @@ bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput, int steps, i
   q->Program->SetUniform2f("fragOffset", zero2);
   q->Program->SetUniformi("steps", steps);
   q->Program->SetUniformf("stepSize", static_cast<float>(r.StepSize));
+  if (kernel == 2)
+  {
+    q->Program->SetUniformf("phase", static_cast<float>(psl::WrapPhase(r.Phase)));
+  }
   q->Program->SetUniformf("quadDepth", 1.0f);
   q->Render();
   noise->Deactivate();
@@ -254,6 +262,15 @@ const char* IntegratorName(int integrator)
   return integrator == 2 ? "RK4" : integrator == 1 ? "RK2" : "Euler";
 }
 
+std::string KernelName(const vtkPSLLICStage::Request& r)
+{
+  if (r.Kernel == 2)
+  {
+    return "animated (phase " + std::to_string(psl::WrapPhase(r.Phase)) + ")";
+  }
+  return r.Kernel == 1 ? "Hann" : "box";
+}
+
 std::string BoundsText(const psl::ContrastBounds& b)
 {
   return b.Valid ? "bounds " + std::to_string(b.Lo) + " .. " + std::to_string(b.Hi)
@@ -281,8 +298,7 @@ bool vtkPSLLICStage::Run(
   bool ok = this->Convolve(r, false, r.Steps, r.Margins.FirstPass);
   plan.Add("lic", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
     << (ok ? "ran" : "failed (shader)") << " (" << IntegratorName(r.Integrator) << ", " << r.Steps
-    << " steps of " << r.StepSize << " px each way, " << (r.Kernel == 1 ? "Hann" : "box")
-    << " kernel)";
+    << " steps of " << r.StepSize << " px each way, " << KernelName(r) << " kernel)";
   // The LIC values of the owned rows, read back once per stretch: the covered pixels per row
   // (time-based balancing), their bounding box (the shading is scissored to it) and the
   // histogram a stretch is taken from.

@@ -56,7 +56,8 @@ public:
     int RowBegin = 0, RowEnd = 0;        ///< the projected rows (the field's rows)
     int OwnBegin = 0, OwnEnd = 0;        ///< the owned rows, convolved
     int Integrator = 0;                  ///< 0 Euler, 1 RK2, 2 RK4
-    int Kernel = 0;                      ///< 0 box, 1 Hann
+    int Kernel = 0;                      ///< 0 box, 1 Hann, 2 animated (psl::KernelWeight)
+    double Phase = 0.0;                  ///< the animated kernel's phase (modulo 1)
     int Endpoint = 0;                    ///< debug output of the shader (0: the LIC)
     int Steps = 0;                       ///< steps each way
     double StepSize = 0.25;              ///< pixels per step

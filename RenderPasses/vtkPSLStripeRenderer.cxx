@@ -19,6 +19,7 @@
 #include "psl_stripes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <ostream>
 #include <sstream>
 
@@ -334,6 +335,12 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   r.OwnEnd = own.End;
   r.Integrator = S.Integrator;
   r.Kernel = S.Kernel;
+  r.Phase = S.AnimationPhase;
+  if (S.Kernel == 2 && !std::isfinite(S.AnimationPhase) &&
+      warnings.find("AnimationPhase") == std::string::npos)
+  {
+    warnings += "AnimationPhase is not a finite number; using 0.\n";
+  }
   r.Endpoint = in.DebugLICOutput;
   r.Steps = safe.Steps;
   r.StepSize = safe.StepSize;

@@ -155,7 +155,8 @@ public:
   enum KernelType
   {
     BOX = 0,
-    HANN = 1
+    HANN = 1,
+    ANIMATED = 2 ///< the Hann window times a ripple moved by AnimationPhase (Forssell and Cohen)
   };
 
   enum ColorModeType
@@ -243,10 +244,25 @@ public:
 
   ///@{
   /**
-   * Convolution kernel: BOX or HANN. Default BOX.
+   * Convolution kernel: BOX, HANN or ANIMATED. Default BOX. ANIMATED is Forssell and Cohen's
+   * animated LIC: the Hann window times a ripple (one period each way) shifted by
+   * AnimationPhase, so that stepping the phase from 0 towards 1 moves the streaks' texture along
+   * the flow, (NumberOfSteps + 1) x StepSize pixels per cycle with NormalizeVectors on (a uniform
+   * speed) and that many units of time otherwise (a speed that follows the vector magnitude);
+   * phase 1 is phase 0, so a cycle of phases loops seamlessly (psl::KernelWeight). The enhanced
+   * LIC's second pass keeps the Hann window.
    */
-  vtkPSLSettingClampMacro(Kernel, int, BOX, HANN);
+  vtkPSLSettingClampMacro(Kernel, int, BOX, ANIMATED);
   vtkPSLSettingGetMacro(Kernel, int);
+  ///@}
+
+  ///@{
+  /**
+   * The animated kernel's phase: any real number, taken modulo 1 (1.25 is 0.25); a non-finite
+   * phase is 0. Default 0. Only the ANIMATED kernel reads it.
+   */
+  vtkPSLSettingSetMacro(AnimationPhase, double);
+  vtkPSLSettingGetMacro(AnimationPhase, double);
   ///@}
 
   ///@{

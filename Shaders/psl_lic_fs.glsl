@@ -4,7 +4,8 @@
 // The specification is psl::ReferenceLIC (RenderPasses/Core/psl_lic_reference.h): same sampling,
 // integrators, kernel and termination rules.
 //PSL::Defines
-// PSL_INTEGRATOR: 0 Euler, 1 RK2 (midpoint), 2 RK4.  PSL_KERNEL: 0 box, 1 Hann.
+// PSL_INTEGRATOR: 0 Euler, 1 RK2 (midpoint), 2 RK4.  PSL_KERNEL: 0 box, 1 Hann, 2 animated (the
+// Hann window times a pulse train of phase `phase`, psl::KernelWeight).
 // PSL_ENDPOINT: 0 the LIC; 1 or 2 (for the error report) the x or y displacement in pixels of the
 // forward streamline's last position (after `steps` steps, or where it stopped).
 #ifndef PSL_ENDPOINT
@@ -19,6 +20,7 @@ uniform vec2 invNoiseSize;    // 1 / size of the noise texture
 uniform vec2 fragOffset;      // field coordinates = gl_FragCoord.xy + fragOffset
 uniform int steps;
 uniform float stepSize;
+uniform float phase;          // the animated kernel's phase, in [0, 1)
 
 const float stopEpsilon2 = 1e-12;
 
@@ -42,10 +44,19 @@ float N(vec2 p)
   return max(texture(noiseTex, (inField(p) + noiseOffset) * invNoiseSize).r, 0.0);
 }
 
+// The weight of sample s: s < 0 backward, s > 0 forward along the vectors.
 float W(int s)
 {
+  const float pi = 3.14159265358979;
+  float u = float(s) / float(steps + 1);
 #if PSL_KERNEL == 1
-  return 0.5 * (1.0 + cos(3.14159265358979 * float(s) / float(steps + 1)));
+  return 0.5 * (1.0 + cos(pi * u));
+#elif PSL_KERNEL == 2
+  // (the raised cosine's fourth power: narrower pulses, so that most of the weight moves with the
+  // phase)
+  float ripple = 0.5 * (1.0 + cos(2.0 * pi * (u + phase)));
+  ripple *= ripple;
+  return 0.5 * (1.0 + cos(pi * u)) * ripple * ripple;
 #else
   return 1.0;
 #endif
@@ -83,13 +94,14 @@ void main()
   {
     vec2 p = p0;
     float h = dir == 0 ? -stepSize : stepSize;
+    int sign = dir == 0 ? -1 : 1;
     for (int s = 1; s <= steps; ++s)
     {
       if (!stepOnce(p, h))
       {
         break;
       }
-      float w = W(s);
+      float w = W(sign * s);
       acc += w * N(p);
       wsum += w;
     }
@@ -100,6 +112,7 @@ void main()
 #elif PSL_ENDPOINT == 2
   gl_FragData[0] = vec4(forwardEnd.y - p0.y, 0.0, 0.0, 1.0);
 #else
-  gl_FragData[0] = vec4(acc / wsum, 0.0, 0.0, 1.0);
+  // (the animated kernel can weigh every sample taken 0: the centre's noise then)
+  gl_FragData[0] = vec4(wsum > 0.0 ? acc / wsum : N(p0), 0.0, 0.0, 1.0);
 #endif
 }

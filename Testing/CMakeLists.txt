@@ -74,12 +74,19 @@ set(psl_baselines "${PROJECT_SOURCE_DIR}/Data/Baselines")
 set(psl_test_output "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${psl_test_output}")
 
-add_executable(TestSurfaceLICReference Cxx/TestSurfaceLICReference.cxx)
-target_link_libraries(TestSurfaceLICReference PRIVATE psl_test_scenes)
-foreach (scene IN ITEMS teapot slice)
-  add_test(NAME psl.reference.${scene}
-    COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICReference> --scene ${scene} --output "${psl_test_output}")
-endforeach ()
+# a GPU test program Cxx/EXE.cxx run on each test scene as NAME.<scene> (the rest: its arguments)
+function (psl_add_scene_test name exe)
+  add_executable(${exe} Cxx/${exe}.cxx)
+  target_link_libraries(${exe} PRIVATE psl_test_scenes)
+  foreach (scene IN ITEMS teapot slice)
+    add_test(NAME ${name}.${scene}
+      COMMAND ${PSL_X_RETRY} $<TARGET_FILE:${exe}> --scene ${scene} ${ARGN})
+  endforeach ()
+endfunction ()
+
+psl_add_scene_test(psl.reference TestSurfaceLICReference --output "${psl_test_output}")
+# the animated LIC: periodic in the phase, its texture moving along the flow
+psl_add_scene_test(psl.animated TestSurfaceLICAnimated)
 
 add_executable(TestSurfaceLICImage Cxx/TestSurfaceLICImage.cxx)
 target_link_libraries(TestSurfaceLICImage PRIVATE psl_test_scenes)
@@ -90,12 +97,7 @@ foreach (scene IN ITEMS teapot slice)
       --output "${psl_test_output}/TestSurfaceLIC_${scene}.png")
 endforeach ()
 
-add_executable(TestSurfaceLICStripes Cxx/TestSurfaceLICStripes.cxx)
-target_link_libraries(TestSurfaceLICStripes PRIVATE psl_test_scenes)
-foreach (scene IN ITEMS teapot slice)
-  add_test(NAME psl.stripes.${scene}
-    COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICStripes> --scene ${scene})
-endforeach ()
+psl_add_scene_test(psl.stripes TestSurfaceLICStripes)
 
 # the LIC stage on its own, against the CPU reference (and a stripe against the whole image)
 add_executable(TestStages Cxx/TestStages.cxx)
@@ -167,6 +169,10 @@ if (PSL_MPIEXEC)
     psl_add_mpi_lic_test(psl.mpi.antialias.np3.${scene} 3 --scene ${scene} --antialias 2)
     psl_add_mpi_lic_test(psl.mpi.noise.np3.${scene} 3 --scene ${scene} --perlin-noise)
     psl_add_mpi_lic_test(psl.mpi.mask.np3.${scene} 3 --scene ${scene} --mask 0.05)
+    # the animated kernel at a phase between frames, with and without the enhanced LIC
+    psl_add_mpi_lic_test(psl.mpi.animated.np3.${scene} 3 --scene ${scene} --kernel 2 --phase 0.37)
+    psl_add_mpi_lic_test(psl.mpi.animated.enhanced.np4.${scene} 4 --scene ${scene} --kernel 2
+                         --phase 2.81 --enhanced)
   endforeach ()
   psl_add_mpi_lic_test(psl.mpi.enhanced.bricked.np3.teapot 3 --scene teapot --bricked --enhanced)
   psl_add_mpi_lic_test(psl.mpi.mask.bricked.np3.teapot 3 --scene teapot --bricked --mask 0.05)

@@ -111,6 +111,11 @@ std::vector<std::string> IneffectiveSettings(const FrameSettings& s)
     out.emplace_back(
       "the colour contrast factors apply only when EnhanceContrast stretches the colour");
   }
+  if (s.AnimationPhase != d.AnimationPhase && s.Kernel != 2)
+  {
+    out.emplace_back("AnimationPhase moves the streaks only with the animated kernel (Kernel 2, "
+                     "AnimateLIC in ParaView)");
+  }
   return out;
 }
 

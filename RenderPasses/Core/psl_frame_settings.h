@@ -12,7 +12,7 @@
  * property defaults, and the defaults that the pass's header documents, with the defaults here.
  *
  * Enumerations are stored as int: EnhanceContrast 0 is CONTRAST_OFF, LoadBalancing 2
- * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX, ColorMode 0 BLEND.
+ * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX (2 ANIMATED), ColorMode 0 BLEND.
  */
 #ifndef psl_frame_settings_h
 #define psl_frame_settings_h
@@ -39,6 +39,7 @@
   X(double, HighColorContrastEnhancementFactor, 0.0)                                               \
   X(int, Integrator, 1)                                                                            \
   X(int, Kernel, 0)                                                                                \
+  X(double, AnimationPhase, 0.0)                                                                   \
   X(int, ColorMode, 0)                                                                             \
   X(double, LICIntensity, 0.8)                                                                     \
   X(double, MapModeBias, 0.0)                                                                      \

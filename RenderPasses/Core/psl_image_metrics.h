@@ -41,6 +41,19 @@ ErrorStats CompareImages(const float* a, const float* b, const std::uint8_t* mas
 
 /// The p-th percentile (0..100) of values, by nearest rank. values is reordered.
 double Percentile(std::vector<double>& values, double p);
+
+/**
+ * How far the texture of a square block moved from image `a` to image `b` (w x h, one value per
+ * pixel, row 0 at the bottom): the shift d maximising the normalised cross-correlation of
+ * b(x) with a(x - d) over the block of `size` pixels with its lower-left corner at (x0, y0), for
+ * integer shifts up to maxShift in x and y, refined to a fraction of a pixel by a parabola
+ * through the peak and its neighbours in each direction. Returns false (d untouched) when the
+ * block, grown by maxShift + 1, leaves the image, when either block is flat, or when the peak is
+ * on the border of the search window (the motion is larger than maxShift). The analysis of
+ * psl.animated (the texture of the animated LIC moves along the flow).
+ */
+bool BlockShift(const float* a, const float* b, int w, int h, int x0, int y0, int size,
+  int maxShift, double d[2]);
 }
 
 #endif

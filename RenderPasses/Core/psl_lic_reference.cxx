@@ -68,15 +68,6 @@ private:
   const VectorImage& Img;
 };
 
-inline double Weight(const LICParams& p, int s)
-{
-  if (p.Weights == Kernel::Hann)
-  {
-    return 0.5 * (1.0 + std::cos(3.14159265358979323846 * s / (p.Steps + 1)));
-  }
-  return 1.0;
-}
-
 // One integration step from p with signed step h. Returns false if the streamline stops here.
 inline bool Step(const Field& f, Integrator m, double h, V2& p)
 {
@@ -159,7 +150,7 @@ void ReferenceLIC(
         continue;
       }
       const V2 p0 = { i + 0.5, j + 0.5 };
-      double wsum = Weight(params, 0);
+      double wsum = KernelWeight(params, 0);
       double acc = wsum * noiseAt(p0);
       for (int dir = -1; dir <= 1; dir += 2)
       {
@@ -171,13 +162,40 @@ void ReferenceLIC(
           {
             break;
           }
-          const double wt = Weight(params, s);
+          const double wt = KernelWeight(params, dir * s);
           acc += wt * noiseAt(p);
           wsum += wt;
         }
       }
-      out[k] = static_cast<float>(acc / wsum);
+      // (the animated kernel can weigh every sample taken 0: the centre's noise then)
+      out[k] = static_cast<float>(wsum > 0 ? acc / wsum : noiseAt(p0));
     }
+  }
+}
+
+double WrapPhase(double phase)
+{
+  if (!std::isfinite(phase))
+  {
+    return 0.0;
+  }
+  const double f = phase - std::floor(phase);
+  return f < 1.0 ? f : 0.0; // (a phase just below an integer can round up to 1)
+}
+
+double KernelWeight(const LICParams& p, int s)
+{
+  constexpr double pi = 3.14159265358979323846;
+  const double u = static_cast<double>(s) / (p.Steps + 1);
+  switch (p.Weights)
+  {
+    case Kernel::Hann:
+      return 0.5 * (1.0 + std::cos(pi * u));
+    case Kernel::Animated:
+      return 0.5 * (1.0 + std::cos(pi * u)) *
+             std::pow(0.5 * (1.0 + std::cos(2.0 * pi * (u + WrapPhase(p.Phase)))), 4);
+    default:
+      return 1.0;
   }
 }
 
@@ -286,6 +304,10 @@ void ReferenceEnhancedLIC(
   HighPass(first, field.Width, field.Height, hp);
   LICParams second = p;
   second.Steps = EnhancedSecondPassSteps(p.Steps);
+  if (second.Weights == Kernel::Animated)
+  {
+    second.Weights = Kernel::Hann; // the first pass's ripple alone moves the texture
+  }
   ReferenceLIC(field, hp.data(), second, out);
 }
 

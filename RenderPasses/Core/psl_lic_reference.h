@@ -19,8 +19,16 @@
  * - The noise is interpolated bilinearly between texel centres like the vectors (a continuous
  *   function of the position, so float and double streamlines read nearly the same values);
  *   negative texels (uncovered pixels of an enhanced-LIC input) read as 0.
- * - Kernel weight of sample s (s = 0 at the centre, 1..Steps along each direction):
- *   box: 1; Hann: 0.5 * (1 + cos(pi * s / (Steps + 1))).
+ * - Kernel weight of sample s (s = 0 at the centre, -1..-Steps backward and 1..Steps forward
+ *   along the vectors), KernelWeight(): box: 1; Hann: 0.5 * (1 + cos(pi * s / (Steps + 1)));
+ *   animated (after Forssell and Cohen's phase-shifted ripple filter under a Hann window, one
+ *   period each way): Hann(s) * (0.5 * (1 + cos(2 pi (s / (Steps + 1) + Phase))))^4. The fourth
+ *   power narrows the ripple into pulses, so that the phase-independent part of the weights (the
+ *   still streaks under the moving ones) is 0.27 of the kernel instead of 0.5. The pulses sit at
+ *   s = (n - Phase) (Steps + 1): as the phase grows they move backward along the streamline, so
+ *   the texture moves forward, by (Steps + 1) StepSize pixels per unit of phase with normalised
+ *   vectors (a uniform speed) and that many units of time otherwise (a speed that follows the
+ *   vector magnitude); the Hann window fades each pulse in and out. Phase 1 is phase 0.
  * - The intensity is sum(weight * noise) / sum(weight) over the samples actually taken, so a
  *   pixel always gets a defined value in [0, 1].
  */
@@ -41,7 +49,8 @@ enum class Integrator : int
 enum class Kernel : int
 {
   Box = 0,
-  Hann = 1
+  Hann = 1,
+  Animated = 2 ///< the Hann window times a phase-shifted ripple (LICParams::Phase)
 };
 
 /// Squared vector length (pixels^2) below which a streamline stops. Shared with the shader.
@@ -53,7 +62,14 @@ struct LICParams
   double StepSize = 0.5; ///< pixels
   Integrator Method = Integrator::RK4;
   Kernel Weights = Kernel::Box;
+  double Phase = 0.0; ///< the animated kernel's phase (any real number, taken modulo 1)
 };
+
+/// The kernel's weight of sample s (see the file description; s < 0: backward).
+double KernelWeight(const LICParams& p, int s);
+
+/// A phase taken modulo 1, in [0, 1) (a non-finite phase: 0).
+double WrapPhase(double phase);
 
 /// An image-space vector field and its coverage mask (nonzero = covered by LIC geometry).
 struct VectorImage

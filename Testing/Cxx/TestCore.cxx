@@ -508,3 +508,75 @@ TEST_CASE("frame settings: one list, a round trip through doubles, comparison", 
   CHECK(psl::FrameSettings::Count == entries);
   CHECK(entries >= 22);
 }
+
+TEST_CASE("the animated kernel: periodic in the phase, its peaks move backward", "[lic]")
+{
+  LICParams p;
+  p.Steps = 19;
+  p.Weights = Kernel::Animated;
+  REQUIRE(WrapPhase(1.0) == 0.0);
+  REQUIRE(WrapPhase(-2.75) == Approx(0.25));
+  REQUIRE(WrapPhase(3.5) == Approx(0.5));
+  REQUIRE(WrapPhase(std::nan("")) == 0.0);
+  REQUIRE(WrapPhase(std::numeric_limits<double>::infinity()) == 0.0);
+  LICParams q = p;
+  for (int s = -p.Steps; s <= p.Steps; ++s)
+  {
+    // phase 1 is phase 0, and 0.3 + 7 is 0.3
+    p.Phase = 0.0;
+    q.Phase = 1.0;
+    REQUIRE(KernelWeight(p, s) == Approx(KernelWeight(q, s)).margin(1e-12));
+    p.Phase = 0.3;
+    q.Phase = 7.3;
+    REQUIRE(KernelWeight(p, s) == Approx(KernelWeight(q, s)).margin(1e-9));
+    // never negative, never above the Hann window
+    LICParams hann = p;
+    hann.Weights = Kernel::Hann;
+    REQUIRE(KernelWeight(p, s) >= 0.0);
+    REQUIRE(KernelWeight(p, s) <= KernelWeight(hann, s) + 1e-12);
+  }
+  // phase 0 peaks at the centre; at phase 0.25 the ripple's peak sits a quarter period
+  // (Steps + 1) / 4 = 5 samples backward
+  p.Phase = 0.0;
+  REQUIRE(KernelWeight(p, 0) == Approx(1.0));
+  p.Phase = 0.25;
+  auto rippleOnly = [&](int s) {
+    LICParams hann = p;
+    hann.Weights = Kernel::Hann;
+    return KernelWeight(p, s) / KernelWeight(hann, s);
+  };
+  REQUIRE(rippleOnly(-5) == Approx(1.0));
+  REQUIRE(rippleOnly(5) == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("block shift: the motion of a texture between two images", "[metrics]")
+{
+  const int w = 64, h = 64;
+  auto f = [](double x, double y) {
+    return std::sin(0.7 * x + 0.3 * y) + std::cos(0.4 * x - 0.9 * y) +
+           0.5 * std::sin(1.3 * x + 1.1 * y);
+  };
+  const double d[2] = { 2.3, -1.4 };
+  std::vector<float> a(w * h), b(w * h), flat(w * h, 0.5f);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      a[y * w + x] = static_cast<float>(f(x, y));
+      b[y * w + x] = static_cast<float>(f(x - d[0], y - d[1])); // a moved by d
+    }
+  }
+  double e[2] = { 0, 0 };
+  REQUIRE(BlockShift(a.data(), b.data(), w, h, 20, 20, 24, 5, e));
+  REQUIRE(e[0] == Approx(d[0]).margin(0.2));
+  REQUIRE(e[1] == Approx(d[1]).margin(0.2));
+  // no motion
+  REQUIRE(BlockShift(a.data(), a.data(), w, h, 20, 20, 24, 5, e));
+  // (the parabola through an asymmetric correlation peak: a few hundredths of a pixel)
+  REQUIRE(std::abs(e[0]) < 0.05);
+  REQUIRE(std::abs(e[1]) < 0.05);
+  // a motion beyond the search window, a flat block, a block too near the edge
+  REQUIRE_FALSE(BlockShift(a.data(), b.data(), w, h, 20, 20, 24, 2, e));
+  REQUIRE_FALSE(BlockShift(flat.data(), b.data(), w, h, 20, 20, 24, 5, e));
+  REQUIRE_FALSE(BlockShift(a.data(), b.data(), w, h, 2, 20, 24, 5, e));
+}

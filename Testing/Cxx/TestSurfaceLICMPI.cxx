@@ -22,7 +22,7 @@
 // the same message and draw the surfaces without LIC, and a valid split renders cleanly again.
 // With --enhanced the LIC is the enhanced LIC (two passes, a high-pass filter between them), with
 // --antialias N followed by N anti-aliasing passes, with the same bounds: the buffer zones cover
-// every step.
+// every step. With --kernel 2 --phase P the animated kernel at phase P (taken modulo 1).
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
 #include "vtkPSLPassTesting.h"
@@ -135,6 +135,9 @@ int main(int argc, char* argv[])
     pass->SetMaskThreshold(mask);
     pass->SetMaskIntensity(mask > 0 ? 1.0 : 0.0);
     pass->SetMaskColor(1.0, 0.0, 0.0);
+    // --kernel K --phase P: the convolution kernel (2: animated) and the animation's phase
+    pass->SetKernel(std::stoi(Arg(argc, argv, "--kernel", "0")));
+    pass->SetAnimationPhase(std::stod(Arg(argc, argv, "--phase", "0")));
     const bool perlin = HasFlag(argc, argv, "--perlin-noise");
     pass->SetGenerateNoiseTexture(perlin); // Perlin grains of 8 px, repeating every 64
     pass->SetNoiseType(2);

@@ -2,7 +2,8 @@
 // GPU LIC stage against the CPU reference (psl::ReferenceLIC, double precision): the reference runs
 // the same integrator, kernel and noise on the image-space vector field read back from the
 // projection stage. Over covered pixels: mean |GPU - CPU| <= 0.5/255 and 99.9th percentile <=
-// 4/255, for Euler, RK2 and RK4 (box kernel), RK4 with the Hann kernel and RK4 with enhanced LIC.
+// 4/255, for Euler, RK2 and RK4 (box kernel), RK4 with the Hann kernel and RK4 with enhanced LIC,
+// the animated kernel at two phases (one taken modulo 1), alone and under the enhanced LIC.
 #include "PSLTestScenes.h"
 
 #include "psl_contrast.h"
@@ -85,6 +86,7 @@ int main(int argc, char* argv[])
     bool Enhanced;
     int AntiAlias;
     int NoiseType = -1; ///< generated noise (-1: the white noise)
+    double Phase = 0.0; ///< the animated kernel's phase
   };
   const Case cases[] = {
     { "Euler", vtkParallelSurfaceLICPass::EULER, vtkParallelSurfaceLICPass::BOX, false, 0 },
@@ -101,6 +103,10 @@ int main(int argc, char* argv[])
       vtkParallelSurfaceLICPass::BOX, false, 0, 1 },
     { "RK2-generated-perlin-noise", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::BOX,
       false, 0, 2 },
+    { "RK2-animated-phase-0.37", vtkParallelSurfaceLICPass::RK2,
+      vtkParallelSurfaceLICPass::ANIMATED, false, 0, -1, 0.37 },
+    { "RK2-enhanced-animated-phase-2.81", vtkParallelSurfaceLICPass::RK2,
+      vtkParallelSurfaceLICPass::ANIMATED, true, 0, -1, 2.81 },
   };
   const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
   int failures = 0;
@@ -111,6 +117,7 @@ int main(int argc, char* argv[])
   {
     sc.Pass->SetIntegrator(c.Integrator);
     sc.Pass->SetKernel(c.Kernel);
+    sc.Pass->SetAnimationPhase(c.Phase);
     sc.Pass->SetEnhancedLIC(c.Enhanced);
     sc.Pass->SetAntiAlias(c.AntiAlias);
     // generated noise: every control away from its default (grains of 3 px repeating every 96,
@@ -176,6 +183,7 @@ int main(int argc, char* argv[])
     p.StepSize = sc.Pass->GetStepSize();
     p.Method = static_cast<psl::Integrator>(c.Integrator);
     p.Weights = static_cast<psl::Kernel>(c.Kernel);
+    p.Phase = c.Phase;
     std::vector<float> ref;
     if (c.Enhanced)
     {
@@ -202,6 +210,8 @@ int main(int argc, char* argv[])
   // specification psl::StretchCovered on the GPU's own LIC values: the same bounds within 1/255.
   sc.Pass->SetEnhancedLIC(false);
   sc.Pass->SetAntiAlias(0);
+  sc.Pass->SetKernel(vtkParallelSurfaceLICPass::BOX);
+  sc.Pass->SetAnimationPhase(0.0);
   sc.Pass->SetGenerateNoiseTexture(false);
   sc.Pass->SetNoiseType(1); // the defaults (otherwise: "no effect" warnings)
   sc.Pass->SetNoiseTextureSize(128);
