@@ -67,6 +67,21 @@
         <EnumerationDomain name="enum"><Entry text="Box" value="0" /><Entry text="Hann" value="1" /></EnumerationDomain>
         <Documentation>Weights of the noise samples along a streamline. Default Box.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AnimateLIC" label="Animate LIC" command="SetAnimateLIC"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Animated LIC (after Forssell and Cohen): the streaks' texture moves along the flow as the phase advances, at a uniform speed with Normalize Vectors on and at a speed that follows the vector magnitude otherwise; (Number Of Steps + 1) x Step Size pixels (or units of time) per cycle. The phase is Animation Phase plus the view time divided by Animation Period, so an animation (Save Animation) moves the streaks and loops seamlessly over a whole number of periods. Replaces the Convolution Kernel while on. Default off.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AnimationPhase" label="Animation Phase" command="SetAnimationPhase"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" />
+        <Documentation>The animated LIC's phase (any real number, taken modulo 1: phase 1 is phase 0), added to the view time's share. Only the animated LIC reads it. Default 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AnimationPeriod" label="Animation Period" command="SetAnimationPeriod"
+        number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The view time of one cycle of the animated LIC (0: the phase does not follow the time). For a loop of N frames, animate the view time over [0, (N - 1) / N] in N frames (or over [0, 1] with a period of N / (N - 1)). Default 1.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxVectorMagnitude" label="Max Vector Magnitude" command="SetMaxVectorMagnitude"
         number_of_elements="1" default_values="10000" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
@@ -300,6 +315,15 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Animation">
+          <Property name="AnimateLIC" />
+          <Property name="AnimationPhase" />
+          <Property name="AnimationPeriod" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
         <PropertyGroup label="Parallel Surface LIC: Noise">
           <Property name="GenerateNoiseTexture" exposed_name="PSLGenerateNoiseTexture" />
           <Property name="NoiseType" exposed_name="PSLNoiseType" />
@@ -389,6 +413,15 @@
           <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
           <Property name="PSLMasking" />
           <Property name="PSLSelectMaskArray" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Animation">
+          <Property name="AnimateLIC" />
+          <Property name="AnimationPhase" />
+          <Property name="AnimationPeriod" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />
@@ -488,6 +521,15 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Animation">
+          <Property name="AnimateLIC" />
+          <Property name="AnimationPhase" />
+          <Property name="AnimationPeriod" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
         <PropertyGroup label="Parallel Surface LIC: Noise">
           <Property name="GenerateNoiseTexture" exposed_name="PSLGenerateNoiseTexture" />
           <Property name="NoiseType" exposed_name="PSLNoiseType" />
@@ -577,6 +619,15 @@
           <Property name="MaskIntensity" exposed_name="PSLMaskIntensity" />
           <Property name="PSLMasking" />
           <Property name="PSLSelectMaskArray" />
+          <Hints>
+            <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="Representation" value="Parallel Surface LIC" />
+          </Hints>
+        </PropertyGroup>
+        <PropertyGroup label="Parallel Surface LIC: Animation">
+          <Property name="AnimateLIC" />
+          <Property name="AnimationPhase" />
+          <Property name="AnimationPeriod" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
               property="Representation" value="Parallel Surface LIC" />

@@ -327,6 +327,19 @@ if (PSL_PVBATCH)
       "${psl_pv_dir}/TestPVBatchFoam.py" "${psl_plugin_file}" "${psl_foam3}" "${psl_foam_case}"
       "${psl_foam1}/foam_lic.png")
     set_tests_properties(psl.pv.pvbatch.foam.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_foam1)
+    # the animated LIC through SaveAnimation: a seamless loop, frames that differ; 3 ranks
+    # against the separate 1-rank run's frames
+    set(psl_anim1 "${psl_test_output}/pv_animated_np1")
+    set(psl_anim3 "${psl_test_output}/pv_animated_np3")
+    psl_pv_test(psl.pv.pvbatch.animated.np1 "${psl_anim1}/animated"
+      "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchAnimated.py" "${psl_plugin_file}"
+      "${psl_anim1}")
+    set_tests_properties(psl.pv.pvbatch.animated.np1 PROPERTIES FIXTURES_SETUP psl_pv_anim1)
+    psl_pv_test(psl.pv.pvbatch.animated.np3 "${psl_anim3}/animated"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchAnimated.py" "${psl_plugin_file}" "${psl_anim3}" --reference
+      "${psl_anim1}")
+    set_tests_properties(psl.pv.pvbatch.animated.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_anim1)
     # arrays on some ranks only: colouring by one, vectors on one (3 ranks)
     set(psl_part "${psl_test_output}/pv_partial_np3")
     psl_pv_test(psl.pv.pvbatch.np3.partial "${psl_part}/partial"

@@ -23,7 +23,7 @@ PSL_PACKAGES=(
   libeigen3-dev libexpat1-dev libfreetype-dev libjpeg-dev libpng-dev libtiff-dev libx11-dev
   libxt-dev libicu-dev liblzma-dev libxml2-dev zlib1g-dev libboost-dev python3-mpi4py libgl-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
-  python3-numpy python3-matplotlib
+  python3-numpy python3-matplotlib python3-pil
   openbox xdotool x11-apps
 )
 

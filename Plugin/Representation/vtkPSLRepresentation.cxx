@@ -180,11 +180,27 @@ void vtkPSLRepresentation::ConfigurePass()
   pass->SetUseLICForLOD(this->UseLICForLOD != 0);
   pass->SetMaskColor(this->MaskColor[0], this->MaskColor[1], this->MaskColor[2]);
   pass->SetInteractiveRender(this->InteractiveRender);
+  this->ConfigureAnimation(pass);
   if (this->LogFrames && pass->GetLastNumberOfRanks() > 0)
   {
     vtkLog(INFO, "Parallel Surface LIC, last frame: " << this->GetLastFrameSummary() << "\n"
                                                       << pass->GetLastStagePlan());
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLRepresentation::ConfigureAnimation(vtkParallelSurfaceLICPass* pass)
+{
+  // AnimateLIC: the animated kernel, its phase following the view time (every rank has the same
+  // view time; the pass shares the root's phase with the others all the same)
+  pass->SetKernel(this->AnimateLIC ? vtkParallelSurfaceLICPass::ANIMATED : this->Kernel);
+  double phase = this->AnimationPhase;
+  vtkPVView* view = vtkPVView::SafeDownCast(this->PassView);
+  if (this->AnimateLIC && view && this->AnimationPeriod > 0)
+  {
+    phase += view->GetViewTime() / this->AnimationPeriod;
+  }
+  pass->SetAnimationPhase(phase);
 }
 
 //------------------------------------------------------------------------------

@@ -27,6 +27,9 @@
 #define PSL_REPRESENTATION_PLAIN(X) \
   X(double, StepSize, 0.25) \
   X(int, NormalizeVectors, 1) \
+  X(int, AnimateLIC, 0) \
+  X(double, AnimationPhase, 0.0) \
+  X(double, AnimationPeriod, 1.0) \
   X(double, MaxVectorMagnitude, 1e4) \
   X(int, EnhanceContrast, 0) \
   X(int, EnhancedLIC, 1) \
@@ -58,7 +61,6 @@
   X(MapModeBias, SetMapModeBias) \
   X(LICIntensity, SetLICIntensity) \
   X(Integrator, SetIntegrator) \
-  X(Kernel, SetKernel) \
   X(MaxVectorMagnitude, SetMaxVectorMagnitude) \
   X(LowLICContrastEnhancementFactor, SetLowLICContrastEnhancementFactor) \
   X(HighLICContrastEnhancementFactor, SetHighLICContrastEnhancementFactor) \

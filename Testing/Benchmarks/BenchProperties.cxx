@@ -43,6 +43,7 @@ void Defaults(vtkParallelSurfaceLICPass* p)
   p->SetNoiseGrainSize(d.NoiseGrainSize);
   p->SetIntegrator(d.Integrator);
   p->SetKernel(d.Kernel);
+  p->SetAnimationPhase(d.AnimationPhase);
   p->SetNumberOfSteps(d.NumberOfSteps);
   p->SetMaskThreshold(d.MaskThreshold);
   p->SetMaskIntensity(d.MaskIntensity);
@@ -79,6 +80,8 @@ int main(int argc, char* argv[])
     { "LICIntegrator Euler", [](P* p) { p->SetIntegrator(P::EULER); } },
     { "LICIntegrator RK4", [](P* p) { p->SetIntegrator(P::RK4); } },
     { "LICKernel Hann", [](P* p) { p->SetKernel(P::HANN); } },
+    { "AnimateLIC (Kernel ANIMATED, the phase 0.1 further each frame)",
+      [](P* p) { p->SetKernel(P::ANIMATED); } },
     { "MaskThreshold 0.05, MaskIntensity 1",
       [](P* p) {
         p->SetMaskThreshold(0.05);
@@ -98,6 +101,10 @@ int main(int argc, char* argv[])
       std::vector<double> l, f;
       for (int k = 0; k < frames + 2; ++k)
       {
+        if (sc.Pass->GetKernel() == P::ANIMATED)
+        {
+          sc.Pass->SetAnimationPhase(0.1 * k); // an animation's frames
+        }
         const auto t0 = std::chrono::steady_clock::now();
         sc.Window->Render();
         vtkOpenGLRenderWindow::SafeDownCast(sc.Window)->WaitForCompletion();

@@ -172,19 +172,11 @@ fresh_display()
 disp.GenerateNoiseTexture = 1
 disp.EnhanceContrast = "LIC Only"
 disp.MaxNoiseValue = 0.5
-Render(view)
-disp.UpdatePropertyInformation()
-warning = disp.GetPropertyValue("LastWarning")
-plan = disp.GetPropertyValue("LastStagePlan")
+plan, warning = psl_pv_scene.render_report(view, disp)
 checks.append(("MaxNoiseValue under the LIC stretch: warned, in the stage plan",
                "no visible effect under the LIC contrast stretch" in warning and
                "settings: no effect: Min/MaxNoiseValue" in plan,
                "warning %r" % warning.strip()[:90]))
 if root:
-    failures = []
-    for what, ok, text in checks:
-        print("%-70s %s  %s" % (what, "PASS" if ok else "FAIL", text))
-        if not ok:
-            failures.append(what)
-    pic.write_verdict(os.path.join(outdir, "compat.ok"), failures,
-                      " (%d properties, %d rank(s))" % (len(TABLE), ranks))
+    pic.report_results(checks, os.path.join(outdir, "compat.ok"),
+                       " (%d properties, %d rank(s))" % (len(TABLE), ranks))

@@ -86,6 +86,16 @@ def run_checks(checks, ok_path, what=""):
     write_verdict(ok_path, failures, what)
 
 
+def report_results(results, ok_path, what=""):
+    """Print (name, ok, text) results made already, one a line, and write the verdict."""
+    failures = []
+    for name, ok, text in results:
+        print("%-70s %s  %s" % (name, "PASS" if ok else "FAIL", text))
+        if not ok:
+            failures.append(name)
+    write_verdict(ok_path, failures, what)
+
+
 def within(a, b, tol=2, mask=None):
     """The fraction of the covered pixels of either image (optionally within `mask`) whose
     channels differ by at most tol/255."""

@@ -133,3 +133,11 @@ def interactive_shot(view):
     w, h, _ = image.GetDimensions()
     pixels = vtk_to_numpy(image.GetPointData().GetScalars())
     return pixels.reshape(h, w, -1)[:, :, :3].astype(float)
+
+
+def render_report(view, disp):
+    """Render the view; the display's (stage plan, warnings) of that frame."""
+    from paraview.simple import Render
+    Render(view)
+    disp.UpdatePropertyInformation()
+    return disp.GetPropertyValue("LastStagePlan"), disp.GetPropertyValue("LastWarning")
