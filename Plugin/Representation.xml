@@ -67,6 +67,11 @@
         <EnumerationDomain name="enum"><Entry text="Box" value="0" /><Entry text="Hann" value="1" /></EnumerationDomain>
         <Documentation>Weights of the noise samples along a streamline. Default Box.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="OrientedLIC" label="Oriented LIC (Direction Cue)" command="SetOrientedLIC"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>A still image that shows which way the flow goes (Wegenkittl, Groeller and Purgathofer's oriented LIC): sparse droplets convolved with a one-sided ramp, so that each draws a streak brightening downstream up to its head. Over its own droplets unless Generate Noise Texture is on (then the generated noise: make it sparse with Impulse Noise Probability). Forward integration only (about half the LIC time); the enhanced LIC's second pass is not run for it. Replaces the Convolution Kernel and Animate LIC while on. Default off.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AnimateLIC" label="Animate LIC" command="SetAnimateLIC"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -315,7 +320,8 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
-        <PropertyGroup label="Parallel Surface LIC: Animation">
+        <PropertyGroup label="Parallel Surface LIC: Direction">
+          <Property name="OrientedLIC" />
           <Property name="AnimateLIC" />
           <Property name="AnimationPhase" />
           <Property name="AnimationPeriod" />
@@ -418,7 +424,8 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
-        <PropertyGroup label="Parallel Surface LIC: Animation">
+        <PropertyGroup label="Parallel Surface LIC: Direction">
+          <Property name="OrientedLIC" />
           <Property name="AnimateLIC" />
           <Property name="AnimationPhase" />
           <Property name="AnimationPeriod" />
@@ -521,7 +528,8 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
-        <PropertyGroup label="Parallel Surface LIC: Animation">
+        <PropertyGroup label="Parallel Surface LIC: Direction">
+          <Property name="OrientedLIC" />
           <Property name="AnimateLIC" />
           <Property name="AnimationPhase" />
           <Property name="AnimationPeriod" />
@@ -624,7 +632,8 @@
               property="Representation" value="Parallel Surface LIC" />
           </Hints>
         </PropertyGroup>
-        <PropertyGroup label="Parallel Surface LIC: Animation">
+        <PropertyGroup label="Parallel Surface LIC: Direction">
+          <Property name="OrientedLIC" />
           <Property name="AnimateLIC" />
           <Property name="AnimationPhase" />
           <Property name="AnimationPeriod" />

@@ -268,7 +268,9 @@ std::string KernelName(const vtkPSLLICStage::Request& r)
   {
     return "animated (phase " + std::to_string(psl::WrapPhase(r.Phase)) + ")";
   }
-  return r.Kernel == 1 ? "Hann" : "box";
+  return r.Kernel == 3   ? "oriented (a ramp over droplets, or the generated noise)"
+         : r.Kernel == 1 ? "Hann"
+                         : "box";
 }
 
 std::string BoundsText(const psl::ContrastBounds& b)
@@ -298,7 +300,8 @@ bool vtkPSLLICStage::Run(
   bool ok = this->Convolve(r, false, r.Steps, r.Margins.FirstPass);
   plan.Add("lic", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
     << (ok ? "ran" : "failed (shader)") << " (" << IntegratorName(r.Integrator) << ", " << r.Steps
-    << " steps of " << r.StepSize << " px each way, " << KernelName(r) << " kernel)";
+    << " steps of " << r.StepSize << (r.Kernel == 3 ? " px forward, " : " px each way, ")
+    << KernelName(r) << " kernel)";
   // The LIC values of the owned rows, read back once per stretch: the covered pixels per row
   // (time-based balancing), their bounding box (the shading is scissored to it) and the
   // histogram a stretch is taken from.
@@ -348,7 +351,7 @@ bool vtkPSLLICStage::Run(
   }
   else
   {
-    plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (EnhancedLIC off)";
+    plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (" << c.EnhancedSkipWhy << ")";
   }
   if (ok && r.AntiAlias > 0)
   {

@@ -99,8 +99,9 @@ public:
   /// The contrast stretches of a LIC.
   struct ContrastRequest
   {
-    bool Enhanced = false; ///< the enhanced LIC (two passes)
-    int Mode = 1;          ///< 0 off, 1 LIC, 2 colour, 3 both (the pass's ContrastModes)
+    bool Enhanced = false;                           ///< the enhanced LIC (two passes)
+    std::string EnhancedSkipWhy = "EnhancedLIC off"; ///< the stage plan's reason when not
+    int Mode = 1; ///< 0 off, 1 LIC, 2 colour, 3 both (the pass's ContrastModes)
     double LowLIC = 0, HighLIC = 0, LowColor = 0, HighColor = 0; ///< the factors
     bool MeasureCoverage = false; ///< read the covered pixels per row even without a stretch
     /// Sums histogram counts over the ranks (a collective in parallel frames).

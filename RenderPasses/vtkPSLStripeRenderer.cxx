@@ -107,8 +107,13 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
     }
   }
   // once per viewport size and noise
-  const psl::NoiseParams noise = this->NoiseOf(w, h, warnings);
-  this->LIC->UpdateNoise(w, h, S.NoiseSeed, S.GenerateNoiseTexture ? &noise : nullptr);
+  // the oriented LIC convolves sparse droplets unless the noise is generated
+  const bool droplets = S.Kernel == 3 && !S.GenerateNoiseTexture;
+  std::string unused;
+  const psl::NoiseParams noise =
+    droplets ? psl::SanitizeNoise(psl::DropletNoise(S.NoiseSeed), w, h, unused)
+             : this->NoiseOf(w, h, warnings);
+  this->LIC->UpdateNoise(w, h, S.NoiseSeed, S.GenerateNoiseTexture || droplets ? &noise : nullptr);
   this->Toc("noise");
   if (!this->ProjectionStage(proj, mode, plan, error))
   {
@@ -355,7 +360,10 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
                 std::to_string(r.AntiAlias) + ".\n";
   }
   vtkPSLLICStage::ContrastRequest c;
-  c.Enhanced = S.EnhancedLIC;
+  c.Enhanced = psl::EnhancedLICRuns(S);
+  c.EnhancedSkipWhy = S.EnhancedLIC
+                        ? "the oriented LIC: a second pass would smear its streaks both ways"
+                        : "EnhancedLIC off";
   c.Mode = S.EnhanceContrast;
   c.LowLIC = S.LowLICContrastEnhancementFactor;
   c.HighLIC = S.HighLICContrastEnhancementFactor;

@@ -156,7 +156,8 @@ public:
   {
     BOX = 0,
     HANN = 1,
-    ANIMATED = 2 ///< the Hann window times a ripple moved by AnimationPhase (Forssell and Cohen)
+    ANIMATED = 2, ///< the Hann window times a ripple moved by AnimationPhase (Forssell and Cohen)
+    ORIENTED = 3  ///< a one-sided ramp over sparse droplets: a still direction cue (OLIC)
   };
 
   enum ColorModeType
@@ -251,8 +252,15 @@ public:
    * speed) and that many units of time otherwise (a speed that follows the vector magnitude);
    * phase 1 is phase 0, so a cycle of phases loops seamlessly (psl::KernelWeight). The enhanced
    * LIC's second pass keeps the Hann window.
+   * ORIENTED is Wegenkittl, Groeller and Purgathofer's oriented LIC (OLIC): a ramp weighing the
+   * forward samples only, 1 - s / (NumberOfSteps + 1), over sparse droplets (psl::DropletNoise,
+   * unless GenerateNoiseTexture is on: then the generated noise, best made sparse with
+   * ImpulseNoiseProbability), so that each droplet draws a streak brightening downstream up to
+   * its head: the still image shows which way the flow goes. It integrates forward only (about
+   * half the LIC stage's steps), and the enhanced LIC's second pass is not run (it would smear
+   * the streaks both ways; the stage plan says so).
    */
-  vtkPSLSettingClampMacro(Kernel, int, BOX, ANIMATED);
+  vtkPSLSettingClampMacro(Kernel, int, BOX, ORIENTED);
   vtkPSLSettingGetMacro(Kernel, int);
   ///@}
 

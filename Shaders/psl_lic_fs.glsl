@@ -5,7 +5,8 @@
 // integrators, kernel and termination rules.
 //PSL::Defines
 // PSL_INTEGRATOR: 0 Euler, 1 RK2 (midpoint), 2 RK4.  PSL_KERNEL: 0 box, 1 Hann, 2 animated (the
-// Hann window times a pulse train of phase `phase`, psl::KernelWeight).
+// Hann window times a pulse train of phase `phase`), 3 oriented (a one-sided ramp, forward only;
+// psl::KernelWeight).
 // PSL_ENDPOINT: 0 the LIC; 1 or 2 (for the error report) the x or y displacement in pixels of the
 // forward streamline's last position (after `steps` steps, or where it stopped).
 #ifndef PSL_ENDPOINT
@@ -57,6 +58,8 @@ float W(int s)
   float ripple = 0.5 * (1.0 + cos(2.0 * pi * (u + phase)));
   ripple *= ripple;
   return 0.5 * (1.0 + cos(pi * u)) * ripple * ripple;
+#elif PSL_KERNEL == 3
+  return s < 0 ? 0.0 : 1.0 - u;
 #else
   return 1.0;
 #endif
@@ -90,7 +93,12 @@ void main()
   float acc = w0 * N(p0);
   float wsum = w0;
   vec2 forwardEnd = p0;
-  for (int dir = 0; dir < 2; ++dir)
+#if PSL_KERNEL == 3
+  const int firstDir = 1; // (the oriented kernel weighs the backward samples 0)
+#else
+  const int firstDir = 0;
+#endif
+  for (int dir = firstDir; dir < 2; ++dir)
   {
     vec2 p = p0;
     float h = dir == 0 ? -stepSize : stepSize;

@@ -87,6 +87,8 @@ endfunction ()
 psl_add_scene_test(psl.reference TestSurfaceLICReference --output "${psl_test_output}")
 # the animated LIC: periodic in the phase, its texture moving along the flow
 psl_add_scene_test(psl.animated TestSurfaceLICAnimated)
+# the oriented LIC: a still direction cue (reversing the flow changes it, not a symmetric kernel)
+psl_add_scene_test(psl.oriented TestSurfaceLICOriented)
 
 add_executable(TestSurfaceLICImage Cxx/TestSurfaceLICImage.cxx)
 target_link_libraries(TestSurfaceLICImage PRIVATE psl_test_scenes)
@@ -173,6 +175,8 @@ if (PSL_MPIEXEC)
     psl_add_mpi_lic_test(psl.mpi.animated.np3.${scene} 3 --scene ${scene} --kernel 2 --phase 0.37)
     psl_add_mpi_lic_test(psl.mpi.animated.enhanced.np4.${scene} 4 --scene ${scene} --kernel 2
                          --phase 2.81 --enhanced)
+    # the oriented kernel (EnhancedLIC on: not run for it) over its droplets
+    psl_add_mpi_lic_test(psl.mpi.oriented.np3.${scene} 3 --scene ${scene} --kernel 3 --enhanced)
   endforeach ()
   psl_add_mpi_lic_test(psl.mpi.enhanced.bricked.np3.teapot 3 --scene teapot --bricked --enhanced)
   psl_add_mpi_lic_test(psl.mpi.mask.bricked.np3.teapot 3 --scene teapot --bricked --mask 0.05)

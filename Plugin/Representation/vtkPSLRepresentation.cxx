@@ -193,7 +193,9 @@ void vtkPSLRepresentation::ConfigureAnimation(vtkParallelSurfaceLICPass* pass)
 {
   // AnimateLIC: the animated kernel, its phase following the view time (every rank has the same
   // view time; the pass shares the root's phase with the others all the same)
-  pass->SetKernel(this->AnimateLIC ? vtkParallelSurfaceLICPass::ANIMATED : this->Kernel);
+  pass->SetKernel(this->OrientedLIC  ? vtkParallelSurfaceLICPass::ORIENTED
+                  : this->AnimateLIC ? vtkParallelSurfaceLICPass::ANIMATED
+                                     : this->Kernel);
   double phase = this->AnimationPhase;
   vtkPVView* view = vtkPVView::SafeDownCast(this->PassView);
   if (this->AnimateLIC && view && this->AnimationPeriod > 0)

@@ -18,7 +18,9 @@
  * collectives, data or not.
  *
  * The LIC settings are the pass's (see vtkParallelSurfaceLICPass); with several Parallel Surface
- * LIC representations in one view, the one rendered last sets them for the frame. AnimateLIC
+ * LIC representations in one view, the one rendered last sets them for the frame. OrientedLIC
+ * (default off) replaces the kernel with the pass's ORIENTED kernel (a still direction cue; it
+ * takes precedence over AnimateLIC). AnimateLIC
  * (default off) replaces the kernel with the pass's ANIMATED kernel, whose phase is
  * AnimationPhase (default 0) plus the view time divided by AnimationPeriod (default 1; 0: the
  * phase does not follow the time), so that an animation of the view time moves the streaks.
@@ -130,7 +132,8 @@ protected:
 
   /// Copy this representation's settings into the view's pass.
   void ConfigurePass();
-  /// The kernel and the phase: AnimateLIC's animated kernel, its phase following the view time.
+  /// The kernel and the phase: OrientedLIC's oriented kernel, or AnimateLIC's animated kernel
+  /// whose phase follows the view time.
   void ConfigureAnimation(vtkParallelSurfaceLICPass* pass);
 
   std::string VectorArrayName;

@@ -27,6 +27,7 @@
 #define PSL_REPRESENTATION_PLAIN(X) \
   X(double, StepSize, 0.25) \
   X(int, NormalizeVectors, 1) \
+  X(int, OrientedLIC, 0) \
   X(int, AnimateLIC, 0) \
   X(double, AnimationPhase, 0.0) \
   X(double, AnimationPeriod, 1.0) \

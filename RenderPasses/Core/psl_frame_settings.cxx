@@ -27,6 +27,11 @@ bool FromDouble<bool>(double v)
 
 const int FrameSettings::Count = SettingCount;
 
+bool EnhancedLICRuns(const FrameSettings& s)
+{
+  return s.EnhancedLIC && s.Kernel != 3;
+}
+
 LICMargins MarginsOf(const FrameSettings& s)
 {
   LICParams p;
@@ -34,7 +39,7 @@ LICMargins MarginsOf(const FrameSettings& s)
   p.StepSize = s.StepSize;
   p = SanitizeParams(p, 0.25);
   return LICPipelineMargins(p.Steps, p.StepSize, s.NormalizeVectors ? 1.0 : s.MaxVectorMagnitude,
-    s.BufferZoneScale, s.EnhancedLIC, std::min(std::max(s.AntiAlias, 0), MaxAntiAliasPasses));
+    s.BufferZoneScale, EnhancedLICRuns(s), std::min(std::max(s.AntiAlias, 0), MaxAntiAliasPasses));
 }
 
 void FrameSettings::Write(double* out) const
@@ -113,8 +118,8 @@ std::vector<std::string> IneffectiveSettings(const FrameSettings& s)
   }
   if (s.AnimationPhase != d.AnimationPhase && s.Kernel != 2)
   {
-    out.emplace_back("AnimationPhase moves the streaks only with the animated kernel (Kernel 2, "
-                     "AnimateLIC in ParaView)");
+    out.emplace_back("AnimationPhase moves the streaks only with the animated kernel (Kernel 2; "
+                     "in ParaView AnimateLIC on and OrientedLIC off)");
   }
   return out;
 }

@@ -12,7 +12,7 @@
  * property defaults, and the defaults that the pass's header documents, with the defaults here.
  *
  * Enumerations are stored as int: EnhanceContrast 0 is CONTRAST_OFF, LoadBalancing 2
- * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX (2 ANIMATED), ColorMode 0 BLEND.
+ * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX (2 ANIMATED, 3 ORIENTED), ColorMode 0 BLEND.
  */
 #ifndef psl_frame_settings_h
 #define psl_frame_settings_h
@@ -94,6 +94,10 @@ struct FrameSettings
  * AntiAlias passes (clamped to [0, psl::MaxAntiAliasPasses]).
  */
 LICMargins MarginsOf(const FrameSettings& s);
+
+/// Whether the enhanced LIC's second pass runs: EnhancedLIC on and a kernel other than ORIENTED
+/// (a symmetric second pass would smear the oriented LIC's streaks both ways).
+bool EnhancedLICRuns(const FrameSettings& s);
 
 /**
  * The settings of `s` that differ from their defaults but cannot change this frame's image, one

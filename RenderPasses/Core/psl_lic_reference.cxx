@@ -191,6 +191,8 @@ double KernelWeight(const LICParams& p, int s)
   {
     case Kernel::Hann:
       return 0.5 * (1.0 + std::cos(pi * u));
+    case Kernel::Oriented:
+      return s < 0 ? 0.0 : 1.0 - u;
     case Kernel::Animated:
       return 0.5 * (1.0 + std::cos(pi * u)) *
              std::pow(0.5 * (1.0 + std::cos(2.0 * pi * (u + WrapPhase(p.Phase)))), 4);

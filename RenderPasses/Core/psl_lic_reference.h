@@ -29,6 +29,10 @@
  *   the texture moves forward, by (Steps + 1) StepSize pixels per unit of phase with normalised
  *   vectors (a uniform speed) and that many units of time otherwise (a speed that follows the
  *   vector magnitude); the Hann window fades each pulse in and out. Phase 1 is phase 0.
+ *   Oriented (Wegenkittl, Groeller and Purgathofer's OLIC): 1 - s / (Steps + 1) forward, 0
+ *   backward; convolved with sparse droplets (DropletNoise()), each droplet draws a streak that
+ *   brightens downstream up to its sharp head at the droplet, so the still image shows which way
+ *   the flow goes.
  * - The intensity is sum(weight * noise) / sum(weight) over the samples actually taken, so a
  *   pixel always gets a defined value in [0, 1].
  */
@@ -50,7 +54,8 @@ enum class Kernel : int
 {
   Box = 0,
   Hann = 1,
-  Animated = 2 ///< the Hann window times a phase-shifted ripple (LICParams::Phase)
+  Animated = 2, ///< the Hann window times a phase-shifted ripple (LICParams::Phase)
+  Oriented = 3  ///< one-sided ramp, forward only (oriented LIC, on sparse droplet noise)
 };
 
 /// Squared vector length (pixels^2) below which a streamline stops. Shared with the shader.

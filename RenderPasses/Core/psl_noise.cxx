@@ -156,4 +156,10 @@ void FillGeneratedNoise(std::vector<float>& out, int x0, int y0, int w, int h, c
     }
   }
 }
+
+NoiseParams DropletNoise(std::uint32_t seed)
+{
+  // uniform, a period of 4096, grains of 2, values 1 .. 1 in one level, 8% of the grains on 0
+  return NoiseParams{ 0, 4096, 2, 1.0, 1.0, 1, 0.08, 0.0, seed };
+}
 }

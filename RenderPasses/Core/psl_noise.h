@@ -65,6 +65,14 @@ struct NoiseParams
  */
 NoiseParams SanitizeNoise(NoiseParams p, int w, int h, std::string& warnings);
 
+/**
+ * The oriented LIC's noise when GenerateNoiseTexture is off: sparse droplets, grains of 2 x 2
+ * pixels of value 1 with probability 0.08 on a background of 0 (uniform, one level, repeating
+ * every 4096 pixels), so that the streaks of neighbouring droplets along a streamline of the
+ * default 10 px rarely overlap.
+ */
+NoiseParams DropletNoise(std::uint32_t seed);
+
 /// The generated noise value in [0, 1] of global pixel (x, y); `p` sanitised.
 float NoiseValue(std::int32_t x, std::int32_t y, const NoiseParams& p);
 

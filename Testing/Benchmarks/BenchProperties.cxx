@@ -82,6 +82,8 @@ int main(int argc, char* argv[])
     { "LICKernel Hann", [](P* p) { p->SetKernel(P::HANN); } },
     { "AnimateLIC (Kernel ANIMATED, the phase 0.1 further each frame)",
       [](P* p) { p->SetKernel(P::ANIMATED); } },
+    { "OrientedLIC (Kernel ORIENTED: forward only, no second pass)",
+      [](P* p) { p->SetKernel(P::ORIENTED); } },
     { "MaskThreshold 0.05, MaskIntensity 1",
       [](P* p) {
         p->SetMaskThreshold(0.05);

@@ -125,6 +125,23 @@ vtkSmartPointer<vtkImageData> ExtractBrick(vtkImageData* image, const psl::Exten
   return out;
 }
 
+bool MakeSceneFromArgs(int argc, char* argv[], Scene& scene, std::string& name)
+{
+  name = Arg(argc, argv, "--scene", "teapot");
+  if (!MakeScene(name, SceneOptions(), scene))
+  {
+    std::cerr << "unknown scene " << name << "\n";
+    return false;
+  }
+  return true;
+}
+
+int ReportCheck(const std::string& what, bool ok)
+{
+  std::cout << what << (ok ? "  PASS" : "  FAIL") << "\n";
+  return ok ? 0 : 1;
+}
+
 bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& sc)
 {
   sc.Volume = MakeTornado(opt.VolumeResolution);

@@ -62,6 +62,13 @@ vtkSmartPointer<vtkPolyData> Probe(vtkPolyData* surface, vtkImageData* volume);
 /// Build a scene by name ("teapot", "teapot-points", "slice"); returns false for unknown names.
 bool MakeScene(const std::string& name, const SceneOptions& opt, Scene& scene);
 
+/// The scene named by the `--scene` argument (default teapot) with the default options, its name
+/// in `name`; false, with a message, for an unknown name.
+bool MakeSceneFromArgs(int argc, char* argv[], Scene& scene, std::string& name);
+
+/// Print a check's line ending in PASS or FAIL; 1 if it failed, else 0.
+int ReportCheck(const std::string& what, bool ok);
+
 /// A field on the plane: world position p (z = 0) to a 3D vector v.
 using PlaneField = std::function<void(const double p[3], double v[3])>;
 

@@ -177,12 +177,6 @@ void Terciles(const Motion& m, double slow[2], double fast[2])
   fast[1] = Median(fv);
 }
 
-int Report(const std::string& what, bool ok)
-{
-  std::cout << what << (ok ? "  PASS" : "  FAIL") << "\n";
-  return ok ? 0 : 1;
-}
-
 // Phases taken modulo 1, and consecutive frames differing.
 int CheckPeriodic(Scene& sc, const std::vector<std::uint8_t>& mask)
 {
@@ -200,26 +194,25 @@ int CheckPeriodic(Scene& sc, const std::vector<std::uint8_t>& mask)
   const psl::ErrorStats s3 = psl::CompareImages(i0.data(), im3.data(), mask.data(), w, h, 3);
   const psl::ErrorStats sq = psl::CompareImages(q.data(), q1.data(), mask.data(), w, h, 3);
   const psl::ErrorStats sn = psl::CompareImages(i0.data(), next.data(), mask.data(), w, h, 3);
-  failures += Report("phase 1 against phase 0: " + s1.ToString(), s1.Count > 1000 && s1.Max == 0);
-  failures += Report("phase -3 against phase 0: " + s3.ToString(), s3.Count > 1000 && s3.Max == 0);
   failures +=
-    Report("phase 1.25 against phase 0.25: " + sq.ToString(), sq.Count > 1000 && sq.Max == 0);
+    ReportCheck("phase 1 against phase 0: " + s1.ToString(), s1.Count > 1000 && s1.Max == 0);
   failures +=
-    Report("phase 0.1 against phase 0 (consecutive frames of a 10-frame loop): " + sn.ToString() +
-             " (expected to differ)",
-      sn.Count > 1000 && sn.Mean > 2.0 / 255);
+    ReportCheck("phase -3 against phase 0: " + s3.ToString(), s3.Count > 1000 && s3.Max == 0);
+  failures +=
+    ReportCheck("phase 1.25 against phase 0.25: " + sq.ToString(), sq.Count > 1000 && sq.Max == 0);
+  failures += ReportCheck("phase 0.1 against phase 0 (consecutive frames of a 10-frame loop): " +
+                            sn.ToString() + " (expected to differ)",
+    sn.Count > 1000 && sn.Mean > 2.0 / 255);
   return failures;
 }
 }
 
 int main(int argc, char* argv[])
 {
-  const std::string sceneName = Arg(argc, argv, "--scene", "teapot");
-  SceneOptions opt;
   Scene sc;
-  if (!MakeScene(sceneName, opt, sc))
+  std::string sceneName;
+  if (!MakeSceneFromArgs(argc, argv, sc, sceneName))
   {
-    std::cerr << "unknown scene " << sceneName << "\n";
     return 1;
   }
   sc.Pass->SetKernel(vtkParallelSurfaceLICPass::ANIMATED);
@@ -249,12 +242,13 @@ int main(int argc, char* argv[])
   const Motion m = MotionOverCycle(sc, 0.0);
   const double share = m.Blocks ? static_cast<double>(m.Parallel) / m.Blocks : 0.0;
   const double med = Median(m.Lengths);
-  failures += Report(sceneName + " normalised vectors, phase steps of 0.2 over the cycle: " +
-                       std::to_string(m.Parallel) + " of " + std::to_string(m.Blocks) +
-                       " coherent blocks moved downstream within 10 degrees of the field (" +
-                       std::to_string(100 * share) + "%), median shift " + std::to_string(med) +
-                       " px (kernel " + std::to_string(expected) + " px)",
-    m.Blocks >= 100 && share >= 0.9 && med > 0.5 * expected && med < 1.5 * expected);
+  failures +=
+    ReportCheck(sceneName + " normalised vectors, phase steps of 0.2 over the cycle: " +
+                  std::to_string(m.Parallel) + " of " + std::to_string(m.Blocks) +
+                  " coherent blocks moved downstream within 10 degrees of the field (" +
+                  std::to_string(100 * share) + "%), median shift " + std::to_string(med) +
+                  " px (kernel " + std::to_string(expected) + " px)",
+      m.Blocks >= 100 && share >= 0.9 && med > 0.5 * expected && med < 1.5 * expected);
 
   // unnormalised: the speed follows the magnitude (a step in units of time that moves the median
   // pixel by the same 2.05 px)
@@ -276,7 +270,7 @@ int main(int argc, char* argv[])
   Terciles(u, slow, fast);
   const double speedRatio = slow[1] > 0 ? fast[1] / slow[1] : 0.0;
   const double shiftRatio = slow[0] > 0 ? fast[0] / slow[0] : 0.0;
-  failures += Report(
+  failures += ReportCheck(
     sceneName + " vectors not normalised (step " + std::to_string(step) + " units of time), " +
       std::to_string(u.Blocks) + " blocks: the fastest third (median " + std::to_string(fast[1]) +
       " px per unit time) moved " + std::to_string(fast[0]) + " px, the slowest (" +

@@ -3,7 +3,8 @@
 // the same integrator, kernel and noise on the image-space vector field read back from the
 // projection stage. Over covered pixels: mean |GPU - CPU| <= 0.5/255 and 99.9th percentile <=
 // 4/255, for Euler, RK2 and RK4 (box kernel), RK4 with the Hann kernel and RK4 with enhanced LIC,
-// the animated kernel at two phases (one taken modulo 1), alone and under the enhanced LIC.
+// the animated kernel at two phases (one taken modulo 1), alone and under the enhanced LIC, and
+// the oriented kernel over its droplets (EnhancedLIC on: not run) and over generated noise.
 #include "PSLTestScenes.h"
 
 #include "psl_contrast.h"
@@ -107,6 +108,11 @@ int main(int argc, char* argv[])
       vtkParallelSurfaceLICPass::ANIMATED, false, 0, -1, 0.37 },
     { "RK2-enhanced-animated-phase-2.81", vtkParallelSurfaceLICPass::RK2,
       vtkParallelSurfaceLICPass::ANIMATED, true, 0, -1, 2.81 },
+    // (EnhancedLIC on: the oriented kernel skips the second pass; over its droplets)
+    { "RK2-oriented-droplets", vtkParallelSurfaceLICPass::RK2, vtkParallelSurfaceLICPass::ORIENTED,
+      true, 0 },
+    { "RK4-oriented-generated-uniform-noise", vtkParallelSurfaceLICPass::RK4,
+      vtkParallelSurfaceLICPass::ORIENTED, false, 0, 0 },
   };
   const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
   int failures = 0;
@@ -167,10 +173,14 @@ int main(int argc, char* argv[])
       covered += field.Covered[k];
     }
     std::vector<float> noise;
-    if (c.NoiseType >= 0)
+    const bool oriented = c.Kernel == vtkParallelSurfaceLICPass::ORIENTED;
+    if (c.NoiseType >= 0 || oriented)
     {
+      // (the oriented kernel's droplets unless the noise is generated)
       std::string changed;
-      psl::FillGeneratedNoise(noise, 0, 0, w, h, psl::SanitizeNoise(np, w, h, changed));
+      const psl::NoiseParams used =
+        c.NoiseType >= 0 ? np : psl::DropletNoise(sc.Pass->GetNoiseSeed());
+      psl::FillGeneratedNoise(noise, 0, 0, w, h, psl::SanitizeNoise(used, w, h, changed));
     }
     else
     {
@@ -185,7 +195,7 @@ int main(int argc, char* argv[])
     p.Weights = static_cast<psl::Kernel>(c.Kernel);
     p.Phase = c.Phase;
     std::vector<float> ref;
-    if (c.Enhanced)
+    if (c.Enhanced && !oriented)
     {
       psl::ReferenceEnhancedLIC(field, noise.data(), p, ref);
     }

@@ -11,6 +11,8 @@ SaveAnimation writes OUTDIR/frame.NNNN.png. Checks:
 - the stage plan names the animated kernel;
 - AnimateLIC off: the still kernel again, and an AnimationPhase set then has no effect and says
   so (the warning names it);
+- OrientedLIC on: the oriented kernel (the plan says forward only), an image unlike the box
+  kernel's (mean above 4/255), and with --reference within the stripes bounds of the 1-rank's;
 - with --reference DIR (the frames of a 1-rank run): every frame within the stripes bounds of
   that run's frame.
 With --gif PATH the root also writes the frames as an animated GIF (Pillow), looping.
@@ -83,6 +85,23 @@ plan, warning = psl_pv_scene.render_report(view, disp)
 checks.append(("AnimateLIC off: the box kernel, AnimationPhase said to have no effect",
                "box kernel" in plan and "AnimationPhase moves the streaks only" in warning,
                "warning %r" % warning.strip()[:80]))
+# the oriented LIC (a still direction cue): its kernel in the plan, an image unlike the box's
+disp.AnimationPhase = 0.0
+box_path = psl_pv_scene.screenshot(view, outdir, "box")  # (every rank renders; the root reads)
+box = pic.read_png(box_path) if root else None
+disp.OrientedLIC = 1
+oriented_path = psl_pv_scene.screenshot(view, outdir, "oriented")
+plan, warning = psl_pv_scene.render_report(view, disp)
+oriented = pic.read_png(oriented_path) if root else None
+st = pic.compare(box, oriented) if root else {}
+checks.append(("OrientedLIC: the oriented kernel, forward only, unlike the box kernel's image",
+               "px forward, oriented" in plan and st.get("mean", 0) > 4.0,
+               "mean %.2f/255 from the box kernel's" % st.get("mean", 0)))
+if reference and root:
+    st = pic.compare(pic.read_png(os.path.join(reference, "oriented.png")), oriented)
+    checks.append(("OrientedLIC against the 1-rank run's", pic.pieces_bounds_ok(st),
+                   "within1 %.4f%%, max %s, band %.3f" % (
+                       100 * st.get("within1", 0), st.get("max"), st.get("band", 0))))
 if reference:
     for k, img in enumerate(images):
         ref = pic.read_png(os.path.join(reference, os.path.basename(paths[k])))
