@@ -207,6 +207,16 @@
         <BooleanDomain name="bool" />
         <Documentation>Interactive (LOD) renders, as the built-in's: off draws the LIC surfaces plain (their colours and lighting, no LIC) while the camera moves; on draws the LIC in them too. Default off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="InteractiveLIC" label="Interactive LIC" command="SetInteractiveLIC"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry text="Off (full LIC)" value="0" /><Entry text="Plain surface" value="1" /><Entry text="Progressive" value="2" /></EnumerationDomain>
+        <Documentation>What interactive (LOD) renders draw while the camera moves: Off, the full still LIC; Plain surface, the surfaces without LIC (the built-in with Use LIC For LOD off; Use LIC For LOD on turns this into Off); Progressive, a cheaper LIC within Interactive LIC Budget of the last still frame (fewer, longer steps so the streaks keep their length, one pass, no anti-aliasing). A still render restores full quality. ParaView makes LOD renders only for data above the view's LOD Threshold. Default Plain surface.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="InteractiveLICBudget" label="Interactive LIC Budget" command="SetInteractiveLICBudget"
+        number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0.05" max="1" />
+        <Documentation>Progressive interactive LIC: the interactive frame's time as a fraction of the last still frame's (0.05 to 1). The quality follows from a cost model measured on the still frames and corrected by each interactive frame. Default 0.3.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="LoadBalancing" label="Load Balancing" command="SetLoadBalancing"
         number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum"><Entry text="Static stripes" value="0" /><Entry text="Time based" value="1" /><Entry text="Pixel counting" value="2" /></EnumerationDomain>
@@ -309,6 +319,8 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="InteractiveLIC" />
+          <Property name="InteractiveLICBudget" />
           <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />
@@ -413,6 +425,8 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="InteractiveLIC" />
+          <Property name="InteractiveLICBudget" />
           <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />
@@ -517,6 +531,8 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="InteractiveLIC" />
+          <Property name="InteractiveLICBudget" />
           <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />
@@ -621,6 +637,8 @@
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
+          <Property name="InteractiveLIC" />
+          <Property name="InteractiveLICBudget" />
           <Property name="MaskOnSurface" exposed_name="PSLMaskOnSurface" />
           <Property name="MaskThreshold" exposed_name="PSLMaskThreshold" />
           <Property name="MaskColor" exposed_name="PSLMaskColor" />

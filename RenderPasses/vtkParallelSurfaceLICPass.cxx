@@ -369,6 +369,15 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
 
   I.Compositer->SetController(this->Controller);
   I.Compositer->Trace("Render begin");
+  // an interactive frame in PROGRESSIVE mode: a cheaper LIC (the root's settings reach the others)
+  const int interactiveMode = this->EffectiveInteractiveLIC();
+  const bool progressive = this->InteractiveRender && interactiveMode == INTERACTIVE_PROGRESSIVE;
+  const psl::FrameSettings still = this->Settings;
+  const double frameStart = psl::WallSeconds();
+  if (progressive)
+  {
+    this->BeginProgressiveFrame(plan);
+  }
   // the LIC props with usable vectors are ours, the rest (and their remainders) the delegate's
   std::vector<vtkProp*> others;
   this->SplitProps(s, others, plan);
@@ -386,9 +395,9 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   // charged to whichever later stage waits for it (with EnhanceContrast off nothing in the LIC
   // stage waits, so the LIC was charged to the next frame's projection, a "fixed" cost, and the
   // pixel-counting controller handed one rank the whole image every other frame).
-  I.MeasureFrame =
-    this->MeasureStageTimes || (parallel && (this->Settings.LoadBalancing == TIME_BASED ||
-                                              this->Settings.LoadBalancing == PIXEL_COUNTING));
+  I.MeasureFrame = this->MeasureStageTimes || interactiveMode == INTERACTIVE_PROGRESSIVE ||
+                   (parallel && (this->Settings.LoadBalancing == TIME_BASED ||
+                                  this->Settings.LoadBalancing == PIXEL_COUNTING));
   if (parallel)
   {
     vtkPSLParallelFrame(this).Render(s, &s2, plan);
@@ -403,6 +412,10 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
                              : "StripeCompositing off")
       << ")";
     this->RenderSerial(ren, &s2, plan);
+  }
+  if (interactiveMode == INTERACTIVE_PROGRESSIVE)
+  {
+    this->EndProgressiveFrame(progressive, still, frameStart);
   }
   this->ReportWarnings();
   I.Plan = plan.Text();
@@ -422,7 +435,8 @@ void vtkParallelSurfaceLICPass::SplitProps(
   // the mask array, copied with each surface (its geometry is rebuilt when it changes)
   I.Surfaces->SetMaskArray(this->Settings.Masking == 1 ? this->MaskArrayName : std::string());
   // an interactive frame without LIC (UseLICForLOD off): the LIC props are plain surfaces
-  const bool plain = this->InteractiveRender && !this->UseLICForLOD;
+  const bool plain =
+    this->InteractiveRender && this->EffectiveInteractiveLIC() == INTERACTIVE_PLAIN;
   if (plain)
   {
     plan.Add("interactive", psl::StageStatus::Note)
@@ -714,6 +728,46 @@ void vtkParallelSurfaceLICPass::CallReduceHistogram(unsigned long long* counts, 
 }
 
 //------------------------------------------------------------------------------
+int vtkParallelSurfaceLICPass::EffectiveInteractiveLIC() const
+{
+  return this->InteractiveLIC == INTERACTIVE_PLAIN && this->UseLICForLOD ? INTERACTIVE_STILL
+                                                                         : this->InteractiveLIC;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::BeginProgressiveFrame(psl::StagePlan& plan)
+{
+  const psl::ProgressiveQuality q =
+    psl::ChooseProgressive(this->Settings, this->Internals->Progressive, this->InteractiveBudget);
+  plan.Add("interactive", psl::StageStatus::Note)
+    << "progressive LIC: " << q.Steps << " of " << this->Settings.NumberOfSteps << " steps of "
+    << q.StepSize
+    << " (the streaks keep their length), one pass, no anti-aliasing, for a budget of "
+    << this->InteractiveBudget << " of the last still frame"
+    << (q.Predicted > 0 ? " (predicted " + std::to_string(q.Predicted) + ")" : std::string())
+    << "; " << q.Why;
+  this->Settings = psl::ProgressiveSettings(this->Settings, q);
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::EndProgressiveFrame(
+  bool progressive, const psl::FrameSettings& still, double start)
+{
+  vtkInternals& I = *this->Internals;
+  glFinish(); // the frame's time, for the model
+  const double frame = psl::WallSeconds() - start;
+  if (progressive)
+  {
+    psl::MeasuredProgressive(I.Progressive, frame, this->InteractiveBudget);
+    this->Settings = still; // (not the setters: no Modified() inside a frame)
+  }
+  else
+  {
+    psl::MeasuredStill(I.Progressive, frame, I.Times["lic"]);
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkParallelSurfaceLICPass::SleepsWhileWaiting()
 {
   if (this->SleepWhileWaiting >= 0)
@@ -817,6 +871,8 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OtherPropsOnEveryRank: " << this->OtherPropsOnEveryRank << "\n";
   os << indent << "InteractiveRender: " << this->InteractiveRender << "\n";
   os << indent << "UseLICForLOD: " << this->UseLICForLOD << "\n";
+  os << indent << "InteractiveLIC: " << this->InteractiveLIC << "\n";
+  os << indent << "InteractiveBudget: " << this->InteractiveBudget << "\n";
   os << indent << "Extra vector bricks: " << this->Internals->ExtraBricks.size() << "\n";
   os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
      << ")\n";

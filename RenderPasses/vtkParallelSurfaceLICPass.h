@@ -627,6 +627,31 @@ public:
   vtkBooleanMacro(UseLICForLOD, bool);
   ///@}
 
+  enum InteractiveLICMode
+  {
+    INTERACTIVE_STILL = 0,      ///< the still frame's LIC
+    INTERACTIVE_PLAIN = 1,      ///< plain surfaces (the built-in with UseLICForLOD off)
+    INTERACTIVE_PROGRESSIVE = 2 ///< a cheaper LIC within InteractiveBudget
+  };
+  ///@{
+  /**
+   * What interactive frames (InteractiveRender on) draw: INTERACTIVE_STILL the still frame's
+   * LIC; INTERACTIVE_PLAIN the plain surfaces, as the built-in with UseLICForLOD off;
+   * INTERACTIVE_PROGRESSIVE a LIC that fits InteractiveBudget (a fraction of the last still
+   * frame's time): fewer, longer steps (the streaks keep their length), one pass, no
+   * anti-aliasing (psl_progressive.h: a cost model measured on the still frames, corrected by
+   * each interactive frame's time; the stage plan gives the quality and why). The next still
+   * frame is the full LIC again. UseLICForLOD on makes INTERACTIVE_PLAIN draw the still LIC (the
+   * built-in's control). In parallel the root's choice holds for every rank. While PROGRESSIVE,
+   * still frames time their stages (one glFinish a stage) for the model. Defaults:
+   * INTERACTIVE_PLAIN, InteractiveBudget 0.3 (clamped to [0.05, 1]).
+   */
+  vtkSetClampMacro(InteractiveLIC, int, INTERACTIVE_STILL, INTERACTIVE_PROGRESSIVE);
+  vtkGetMacro(InteractiveLIC, int);
+  vtkSetClampMacro(InteractiveBudget, double, 0.05, 1.0);
+  vtkGetMacro(InteractiveBudget, double);
+  ///@}
+
   ///@{
   /**
    * Who draws the props that are not LIC props, in parallel frames. Off (the default): the root
@@ -704,6 +729,8 @@ protected:
   bool OtherPropsOnEveryRank = false;
   bool InteractiveRender = false;
   bool UseLICForLOD = false;
+  int InteractiveLIC = INTERACTIVE_PLAIN;
+  double InteractiveBudget = 0.3;
   std::string MaskArrayName;
 
   vtkRenderPass* DelegatePass = nullptr;
@@ -745,6 +772,12 @@ private:
   void CallReduceHistogram(unsigned long long* counts, int n);
   bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();
+  // What this frame's interactive mode is (UseLICForLOD folded in).
+  int EffectiveInteractiveLIC() const;
+  // A progressive frame: this frame's settings made cheaper (the plan says how and why); the
+  // end of a frame in PROGRESSIVE mode: the model measured, the still settings restored.
+  void BeginProgressiveFrame(psl::StagePlan& plan);
+  void EndProgressiveFrame(bool progressive, const psl::FrameSettings& still, double start);
   std::vector<vtkImageData*> LocalBricks();
   bool UsesVectorVolume();
   bool Measure() const;

@@ -21,6 +21,7 @@
 #include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
+#include "psl_progressive.h"
 #include "psl_stage_plan.h"
 
 #include <functional>
@@ -55,6 +56,7 @@ public:
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;
   bool ParallelActive = false; // inside a parallel frame: the contrast reductions are collective
+  psl::ProgressiveModel Progressive; // the still and interactive frames' times (InteractiveLIC)
   // the testing interface's stand-in for the reduction over the ranks (vtkPSLPassTesting)
   std::function<void(unsigned long long*, int)> TestReduction;
   // Working buffers of a parallel frame, reused from frame to frame: steady-state frames allocate

@@ -344,6 +344,20 @@ if (PSL_PVBATCH)
       "${psl_pv_dir}/TestPVBatchAnimated.py" "${psl_plugin_file}" "${psl_anim3}" --reference
       "${psl_anim1}")
     set_tests_properties(psl.pv.pvbatch.animated.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_anim1)
+    # the progressive LIC of interactive renders: within 0.35 of a still frame's time at 1 and 2
+    # ranks (timed: run alone), the still frame after the interaction as a fresh one
+    foreach (np IN ITEMS 1 2)
+      set(psl_inter "${psl_test_output}/pv_interactive_np${np}")
+      if (np EQUAL 1)
+        set(psl_launch)
+      else ()
+        set(psl_launch ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} ${np} ${PSL_STAGGER})
+      endif ()
+      psl_pv_test(psl.pv.pvbatch.interactive.np${np} "${psl_inter}/interactive"
+        ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchInteractive.py"
+        "${psl_plugin_file}" "${psl_inter}")
+      set_tests_properties(psl.pv.pvbatch.interactive.np${np} PROPERTIES RUN_SERIAL TRUE)
+    endforeach ()
     # arrays on some ranks only: colouring by one, vectors on one (3 ranks)
     set(psl_part "${psl_test_output}/pv_partial_np3")
     psl_pv_test(psl.pv.pvbatch.np3.partial "${psl_part}/partial"

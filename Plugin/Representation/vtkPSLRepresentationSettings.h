@@ -17,6 +17,8 @@
   X(double, HighLICContrastEnhancementFactor, 0.0, 0.0, 1.0) \
   X(double, LowColorContrastEnhancementFactor, 0.0, 0.0, 1.0) \
   X(double, HighColorContrastEnhancementFactor, 0.0, 0.0, 1.0) \
+  X(int, InteractiveLIC, 1, 0, 2) \
+  X(double, InteractiveLICBudget, 0.3, 0.05, 1.0) \
   X(int, LoadBalancing, 2, 0, 2) \
   X(double, BufferZoneScale, 1.0, 0.0, 16.0) \
   X(int, PixelCountFactor, 8, 1, 64) \
@@ -81,6 +83,8 @@
   X(MaskThreshold, SetMaskThreshold) \
   X(MaskIntensity, SetMaskIntensity) \
   X(Masking, SetMasking) \
+  X(InteractiveLIC, SetInteractiveLIC) \
+  X(InteractiveLICBudget, SetInteractiveBudget) \
   X(LoadBalancing, SetLoadBalancing) \
   X(BufferZoneScale, SetBufferZoneScale) \
   X(PixelCountFactor, SetPixelCountFactor) \

@@ -7,6 +7,7 @@
 #include "psl_lic_reference.h"
 #include "psl_mask.h"
 #include "psl_noise.h"
+#include "psl_progressive.h"
 #include "psl_stripes.h"
 
 #include <algorithm>
@@ -579,4 +580,49 @@ TEST_CASE("block shift: the motion of a texture between two images", "[metrics]"
   REQUIRE_FALSE(BlockShift(a.data(), b.data(), w, h, 20, 20, 24, 2, e));
   REQUIRE_FALSE(BlockShift(flat.data(), b.data(), w, h, 20, 20, 24, 5, e));
   REQUIRE_FALSE(BlockShift(a.data(), b.data(), w, h, 2, 20, 24, 5, e));
+}
+
+TEST_CASE("progressive LIC: the steps that fit the budget, streak length kept", "[progressive]")
+{
+  FrameSettings still; // 40 steps of 0.25, enhanced LIC on
+  ProgressiveModel m;
+  // no still frame yet: the budget's share of the steps
+  ProgressiveQuality q = ChooseProgressive(still, m, 0.3);
+  REQUIRE(q.Steps == 12);
+  REQUIRE(q.Steps * q.StepSize == Approx(40 * 0.25));
+  // a still frame of 200 ms, 180 in the LIC (1.5 passes): 0.3 x 200 - 20 = 40 ms of LIC, a
+  // single pass of q x 40 steps costs q x 120 ms, so q = 1/3
+  MeasuredStill(m, 0.2, 0.18);
+  q = ChooseProgressive(still, m, 0.3);
+  REQUIRE(q.Fraction == Approx(1.0 / 3));
+  REQUIRE(q.Steps == 13);
+  REQUIRE(q.Steps * q.StepSize == Approx(10.0));
+  REQUIRE(q.Predicted == Approx((0.02 + 0.18 * 13 / 60.0) / 0.2));
+  const FrameSettings s = ProgressiveSettings(still, q);
+  REQUIRE(s.NumberOfSteps == 13);
+  REQUIRE_FALSE(s.EnhancedLIC);
+  REQUIRE(s.AntiAlias == 0);
+  REQUIRE(s.NoiseSeed == still.NoiseSeed);
+  // an interactive frame that took twice the budget halves... no: moves halfway, by sqrt(1/2)
+  MeasuredProgressive(m, 0.12, 0.3);
+  REQUIRE(m.Correction == Approx(std::sqrt(0.5)));
+  REQUIRE(ChooseProgressive(still, m, 0.3).Fraction == Approx(std::sqrt(0.5) / 3));
+  // the correction stays within [0.25, 4]; the fraction within [0.1, 1]
+  for (int k = 0; k < 20; ++k)
+  {
+    MeasuredProgressive(m, 1.0, 0.3);
+  }
+  REQUIRE(m.Correction == Approx(0.25));
+  REQUIRE(ChooseProgressive(still, m, 0.3).Fraction == Approx(MinProgressiveFraction));
+  // a budget the rest of the frame already exceeds: the fewest steps; absurd budgets clamped
+  ProgressiveModel heavy;
+  MeasuredStill(heavy, 0.2, 0.02);
+  REQUIRE(ChooseProgressive(still, heavy, 0.3).Fraction == Approx(MinProgressiveFraction));
+  REQUIRE(ChooseProgressive(still, m, std::nan("")).Steps >= 1);
+  REQUIRE(ChooseProgressive(still, ProgressiveModel(), 50.0).Fraction == 1.0);
+  // bad measurements are ignored
+  ProgressiveModel bad;
+  MeasuredStill(bad, -1, 0.1);
+  MeasuredStill(bad, std::nan(""), 0.1);
+  REQUIRE_FALSE(bad.Valid);
 }
