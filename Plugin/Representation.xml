@@ -210,7 +210,7 @@
       <IntVectorProperty name="InteractiveLIC" label="Interactive LIC" command="SetInteractiveLIC"
         number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum"><Entry text="Off (full LIC)" value="0" /><Entry text="Plain surface" value="1" /><Entry text="Progressive" value="2" /></EnumerationDomain>
-        <Documentation>What interactive (LOD) renders draw while the camera moves: Off, the full still LIC; Plain surface, the surfaces without LIC (the built-in with Use LIC For LOD off; Use LIC For LOD on turns this into Off); Progressive, a cheaper LIC within Interactive LIC Budget of the last still frame (fewer, longer steps so the streaks keep their length, one pass, no anti-aliasing). A still render restores full quality. ParaView makes LOD renders only for data above the view's LOD Threshold. Default Plain surface.</Documentation>
+        <Documentation>What interactive (LOD) renders draw while the camera moves: Off, the full still LIC; Plain surface, the surfaces without LIC (the built-in with Use LIC For LOD off; Use LIC For LOD on turns this into Off); Progressive, a cheaper LIC within Interactive LIC Budget of the last still frame (fewer, longer steps so the streaks keep their length, in both passes of the enhanced LIC; no anti-aliasing). A still render restores full quality. ParaView makes LOD renders only for data above the view's LOD Threshold. Default Plain surface.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="InteractiveLICBudget" label="Interactive LIC Budget" command="SetInteractiveLICBudget"
         number_of_elements="1" default_values="0.3">

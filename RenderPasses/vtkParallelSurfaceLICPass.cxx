@@ -741,9 +741,10 @@ void vtkParallelSurfaceLICPass::BeginProgressiveFrame(psl::StagePlan& plan)
     psl::ChooseProgressive(this->Settings, this->Internals->Progressive, this->InteractiveBudget);
   plan.Add("interactive", psl::StageStatus::Note)
     << "progressive LIC: " << q.Steps << " of " << this->Settings.NumberOfSteps << " steps of "
-    << q.StepSize
-    << " (the streaks keep their length), one pass, no anti-aliasing, for a budget of "
-    << this->InteractiveBudget << " of the last still frame"
+    << q.StepSize << " (the streaks keep their length)"
+    << (psl::EnhancedLICRuns(this->Settings) ? ", in both enhanced passes" : "")
+    << ", no anti-aliasing, for a budget of " << this->InteractiveBudget
+    << " of the last still frame"
     << (q.Predicted > 0 ? " (predicted " + std::to_string(q.Predicted) + ")" : std::string())
     << "; " << q.Why;
   this->Settings = psl::ProgressiveSettings(this->Settings, q);

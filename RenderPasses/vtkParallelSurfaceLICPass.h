@@ -638,12 +638,12 @@ public:
    * What interactive frames (InteractiveRender on) draw: INTERACTIVE_STILL the still frame's
    * LIC; INTERACTIVE_PLAIN the plain surfaces, as the built-in with UseLICForLOD off;
    * INTERACTIVE_PROGRESSIVE a LIC that fits InteractiveBudget (a fraction of the last still
-   * frame's time): fewer, longer steps (the streaks keep their length), one pass, no
-   * anti-aliasing (psl_progressive.h: a cost model measured on the still frames, corrected by
-   * each interactive frame's time; the stage plan gives the quality and why). The next still
-   * frame is the full LIC again. UseLICForLOD on makes INTERACTIVE_PLAIN draw the still LIC (the
-   * built-in's control). In parallel the root's choice holds for every rank. While PROGRESSIVE,
-   * still frames time their stages (one glFinish a stage) for the model. Defaults:
+   * frame's time): fewer, longer steps (the streaks keep their length; in both passes of the
+   * enhanced LIC), no anti-aliasing (psl_progressive.h: a cost model measured on the still frames,
+   * corrected by each interactive frame's time; the stage plan gives the quality and why). The next
+   * still frame is the full LIC again. UseLICForLOD on makes INTERACTIVE_PLAIN draw the still LIC
+   * (the built-in's control). In parallel the root's choice holds for every rank. While
+   * PROGRESSIVE, still frames time their stages (one glFinish a stage) for the model. Defaults:
    * INTERACTIVE_PLAIN, InteractiveBudget 0.3 (clamped to [0.05, 1]).
    */
   vtkSetClampMacro(InteractiveLIC, int, INTERACTIVE_STILL, INTERACTIVE_PROGRESSIVE);

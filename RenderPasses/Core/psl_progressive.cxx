@@ -14,8 +14,8 @@ double ClampBudget(double budget)
   return std::isfinite(budget) ? std::min(1.0, std::max(0.05, budget)) : 0.3;
 }
 
-// The still LIC's cost in single passes of its steps.
-double StillPasses(const FrameSettings& s)
+// A LIC's cost in single passes of its steps.
+double Passes(const FrameSettings& s)
 {
   return (EnhancedLICRuns(s) ? 1.5 : 1.0) +
          0.05 * std::min(std::max(s.AntiAlias, 0), MaxAntiAliasPasses);
@@ -28,12 +28,15 @@ ProgressiveQuality ChooseProgressive(
   const double b = ClampBudget(budget);
   ProgressiveQuality q;
   std::ostringstream why;
+  // the progressive LIC's cost per step against the still one's (no anti-aliasing)
+  FrameSettings noAntiAlias = still;
+  noAntiAlias.AntiAlias = 0;
+  const double ratio = Passes(still) / Passes(noAntiAlias);
   double fraction = b; // before any still frame was measured: the budget itself
   if (m.Valid && m.StillFrame > 0 && m.StillLIC > 0)
   {
-    const double e = StillPasses(still);
     const double rest = std::max(0.0, m.StillFrame - m.StillLIC);
-    fraction = m.Correction * e * (b * m.StillFrame - rest) / m.StillLIC;
+    fraction = m.Correction * ratio * (b * m.StillFrame - rest) / m.StillLIC;
     why << "the last still frame " << m.StillFrame * 1e3 << " ms, its LIC " << m.StillLIC * 1e3
         << " ms, correction " << m.Correction;
   }
@@ -48,8 +51,8 @@ ProgressiveQuality ChooseProgressive(
   q.StepSize = still.StepSize * steps / q.Steps;
   if (m.Valid && m.StillFrame > 0)
   {
-    const double e = StillPasses(still);
-    q.Predicted = (m.StillFrame - m.StillLIC + m.StillLIC * q.Steps / (e * steps)) / m.StillFrame;
+    q.Predicted =
+      (m.StillFrame - m.StillLIC + m.StillLIC * q.Steps / (ratio * steps)) / m.StillFrame;
   }
   q.Why = why.str();
   return q;
@@ -60,7 +63,6 @@ FrameSettings ProgressiveSettings(const FrameSettings& still, const ProgressiveQ
   FrameSettings s = still;
   s.NumberOfSteps = q.Steps;
   s.StepSize = q.StepSize;
-  s.EnhancedLIC = false;
   s.AntiAlias = 0;
   return s;
 }

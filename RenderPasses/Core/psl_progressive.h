@@ -5,15 +5,18 @@
  *
  * While the user drags the camera (ParaView's interactive, LOD renders), InteractiveLIC
  * PROGRESSIVE draws a cheaper LIC instead of dropping it: fewer integration steps, each longer
- * in proportion, so that the streaks keep their length (NumberOfSteps x StepSize pixels), a single
- * pass (no enhanced second pass) and no anti-aliasing. The fraction q of the steps kept is chosen
- * from the budget B (a fraction of the last still frame's time) with a cost model measured on the
- * still frames: a still frame of T seconds of which L in the LIC stage, whose LIC costs E times a
- * single pass of the same steps (E = 1.5 with the enhanced LIC's half-length second pass, plus
- * 0.05 a pass of anti-aliasing), costs about T - L + q L / E with q of the steps; so
- * q = E (B T - (T - L)) / L, times a correction that each interactive frame's measured time
+ * in proportion, so that the streaks keep their length (NumberOfSteps x StepSize pixels), in both
+ * passes of the enhanced LIC when it is on, and no anti-aliasing. (The error report measured that
+ * keeping the enhanced LIC's second pass pays: at 0.37x of the still LIC stage its image is within
+ * 3.3/255 of the still frame's on average, where one pass at any step count stays 37/255 away.)
+ * The fraction q of the steps kept is chosen from the budget B (a fraction of the last still
+ * frame's time) with a cost model measured on the still frames: a still frame of T seconds of
+ * which L in the LIC stage costs about T - L + q L P / S with q of the steps, where S and P are
+ * the still and the progressive LIC's costs in single passes (1.5 with the enhanced LIC's
+ * half-length second pass, plus 0.05 a pass of anti-aliasing for the still one); so
+ * q = S (B T - (T - L)) / (P L), times a correction that each interactive frame's measured time
  * nudges towards the budget (the model leaves out what else changes, such as ParaView's LOD
- * geometry), clamped to [MinFraction, 1]. The next still frame restores full quality.
+ * geometry), clamped to [MinProgressiveFraction, 1]. The next still frame restores full quality.
  */
 #ifndef psl_progressive_h
 #define psl_progressive_h
@@ -48,7 +51,7 @@ constexpr double MinProgressiveFraction = 0.1;
 ProgressiveQuality ChooseProgressive(
   const FrameSettings& still, const ProgressiveModel& m, double budget);
 
-/// The settings of a progressive frame: `still` with q's steps, no second pass, no anti-aliasing.
+/// The settings of a progressive frame: `still` with q's steps and no anti-aliasing.
 FrameSettings ProgressiveSettings(const FrameSettings& still, const ProgressiveQuality& q);
 
 /// After a still frame of `frame` seconds (`lic` in the LIC stage).

@@ -3,7 +3,8 @@
 // scripts/report). Writes one JSON document; Testing/Benchmarks/accuracy_report.py makes the
 // tables and plots.
 //
-//   psl_accuracy_report --json out.json [--parts integration,scene,decomposition] [--size 256]
+//   psl_accuracy_report --json out.json [--parts integration,scene,decomposition,modes]
+//                       [--size 256]
 //                       [--reps 3]
 //
 // integration: analytic linear fields with exact flow maps (rigid rotation, saddle, spiral sink,
@@ -25,6 +26,8 @@
 //   enhanced LIC off and on (its first-pass stretch from the histograms of all stripes, as the
 //   ranks share them): difference of the assembled image from the one-rank image and the extra
 //   rows projected.
+// modes: the animated, oriented and progressive (interactive) LIC against the still frame (the
+//   pass's defaults) and their LIC stage's time (ModesPart).
 #include "PSLTestScenes.h"
 #include "vtkPSLPassTesting.h"
 
@@ -40,6 +43,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -480,6 +484,105 @@ void DecompositionScene(std::ostream& js, const char* name, bool enhanced, int r
   js << "]}";
 }
 
+// A frame of the scene with the pass as `apply` leaves it (after the defaults): its RGB image and
+// its LIC stage's median time over `reps` frames.
+struct ModeFrame
+{
+  std::vector<float> RGB;
+  double LICSeconds = 0;
+};
+ModeFrame RenderMode(
+  Scene& sc, int reps, const std::function<void(vtkParallelSurfaceLICPass*)>& apply)
+{
+  vtkParallelSurfaceLICPass* p = sc.Pass;
+  // the pass's defaults (the test scenes turn the enhanced LIC off)
+  p->SetEnhancedLIC(true);
+  p->SetKernel(vtkParallelSurfaceLICPass::BOX);
+  p->SetAnimationPhase(0.0);
+  p->SetNumberOfSteps(40);
+  p->SetStepSize(0.25);
+  p->SetAntiAlias(0);
+  apply(p);
+  ModeFrame f;
+  std::vector<double> t;
+  sc.Window->Render();
+  for (int k = 0; k < reps; ++k)
+  {
+    sc.Window->Render();
+    t.push_back(p->GetLastStageTime("lic"));
+  }
+  f.LICSeconds = Median(t);
+  int w, h;
+  f.RGB = ReadRGB(sc.Window, w, h);
+  return f;
+}
+
+// The modes beyond the still LIC against the still frame (the defaults): the animated LIC at a
+// phase, the oriented LIC, and the progressive interactive frame's qualities (psl_progressive.h:
+// a fraction of the steps, each longer, one pass), also against the still single-pass LIC, and
+// the same fractions keeping the enhanced LIC's second pass (a quality the budget could buy).
+void ModesPart(std::ostream& js, int reps)
+{
+  js << "\"modes\": {\"scenes\": [";
+  bool firstScene = true;
+  for (const char* name : { "teapot", "slice" })
+  {
+    SceneOptions opt;
+    opt.Width = opt.Height = 400;
+    Scene sc;
+    MakeScene(name, opt, sc);
+    sc.Pass->MeasureStageTimesOn();
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
+    using P = vtkParallelSurfaceLICPass;
+    const ModeFrame still = RenderMode(sc, reps, [](P*) {});
+    const psl::VectorImage field = CapturedField(sc);
+    const ModeFrame single = RenderMode(sc, reps, [](P* p) { p->SetEnhancedLIC(false); });
+    const int w = field.Width, h = field.Height;
+    js << (firstScene ? "" : ", ") << "{\"scene\": \"" << name
+       << "\", \"still_lic_ms\": " << Num(still.LICSeconds * 1e3)
+       << ", \"single_pass_lic_ms\": " << Num(single.LICSeconds * 1e3) << ", \"runs\": [";
+    firstScene = false;
+    bool first = true;
+    auto add = [&](const std::string& mode, double fraction, const ModeFrame& f, bool vsSingle) {
+      const psl::ErrorStats st =
+        psl::CompareImages(f.RGB.data(), still.RGB.data(), field.Covered.data(), w, h, 3);
+      const psl::ErrorStats ss =
+        psl::CompareImages(f.RGB.data(), single.RGB.data(), field.Covered.data(), w, h, 3);
+      js << (first ? "" : ", ") << "{\"mode\": \"" << mode << "\", \"fraction\": " << fraction
+         << ", \"lic_ms\": " << Num(f.LICSeconds * 1e3) << ", \"vs_still\": " << StatsJSON(st)
+         << ", \"vs_single_pass\": " << (vsSingle ? StatsJSON(ss) : std::string("null")) << "}";
+      first = false;
+      std::cerr << name << " " << mode << " " << fraction << ": LIC " << f.LICSeconds * 1e3
+                << " ms (still " << still.LICSeconds * 1e3 << "), against the still frame "
+                << st.ToString() << "\n";
+    };
+    add("animated (phase 0.37)", 1.0,
+      RenderMode(sc, reps,
+        [](P* p) {
+          p->SetKernel(P::ANIMATED);
+          p->SetAnimationPhase(0.37);
+        }),
+      false);
+    add("oriented", 1.0, RenderMode(sc, reps, [](P* p) { p->SetKernel(P::ORIENTED); }), false);
+    for (double q : { 0.1, 0.2, 0.3, 0.5, 0.75, 1.0 })
+    {
+      const int steps = std::max(1, static_cast<int>(std::lround(40 * q)));
+      const double step = 0.25 * 40 / steps;
+      auto progressive = [&](bool enhanced) {
+        return RenderMode(sc, reps, [&](P* p) {
+          p->SetNumberOfSteps(steps);
+          p->SetStepSize(step);
+          p->SetEnhancedLIC(enhanced);
+        });
+      };
+      add("progressive", q, progressive(false), true);
+      add("progressive, enhanced kept", q, progressive(true), false);
+    }
+    js << "]}";
+  }
+  js << "]}";
+}
+
 void DecompositionPart(std::ostream& js, int reps)
 {
   // EnhanceContrast at its default, off
@@ -500,7 +603,7 @@ void DecompositionPart(std::ostream& js, int reps)
 
 int main(int argc, char* argv[])
 {
-  const std::string parts = Arg(argc, argv, "--parts", "integration,scene,decomposition");
+  const std::string parts = Arg(argc, argv, "--parts", "integration,scene,decomposition,modes");
   const int size = std::stoi(Arg(argc, argv, "--size", "256"));
   const int reps = std::max(1, std::stoi(Arg(argc, argv, "--reps", "3")));
   const std::string path = Arg(argc, argv, "--json", "accuracy.json");
@@ -525,6 +628,11 @@ int main(int argc, char* argv[])
   {
     sep();
     DecompositionPart(js, reps);
+  }
+  if (parts.find("modes") != std::string::npos)
+  {
+    sep();
+    ModesPart(js, reps);
   }
   js << "}\n";
   std::ofstream f(path);

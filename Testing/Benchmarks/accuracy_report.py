@@ -286,6 +286,26 @@ def plots(d, acc, summary):
         plt.close(fig)
 
 
+def modes_table(acc, lines, summary):
+    if "modes" not in acc:
+        return
+    lines.append("### Modes against the still frame (400x400, the pass's defaults: 40 steps of "
+                 "0.25 px, enhanced LIC; one thread)\n")
+    lines.append("| scene | mode | share of the steps | LIC stage ms (x still) | against the still "
+                 "frame: mean / p99.9 /255 | against the still single pass: mean /255 |")
+    lines.append("|---|---|---|---|---|---|")
+    summary["modes"] = []
+    for s in acc["modes"]["scenes"]:
+        for r in s["runs"]:
+            single = r["vs_single_pass"]
+            lines.append("| %s | %s | %.2f | %.1f (%.2fx) | %.2f / %.0f | %s |" % (
+                s["scene"], r["mode"], r["fraction"], r["lic_ms"], r["lic_ms"] / s["still_lic_ms"],
+                r["vs_still"]["mean"],
+                r["vs_still"]["p999"], "%.2f" % single["mean"] if single else ""))
+            summary["modes"].append(dict(scene=s["scene"], **r))
+    lines.append("")
+
+
 def main():
     d = sys.argv[1]
     with open(os.path.join(d, "accuracy.json")) as f:
@@ -293,6 +313,7 @@ def main():
     lines, summary = [], {}
     integration_tables(acc, lines, summary)
     decomposition_table(acc, lines, summary)
+    modes_table(acc, lines, summary)
     docs = load_balance(d)
     balancing_tables(docs, lines, summary)
     text = "\n".join(lines)

@@ -590,23 +590,27 @@ TEST_CASE("progressive LIC: the steps that fit the budget, streak length kept", 
   ProgressiveQuality q = ChooseProgressive(still, m, 0.3);
   REQUIRE(q.Steps == 12);
   REQUIRE(q.Steps * q.StepSize == Approx(40 * 0.25));
-  // a still frame of 200 ms, 180 in the LIC (1.5 passes): 0.3 x 200 - 20 = 40 ms of LIC, a
-  // single pass of q x 40 steps costs q x 120 ms, so q = 1/3
+  // a still frame of 200 ms, 180 in the LIC: 0.3 x 200 - 20 = 40 ms of LIC for both passes of q
+  // of the steps, so q = 40 / 180
   MeasuredStill(m, 0.2, 0.18);
   q = ChooseProgressive(still, m, 0.3);
-  REQUIRE(q.Fraction == Approx(1.0 / 3));
-  REQUIRE(q.Steps == 13);
+  REQUIRE(q.Fraction == Approx(40.0 / 180));
+  REQUIRE(q.Steps == 9);
   REQUIRE(q.Steps * q.StepSize == Approx(10.0));
-  REQUIRE(q.Predicted == Approx((0.02 + 0.18 * 13 / 60.0) / 0.2));
+  REQUIRE(q.Predicted == Approx((0.02 + 0.18 * 9 / 40.0) / 0.2));
   const FrameSettings s = ProgressiveSettings(still, q);
-  REQUIRE(s.NumberOfSteps == 13);
-  REQUIRE_FALSE(s.EnhancedLIC);
+  REQUIRE(s.NumberOfSteps == 9);
+  REQUIRE(s.EnhancedLIC); // (both passes, fewer steps: what the error report measured pays)
   REQUIRE(s.AntiAlias == 0);
   REQUIRE(s.NoiseSeed == still.NoiseSeed);
-  // an interactive frame that took twice the budget halves... no: moves halfway, by sqrt(1/2)
+  // the still frame's anti-aliasing is dropped: its cost is left to the steps
+  FrameSettings smooth = still;
+  smooth.AntiAlias = 4;
+  REQUIRE(ChooseProgressive(smooth, m, 0.3).Fraction == Approx(40.0 / 180 * 1.7 / 1.5));
+  // an interactive frame that took twice the budget: the correction moves halfway, sqrt(1/2)
   MeasuredProgressive(m, 0.12, 0.3);
   REQUIRE(m.Correction == Approx(std::sqrt(0.5)));
-  REQUIRE(ChooseProgressive(still, m, 0.3).Fraction == Approx(std::sqrt(0.5) / 3));
+  REQUIRE(ChooseProgressive(still, m, 0.3).Fraction == Approx(std::sqrt(0.5) * 40 / 180));
   // the correction stays within [0.25, 4]; the fraction within [0.1, 1]
   for (int k = 0; k < 20; ++k)
   {
