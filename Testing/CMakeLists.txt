@@ -404,7 +404,15 @@ if (PSL_PARAVIEW)
   add_test(NAME psl.pv.gui.panel
     COMMAND sh "${psl_pv_dir}/gui_panel.sh" "${PSL_PARAVIEW}" "${psl_plugin_file}" "${psl_pv_dir}"
             "${psl_test_output}/gui_panel")
-  set_tests_properties(psl.pv.gui.panel PROPERTIES TIMEOUT 400)
+  set_tests_properties(psl.pv.gui.panel PROPERTIES TIMEOUT 400 RESOURCE_LOCK psl_gui_desktop)
+  if (PSL_MPIEXEC AND PSL_PVSERVER)
+    # a camera drag in the GUI client against a 2-rank pvserver with the progressive LIC, done
+    # twice (plain surface, then progressive): no stale stripe in any frame (xdotool, xwd)
+    add_test(NAME psl.pv.gui.drag
+      COMMAND sh "${psl_pv_dir}/gui_drag.sh" "${PSL_MPIEXEC}" "${PSL_PVSERVER}" "${PSL_PARAVIEW}"
+              "${psl_plugin_file}" "${psl_pv_dir}" "${psl_test_output}/gui_drag")
+    set_tests_properties(psl.pv.gui.drag PROPERTIES TIMEOUT 400 RESOURCE_LOCK psl_gui_desktop)
+  endif ()
 endif ()
 
 # ---- libFuzzer target for the tile decoder (clang only, off by default) ----
