@@ -288,13 +288,140 @@ void vtkPSLLICStage::StretchOf(const psl::ContrastBounds& b, float out[2])
 }
 
 //------------------------------------------------------------------------------
+namespace {
+// The owned rows' LIC values and surface colours, read back when a step first needs them: the
+// covered pixels per row (time-based balancing), their bounding box (the shading is scissored to
+// it) and the histograms the stretches are taken from.
+class OwnRows
+{
+public:
+  OwnRows(vtkPSLLICStage* stage, const vtkPSLLICStage::Request& r,
+    const vtkPSLLICStage::ContrastRequest& c, vtkPSLLICStage::Result& out)
+    : Stage(stage)
+    , R(r)
+    , C(c)
+    , Out(out)
+    , Pixels(static_cast<std::size_t>(r.Width) * (r.OwnEnd - r.OwnBegin))
+  {}
+  // Read the LIC values back (once per stretch: each reads the LIC as it is then).
+  const float* ReadLIC()
+  {
+    this->Stage->ReadOwnRows(this->R, this->LIC);
+    this->Out.Coverage = psl::CoverageOfLIC(this->LIC->GetPointer(0), this->R.Width,
+      this->R.OwnEnd - this->R.OwnBegin, this->R.OwnBegin - this->R.RowBegin);
+    this->Out.CoverageMeasured = true;
+    return this->LIC->GetPointer(0);
+  }
+  const float* LastLIC() { return this->LIC->GetPointer(0); }
+  // The surface colours with the mask flags, read once (masked pixels show no LIC, so they stay
+  // out of the stretches, as the built-in's).
+  const unsigned char* Colors()
+  {
+    if (!this->ColorRows && this->C.Colors)
+    {
+      this->ColorRows = this->C.Colors();
+    }
+    return this->ColorRows;
+  }
+  // The robust bounds of a histogram summed over the ranks.
+  psl::ContrastBounds GlobalBounds(psl::ContrastHistogram& hist, double low, double high)
+  {
+    std::vector<unsigned long long> counts(hist.Count.begin(), hist.Count.end());
+    this->C.Reduce(counts.data(), static_cast<int>(counts.size()));
+    std::copy(counts.begin(), counts.end(), hist.Count.begin());
+    hist.RecountTotal();
+    return psl::RobustBounds(hist, low, high);
+  }
+  // The robust bounds of the LIC as it is now, over the covered pixels that are not masked.
+  psl::ContrastBounds LICBounds(double low, double high)
+  {
+    psl::ContrastHistogram hist;
+    psl::LICHistogramOf(this->ReadLIC(), this->Colors(), this->Pixels, hist);
+    return this->GlobalBounds(hist, low, high);
+  }
+  std::size_t Size() const { return this->Pixels; }
+
+private:
+  vtkPSLLICStage* Stage;
+  const vtkPSLLICStage::Request& R;
+  const vtkPSLLICStage::ContrastRequest& C;
+  vtkPSLLICStage::Result& Out;
+  std::size_t Pixels;
+  vtkNew<vtkFloatArray> LIC;
+  const unsigned char* ColorRows = nullptr;
+};
+
+// The enhanced LIC's high-pass and second pass (or the plan's reason why not).
+bool EnhancedPasses(vtkPSLLICStage* stage, const vtkPSLLICStage::Request& r,
+  const vtkPSLLICStage::ContrastRequest& c, OwnRows& own, psl::StagePlan& plan)
+{
+  if (!c.Enhanced)
+  {
+    plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (" << c.EnhancedSkipWhy << ")";
+    return true;
+  }
+  // the first pass is stretched to its full robust range (no factors), as the built-in does
+  float stretch[2];
+  vtkPSLLICStage::StretchOf(own.LICBounds(0.0, 0.0), stretch);
+  const bool high = stage->HighPass(r, stretch, r.Margins.HighPass);
+  const int steps2 = psl::EnhancedSecondPassSteps(r.Steps);
+  const bool ok = high && stage->Convolve(r, true, steps2, r.Margins.SecondPass);
+  plan.Add("enhanced lic", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
+    << (ok ? "ran" : "failed") << " (high-pass 3x3, second LIC of " << steps2
+    << " steps each way; first pass computed " << r.Margins.FirstPass << " rows beyond the stripe)";
+  return ok;
+}
+
+// The LIC and the colour contrast stretches (one global reduction each).
+void Stretches(const vtkPSLLICStage::ContrastRequest& c, OwnRows& own, vtkPSLLICStage::Result& out,
+  psl::StagePlan& plan)
+{
+  const bool licContrast = c.Mode == 1 || c.Mode == 3;
+  const bool colorContrast = c.Mode == 2 || c.Mode == 3;
+  if (licContrast)
+  {
+    out.LICStretch = own.LICBounds(c.LowLIC, c.HighLIC);
+    plan.Add("contrast", psl::StageStatus::Ran)
+      << "ran (LIC: robust range of the covered pixels over all ranks, "
+      << BoundsText(out.LICStretch) << ")";
+  }
+  else
+  {
+    plan.Add("contrast", psl::StageStatus::Skipped)
+      << "skipped (EnhanceContrast " << (c.Mode == 0 ? "off" : "Color Only") << ")";
+    if (colorContrast || c.MeasureCoverage)
+    {
+      own.ReadLIC(); // the covered pixels per row, for time-based balancing and the colour stretch
+    }
+  }
+  if (colorContrast)
+  {
+    psl::ContrastHistogram hist;
+    if (const unsigned char* rgba = own.Colors())
+    {
+      psl::BlendedLightnessHistogram(
+        own.LastLIC(), rgba, own.Size(), out.LICStretch, c.ColorMode, c.Intensity, c.Bias, hist);
+    }
+    out.ColorStretch = own.GlobalBounds(hist, c.LowColor, c.HighColor);
+    plan.Add("color contrast", psl::StageStatus::Ran)
+      << "ran (HSL lightness of the blended colour over all ranks, " << BoundsText(out.ColorStretch)
+      << ")";
+  }
+  else
+  {
+    plan.Add("color contrast", psl::StageStatus::Skipped)
+      << "skipped (EnhanceContrast " << (c.Mode == 1 ? "LIC Only" : "off") << ")";
+  }
+}
+}
+
+//------------------------------------------------------------------------------
 bool vtkPSLLICStage::Run(
   const Request& r, const ContrastRequest& c, Result& out, psl::StagePlan& plan)
 {
-  const int w = r.Width, rows = r.OwnEnd - r.OwnBegin;
   out = Result();
   out.Coverage.Box[1] = r.OwnBegin - r.RowBegin;
-  out.Coverage.Box[2] = w;
+  out.Coverage.Box[2] = r.Width;
   out.Coverage.Box[3] = r.OwnEnd - r.RowBegin;
   // the first pass also covers the rows the high-pass (enhanced) or the anti-aliasing reads
   bool ok = this->Convolve(r, false, r.Steps, r.Margins.FirstPass);
@@ -302,56 +429,14 @@ bool vtkPSLLICStage::Run(
     << (ok ? "ran" : "failed (shader)") << " (" << IntegratorName(r.Integrator) << ", " << r.Steps
     << " steps of " << r.StepSize << (r.Kernel == 3 ? " px forward, " : " px each way, ")
     << KernelName(r) << " kernel)";
-  // The LIC values of the owned rows, read back once per stretch: the covered pixels per row
-  // (time-based balancing), their bounding box (the shading is scissored to it) and the
-  // histogram a stretch is taken from.
-  vtkNew<vtkFloatArray> licRows;
-  auto readLIC = [&]() {
-    this->ReadOwnRows(r, licRows);
-    out.Coverage = psl::CoverageOfLIC(licRows->GetPointer(0), w, rows, r.OwnBegin - r.RowBegin);
-    out.CoverageMeasured = true;
-  };
-  // the robust bounds of a histogram summed over the ranks
-  auto globalBounds = [&](psl::ContrastHistogram& hist, double low, double high) {
-    std::vector<unsigned long long> counts(hist.Count.begin(), hist.Count.end());
-    c.Reduce(counts.data(), static_cast<int>(counts.size()));
-    std::copy(counts.begin(), counts.end(), hist.Count.begin());
-    hist.RecountTotal();
-    return psl::RobustBounds(hist, low, high);
-  };
-  // the owned rows' surface colours and mask flags, read once (masked pixels show no LIC, so they
-  // stay out of the stretches as the built-in's)
-  const unsigned char* colors = nullptr;
-  auto ownColors = [&]() {
-    if (!colors && c.Colors)
-    {
-      colors = c.Colors();
-    }
-    return colors;
-  };
-  const std::size_t ownPixels = static_cast<std::size_t>(w) * rows;
-  auto licBounds = [&](double low, double high) {
-    readLIC();
-    psl::ContrastHistogram hist;
-    psl::LICHistogramOf(licRows->GetPointer(0), ownColors(), ownPixels, hist);
-    return globalBounds(hist, low, high);
-  };
-  if (ok && c.Enhanced)
+  OwnRows own(this, r, c, out);
+  if (ok)
   {
-    // the first pass is stretched to its full robust range (no factors), as the built-in does
-    float stretch[2];
-    StretchOf(licBounds(0.0, 0.0), stretch);
-    const bool high = this->HighPass(r, stretch, r.Margins.HighPass);
-    const int steps2 = psl::EnhancedSecondPassSteps(r.Steps);
-    ok = high && this->Convolve(r, true, steps2, r.Margins.SecondPass);
-    plan.Add("enhanced lic", high && ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
-      << (high && ok ? "ran" : "failed") << " (high-pass 3x3, second LIC of " << steps2
-      << " steps each way; first pass computed " << r.Margins.FirstPass
-      << " rows beyond the stripe)";
+    ok = EnhancedPasses(this, r, c, own, plan);
   }
   else
   {
-    plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (" << c.EnhancedSkipWhy << ")";
+    plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (the first pass failed)";
   }
   if (ok && r.AntiAlias > 0)
   {
@@ -365,42 +450,14 @@ bool vtkPSLLICStage::Run(
     plan.Add("anti-alias", psl::StageStatus::Skipped)
       << (r.AntiAlias > 0 ? "skipped (an earlier LIC step failed)" : "skipped (AntiAlias 0)");
   }
-  const bool licContrast = c.Mode == 1 || c.Mode == 3;
-  const bool colorContrast = c.Mode == 2 || c.Mode == 3;
-  if (ok && licContrast)
+  if (ok)
   {
-    out.LICStretch = licBounds(c.LowLIC, c.HighLIC);
-    plan.Add("contrast", psl::StageStatus::Ran)
-      << "ran (LIC: robust range of the covered pixels over all ranks, "
-      << BoundsText(out.LICStretch) << ")";
+    Stretches(c, own, out, plan);
   }
   else
   {
-    plan.Add("contrast", psl::StageStatus::Skipped)
-      << "skipped (EnhanceContrast " << (c.Mode == 0 ? "off" : "Color Only") << ")";
-    if (ok && (colorContrast || c.MeasureCoverage))
-    {
-      readLIC(); // the covered pixels per row, for time-based balancing and the colour stretch
-    }
-  }
-  if (ok && colorContrast)
-  {
-    psl::ContrastHistogram hist;
-    const unsigned char* rgba = ownColors();
-    if (rgba)
-    {
-      psl::BlendedLightnessHistogram(licRows->GetPointer(0), rgba, ownPixels, out.LICStretch,
-        c.ColorMode, c.Intensity, c.Bias, hist);
-    }
-    out.ColorStretch = globalBounds(hist, c.LowColor, c.HighColor);
-    plan.Add("color contrast", psl::StageStatus::Ran)
-      << "ran (HSL lightness of the blended colour over all ranks, " << BoundsText(out.ColorStretch)
-      << ")";
-  }
-  else
-  {
-    plan.Add("color contrast", psl::StageStatus::Skipped)
-      << "skipped (EnhanceContrast " << (c.Mode == 1 ? "LIC Only" : "off") << ")";
+    plan.Add("contrast", psl::StageStatus::Skipped) << "skipped (an earlier LIC step failed)";
+    plan.Add("color contrast", psl::StageStatus::Skipped) << "skipped (an earlier LIC step failed)";
   }
   return ok;
 }

@@ -313,11 +313,12 @@ psl::NoiseParams vtkPSLStripeRenderer::NoiseOf(int w, int h, std::string& warnin
 }
 
 //------------------------------------------------------------------------------
-bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
-  const psl::RowRange& proj, psl::ShadeRequest& shade, psl::StagePlan& plan, std::string& warnings)
+namespace {
+// The LIC stage's request for the settings (the rows, the integration, the kernel, the margins
+// and the anti-aliasing; a warning for each value replaced).
+vtkPSLLICStage::Request LICRequestOf(const psl::FrameSettings& S, int w, int h,
+  const psl::RowRange& own, const psl::RowRange& proj, std::string& warnings)
 {
-  FrameInputs& in = this->Inputs;
-  const psl::FrameSettings& S = in.Settings;
   psl::LICParams params;
   params.Steps = S.NumberOfSteps;
   params.StepSize = S.StepSize;
@@ -329,9 +330,7 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
        << ".\n";
     warnings += os.str();
   }
-  this->Tic();
   vtkPSLLICStage::Request r;
-  r.Vectors = this->Projection->GetVectorTexture();
   r.Width = w;
   r.Height = h;
   r.RowBegin = proj.Begin;
@@ -346,11 +345,9 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   {
     warnings += "AnimationPhase is not a finite number; using 0.\n";
   }
-  r.Endpoint = in.DebugLICOutput;
   r.Steps = safe.Steps;
   r.StepSize = safe.StepSize;
   r.Margins = psl::MarginsOf(S);
-  this->MaskArrayWarnings(warnings);
   r.AntiAlias = std::min(std::max(S.AntiAlias, 0), psl::MaxAntiAliasPasses);
   if (r.AntiAlias != S.AntiAlias && S.AntiAlias > 0 &&
       warnings.find("AntiAlias") == std::string::npos)
@@ -359,6 +356,13 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
                 std::to_string(psl::MaxAntiAliasPasses) + " passes; using " +
                 std::to_string(r.AntiAlias) + ".\n";
   }
+  return r;
+}
+
+// The stretches the settings ask for (the enhanced LIC's first-pass stretch, the LIC and the
+// colour contrast), and the shading's blend that the colour contrast measures.
+vtkPSLLICStage::ContrastRequest ContrastRequestOf(const psl::FrameSettings& S)
+{
   vtkPSLLICStage::ContrastRequest c;
   c.Enhanced = psl::EnhancedLICRuns(S);
   c.EnhancedSkipWhy = S.EnhancedLIC
@@ -369,11 +373,27 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   c.HighLIC = S.HighLICContrastEnhancementFactor;
   c.LowColor = S.LowColorContrastEnhancementFactor;
   c.HighColor = S.HighColorContrastEnhancementFactor;
-  c.MeasureCoverage = in.MeasureCoverage;
-  c.Reduce = in.Reduce;
   c.ColorMode = S.ColorMode;
   c.Intensity = S.LICIntensity;
   c.Bias = S.MapModeBias;
+  return c;
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
+  const psl::RowRange& proj, psl::ShadeRequest& shade, psl::StagePlan& plan, std::string& warnings)
+{
+  FrameInputs& in = this->Inputs;
+  const psl::FrameSettings& S = in.Settings;
+  this->Tic();
+  vtkPSLLICStage::Request r = LICRequestOf(S, w, h, own, proj, warnings);
+  r.Vectors = this->Projection->GetVectorTexture();
+  r.Endpoint = in.DebugLICOutput;
+  this->MaskArrayWarnings(warnings);
+  vtkPSLLICStage::ContrastRequest c = ContrastRequestOf(S);
+  c.MeasureCoverage = in.MeasureCoverage;
+  c.Reduce = in.Reduce;
   c.Colors = [&]() {
     this->Projection->ReadColors(w, own.Begin - proj.Begin, own.End - own.Begin, this->OwnColors);
     return this->OwnColors.data();

@@ -395,8 +395,7 @@ private:
 std::vector<float> RenderStripes(
   Scene& sc, int ranks, int zone, int reps, int& projected, double& projTime)
 {
-  int w, h;
-  ReadRGB(sc.Window, w, h);
+  const int w = sc.Window->GetSize()[0], h = sc.Window->GetSize()[1];
   const std::vector<int> b = psl::StaticBoundaries(h, ranks);
   auto reduction = std::make_shared<ModelledReduction>();
   vtkPSLPassTesting::SetHistogramReduction(
