@@ -156,6 +156,18 @@ if (PSL_MPIEXEC)
   endforeach ()
 endif ()
 
+# ---- ranks on simulated hosts (scripts/bench-hosts, short): one network namespace per rank,
+# links shaped to 1 and 10 Gbit/s, Open MPI over TCP; the seam, fault and bricked tests at 4 ranks
+# across the namespaces and the link replay within 25% of bytes / link rate. Needs root (skipped
+# otherwise); serial, since it times the links and gives the replay real-time priority ----
+if (PSL_MPIEXEC)
+  add_test(NAME psl.hosts.np4
+    COMMAND ${CMAKE_COMMAND} -E env PSL_SKIP_BUILD=1 "PSL_BUILD=${CMAKE_BINARY_DIR}"
+            bash "${PROJECT_SOURCE_DIR}/scripts/bench-hosts" "${psl_test_output}/hosts"
+            --ranks 4 --frames 4 --check)
+  set_tests_properties(psl.hosts.np4 PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif ()
+
 # ---- bricked vector field: each rank holds only its brick; sort-last compositing into stripes;
 # the enhanced LIC (two passes): seam-free across stripes and bricks with the same bounds ----
 if (PSL_MPIEXEC)
@@ -190,7 +202,7 @@ add_executable(psl_bench_properties Benchmarks/BenchProperties.cxx)
 target_link_libraries(psl_bench_properties PRIVATE psl_test_scenes)
 add_executable(psl_bench_projection Benchmarks/BenchProjection.cxx)
 target_link_libraries(psl_bench_projection PRIVATE psl_test_scenes VTK::opengl)
-add_executable(psl_bench_stripes Benchmarks/BenchStripesMPI.cxx)
+add_executable(psl_bench_stripes Benchmarks/BenchStripesMPI.cxx Benchmarks/LinkReplay.cxx)
 target_link_libraries(psl_bench_stripes PRIVATE psl_test_scenes VTK::ParallelMPI)
 add_executable(psl_soak Benchmarks/SoakMPI.cxx)
 target_link_libraries(psl_soak PRIVATE psl_test_scenes VTK::ParallelMPI VTK::opengl)

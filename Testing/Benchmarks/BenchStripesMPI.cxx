@@ -6,7 +6,7 @@
 //
 //   mpirun -np N psl_bench_stripes --width 800 --height 800 --volume 128 --frames 36
 //          --degrees 10 --modes static,time,pixel --json out.json
-//          [--warmup 5] [--compress 1] [--time-rate 0.5] [--count-factor 5]
+//          [--warmup 5] [--compress 1] [--time-rate 0.5] [--count-factor 5] [--link-replay]
 //
 // Per mode: `--warmup` frames at the start position (default 5, not recorded: shader compilation,
 // and time-based balancing's convergence from static stripes, which the unit tests and the
@@ -16,6 +16,9 @@
 // wall-clock time of the whole frame (Render() + glFinish on the root; the frame ends with a
 // collective, so every rank has finished). Writes one JSON document; Testing/Benchmarks/
 // stripes_report.py turns the documents of several N into the table and the plot.
+// --link-replay: after every frame the ranks send the root that frame's stripe bytes again, timed
+// alone (LinkReplay.h; scripts/bench-hosts, ranks on simulated hosts): "link_s", "link_bytes".
+#include "LinkReplay.h"
 #include "PSLTestScenes.h"
 
 #include "psl_clock.h"
@@ -54,6 +57,7 @@ int main(int argc, char* argv[])
     const std::string modes = Arg(argc, argv, "--modes", "static,time,pixel");
     const std::string jsonPath = Arg(argc, argv, "--json", "");
     const int warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
+    const bool linkReplay = HasFlag(argc, argv, "--link-replay");
     // --bricked: every rank generates and keeps only its brick of the field (the analytic source
     // computes just the requested sub-extent), the scene's own volume is a token 8^3
     const bool bricked = HasFlag(argc, argv, "--bricked");
@@ -199,11 +203,25 @@ int main(int argc, char* argv[])
         sc.Window->Render();
         sc.Window->WaitForCompletion();
         const double wall = psl::WallSeconds() - w0;
+        LinkReplayResult link;
+        if (linkReplay && n > 1)
+        {
+          std::vector<double> bytes(n, 0.0);
+          for (int r = 1; rank == 0 && r < n; ++r)
+          {
+            bytes[r] = pass->GetLastRankValue(r, "bytes");
+          }
+          link = ReplayLink(ctrl, bytes);
+        }
         if (rank != 0)
         {
           continue;
         }
         js << (f ? ", " : "") << "{\"wall\": " << wall;
+        if (linkReplay)
+        {
+          js << ", \"link_s\": " << link.Seconds << ", \"link_bytes\": " << link.Bytes;
+        }
         vtkNew<vtkIntArray> b;
         pass->GetLastStripeBoundaries(b);
         js << ", \"boundaries\": [";
