@@ -7,11 +7,13 @@
 #
 #   psl_hosts_up N        create psl_sw and psl_h0 ... psl_h<N-1>, write $PSL_HOSTS_DIR/hostfile
 #   psl_hosts_shape GBIT  shape every link (both ends) to GBIT Gbit/s with tbf; 0 removes it
-#   psl_hosts_mpirun ...  mpirun across the namespaces (arguments as for mpirun), killed after
-#                         $PSL_HOSTS_TIMEOUT seconds (default 900)
+#   psl_hosts_run NP PROGRAM ARGS...
+#                         PROGRAM on NP ranks across the first NP namespaces (mpirun, DISPLAY
+#                         and LP_NUM_THREADS passed on), killed after $PSL_HOSTS_TIMEOUT seconds
+#                         (default 900); a launch that hangs is tried again
 #   psl_hosts_down        remove everything (also called on exit once psl_hosts_up ran)
 PSL_HOSTS_NET=10.77.0
-PSL_HOSTS_DIR=${PSL_HOSTS_DIR:-/tmp/psl-hosts.$$}
+export PSL_HOSTS_DIR=${PSL_HOSTS_DIR:-/tmp/psl-hosts.$$}
 PSL_HOSTS_N=0
 
 psl_hosts_down() {
@@ -52,6 +54,13 @@ host=\$1; shift
 exec ip netns exec "psl_h\$((\${host##*.} - 1))" /bin/sh -c "\$*"
 AGENT
   chmod +x "$PSL_HOSTS_DIR/agent"
+  # every rank says it started (psl_hosts_run's check of the launch)
+  cat >"$PSL_HOSTS_DIR/rank" <<'RANK'
+#!/bin/sh
+: >"$PSL_HOSTS_DIR/started.$OMPI_COMM_WORLD_RANK"
+exec "$@"
+RANK
+  chmod +x "$PSL_HOSTS_DIR/rank"
   PSL_HOSTS_N=$n
 }
 
@@ -73,9 +82,47 @@ psl_hosts_shape() {
   done
 }
 
-psl_hosts_mpirun() {
-  ip netns exec psl_h0 timeout "${PSL_HOSTS_TIMEOUT:-900}" mpirun --allow-run-as-root --hostfile "$PSL_HOSTS_DIR/hostfile" \
-    --mca plm_rsh_agent "$PSL_HOSTS_DIR/agent" --mca plm_rsh_no_tree_spawn 1 \
-    --mca oob_tcp_if_include "$PSL_HOSTS_NET.0/24" --mca btl tcp,self \
-    --mca btl_tcp_if_include "$PSL_HOSTS_NET.0/24" "$@" </dev/null
+# Kills whatever runs inside the namespaces (a failed launch's daemons).
+psl_hosts_kill() {
+  local ns
+  for ns in $(ip netns list 2>/dev/null | awk '/^psl_h[0-9]+( |$)/ {print $1}'); do
+    ip netns pids "$ns" 2>/dev/null | xargs -r kill -9 2>/dev/null || true
+  done
+}
+
+psl_hosts_run() {
+  local np=$1 try pid started rc
+  shift
+  head -n "$np" "$PSL_HOSTS_DIR/hostfile" >"$PSL_HOSTS_DIR/hostfile.$np"
+  for try in 1 2 3; do
+    rm -f "$PSL_HOSTS_DIR"/started.*
+    # (in a session of its own: mpirun signals its launch agents' process groups)
+    ip netns exec psl_h0 setsid -w timeout "${PSL_HOSTS_TIMEOUT:-900}" mpirun --allow-run-as-root \
+      --hostfile "$PSL_HOSTS_DIR/hostfile.$np" -np "$np" \
+      --mca plm_rsh_agent "$PSL_HOSTS_DIR/agent" --mca plm_rsh_no_tree_spawn 1 \
+      --mca oob_tcp_if_include "$PSL_HOSTS_NET.0/24" --mca btl tcp,self \
+      --mca btl_tcp_if_include "$PSL_HOSTS_NET.0/24" \
+      -x DISPLAY -x LP_NUM_THREADS -x PSL_HOSTS_DIR "$PSL_HOSTS_DIR/rank" "$@" </dev/null &
+    pid=$!
+    # Open MPI's rsh launch now and then never hears back from one daemon (seen about once in a
+    # dozen launches here, at any link rate): a launch whose ranks have not all started within
+    # 30 s is killed and tried again
+    for _ in $(seq 300); do
+      started=$(find "$PSL_HOSTS_DIR" -name 'started.*' | wc -l)
+      [ "$started" -ge "$np" ] && break
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.1
+    done
+    if [ "$started" -lt "$np" ] && kill -0 "$pid" 2>/dev/null; then
+      echo "simulated hosts: launch $try of $np ranks hung ($started started), retrying" >&2
+      kill "$pid" 2>/dev/null || true
+      wait "$pid" 2>/dev/null || true
+      psl_hosts_kill
+      continue
+    fi
+    rc=0
+    wait "$pid" || rc=$?
+    return $rc
+  done
+  return 1
 }

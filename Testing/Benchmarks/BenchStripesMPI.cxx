@@ -5,7 +5,7 @@
 // work).
 //
 //   mpirun -np N psl_bench_stripes --width 800 --height 800 --volume 128 --frames 36
-//          --degrees 10 --modes static,time,pixel --json out.json
+//          --degrees 10 --modes static,time,pixel --json out.json [--zoom 1]
 //          [--warmup 5] [--compress 1] [--time-rate 0.5] [--count-factor 5] [--link-replay]
 //
 // Per mode: `--warmup` frames at the start position (default 5, not recorded: shader compilation,
@@ -69,6 +69,13 @@ int main(int argc, char* argv[])
     Scene sc;
     MakeScene(Arg(argc, argv, "--scene", "teapot"), opt, sc);
     vtkParallelSurfaceLICPass* pass = sc.Pass;
+    // --zoom Z: the camera closer (Z > 1) or farther, for frames of other covered-pixel counts
+    const double zoom = std::stod(Arg(argc, argv, "--zoom", "1"));
+    if (zoom != 1.0)
+    {
+      sc.Renderer->GetActiveCamera()->Zoom(zoom);
+      sc.Renderer->ResetCameraClippingRange();
+    }
     if (bricked)
     {
       // --bricks-per-rank K: the field in n*K bricks, rank r holding K neighbouring ones
@@ -163,8 +170,14 @@ int main(int argc, char* argv[])
       }
       const psl::ErrorStats st =
         psl::CompareImages(lf.Image.data(), single.data(), mask.data(), w, h, 3);
+      std::size_t covered = 0;
+      for (const std::uint8_t m : mask)
+      {
+        covered += m;
+      }
       std::ostringstream o;
-      o << ", \"" << lf.Mode << "_seam\": {\"fraction_within_1\": " << st.FractionWithin
+      o << ", \"" << lf.Mode << "_seam\": {\"covered_pixels\": " << covered
+        << ", \"fraction_within_1\": " << st.FractionWithin
         << ", \"max\": " << st.Max * 255 << ", \"worst_band_mean\": " << st.WorstBandMean * 255
         << "}";
       vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
