@@ -177,9 +177,8 @@ int main(int argc, char* argv[])
       }
       std::ostringstream o;
       o << ", \"" << lf.Mode << "_seam\": {\"covered_pixels\": " << covered
-        << ", \"fraction_within_1\": " << st.FractionWithin
-        << ", \"max\": " << st.Max * 255 << ", \"worst_band_mean\": " << st.WorstBandMean * 255
-        << "}";
+        << ", \"fraction_within_1\": " << st.FractionWithin << ", \"max\": " << st.Max * 255
+        << ", \"worst_band_mean\": " << st.WorstBandMean * 255 << "}";
       vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
       pass->StripeCompositingOn();
       sc.Actor->SetOrientation(saved);

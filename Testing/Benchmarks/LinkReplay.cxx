@@ -54,8 +54,13 @@ struct RealTimeScope
   }
 };
 
-// Tests the requests every 5 us, sleeping in between; returns the time the last one completed.
-double PollAll(std::vector<MPI_Request>& reqs)
+// Tests the requests every `pauseNs`, sleeping in between; returns the time the last one
+// completed. The root's receives poll every 5 us (their completion is the measurement), the
+// senders together as often (each every 5 us times the number of senders: a sender needs progress
+// calls to push its message into the socket), the synchronisation every 50 us: on the shared cores
+// many ranks polling faster would leave no time for the kernel to move the packets and run into
+// the real-time throttling.
+double PollAll(std::vector<MPI_Request>& reqs, long pauseNs = 50000)
 {
   double last = Now();
   int done = 0;
@@ -65,7 +70,7 @@ double PollAll(std::vector<MPI_Request>& reqs)
     last = Now();
     if (!done)
     {
-      const timespec pause = { 0, 5000 };
+      const timespec pause = { 0, pauseNs };
       nanosleep(&pause, nullptr);
     }
   }
@@ -76,7 +81,7 @@ double PollAll(std::vector<MPI_Request>& reqs)
 LinkReplayResult ReplayLink(
   vtkMultiProcessController* ctrl, const std::vector<double>& bytesPerRank)
 {
-  prctl(PR_SET_TIMERSLACK, 1UL); // the 5 us sleeps stay short (the default slack is 50 us)
+  prctl(PR_SET_TIMERSLACK, 1UL); // the sleeps stay short (the default slack is 50 us)
   RealTimeScope realTime;
   auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
   MPI_Comm c = *comm->GetMPIComm()->GetHandle();
@@ -113,7 +118,7 @@ LinkReplayResult ReplayLink(
   double arrival = 0;
   if (rank == 0)
   {
-    arrival = PollAll(reqs);
+    arrival = PollAll(reqs, 5000);
   }
   else if (bytes[rank] > 0)
   {
@@ -121,7 +126,7 @@ LinkReplayResult ReplayLink(
     reqs.emplace_back();
     MPI_Isend(
       buffers[0].data(), static_cast<int>(buffers[0].size()), MPI_BYTE, 0, 77, c, &reqs.back());
-    PollAll(reqs);
+    PollAll(reqs, 5000L * (n - 1));
   }
   std::vector<double> starts(n, 0.0);
   MPI_Igather(&start, 1, MPI_DOUBLE, starts.data(), 1, MPI_DOUBLE, 0, c, &sync[0]);

@@ -145,7 +145,7 @@ def plot(out, rows, models):
     ax[2].set_yscale("log")
     ax[2].set_xlabel("ranks")
     ax[2].set_ylabel("modelled frame (ms)")
-    ax[2].set_title("Frame time against ranks (measured to 8, modelled to 64)")
+    ax[2].set_title("Frame time against ranks (model to 64)")
     for a in ax:
         a.grid(alpha=0.3, which="both")
         a.legend(fontsize=7)

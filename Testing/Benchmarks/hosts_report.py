@@ -116,8 +116,16 @@ def table_column(out, links, base):
         doc = load(p)
         frames = frames_of(doc)
         rate = g * 1e9 / 8
+        ratio = {}
+        for m in MODES:
+            fm = doc["modes"].get(m, [])
+            if fm:
+                ratio[m] = statistics.median(fr["link_s"] * rate / fr["link_bytes"]
+                                             for fr in fm if fr["link_bytes"] > 0)
         rows.append({
             "ranks": doc["ranks"], "gbit": g, "speedup": speedups(doc, base, rate),
+            "frames_per_mode": len(doc["modes"].get("pixel", [])),
+            "measured_over_modelled": ratio,
             "measured_transfer_ms": statistics.median(1e3 * fr["link_s"] for fr in frames),
             "modelled_transfer_ms": statistics.median(1e3 * fr["link_bytes"] / rate
                                                       for fr in frames)})
@@ -146,7 +154,7 @@ def plot(out, links):
     ax.set_yscale("log")
     ax.set_xlabel("modelled transfer per frame (ms): bytes / link rate")
     ax.set_ylabel("measured transfer per frame (ms)")
-    ax.set_title("Stripes to the root across network namespaces, %d ranks" % links[0]["ranks"])
+    ax.set_title("Stripe transfer across network namespaces, %d ranks" % links[0]["ranks"])
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     fig.tight_layout()

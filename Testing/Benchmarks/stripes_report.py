@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Table 2.1 of the reference, from the JSON documents of psl_bench_stripes (one per rank count).
 
-Usage: stripes_report.py DIR   (reads DIR/rep*/np*.json, or DIR/np*.json; writes
-                                DIR/summary.json, DIR/table.md, DIR/speedup.png; prints the table)
+Usage: stripes_report.py DIR [--hosts HOSTS_DIR]
+  (reads DIR/rep*/np*.json, or DIR/np*.json; writes DIR/summary.json, DIR/table.md,
+  DIR/speedup.png; prints the table). --hosts: the output of scripts/bench-hosts, whose speedups
+  with the link measured over a 1 Gbit/s (simulated) network fill the last speedup column.
 
 With several repetitions (rep1, rep2, ...: every rank count run once per repetition, interleaved)
 each number is computed per repetition (speedups against that repetition's one-rank run) and the
@@ -14,8 +16,9 @@ Modelled frame time of a frame on N ranks (each rank's process CPU time, LP_NUM_
     encode; root: delegate + noise + projection + colors + lic + shade; "colors", the mappers'
     draw of the surface colours, is recorded since the refactoring of issue 13: older runs lack it)
   + root assembly (decode + composite)
-  + bytes sent to the root / link bandwidth (800 MB/s InfiniBand as in the reference; 125 MB/s
-    Gigabit Ethernet as a second column).
+  + bytes sent to the root / link bandwidth (800 MB/s InfiniBand as in the reference). The
+    column for a 1 Gbit/s link is measured, not assumed (scripts/bench-hosts: ranks on simulated
+    hosts, each frame's stripe bytes timed over the shaped link).
 One rank: delegate + noise + projection + colors + lic + shade (no compositing). Speedup = mean frame time on one
 rank / mean on N (the reference quotes frames per second over the revolution). Load-balance
 efficiency = mean over frames of (mean / max of the per-rank LIC-stage time).
@@ -63,8 +66,10 @@ def load(d):
     return docs
 
 
-def rows_of(docs):
-    """Table rows of one repetition (one document per rank count)."""
+def rows_of(docs, ratios):
+    """Table rows of one repetition (one document per rank count). `ratios`: measured / modelled
+    transfer over a 1 Gbit/s link per (ranks, mode); the frame over that link is this run's
+    modelled frame with its bytes / 125 MB/s times the ratio in place of bytes / 800 MB/s."""
     if 1 not in docs:
         sys.exit("need np1.json for the speedups")
     base = [frame_model(fr, 1, IB)[0] for m in MODES for fr in docs[1]["modes"].get(m, [])]
@@ -78,6 +83,10 @@ def rows_of(docs):
                 continue
             t_ib = statistics.mean(frame_model(fr, n, IB)[0] for fr in frames)
             t_ge = statistics.mean(frame_model(fr, n, GIGE)[0] for fr in frames)
+            ratio = ratios.get((n, m))
+            t_1g = None if ratio is None else statistics.mean(
+                frame_model(fr, n, IB)[0] + frame_model(fr, n, IB)[1] * (ratio / GIGE - 1 / IB)
+                for fr in frames)
             nbytes = statistics.mean(frame_model(fr, n, IB)[1] for fr in frames)
             raw = statistics.mean(sum(r["raw"] for r in fr["per_rank"][1:]) for fr in frames)
             eff = statistics.mean(efficiency(fr) for fr in frames) if n > 1 else 1.0
@@ -89,6 +98,7 @@ def rows_of(docs):
                 "seam_worst_band_255": seam.get("worst_band_mean", 0.0),
                 "ranks": n, "mode": m, "model_frame_s": t_ib, "model_frame_gige_s": t_ge,
                 "speedup": base_all / t_ib, "speedup_gige": base_all / t_ge,
+                "speedup_1gbit_measured": base_all / t_1g if t_1g else None,
                 "fps_model": 1.0 / t_ib, "balance_efficiency": eff,
                 "bytes_per_frame": nbytes, "raw_bytes_per_frame": raw,
                 "wall_frame_s": wall, "wall_speedup": base_wall / wall,
@@ -97,10 +107,22 @@ def rows_of(docs):
     return rows
 
 
+def hosts_ratios(path):
+    """(ranks, mode) -> measured / modelled transfer over 1 Gbit/s, from bench-hosts' summary."""
+    if not path:
+        return {}
+    with open(os.path.join(path, "summary.json")) as f:
+        doc = json.load(f)
+    return {(row["ranks"], m): r for row in doc.get("table_2_1_measured_link", [])
+            if row["gbit"] == 1 for m, r in row["measured_over_modelled"].items()}
+
+
 def main():
     out = sys.argv[1]
+    ratios = hosts_ratios(sys.argv[sys.argv.index("--hosts") + 1] if "--hosts" in sys.argv
+                          else None)
     reps = sorted(glob.glob(os.path.join(out, "rep*")))
-    per_rep = [rows_of(load(d)) for d in reps] if reps else [rows_of(load(out))]
+    per_rep = [rows_of(load(d), ratios) for d in reps] if reps else [rows_of(load(out), ratios)]
     # median over repetitions of every number, per (ranks, mode)
     rows = []
     for proto in per_rep[0]:
@@ -108,7 +130,8 @@ def main():
                 if r["ranks"] == proto["ranks"] and r["mode"] == proto["mode"]]
         row = {"ranks": proto["ranks"], "mode": proto["mode"], "repetitions": len(same)}
         for k, v in proto.items():
-            if isinstance(v, (int, float)) and k != "ranks":
+            if isinstance(v, (int, float)) and k != "ranks" and \
+                    all(r.get(k) is not None for r in same):
                 row[k] = statistics.median(r[k] for r in same)
         row["speedup_per_repetition"] = [r["speedup"] for r in same]
         rows.append(row)
@@ -119,14 +142,17 @@ def main():
                "reference_speedup_8": REFERENCE, "rows": rows}
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
-    lines = ["| ranks | mode | modelled frame (ms) | speedup (IB) | speedup (GigE) | balance eff. "
+    lines = ["| ranks | mode | modelled frame (ms) | speedup (IB) | speedup (1 Gbit/s, measured) "
+             "| balance eff. "
              "| KB sent/frame (raw) | wall frame (ms) | wall speedup | seam: max, worst band (1/255) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         wall = "%.0f" % (1e3 * r["wall_frame_s"])
         wsp = "%.2f" % r["wall_speedup"] if r["ranks"] <= 2 else "(shared cores)"
-        lines.append("| %d | %s | %.1f | %.2f | %.2f | %.3f | %.0f (%.0f) | %s | %s | %.0f, %.3f |" % (
-            r["ranks"], r["mode"], 1e3 * r["model_frame_s"], r["speedup"], r["speedup_gige"],
+        gbit = 1.0 if r["ranks"] == 1 else r.get("speedup_1gbit_measured")
+        lines.append("| %d | %s | %.1f | %.2f | %s | %.3f | %.0f (%.0f) | %s | %s | %.0f, %.3f |" % (
+            r["ranks"], r["mode"], 1e3 * r["model_frame_s"], r["speedup"],
+            "%.2f" % gbit if gbit is not None else "-",
             r["balance_efficiency"], r["bytes_per_frame"] / 1e3, r["raw_bytes_per_frame"] / 1e3,
             wall, wsp, r["seam_max_255"], r["seam_worst_band_255"]))
     table = "\n".join(lines)
