@@ -7,6 +7,7 @@
 //   mpirun -np N psl_bench_stripes --width 800 --height 800 --volume 128 --frames 36
 //          --degrees 10 --modes static,time,pixel --json out.json [--zoom 1]
 //          [--warmup 5] [--compress 1] [--time-rate 0.5] [--count-factor 5] [--link-replay]
+//          [--seam-check 1]
 //
 // Per mode: `--warmup` frames at the start position (default 5, not recorded: shader compilation,
 // and time-based balancing's convergence from static stripes, which the unit tests and the
@@ -58,6 +59,9 @@ int main(int argc, char* argv[])
     const std::string jsonPath = Arg(argc, argv, "--json", "");
     const int warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
     const bool linkReplay = HasFlag(argc, argv, "--link-replay");
+    // --seam-check 0: no comparison of each mode's last frame with a one-rank render (bricked, it
+    // needs the whole field on the root)
+    const bool seamCheck = Arg(argc, argv, "--seam-check", "1") != "0";
     // --bricked: every rank generates and keeps only its brick of the field (the analytic source
     // computes just the requested sub-extent), the scene's own volume is a token 8^3
     const bool bricked = HasFlag(argc, argv, "--bricked");
@@ -268,7 +272,7 @@ int main(int argc, char* argv[])
       }
       js << "]";
       // seam check of the last frame: the root renders it alone and compares
-      if (rank == 0)
+      if (rank == 0 && seamCheck)
       {
         LastFrame lf;
         lf.Mode = mode;

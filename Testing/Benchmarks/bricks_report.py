@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Bricking benchmark report: DIR/<config>_rep<k>.json (or DIR/<config>.json) from
-psl_bench_stripes, configs replicated_128, bricked_128, bricked_128_k2 (two bricks a rank) and
-bricked_512. Modelled frame time per frame = the root's pixel count + max over ranks of its
+psl_bench_stripes, configs replicated_128, bricked_128, bricked_128_k2 (two bricks a rank),
+bricked_512 and bricked_768 (scripts/bench-bricks --with-768; its last frame is not compared with a
+one-rank render, which would need the whole 5.4 GB field on the root). Modelled frame time per frame = the root's pixel count + max over ranks of its
 stage CPU times (the brick stage included) + the root's assembly + the stripe bytes over 800 MB/s
 + the largest per-rank bytes of brick pieces over 800 MB/s; the mean over frames of a run, the
 median over repetitions. Writes
@@ -28,9 +29,10 @@ def model(fr):
     return t, stripes, sum(r.get("brick.bytes", 0) for r in pr)
 
 
-CONFIGS = ("replicated_128", "bricked_128", "bricked_128_k2", "bricked_512")
+CONFIGS = ("replicated_128", "bricked_128", "bricked_128_k2", "bricked_512", "bricked_768")
 LABELS = {"replicated_128": "replicated 128^3", "bricked_128": "bricked 128^3",
-          "bricked_128_k2": "bricked 128^3, 2 bricks a rank", "bricked_512": "bricked 512^3"}
+          "bricked_128_k2": "bricked 128^3, 2 bricks a rank", "bricked_512": "bricked 512^3",
+          "bricked_768": "bricked 768^3"}
 
 
 def runs(out, name):
@@ -76,6 +78,10 @@ def main():
     json.dump(rows, open(os.path.join(out, "summary.json"), "w"), indent=1)
     base = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "replicated_128"}
     b128 = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "bricked_128"}
+    b512 = {r["mode"]: r["model_frame_s"] for r in rows if r["config"] == "bricked_512"}
+    for r in rows:
+        if r["mode"] in b512:
+            r["vs_bricked_512"] = r["model_frame_s"] / b512[r["mode"]]
     lines = ["| field | mode | modelled frame (ms), median | per repetition | vs replicated 128^3 | vs bricked 128^3 | brick stage (ms, mean) | pieces KB/frame | stripes KB/frame | field texture / rank (MB) | of the whole field | peak RSS / rank (MB) | last frame vs one rank: max, worst band (1/255) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -90,6 +96,10 @@ def main():
             r["stripe_bytes_per_frame"] / 1e3, r["field_texture_bytes_max"] / 1e6,
             r["field_bytes_total"] / max(r["field_texture_bytes_max"], 1), r["rss_peak_bytes_max"] / 1e6,
             seam))
+    for r in rows:
+        if r["config"] == "bricked_768" and "vs_bricked_512" in r:
+            lines.append("\nbricked 768^3 against bricked 512^3, %s: %.3fx" % (r["mode"],
+                                                                            r["vs_bricked_512"]))
     table = "\n".join(lines)
     open(os.path.join(out, "table.md"), "w").write(table + "\n")
     print(table)
