@@ -420,7 +420,7 @@ def main():
       <StringVectorProperty name="LastFrameSummary" label="Last Frame Summary" command="GetLastFrameSummary"
         information_only="1" panel_visibility="advanced">
         <SimpleStringInformationHelper />
-        <Documentation>The last parallel frame: ranks, each rank's work in ms, the frame's error if any.</Documentation>
+        <Documentation>The last parallel frame: ranks, each rank's work in ms, each rank's CPU time per stage in ms (bracketed by glFinish only with Log Frames on; otherwise GPU work may be counted in a later stage), the frame's error if any.</Documentation>
       </StringVectorProperty>
 '''
     body = "".join(prop_xml(p) for p in PROPS)

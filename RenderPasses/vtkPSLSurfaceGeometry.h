@@ -54,8 +54,10 @@ public:
   vtkTypeMacro(vtkPSLSurfaceGeometry, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Surfaces of up to this many triangles keep host copies for pixel counting on the CPU.
-  static constexpr std::size_t CpuCountMaxTriangles = 200000;
+  /// Surfaces of up to this many triangles keep host copies (12 bytes a point and 12 a
+  /// triangle) for pixel counting on the CPU, which beats llvmpipe's GL count at every size
+  /// measured (docs/paraview-scaling.md); larger ones are counted with GL.
+  static constexpr std::size_t CpuCountMaxTriangles = 4000000;
 
   /// The GPU surface of one LIC actor.
   struct Surface

@@ -211,6 +211,13 @@ target_include_directories(psl_accuracy_report PRIVATE "${PROJECT_SOURCE_DIR}/Fi
 target_link_libraries(psl_accuracy_report PRIVATE psl_test_scenes)
 add_executable(psl_demo Benchmarks/DemoTeapot.cxx)
 target_link_libraries(psl_demo PRIVATE psl_test_scenes)
+# the ParaView scaling benchmark's MPI meter (LD_PRELOAD into pvbatch: CPU time inside MPI calls
+# and bytes sent, per rank)
+if (TARGET MPI::MPI_C)
+  add_library(psl_mpi_meter SHARED Benchmarks/psl_mpi_meter.c)
+  target_link_libraries(psl_mpi_meter PRIVATE MPI::MPI_C ${CMAKE_DL_LIBS})
+  set_target_properties(psl_mpi_meter PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+endif ()
 
 # ---- the ParaView plugin: LoadPlugin in pvbatch, 1 and 2 MPI ranks ----
 find_program(PSL_PVBATCH pvbatch)

@@ -12,6 +12,7 @@
 #include "vtkParallelSurfaceLICPass.h"
 #include "vtkRenderer.h"
 
+#include <functional>
 #include <sstream>
 
 vtkStandardNewMacro(vtkPSLRepresentation);
@@ -225,21 +226,47 @@ const char* vtkPSLRepresentation::GetLastWarning()
 const char* vtkPSLRepresentation::GetLastFrameSummary()
 {
   std::ostringstream os;
+  os.precision(3);
   vtkParallelSurfaceLICPass* pass = this->GetPass();
   const int n = pass ? pass->GetLastNumberOfRanks() : 0;
+  // each rank's CPU time per stage; with LogFrames on the stages are bracketed by glFinish, so
+  // each one's CPU time is its own
+  auto stages = [&os](const std::function<double(const std::string&)>& cpu) {
+    const char* sep = " ";
+    for (const char* stage : { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
+           "shade", "readback", "encode", "decode", "composite", "sync" })
+    {
+      const double ms = 1e3 * cpu(stage);
+      if (ms > 0)
+      {
+        os << sep << stage << " " << ms;
+        sep = ", ";
+      }
+    }
+  };
   if (n > 0)
   {
-    os.precision(3);
     os << n << " rank(s); work (ms) per rank:";
     for (int r = 0; r < n; ++r)
     {
       os << " " << 1e3 * pass->GetLastRankValue(r, "work");
+    }
+    os << "; stage CPU (ms):";
+    for (int r = 0; r < n; ++r)
+    {
+      os << (r ? ";" : "") << " rank " << r;
+      stages([&](const std::string& s) { return pass->GetLastRankValue(r, ("cpu." + s).c_str()); });
     }
     const char* err = pass->GetLastError();
     if (err && *err)
     {
       os << "; error: " << err;
     }
+  }
+  else if (pass && pass->GetLastStageCPUTime("lic") > 0)
+  {
+    os << "1 rank (no compositing); stage CPU (ms): rank 0";
+    stages([&](const std::string& s) { return pass->GetLastStageCPUTime(s.c_str()); });
   }
   this->SummaryCopy = os.str();
   return this->SummaryCopy.c_str();

@@ -106,7 +106,8 @@ public:
 
   /**
    * The last frame's stage plan on this process (its first line names the balancing), and a
-   * one-line summary of the last parallel frame's per-rank work (root), and the last frame's
+   * one-line summary of the last parallel frame (root: each rank's work and CPU time per stage,
+   * the stages bracketed by glFinish with LogFrames on), and the last frame's
    * input warnings of every rank (empty when none). For the GUI's information properties and for
    * scripts.
    */
