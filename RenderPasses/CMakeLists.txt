@@ -9,6 +9,7 @@ set(psl_shaders
   psl_vector_volume
   psl_quad_vs
   psl_lic_fs
+  psl_pack_fs
   psl_highpass_fs
   psl_antialias_fs
   psl_shade_fs

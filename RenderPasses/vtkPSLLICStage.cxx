@@ -17,6 +17,7 @@
 #include "psl_antialias_fs.h"
 #include "psl_highpass_fs.h"
 #include "psl_lic_fs.h"
+#include "psl_pack_fs.h"
 
 #include <algorithm>
 #include <ostream>
@@ -42,16 +43,20 @@ bool vtkPSLLICStage::Allocate(vtkOpenGLRenderWindow* context, int w, int h, vtkT
   this->Context = context;
   psl::gl::SetUpTexture(this->LICTex, context, false);
   psl::gl::SetUpTexture(this->HighPassTex, context, true);
+  psl::gl::SetUpTexture(this->FieldTex, context, true);
   bool ok = this->LICTex->Allocate2D(w, h, 1, VTK_FLOAT);
   ok = ok && this->HighPassTex->Allocate2D(w, h, 1, VTK_FLOAT);
+  ok = ok && this->FieldTex->Allocate2D(w, h, 4, VTK_FLOAT);
   if (ok)
   {
     this->LICFBO->SetContext(context);
     this->HighPassFBO->SetContext(context);
+    this->FieldFBO->SetContext(context);
     vtkOpenGLState* st = context->GetState();
     st->PushFramebufferBindings();
     ok = psl::gl::AttachTargets(this->LICFBO, { this->LICTex }, depth);
     ok = psl::gl::AttachTargets(this->HighPassFBO, { this->HighPassTex }, depth) && ok;
+    ok = psl::gl::AttachTargets(this->FieldFBO, { this->FieldTex }, depth) && ok;
     st->PopFramebufferBindings();
   }
   this->Allocated = ok;
@@ -113,8 +118,47 @@ void vtkPSLLICStage::SetUpState(const Request& r, int margin)
 }
 
 //------------------------------------------------------------------------------
+bool vtkPSLLICStage::Pack(const Request& r, vtkTextureObject* noise, int noiseRow)
+{
+  vtkOpenGLQuadHelper* q = this->Quads->Get(this->Context, "pack", psl_pack_fs);
+  if (!q)
+  {
+    return false;
+  }
+  vtkOpenGLState* st = this->Context->GetState();
+  psl::gl::SavedState saved(st);
+  st->PushFramebufferBindings();
+  this->FieldFBO->Bind();
+  this->FieldFBO->ActivateDrawBuffers(1);
+  // every texel of the projected rows (the LIC reads the buffer zones too), covered or not
+  st->vtkglViewport(0, 0, r.Width, r.RowEnd - r.RowBegin);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_BLEND);
+  st->vtkglDisable(GL_DEPTH_TEST);
+  st->vtkglDepthMask(GL_FALSE);
+  const int offset[2] = { 0, noiseRow };
+  r.Vectors->Activate();
+  noise->Activate();
+  q->Program->SetUniformi("vectorTex", r.Vectors->GetTextureUnit());
+  q->Program->SetUniformi("noiseTex", noise->GetTextureUnit());
+  q->Program->SetUniform2i("noiseOffset", offset);
+  q->Program->SetUniformf("quadDepth", 1.0f);
+  q->Render();
+  noise->Deactivate();
+  r.Vectors->Deactivate();
+  st->PopFramebufferBindings();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput, int steps, int margin)
 {
+  // the noise of the whole viewport at this stripe's offset, or the (field-sized) high-pass image
+  vtkTextureObject* noise = highPassInput ? this->HighPassTex.GetPointer() : this->NoiseTex;
+  if (!this->Pack(r, noise, highPassInput ? 0 : r.RowBegin))
+  {
+    return false;
+  }
   vtkOpenGLState* st = this->Context->GetState();
   psl::gl::SavedState saved(st);
   st->PushFramebufferBindings();
@@ -138,23 +182,14 @@ bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput, int steps, i
     st->PopFramebufferBindings();
     return false;
   }
-  vtkTextureObject* noise = highPassInput ? this->HighPassTex.GetPointer() : this->NoiseTex;
   const int fh = r.RowEnd - r.RowBegin;
   const float fieldSize[2] = { static_cast<float>(r.Width), static_cast<float>(fh) };
   const float invFieldSize[2] = { 1.0f / r.Width, 1.0f / this->Size[1] };
-  // the noise of the whole viewport at this stripe's offset, or the (field-sized) high-pass image
-  const float noiseOffset[2] = { 0.0f, highPassInput ? 0.0f : static_cast<float>(r.RowBegin) };
-  const float invNoiseSize[2] = { 1.0f / r.Width,
-    1.0f / static_cast<float>(highPassInput ? this->Size[1] : r.Height) };
   const float zero2[2] = { 0.0f, 0.0f };
-  r.Vectors->Activate();
-  noise->Activate();
-  q->Program->SetUniformi("vectorTex", r.Vectors->GetTextureUnit());
-  q->Program->SetUniformi("noiseTex", noise->GetTextureUnit());
+  this->FieldTex->Activate();
+  q->Program->SetUniformi("fieldTex", this->FieldTex->GetTextureUnit());
   q->Program->SetUniform2f("fieldSize", fieldSize);
   q->Program->SetUniform2f("invFieldSize", invFieldSize);
-  q->Program->SetUniform2f("noiseOffset", noiseOffset);
-  q->Program->SetUniform2f("invNoiseSize", invNoiseSize);
   q->Program->SetUniform2f("fragOffset", zero2);
   q->Program->SetUniformi("steps", steps);
   q->Program->SetUniformf("stepSize", static_cast<float>(r.StepSize));
@@ -164,8 +199,7 @@ bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput, int steps, i
   }
   q->Program->SetUniformf("quadDepth", 1.0f);
   q->Render();
-  noise->Deactivate();
-  r.Vectors->Deactivate();
+  this->FieldTex->Deactivate();
   st->PopFramebufferBindings();
   return true;
 }
@@ -477,8 +511,10 @@ void vtkPSLLICStage::ReleaseGraphicsResources(vtkWindow* w, bool contextLost)
   this->LICTex->ReleaseGraphicsResources(w);
   this->HighPassTex->ReleaseGraphicsResources(w);
   this->NoiseTex->ReleaseGraphicsResources(w);
+  this->FieldTex->ReleaseGraphicsResources(w);
   this->LICFBO->ReleaseGraphicsResources(w);
   this->HighPassFBO->ReleaseGraphicsResources(w);
+  this->FieldFBO->ReleaseGraphicsResources(w);
 }
 
 //------------------------------------------------------------------------------

@@ -156,12 +156,18 @@ private:
   // the state of a quad over the owned rows and `margin` rows beyond them, covered pixels only
   void SetUpState(const Request& r, int margin);
 
+  // the field's vectors and `noise` (at row offset `noiseRow`) packed into FieldTex, on all the
+  // projected rows; false if the shader did not compile
+  bool Pack(const Request& r, vtkTextureObject* noise, int noiseRow);
+
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkTextureObject> LICTex;      // R32F
   vtkNew<vtkTextureObject> HighPassTex; // R32F
   vtkNew<vtkTextureObject> NoiseTex;    // R8
+  vtkNew<vtkTextureObject> FieldTex;    // RGBA32F: the vectors and the noise, packed (Pack())
   vtkNew<vtkOpenGLFramebufferObject> LICFBO;
   vtkNew<vtkOpenGLFramebufferObject> HighPassFBO;
+  vtkNew<vtkOpenGLFramebufferObject> FieldFBO;
   std::unique_ptr<psl::gl::QuadCache> Quads;
   bool Allocated = false;
   int Size[2] = { 0, 0 };

@@ -12,12 +12,12 @@
 #ifndef PSL_ENDPOINT
 #define PSL_ENDPOINT 0
 #endif
-uniform sampler2D vectorTex;  // RG32F, GL_LINEAR, clamp to edge
-uniform sampler2D noiseTex;   // R8 or R32F, GL_LINEAR, clamp to edge
+// The field: the vectors (rg) and the noise (b) packed texel for texel (psl_pack_fs.glsl), so that
+// the fetch at a streamline's new position gives both its noise sample and the vector of its next
+// step.
+uniform sampler2D fieldTex;   // RGBA32F, GL_LINEAR, clamp to edge
 uniform vec2 fieldSize;       // rows and columns of the vector field in use (w, stripe rows)
-uniform vec2 invFieldSize;    // 1 / allocated size of the vector texture (may be taller)
-uniform vec2 noiseOffset;     // noise texel = field position + noiseOffset (stripe row offset)
-uniform vec2 invNoiseSize;    // 1 / size of the noise texture
+uniform vec2 invFieldSize;    // 1 / allocated size of the field texture (may be taller)
 uniform vec2 fragOffset;      // field coordinates = gl_FragCoord.xy + fragOffset
 uniform int steps;
 uniform float stepSize;
@@ -32,17 +32,21 @@ vec2 inField(vec2 p)
   return clamp(p, vec2(0.5), fieldSize - vec2(0.5));
 }
 
-vec2 V(vec2 p)
+// The vector (rg) and the noise (b) at p, interpolated bilinearly by the texture unit.
+vec4 F(vec2 p)
 {
-  return texture(vectorTex, inField(p) * invFieldSize).rg;
+  return texture(fieldTex, inField(p) * invFieldSize);
 }
 
-
-// Noise, interpolated bilinearly by the texture unit (GL_LINEAR, clamp to edge). Uncovered texels of
-// an enhanced-LIC input hold 0.
-float N(vec2 p)
+vec2 V(vec2 p)
 {
-  return max(texture(noiseTex, (inField(p) + noiseOffset) * invNoiseSize).r, 0.0);
+  return F(p).rg;
+}
+
+// The noise of a fetch. Uncovered texels of an enhanced-LIC input hold 0.
+float N(vec4 f)
+{
+  return max(f.b, 0.0);
 }
 
 // The weight of sample s: s < 0 backward, s > 0 forward along the vectors.
@@ -65,9 +69,9 @@ float W(int s)
 #endif
 }
 
-bool stepOnce(inout vec2 p, float h)
+// One step from p, whose vector k1 is known (fetched with p's noise).
+bool stepOnce(inout vec2 p, float h, vec2 k1)
 {
-  vec2 k1 = V(p);
   if (dot(k1, k1) < stopEpsilon2)
   {
     return false;
@@ -89,8 +93,9 @@ bool stepOnce(inout vec2 p, float h)
 void main()
 {
   vec2 p0 = gl_FragCoord.xy + fragOffset;
+  vec4 f0 = F(p0);
   float w0 = W(0);
-  float acc = w0 * N(p0);
+  float acc = w0 * N(f0);
   float wsum = w0;
   vec2 forwardEnd = p0;
 #if PSL_KERNEL == 3
@@ -101,16 +106,18 @@ void main()
   for (int dir = firstDir; dir < 2; ++dir)
   {
     vec2 p = p0;
+    vec4 f = f0;
     float h = dir == 0 ? -stepSize : stepSize;
     int sign = dir == 0 ? -1 : 1;
     for (int s = 1; s <= steps; ++s)
     {
-      if (!stepOnce(p, h))
+      if (!stepOnce(p, h, f.rg))
       {
         break;
       }
+      f = F(p);
       float w = W(sign * s);
-      acc += w * N(p);
+      acc += w * N(f);
       wsum += w;
     }
     forwardEnd = p;
@@ -121,6 +128,6 @@ void main()
   gl_FragData[0] = vec4(forwardEnd.y - p0.y, 0.0, 0.0, 1.0);
 #else
   // (the animated kernel can weigh every sample taken 0: the centre's noise then)
-  gl_FragData[0] = vec4(wsum > 0.0 ? acc / wsum : N(p0), 0.0, 0.0, 1.0);
+  gl_FragData[0] = vec4(wsum > 0.0 ? acc / wsum : N(f0), 0.0, 0.0, 1.0);
 #endif
 }

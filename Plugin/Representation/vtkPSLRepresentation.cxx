@@ -233,8 +233,9 @@ const char* vtkPSLRepresentation::GetLastFrameSummary()
   // each one's CPU time is its own
   auto stages = [&os](const std::function<double(const std::string&)>& cpu) {
     const char* sep = " ";
-    for (const char* stage : { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
-           "shade", "readback", "encode", "decode", "composite", "sync" })
+    for (const char* stage : { "count", "delegate", "noise", "brick", "brick.project", "brick.pack",
+           "brick.composite", "projection", "colors", "lic", "shade", "readback", "encode",
+           "decode", "composite", "sync" })
     {
       const double ms = 1e3 * cpu(stage);
       if (ms > 0)

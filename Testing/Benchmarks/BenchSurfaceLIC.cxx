@@ -6,10 +6,12 @@
 //             --step-size 0.25 --integrator rk4 --frames 5 --warmup 1 --json out.json
 //             [--write-vtp teapot.vtp] [--png last.png] [--enhanced 0|1] [--contrast 0|1]
 //             [--dolly F]  (F < 1: camera farther away, fewer covered pixels)
+//             [--stage-frames N]  (synchronised frames for the stage times, median; 1)
 //
 // Each timed frame moves the camera azimuth by +-0.01 degrees (alternating) so that every frame
 // is a full recomputation for either implementation, then renders and waits for completion.
-// Prints one JSON object (frame times in seconds, median, stage times of the last frame).
+// Prints one JSON object (frame times in seconds, median, the median stage times of the
+// synchronised frames).
 #include "PSLTestScenes.h"
 
 #include "vtkCamera.h"
@@ -24,7 +26,9 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
+#include <vector>
 
 using namespace psltest;
 
@@ -121,10 +125,22 @@ int main(int argc, char* argv[])
       cpu.push_back(c1 - c0);
     }
   }
-  // stage times of one extra, synchronised frame
+  // stage times of --stage-frames extra, synchronised frames (each stage bracketed by glFinish):
+  // the median of each stage; the last one also captures the depth for the covered pixels
+  const int stageFrames = std::max(1, std::stoi(Arg(argc, argv, "--stage-frames", "1")));
+  const char* stages[] = { "delegate", "noise", "projection", "colors", "lic", "shade" };
+  std::map<std::string, std::vector<double>> stageTimes;
   sc.Pass->MeasureStageTimesOn();
-  vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
-  sc.Window->Render();
+  for (int k = 0; k < stageFrames; ++k)
+  {
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, k == stageFrames - 1);
+    sc.Renderer->GetActiveCamera()->Azimuth(k % 2 ? -0.01 : 0.01);
+    sc.Window->Render();
+    for (const char* st : stages)
+    {
+      stageTimes[st].push_back(sc.Pass->GetLastStageTime(st));
+    }
+  }
   std::size_t covered = 0;
   vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
   for (vtkIdType k = 0; k < depth->GetNumberOfValues(); ++k)
@@ -153,11 +169,11 @@ int main(int argc, char* argv[])
   }
   js << "], \"median_s\": " << Median(wall) << ", \"median_cpu_s\": " << Median(cpu)
      << ", \"covered_px\": " << covered << ", \"lic_us_per_covered_px\": "
-     << (covered ? 1e6 * sc.Pass->GetLastStageTime("lic") / covered : 0.0) << ", \"stages_s\": {";
-  const char* stages[] = { "delegate", "noise", "projection", "colors", "lic", "shade" };
-  for (int i = 0; i < 5; ++i)
+     << (covered ? 1e6 * Median(stageTimes["lic"]) / covered : 0.0)
+     << ", \"stage_frames\": " << stageFrames << ", \"stages_s\": {";
+  for (int i = 0; i < 6; ++i)
   {
-    js << (i ? ", " : "") << "\"" << stages[i] << "\": " << sc.Pass->GetLastStageTime(stages[i]);
+    js << (i ? ", " : "") << "\"" << stages[i] << "\": " << Median(stageTimes[stages[i]]);
   }
   js << "}}";
   std::cout << js.str() << "\n";

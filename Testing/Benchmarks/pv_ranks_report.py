@@ -140,6 +140,35 @@ for (variant, rep, size, n), reps in sorted(configs.items(),
         "root_icet_ms": med([a["icet_cpu_ms"][0] + a["icet_readback_cpu_ms"][0] for a in reps]),
         "last_repetition": reps[-1],
     })
+
+
+def image_match(variant, rep, size, n):
+    """The start view at n ranks against the separate 1-rank run of the same repetition: the
+    share of pixels within 1/255 and the largest difference, per repetition (None without
+    numpy/PIL or the images)."""
+    try:
+        import numpy as np
+        from PIL import Image
+    except ImportError:
+        return None
+    out = []
+    for path in sorted(glob.glob(os.path.join(args.out, "*_np%d_%s_%s.png" % (n, rep, size)))):
+        tag = os.path.basename(path).split("_np")[0]
+        ref = os.path.join(args.out, "%s_np1_%s_%s.png" % (tag, rep, size))
+        if tag.startswith("base-") != (variant == "base") or not os.path.exists(ref):
+            continue
+        a = np.asarray(Image.open(ref).convert("RGB")).astype(int)
+        b = np.asarray(Image.open(path).convert("RGB")).astype(int)
+        if a.shape != b.shape:
+            continue
+        d = np.abs(a - b).max(axis=2)
+        out.append({"tag": tag, "within_1_of_255": float((d <= 1).mean()), "max": int(d.max())})
+    return out or None
+
+
+for r in rows:
+    r["image_vs_1_rank"] = image_match(r["variant"], r["representation"], r["size"], r["ranks"]) \
+        if r["ranks"] > 1 else None
 one = {(r["variant"], r["representation"], r["size"]): r["modelled_ms"]
        for r in rows if r["ranks"] == 1}
 for r in rows:
@@ -165,15 +194,19 @@ with open(os.path.join(args.out, "summary.json"), "w") as f:
 
 lines = ["| build | representation | view | ranks | modelled frame (ms) | speedup | wall frame "
          "(ms) | largest rank's CPU (ms) | largest rank's bytes sent (KB) | IceT on the other "
-         "ranks: CPU (ms), share of the rank's | IceT on the root (ms) |",
-         "|---|---|---|---|---|---|---|---|---|---|---|"]
+         "ranks: CPU (ms), share of the rank's | IceT on the root (ms) | image vs the 1-rank run: "
+         "within 1/255, max |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for r in rows:
-    lines.append("| %s | %s | %s | %d | %.1f | %s | %.0f | %.1f | %.0f | %s | %.2f |" % (
+    im = r["image_vs_1_rank"]
+    match = "%.4f%%, %d" % (100 * min(m["within_1_of_255"] for m in im),
+                            max(m["max"] for m in im)) if im else "-"
+    lines.append("| %s | %s | %s | %d | %.1f | %s | %.0f | %.1f | %.0f | %s | %.2f | %s |" % (
         "this" if r["variant"] == "new" else "base", r["representation"], r["size"], r["ranks"],
         r["modelled_ms"], "%.2fx" % r["speedup"] if r["speedup"] else "-", r["wall_ms"],
         r["max_compute_ms"], r["max_bytes_sent_kB"],
         "%.2f, %.1f%%" % (r["nonroot_icet_ms"], 100 * r["nonroot_icet_share"])
-        if r["ranks"] > 1 else "-", r["root_icet_ms"]))
+        if r["ranks"] > 1 else "-", r["root_icet_ms"], match))
 table = "\n".join(lines) + "\n"
 with open(os.path.join(args.out, "table.md"), "w") as f:
     f.write(table)

@@ -6,7 +6,9 @@
 //    and the GPU LIC within mean 0.5/255, 99.9th percentile 4/255 of its specification
 //    (psl::ReferenceLIC, CPU, double precision, on the same image-space field);
 //  - exact answers where they exist: a zero field, vectors normal to the surface and 0 steps give
-//    LIC = the noise at the pixel (within 1e-5); magnitudes from 1e-30 to 1e30 with normalised
+//    LIC = the noise at the pixel (within 1e-4 = 0.026/255: the LIC reads the noise from a float
+//    texture, bilinearly at the texel centre, whose float texture coordinate is off the centre by
+//    up to about 1e-5 of a texel); magnitudes from 1e-30 to 1e30 with normalised
 //    vectors give the LIC of the same directions at unit magnitude; on the rotation, saddle and
 //    spiral sink the end points of the LIC stage's integrator after the kernel length are within
 //    the bounds of the error report (RK4 h = 0.5: 1e-3 px; Euler h = 0.25: 0.5 px) of the exact
@@ -95,6 +97,9 @@ psl::ErrorStats Sane(Scene& sc, const std::string& name, const Bound& bound = Bo
     name + ": finite, LIC in [0,1], GPU against its specification: " + st.ToString());
   return st;
 }
+
+/// how close "LIC = noise" holds (see the header)
+constexpr double NoiseTolerance = 1e-4;
 
 /// max |LIC - noise at the pixel| over covered pixels (the exact answer when nothing moves)
 double DistanceFromNoise(Scene& sc)
@@ -315,7 +320,7 @@ int main(int, char*[])
     vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetNormalizeVectors(true);
     Sane(sc, "zero field");
-    Check(DistanceFromNoise(sc) <= 1e-5, "zero field: LIC = the noise at the pixel");
+    Check(DistanceFromNoise(sc) <= NoiseTolerance, "zero field: LIC = the noise at the pixel");
   }
   {
     Scene sc;
@@ -342,7 +347,7 @@ int main(int, char*[])
           static_cast<double>(std::fabs(lic->GetValue(static_cast<vtkIdType>(k)) - noise[k])));
       }
     }
-    Check(worst <= 1e-5, "field zero on half the surface: LIC = noise on that half");
+    Check(worst <= NoiseTolerance, "field zero on half the surface: LIC = noise on that half");
   }
   {
     Scene sc;
@@ -351,7 +356,7 @@ int main(int, char*[])
     vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
     sc.Pass->SetNormalizeVectors(true);
     Sane(sc, "vectors normal to the plane");
-    Check(DistanceFromNoise(sc) <= 1e-5, "vectors normal to the plane: LIC = noise");
+    Check(DistanceFromNoise(sc) <= NoiseTolerance, "vectors normal to the plane: LIC = noise");
   }
   {
     // the teapot with its own normals as vectors: the tangential part is rounding noise, which
@@ -374,7 +379,8 @@ int main(int, char*[])
     sc.Pass->SetEnhanceContrast(false);
     sc.Pass->SetEnhancedLIC(false); // (the single pass: zero vectors give the noise itself)
     Sane(sc, "teapot with its normals as vectors");
-    Check(DistanceFromNoise(sc) <= 1e-5, "teapot with its normals as vectors: LIC = noise");
+    Check(
+      DistanceFromNoise(sc) <= NoiseTolerance, "teapot with its normals as vectors: LIC = noise");
   }
 
   // ---- stiff: a thin shear layer (1 px), one vertex per pixel ----
@@ -533,7 +539,7 @@ int main(int, char*[])
     FlowPlane(sc, psl::FlowField::SpiralSink, rate);
     sc.Pass->SetNumberOfSteps(0);
     Sane(sc, "0 steps");
-    Check(DistanceFromNoise(sc) <= 1e-5, "0 steps: LIC = noise");
+    Check(DistanceFromNoise(sc) <= NoiseTolerance, "0 steps: LIC = noise");
   }
   std::cout << (Failures ? "FAILED" : "all passed") << std::endl;
   return Failures ? 1 : 0;
