@@ -17,7 +17,6 @@ representation's 1-rank image under the same (IceT) rendering.
 """
 import argparse
 import json
-import math
 import os
 import sys
 import time
@@ -59,20 +58,13 @@ if ranks > 1:
 for name, rep, one in configs:
     view = CreateView("RenderView")
     src, disp = psl_pv_scene.build_scene(view, rep, steps=40, on_one_rank=one, with_sphere=False)
-    disp.NormalizeVectors = 1
+    # (RK4 and PixelCountFactor 5: the settings of the recorded table; the defaults are now RK2
+    # and 8)
+    psl_pv_scene.equal_settings(disp, name.startswith("ours"), "RK4")
     if name.startswith("ours"):
-        disp.StepSize = 0.25
-        # the settings of the recorded table (the defaults are now RK2 and 8)
-        disp.LICIntegrator = "RK4"
         disp.PixelCountFactor = 5
         if not one:
             disp.SurfaceDelivery = args.delivery
-        disp.PSLEnhanceContrast = "Off"
-        disp.PSLEnhancedLIC = 0
-    else:
-        disp.StepSize = 0.25 / math.sqrt(2.0)
-        disp.EnhancedLIC = 0
-        disp.EnhanceContrast = 0
     views[name] = view
     results["times"][name] = []
 

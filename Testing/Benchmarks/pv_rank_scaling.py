@@ -23,7 +23,6 @@ summary (ours) and the image of the start view.
 import argparse
 import ctypes
 import json
-import math
 import os
 import sys
 import time
@@ -96,21 +95,12 @@ disp.ColorArrayName = ["POINTS", ""]
 disp.AmbientColor = [0.75, 0.8, 0.9]
 disp.DiffuseColor = [0.75, 0.8, 0.9]
 disp.SelectInputVectors = ["POINTS", "V"]
-disp.NumberOfSteps = 40
-disp.NormalizeVectors = 1
+psl_pv_scene.equal_settings(disp, args.only == "ours")
 if args.only == "ours":
-    disp.StepSize = 0.25
-    disp.LICIntegrator = "RK4"
     disp.SurfaceDelivery = "Distributed"
-    disp.PSLEnhanceContrast = "Off"
-    disp.PSLEnhancedLIC = 0
     # each stage bracketed by glFinish, so the frame summary's per-stage CPU times are the
     # stages' own (the same measurement as Table 2.1's)
     disp.LogFrames = 1
-else:
-    disp.StepSize = 0.25 / math.sqrt(2.0)
-    disp.EnhancedLIC = 0
-    disp.EnhanceContrast = 0
 psl_pv_scene.setup_view(view, [5.5, -7.5, 4.5], [0, 0, 1.4], [0, 0, 1])
 
 info = calc.GetDataInformation()

@@ -58,6 +58,25 @@ def build_scene(view, representation="Parallel Surface LIC", steps=40, on_one_ra
     return shown, disp
 
 
+def equal_settings(disp, ours, integrator="RK4"):
+    """The benchmarks' settings shared with the built-in: 40 steps each way of 0.25 px (the
+    built-in scales its step by sqrt(2) on a square view, so it gets 0.25/sqrt(2)), single pass
+    (no enhanced LIC), no contrast enhancement, normalised vectors; ours with `integrator` (the
+    built-in has RK4 only)."""
+    import math
+    disp.NumberOfSteps = 40
+    disp.NormalizeVectors = 1
+    if ours:
+        disp.StepSize = 0.25
+        disp.LICIntegrator = integrator
+        disp.PSLEnhanceContrast = "Off"
+        disp.PSLEnhancedLIC = 0
+    else:
+        disp.StepSize = 0.25 / math.sqrt(2.0)
+        disp.EnhancedLIC = 0
+        disp.EnhanceContrast = 0
+
+
 def setup_view(view, position, focal_point, view_up):
     """The tests' view: SIZE, a black background without the palette, no orientation axes, a
     30-degree perspective camera."""
