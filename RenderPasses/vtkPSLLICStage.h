@@ -5,7 +5,10 @@
  *
  * Convolves screen-anchored noise (the whole viewport's, sampled at the stripe's row offset, so
  * stripes join without seams) along the projected vectors of the owned rows of a stripe, reading
- * the buffer zones around them. A quad at depth 1 tested GL_GREATER against the projection's
+ * the buffer zones around them. Before each convolution Pack() copies the vectors and the noise
+ * texel for texel into one RGBA32F field, so that the LIC shader's one fetch at a streamline's new
+ * position gives both its noise sample and its next step's vector (one fetch a step fewer, the
+ * same bilinear weights). A quad at depth 1 tested GL_GREATER against the projection's
  * depth shades covered pixels only; uncovered ones keep -1. For the enhanced LIC, HighPass()
  * writes the high-pass filtered first result, which a second Convolve() (half the steps) takes
  * as its input. AntiAlias() smooths the last pass's result. Each step computes the rows its

@@ -50,6 +50,56 @@ double Median(std::vector<double> v)
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+// the pass's stages in the JSON
+const char* const Stages[] = { "delegate", "noise", "projection", "colors", "lic", "shade" };
+
+// `warmup` untimed and `frames` timed frames, each a full recomputation (the camera moves by
+// +-0.01 degrees) waited for: wall and process CPU seconds of the timed ones
+void TimeFrames(
+  Scene& sc, int warmup, int frames, std::vector<double>& wall, std::vector<double>& cpu)
+{
+  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(sc.Window);
+  for (int k = 0; k < warmup + frames; ++k)
+  {
+    sc.Renderer->GetActiveCamera()->Azimuth(k % 2 ? -0.01 : 0.01);
+    const double c0 = CpuSeconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    sc.Window->Render();
+    ogl->WaitForCompletion();
+    const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = CpuSeconds();
+    if (k >= warmup)
+    {
+      wall.push_back(std::chrono::duration<double>(t1 - t0).count());
+      cpu.push_back(c1 - c0);
+    }
+  }
+}
+
+// Stage times of `n` more frames, synchronised (each stage bracketed by glFinish), per stage;
+// the last frame also captures the depth: returns its covered pixels.
+std::size_t MeasureStages(Scene& sc, int n, std::map<std::string, std::vector<double>>& times)
+{
+  sc.Pass->MeasureStageTimesOn();
+  for (int k = 0; k < n; ++k)
+  {
+    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, k == n - 1);
+    sc.Renderer->GetActiveCamera()->Azimuth(k % 2 ? -0.01 : 0.01);
+    sc.Window->Render();
+    for (const char* st : Stages)
+    {
+      times[st].push_back(sc.Pass->GetLastStageTime(st));
+    }
+  }
+  std::size_t covered = 0;
+  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
+  for (vtkIdType k = 0; k < depth->GetNumberOfValues(); ++k)
+  {
+    covered += depth->GetValue(k) < 1.0f ? 1 : 0;
+  }
+  return covered;
+}
 }
 
 int main(int argc, char* argv[])
@@ -108,45 +158,11 @@ int main(int argc, char* argv[])
     std::sscanf(stripe.c_str(), "%d,%d,%d,%d", &r[0], &r[1], &r[2], &r[3]);
     vtkPSLPassTesting::SetStripe(sc.Pass, r[0], r[1], r[2], r[3]);
   }
-  auto* ogl = vtkOpenGLRenderWindow::SafeDownCast(sc.Window);
   std::vector<double> wall, cpu;
-  for (int k = 0; k < warmup + frames; ++k)
-  {
-    sc.Renderer->GetActiveCamera()->Azimuth(k % 2 ? -0.01 : 0.01);
-    const double c0 = CpuSeconds();
-    const auto t0 = std::chrono::steady_clock::now();
-    sc.Window->Render();
-    ogl->WaitForCompletion();
-    const auto t1 = std::chrono::steady_clock::now();
-    const double c1 = CpuSeconds();
-    if (k >= warmup)
-    {
-      wall.push_back(std::chrono::duration<double>(t1 - t0).count());
-      cpu.push_back(c1 - c0);
-    }
-  }
-  // stage times of --stage-frames extra, synchronised frames (each stage bracketed by glFinish):
-  // the median of each stage; the last one also captures the depth for the covered pixels
+  TimeFrames(sc, warmup, frames, wall, cpu);
   const int stageFrames = std::max(1, std::stoi(Arg(argc, argv, "--stage-frames", "1")));
-  const char* stages[] = { "delegate", "noise", "projection", "colors", "lic", "shade" };
   std::map<std::string, std::vector<double>> stageTimes;
-  sc.Pass->MeasureStageTimesOn();
-  for (int k = 0; k < stageFrames; ++k)
-  {
-    vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, k == stageFrames - 1);
-    sc.Renderer->GetActiveCamera()->Azimuth(k % 2 ? -0.01 : 0.01);
-    sc.Window->Render();
-    for (const char* st : stages)
-    {
-      stageTimes[st].push_back(sc.Pass->GetLastStageTime(st));
-    }
-  }
-  std::size_t covered = 0;
-  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
-  for (vtkIdType k = 0; k < depth->GetNumberOfValues(); ++k)
-  {
-    covered += depth->GetValue(k) < 1.0f ? 1 : 0;
-  }
+  const std::size_t covered = MeasureStages(sc, stageFrames, stageTimes);
   const std::string png = Arg(argc, argv, "--png");
   if (!png.empty())
   {
@@ -171,9 +187,11 @@ int main(int argc, char* argv[])
      << ", \"covered_px\": " << covered << ", \"lic_us_per_covered_px\": "
      << (covered ? 1e6 * Median(stageTimes["lic"]) / covered : 0.0)
      << ", \"stage_frames\": " << stageFrames << ", \"stages_s\": {";
-  for (int i = 0; i < 6; ++i)
+  const char* sep = "";
+  for (const char* st : Stages)
   {
-    js << (i ? ", " : "") << "\"" << stages[i] << "\": " << Median(stageTimes[stages[i]]);
+    js << sep << "\"" << st << "\": " << Median(stageTimes[st]);
+    sep = ", ";
   }
   js << "}}";
   std::cout << js.str() << "\n";

@@ -201,12 +201,13 @@ double EndPointError(Scene& sc, psl::FlowField f, double rate, int method, doubl
   }
   return worst;
 }
-}
 
-int main(int, char*[])
+/// 1 radian of rotation over the kernel time 32 (the critical-point flows)
+constexpr double rate = 1.0 / 32.0;
+
+/// Critical points: the integrators' end points on the centre, the saddle and the spiral sink
+void CheckFlowEndPoints()
 {
-  // ---- critical points ----
-  const double rate = 1.0 / 32.0; // 1 radian of rotation over the kernel time 32
   struct Flow
   {
     psl::FlowField F;
@@ -236,6 +237,11 @@ int main(int, char*[])
     sc.Pass->SetNormalizeVectors(true);
     Sane(sc, std::string(fl.Name) + ", normalised");
   }
+}
+
+/// A source and a strong sink, unnormalised and normalised
+void CheckSourceAndSink()
+{
   {
     // a source (v = p) and a strong sink (v = -3 p, Euler's factor 1 - 3 = -2 per unit step):
     // unnormalised fixed steps blow up and leave the image (finite, as specified); normalised
@@ -288,6 +294,11 @@ int main(int, char*[])
       }
     }
   }
+}
+
+/// High curvature relative to the step
+void CheckTightRotation()
+{
   {
     // high curvature relative to the step: a rotation with radius ~3 px and 2 px steps
     Scene sc;
@@ -313,6 +324,11 @@ int main(int, char*[])
     }
     Check(bounded, "Euler spirals out on a tight rotation no faster than sqrt(r0^2 + n h^2)");
   }
+}
+
+/// Exact answers: LIC = the noise where nothing moves
+void CheckExactNoise()
+{
   {
     // zero field, a field that is zero on half the surface, vectors normal to the surface
     Scene sc;
@@ -382,8 +398,11 @@ int main(int, char*[])
     Check(
       DistanceFromNoise(sc) <= NoiseTolerance, "teapot with its normals as vectors: LIC = noise");
   }
+}
 
-  // ---- stiff: a thin shear layer (1 px), one vertex per pixel ----
+/// Stiff: a thin shear layer (1 px), one vertex per pixel
+void CheckShearLayer()
+{
   {
     Scene sc;
     MakePlaneScene(
@@ -403,8 +422,11 @@ int main(int, char*[])
     sc.Pass->SetNormalizeVectors(true);
     Sane(sc, "thin shear layer, normalised");
   }
+}
 
-  // ---- magnitudes 1e-30 .. 1e30 in one field, denormals, NaN and Inf ----
+/// Magnitudes 1e-30 .. 1e30 in one field, denormals, NaN and Inf
+void CheckMagnitudes()
+{
   {
     const double dir[2] = { 1.0, 0.5 };
     Scene unit, wide;
@@ -462,8 +484,11 @@ int main(int, char*[])
         edge);
     }
   }
+}
 
-  // ---- grazing views and silhouettes (huge image-space vectors) ----
+/// Grazing views and silhouettes (huge image-space vectors)
+void CheckGrazingViews()
+{
   for (double elevation : { 85.0, 89.0 })
   {
     Scene sc;
@@ -504,8 +529,11 @@ int main(int, char*[])
     any.Mean = any.P999 = 1.0;
     Sane(sc, "teapot silhouettes, unnormalised, no magnitude clamp (finite only)", any);
   }
+}
 
-  // ---- degenerate geometry: zero-area triangles, no normals ----
+/// Degenerate geometry: zero-area triangles, no normals
+void CheckDegenerateGeometry()
+{
   {
     Scene sc;
     FlowPlane(sc, psl::FlowField::RigidRotation, rate);
@@ -524,8 +552,11 @@ int main(int, char*[])
     sc.Pass->SetNumberOfSteps(64);
     Sane(sc, "zero-area triangles, no normals");
   }
+}
 
-  // ---- viewports: tiny and large; parameters: 0 steps ----
+/// Viewports: tiny and large; parameters: 0 steps
+void CheckViewportsAndSteps()
+{
   for (auto wh : { std::make_pair(1, 1), std::make_pair(7, 3), std::make_pair(2048, 2048) })
   {
     Scene sc;
@@ -541,6 +572,20 @@ int main(int, char*[])
     Sane(sc, "0 steps");
     Check(DistanceFromNoise(sc) <= NoiseTolerance, "0 steps: LIC = noise");
   }
+}
+}
+
+int main(int, char*[])
+{
+  CheckFlowEndPoints();
+  CheckSourceAndSink();
+  CheckTightRotation();
+  CheckExactNoise();
+  CheckShearLayer();
+  CheckMagnitudes();
+  CheckGrazingViews();
+  CheckDegenerateGeometry();
+  CheckViewportsAndSteps();
   std::cout << (Failures ? "FAILED" : "all passed") << std::endl;
   return Failures ? 1 : 0;
 }
