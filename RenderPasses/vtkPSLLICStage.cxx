@@ -277,6 +277,26 @@ bool vtkPSLLICStage::AntiAlias(const Request& r, int passes, int margin)
 }
 
 //------------------------------------------------------------------------------
+void vtkPSLLICStage::UploadHalo(const Request& r, const psl::HaloRows& halo)
+{
+  // each transfer's rows into the LIC target, clipped to the projected rows it holds
+  this->LICTex->Activate();
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  for (std::size_t i = 0; i < halo.Received.size() && i < halo.Data.size(); ++i)
+  {
+    const psl::RowRange& rows = halo.Received[i].Rows;
+    const int b = std::max(rows.Begin, r.RowBegin), e = std::min(rows.End, r.RowEnd);
+    if (e <= b || halo.Data[i].size() < static_cast<std::size_t>(rows.Size()) * r.Width)
+    {
+      continue;
+    }
+    const float* data = halo.Data[i].data() + static_cast<std::size_t>(b - rows.Begin) * r.Width;
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, b - r.RowBegin, r.Width, e - b, GL_RED, GL_FLOAT, data);
+  }
+  this->LICTex->Deactivate();
+}
+
+//------------------------------------------------------------------------------
 void vtkPSLLICStage::ReadOwnRows(const Request& r, vtkFloatArray* out)
 {
   psl::gl::ReadBack(this->Context, this->LICFBO, 0, GL_RED, 1, r.Width, r.OwnEnd - r.OwnBegin, out,
@@ -357,21 +377,29 @@ public:
     }
     return this->ColorRows;
   }
-  // The robust bounds of a histogram summed over the ranks.
-  psl::ContrastBounds GlobalBounds(psl::ContrastHistogram& hist, double low, double high)
+  // The robust bounds of a histogram summed over the ranks (`halo`: the reduction also exchanges
+  // the halo rows).
+  psl::ContrastBounds GlobalBounds(
+    psl::ContrastHistogram& hist, double low, double high, psl::HaloRows* halo = nullptr)
   {
     std::vector<unsigned long long> counts(hist.Count.begin(), hist.Count.end());
-    this->C.Reduce(counts.data(), static_cast<int>(counts.size()));
+    this->C.Reduce(counts.data(), static_cast<int>(counts.size()), halo);
     std::copy(counts.begin(), counts.end(), hist.Count.begin());
     hist.RecountTotal();
     return psl::RobustBounds(hist, low, high);
   }
-  // The robust bounds of the LIC as it is now, over the covered pixels that are not masked.
-  psl::ContrastBounds LICBounds(double low, double high)
+  // The robust bounds of the LIC as it is now, over the covered pixels that are not masked
+  // (`halo`: these owned rows go to the neighbours, their rows come back).
+  psl::ContrastBounds LICBounds(double low, double high, psl::HaloRows* halo = nullptr)
   {
     psl::ContrastHistogram hist;
-    psl::LICHistogramOf(this->ReadLIC(), this->Colors(), this->Pixels, hist);
-    return this->GlobalBounds(hist, low, high);
+    const float* lic = this->ReadLIC();
+    psl::LICHistogramOf(lic, this->Colors(), this->Pixels, hist);
+    if (halo)
+    {
+      halo->Own = lic;
+    }
+    return this->GlobalBounds(hist, low, high, halo);
   }
   std::size_t Size() const { return this->Pixels; }
 
@@ -394,15 +422,26 @@ bool EnhancedPasses(vtkPSLLICStage* stage, const vtkPSLLICStage::Request& r,
     plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (" << c.EnhancedSkipWhy << ")";
     return true;
   }
-  // the first pass is stretched to its full robust range (no factors), as the built-in does
+  // the first pass is stretched to its full robust range (no factors), as the built-in does; in a
+  // parallel frame the rows beyond the stripe that the high-pass reads come from their owners
   float stretch[2];
-  vtkPSLLICStage::StretchOf(own.LICBounds(0.0, 0.0), stretch);
+  psl::HaloRows halo;
+  const bool exchange = r.Margins.Halo > 0;
+  vtkPSLLICStage::StretchOf(own.LICBounds(0.0, 0.0, exchange ? &halo : nullptr), stretch);
+  if (exchange)
+  {
+    stage->UploadHalo(r, halo);
+  }
   const bool high = stage->HighPass(r, stretch, r.Margins.HighPass);
   const int steps2 = psl::EnhancedSecondPassSteps(r.Steps);
   const bool ok = high && stage->Convolve(r, true, steps2, r.Margins.SecondPass);
   plan.Add("enhanced lic", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
     << (ok ? "ran" : "failed") << " (high-pass 3x3, second LIC of " << steps2
-    << " steps each way; first pass computed " << r.Margins.FirstPass << " rows beyond the stripe)";
+    << " steps each way; first pass "
+    << (exchange ? "received " + std::to_string(r.Margins.Halo) + " rows beyond the stripe from " +
+                     std::to_string(halo.Received.size()) + " transfer(s)"
+                 : "computed " + std::to_string(r.Margins.FirstPass) + " rows beyond the stripe")
+    << ")";
   return ok;
 }
 

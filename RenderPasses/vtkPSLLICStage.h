@@ -99,6 +99,10 @@ public:
    */
   bool AntiAlias(const Request& r, int passes, int margin);
 
+  /// The halo rows received from the neighbour stripes (psl::HaloRows) into the LIC target, the
+  /// first pass's values beyond the owned rows that the high-pass reads.
+  void UploadHalo(const Request& r, const psl::HaloRows& halo);
+
   /// The contrast stretches of a LIC.
   struct ContrastRequest
   {
@@ -108,7 +112,9 @@ public:
     double LowLIC = 0, HighLIC = 0, LowColor = 0, HighColor = 0; ///< the factors
     bool MeasureCoverage = false; ///< read the covered pixels per row even without a stretch
     /// Sums histogram counts over the ranks (a collective in parallel frames).
-    std::function<void(unsigned long long* counts, int n)> Reduce;
+    /// The first call of a frame with a halo (Margins.Halo > 0) passes the owned rows' first
+    /// pass and receives the halo rows (psl::HaloRows).
+    std::function<void(unsigned long long* counts, int n, psl::HaloRows* halo)> Reduce;
     /// The shading's blend of the LIC and the colour (for the colour contrast's lightness).
     int ColorMode = 0;
     double Intensity = 0.8, Bias = 0.0;

@@ -170,7 +170,10 @@ void vtkPSLParallelFrame::PlanParallelStripes(
   r.MinimumHeight = P->Settings.MinimumStripeHeight;
   r.PixelCountFactor = P->Settings.PixelCountFactor;
   r.TimeBalanceDamping = P->TimeBalanceDamping;
-  r.ZoneRows = psl::MarginsOf(P->Settings).Zone;
+  // the enhanced LIC's first pass takes its halo rows from the neighbours (PlanHalo)
+  const psl::LICMargins margins = psl::MarginsOf(P->Settings, true);
+  r.ZoneRows = margins.Zone;
+  r.HaloRows = margins.Halo;
   // the pixel count (root, or every rank with distributed surfaces) is the "count" stage; the
   // rest of the plan (its reduction and broadcast) is "sync"
   double countWall = 0, countCpu = 0;

@@ -84,6 +84,7 @@ struct vtkPSLStripeCompositer::FrameState
   std::vector<std::vector<std::uint8_t>> PiecesOut, PiecesIn;
   std::vector<float> PieceDepth, PiecePayload, Payload, Depth;
   std::vector<int> From;
+  psl::HaloPlan Halo; // the enhanced LIC's halo exchange of this frame
 };
 
 vtkStandardNewMacro(vtkPSLStripeCompositer);
@@ -481,9 +482,17 @@ void vtkPSLStripeCompositer::PlanStripes(
   F.Own = psl::StripeRows(b, rank);
   this->Zone = psl::AlignUp(std::max(0, r.ZoneRows), BlockRows);
   F.Proj = psl::ProjectedRows(b, rank, this->Zone);
+  F.Halo = psl::PlanHalo(b, rank, std::min(r.HaloRows, this->Zone));
   plan.Add("stripe", psl::StageStatus::Note)
     << "rows " << F.Own.Begin << ".." << F.Own.End << ", projected " << F.Proj.Begin << ".."
     << F.Proj.End << " (buffer zone " << this->Zone << " rows where a neighbour exists)";
+  if (r.HaloRows > 0)
+  {
+    plan.Add("halo", psl::StageStatus::Note)
+      << "the enhanced LIC's first pass: " << r.HaloRows << " rows beyond the stripe from "
+      << F.Halo.Receives.size() << " transfer(s), " << F.Halo.Sends.size()
+      << " sent (instead of computing them)";
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -773,10 +782,11 @@ int vtkPSLStripeCompositer::CompositePieces(psl::ProjectedField& field, int W, s
 }
 
 //------------------------------------------------------------------------------
-void vtkPSLStripeCompositer::AllReduceHistogram(unsigned long long* counts, int n)
+void vtkPSLStripeCompositer::AllReduceHistogram(
+  unsigned long long* counts, int n, psl::HaloRows* halo)
 {
   this->Trace("AllReduceHistogram");
-  ++this->ReductionsDone;
+  const bool first = this->ReductionsDone++ == 0;
   if (!this->Controller || this->Controller->GetNumberOfProcesses() <= 1)
   {
     return;
@@ -784,6 +794,58 @@ void vtkPSLStripeCompositer::AllReduceHistogram(unsigned long long* counts, int 
   std::vector<unsigned long long> in(counts, counts + n);
   this->WaitForAllRanks();
   this->Controller->AllReduce(in.data(), counts, n, vtkCommunicator::SUM_OP);
+  if (first)
+  {
+    this->ExchangeHalo(halo);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLStripeCompositer::ExchangeHalo(psl::HaloRows* halo)
+{
+  // Point to point, the same plan on every rank (psl::PlanHalo): every send has its receive.
+  const psl::HaloPlan& plan = this->Frame->Halo;
+  if (plan.Sends.empty() && plan.Receives.empty())
+  {
+    return;
+  }
+  this->Trace("ExchangeHalo");
+  auto* comm = vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator());
+  const int w = this->Frame->Request.Width;
+  const int ownBegin = this->Frame->Own.Begin;
+  const int tag = 0x50534c48; // "PSLH"
+  psl::HaloRows none;
+  psl::HaloRows& h = halo ? *halo : none;
+  h.Received = plan.Receives;
+  h.Data.assign(plan.Receives.size(), std::vector<float>());
+  std::vector<std::vector<float>> uncovered(h.Own ? 0 : plan.Sends.size());
+  std::vector<vtkMPICommunicator::Request> reqs(plan.Sends.size() + plan.Receives.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; comm && i < plan.Receives.size(); ++i)
+  {
+    const psl::RowTransfer& t = plan.Receives[i];
+    h.Data[i].resize(static_cast<std::size_t>(t.Rows.Size()) * w);
+    comm->NoBlockReceive(
+      h.Data[i].data(), static_cast<int>(h.Data[i].size()), t.Peer, tag, reqs[k++]);
+  }
+  for (std::size_t i = 0; comm && i < plan.Sends.size(); ++i)
+  {
+    const psl::RowTransfer& t = plan.Sends[i];
+    const int len = t.Rows.Size() * w;
+    const float* data = nullptr;
+    if (h.Own)
+    {
+      data = h.Own + static_cast<std::size_t>(t.Rows.Begin - ownBegin) * w;
+    }
+    else
+    {
+      uncovered[i].assign(static_cast<std::size_t>(len), -1.0f);
+      data = uncovered[i].data();
+    }
+    comm->NoBlockSend(data, len, t.Peer, tag, reqs[k++]);
+  }
+  reqs.resize(k);
+  WaitAllSleeping(reqs);
 }
 
 //------------------------------------------------------------------------------

@@ -17,7 +17,9 @@
  *    list of bricks; ExchangeField() sends each stripe the covered pixels of this rank's projected
  *    field that fall in its projected rows, and depth-composites what this rank receives.
  * 4. AllReduceHistogram(): the global contrast histograms (one per stretch; JoinReductions() joins
- *    the ones a failed or empty rank did not reach).
+ *    the ones a failed or empty rank did not reach). With the enhanced LIC the frame's first one
+ *    also exchanges the first pass's halo rows with the ranks that own them (point to point,
+ *    psl::PlanHalo()), so that no rank computes its neighbours' rows.
  * 5. GatherStripes(): the shaded stripes and every rank's report (psl::RankReport) to the root.
  * 6. FinishFrame() (root): the per-rank statistics, the frame's status and failed rows, and the
  *    balancers' update for the next frame.
@@ -68,6 +70,7 @@ class vtkCamera;
 namespace psl {
 class StagePlan;
 struct BrickGrid;
+struct HaloRows;
 struct ProjectedField;
 struct RankReport;
 struct RowRange;
@@ -135,6 +138,7 @@ public:
     int PixelCountFactor = 4;
     double TimeBalanceDamping = 0.5;
     int ZoneRows = 0; ///< the LIC's buffer zone (psl::LICMargins::Zone), aligned to blocks here
+    int HaloRows = 0; ///< the enhanced LIC's halo (psl::LICMargins::Halo), 0: no exchange
   };
 
   /**
@@ -191,9 +195,12 @@ public:
   /**
    * Collective. Sum n histogram counts over the ranks (one contrast stretch). Each call is
    * counted; JoinReductions(expected, n) makes the calls this rank has not made of the `expected`
-   * of the frame, with no data.
+   * of the frame, with no data. When the stripe plan has a halo (StripeRequest::HaloRows), the
+   * frame's first call also sends `halo->Own`'s rows that other ranks' halos hold and fills
+   * `halo->Received` and `halo->Data` (a rank without first-pass values, `halo` or its Own null,
+   * sends rows of -1, the LIC's "uncovered").
    */
-  void AllReduceHistogram(unsigned long long* counts, int n);
+  void AllReduceHistogram(unsigned long long* counts, int n, psl::HaloRows* halo = nullptr);
   void JoinReductions(int expected, int n);
 
   /// What the root knows of its own part of the frame (FinishFrame()).
@@ -309,6 +316,7 @@ private:
 
   bool Place(int rank, const std::uint8_t* data, std::size_t size);
   void WaitForAllRanks();
+  void ExchangeHalo(psl::HaloRows* halo);
   std::vector<int> PixelCountBoundaries(
     const StripeRequest& r, const CountFunction& count, std::string& error, psl::StagePlan& plan);
   void PackPieces(

@@ -317,7 +317,7 @@ namespace {
 // The LIC stage's request for the settings (the rows, the integration, the kernel, the margins
 // and the anti-aliasing; a warning for each value replaced).
 vtkPSLLICStage::Request LICRequestOf(const psl::FrameSettings& S, int w, int h,
-  const psl::RowRange& own, const psl::RowRange& proj, std::string& warnings)
+  const psl::RowRange& own, const psl::RowRange& proj, bool haloExchange, std::string& warnings)
 {
   psl::LICParams params;
   params.Steps = S.NumberOfSteps;
@@ -347,7 +347,7 @@ vtkPSLLICStage::Request LICRequestOf(const psl::FrameSettings& S, int w, int h,
   }
   r.Steps = safe.Steps;
   r.StepSize = safe.StepSize;
-  r.Margins = psl::MarginsOf(S);
+  r.Margins = psl::MarginsOf(S, haloExchange);
   r.AntiAlias = std::min(std::max(S.AntiAlias, 0), psl::MaxAntiAliasPasses);
   if (r.AntiAlias != S.AntiAlias && S.AntiAlias > 0 &&
       warnings.find("AntiAlias") == std::string::npos)
@@ -387,7 +387,7 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   FrameInputs& in = this->Inputs;
   const psl::FrameSettings& S = in.Settings;
   this->Tic();
-  vtkPSLLICStage::Request r = LICRequestOf(S, w, h, own, proj, warnings);
+  vtkPSLLICStage::Request r = LICRequestOf(S, w, h, own, proj, in.HaloExchange, warnings);
   r.Vectors = this->Projection->GetVectorTexture();
   r.Endpoint = in.DebugLICOutput;
   this->MaskArrayWarnings(warnings);

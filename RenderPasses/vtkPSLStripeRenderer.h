@@ -49,6 +49,7 @@ class vtkRenderer;
 class vtkWindow;
 namespace psl {
 class StagePlan;
+struct HaloRows;
 struct RowRange;
 struct ShadeRequest;
 }
@@ -78,8 +79,11 @@ public:
     int DebugLICOutput = 0;               ///< the LIC shader's debug output
     /// Fault injection: true (with the error) to fail the named stage.
     std::function<bool(const char* stage, std::string& error)> Fail;
-    /// Sums histogram counts over the ranks (a collective in parallel frames).
-    std::function<void(unsigned long long* counts, int n)> Reduce;
+    /// Sums histogram counts over the ranks (a collective in parallel frames; the first of a
+    /// frame also exchanges the enhanced LIC's halo, vtkPSLStripeCompositer::AllReduceHistogram).
+    std::function<void(unsigned long long* counts, int n, psl::HaloRows* halo)> Reduce;
+    /// The enhanced LIC's first pass takes its halo rows from the neighbours (parallel frames).
+    bool HaloExchange = false;
     /// Sets up the renderer's lights for the mappers (the colour pass).
     std::function<void()> Lights;
   };

@@ -710,7 +710,8 @@ void vtkParallelSurfaceLICPass::ApplySettings(const psl::FrameSettings& f)
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::CallReduceHistogram(unsigned long long* counts, int n)
+void vtkParallelSurfaceLICPass::CallReduceHistogram(
+  unsigned long long* counts, int n, psl::HaloRows* halo)
 {
   // a parallel frame sums the histogram over the ranks (a collective of the compositer; its
   // time is not the stage's)
@@ -722,7 +723,7 @@ void vtkParallelSurfaceLICPass::CallReduceHistogram(unsigned long long* counts, 
   }
   else if (I.ParallelActive)
   {
-    I.Compositer->AllReduceHistogram(counts, n);
+    I.Compositer->AllReduceHistogram(counts, n, halo);
   }
   I.Stripe->GetClock().Exclude(psl::WallSeconds() - w0, psl::CpuSeconds() - c0);
 }
@@ -839,7 +840,10 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
   in.Capture = this->CaptureIntermediates;
   in.DebugLICOutput = this->DebugLICOutput;
   in.Fail = [this](const char* stage, std::string& e) { return this->InjectedFailure(stage, e); };
-  in.Reduce = [this](unsigned long long* counts, int n) { this->CallReduceHistogram(counts, n); };
+  in.Reduce = [this](unsigned long long* counts, int n, psl::HaloRows* halo) {
+    this->CallReduceHistogram(counts, n, halo);
+  };
+  in.HaloExchange = I.ParallelActive;
   in.Lights = [this, ren]() {
     this->UpdateLightGeometry(ren);
     this->UpdateLights(ren);

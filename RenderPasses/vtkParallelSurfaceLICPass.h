@@ -119,6 +119,7 @@
 namespace psl {
 class StagePlan;
 struct BrickGrid;
+struct HaloRows;
 struct ContrastBounds;
 struct Extent;
 struct RankReport;
@@ -769,7 +770,7 @@ private:
   void CheckMaskArray(vtkActor* actor);
   void DrawPlainSurfaces(
     vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, psl::StagePlan& plan);
-  void CallReduceHistogram(unsigned long long* counts, int n);
+  void CallReduceHistogram(unsigned long long* counts, int n, psl::HaloRows* halo);
   bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();
   // What this frame's interactive mode is (UseLICForLOD folded in).

@@ -32,14 +32,15 @@ bool EnhancedLICRuns(const FrameSettings& s)
   return s.EnhancedLIC && s.Kernel != 3;
 }
 
-LICMargins MarginsOf(const FrameSettings& s)
+LICMargins MarginsOf(const FrameSettings& s, bool haloExchange)
 {
   LICParams p;
   p.Steps = s.NumberOfSteps;
   p.StepSize = s.StepSize;
   p = SanitizeParams(p, 0.25);
   return LICPipelineMargins(p.Steps, p.StepSize, s.NormalizeVectors ? 1.0 : s.MaxVectorMagnitude,
-    s.BufferZoneScale, EnhancedLICRuns(s), std::min(std::max(s.AntiAlias, 0), MaxAntiAliasPasses));
+    s.BufferZoneScale, EnhancedLICRuns(s), std::min(std::max(s.AntiAlias, 0), MaxAntiAliasPasses),
+    haloExchange);
 }
 
 void FrameSettings::Write(double* out) const

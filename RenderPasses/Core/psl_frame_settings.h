@@ -91,9 +91,10 @@ struct FrameSettings
  * The LIC pipeline's margins and buffer zone for `s` (psl::LICPipelineMargins, psl_stripes.h): the
  * sanitised steps (psl::SanitizeParams, StepSize 0.25 where it is not usable), vmax 1 with
  * normalised vectors and MaxVectorMagnitude otherwise, BufferZoneScale, EnhancedLIC and the
- * AntiAlias passes (clamped to [0, psl::MaxAntiAliasPasses]).
+ * AntiAlias passes (clamped to [0, psl::MaxAntiAliasPasses]); `haloExchange`: the enhanced LIC's
+ * first pass exchanges its halo rows with the neighbour stripes (parallel frames).
  */
-LICMargins MarginsOf(const FrameSettings& s);
+LICMargins MarginsOf(const FrameSettings& s, bool haloExchange = false);
 
 /// Whether the enhanced LIC's second pass runs: EnhancedLIC on and a kernel other than ORIENTED
 /// (a symmetric second pass would smear the oriented LIC's streaks both ways).

@@ -16,8 +16,8 @@ int BufferZoneRows(int steps, double stepSize, double vmax, double scale)
   return static_cast<int>(std::ceil(std::min(s, 1e7))) + 1;
 }
 
-LICMargins LICPipelineMargins(
-  int steps, double stepSize, double vmax, double scale, bool enhanced, int antiAliasPasses)
+LICMargins LICPipelineMargins(int steps, double stepSize, double vmax, double scale, bool enhanced,
+  int antiAliasPasses, bool haloExchange)
 {
   LICMargins m;
   if (!(scale > 0))
@@ -31,6 +31,12 @@ LICMargins LICPipelineMargins(
     const int second = BufferZoneRows(EnhancedSecondPassSteps(steps), stepSize, vmax, scale);
     m.SecondPass = aa;
     m.HighPass = aa + second;
+    if (haloExchange)
+    {
+      m.Halo = m.HighPass + 1;
+      m.Zone = std::max(first, m.Halo);
+      return m;
+    }
     m.FirstPass = m.HighPass + 1;
   }
   else
@@ -72,6 +78,65 @@ RowRange ProjectedRows(const std::vector<int>& b, int rank, int zone)
     r.End = std::min(height, r.End + zone);
   }
   return r;
+}
+
+namespace {
+// The rows of `need` that rank t owns.
+RowRange Intersect(const RowRange& a, const RowRange& b)
+{
+  RowRange r{ std::max(a.Begin, b.Begin), std::min(a.End, b.End) };
+  return r.Empty() ? RowRange() : r;
+}
+
+// The halo rows of rank r: below and above its stripe, where rows exist.
+void HaloNeeds(const std::vector<int>& b, int r, int halo, RowRange out[2])
+{
+  const RowRange own = StripeRows(b, r);
+  out[0] = out[1] = RowRange();
+  if (own.Empty() || halo <= 0)
+  {
+    return;
+  }
+  out[0] = { std::max(0, own.Begin - halo), own.Begin };
+  out[1] = { own.End, std::min(b.back(), own.End + halo) };
+}
+}
+
+HaloPlan PlanHalo(const std::vector<int>& b, int rank, int halo)
+{
+  HaloPlan plan;
+  const int n = static_cast<int>(b.size()) - 1;
+  if (n < 1 || rank < 0 || rank >= n || halo <= 0)
+  {
+    return plan;
+  }
+  const RowRange own = StripeRows(b, rank);
+  RowRange mine[2];
+  HaloNeeds(b, rank, halo, mine);
+  for (int t = 0; t < n; ++t)
+  {
+    if (t == rank)
+    {
+      continue;
+    }
+    RowRange theirs[2];
+    HaloNeeds(b, t, halo, theirs);
+    const RowRange tOwn = StripeRows(b, t);
+    for (int k = 0; k < 2; ++k)
+    {
+      const RowRange send = Intersect(own, theirs[k]);
+      if (!send.Empty())
+      {
+        plan.Sends.push_back({ t, send });
+      }
+      const RowRange recv = Intersect(tOwn, mine[k]);
+      if (!recv.Empty())
+      {
+        plan.Receives.push_back({ t, recv });
+      }
+    }
+  }
+  return plan;
 }
 
 std::vector<int> QuantiseBoundaries(const std::vector<double>& bd, int height, int minHeight)

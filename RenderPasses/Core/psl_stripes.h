@@ -57,10 +57,52 @@ struct LICMargins
   int FirstPass = 0;  ///< rows beyond the shaded rows where the first pass is computed
   int HighPass = 0;   ///< ... the high-pass filter (enhanced LIC)
   int SecondPass = 0; ///< ... the second pass (enhanced LIC), the input of the anti-aliasing
+  int Halo = 0;       ///< rows beyond the owned rows of the first pass received from neighbours
   int Zone = 0;       ///< projected rows (vectors) needed beyond the shaded rows
 };
-LICMargins LICPipelineMargins(
-  int steps, double stepSize, double vmax, double scale, bool enhanced, int antiAliasPasses);
+/**
+ * With `haloExchange` (enhanced LIC only) the first pass is computed on the owned rows alone and
+ * the high-pass reads the Halo = HighPass + 1 rows beyond them from the ranks that own them
+ * (PlanHalo()), so the zone is the larger of the first pass's reach and the halo instead of their
+ * sum: Zone = max(BufferZoneRows(steps), Halo), FirstPass = 0. Without it (one process, or the
+ * single-pass LIC) the first pass computes those rows itself: FirstPass = HighPass + 1,
+ * Zone = FirstPass + BufferZoneRows(steps), Halo = 0.
+ */
+LICMargins LICPipelineMargins(int steps, double stepSize, double vmax, double scale, bool enhanced,
+  int antiAliasPasses, bool haloExchange = false);
+
+/// Rows a rank sends to or receives from one other rank.
+struct RowTransfer
+{
+  int Peer = 0;
+  RowRange Rows;
+};
+
+/// The first pass's rows a rank exchanges with the others (the enhanced LIC's halo).
+struct HaloPlan
+{
+  std::vector<RowTransfer> Sends;    ///< its owned rows that other ranks' halos hold
+  std::vector<RowTransfer> Receives; ///< its halo rows, each from the rank that owns them
+};
+
+/**
+ * The halo exchange of rank `rank` for stripes `boundaries`: a rank with a non-empty stripe
+ * needs the `halo` rows below its stripe (if any row lies below) and above it (if any lies
+ * above), clamped to the image, from whichever ranks own them (several, where stripes are thinner
+ * than the halo). Every rank derives the same transfers from the same boundaries, so the sends of
+ * one are the receives of the others. Ascending by peer; nothing for halo <= 0.
+ */
+HaloPlan PlanHalo(const std::vector<int>& boundaries, int rank, int halo);
+
+/// The halo of one rank's first pass in a frame: what it sends, what it receives.
+struct HaloRows
+{
+  /// In: the owned rows' first-pass values, the stripe's width a row from its first owned row
+  /// (null: the rank has none, its neighbours receive uncovered rows).
+  const float* Own = nullptr;
+  std::vector<RowTransfer> Received;    ///< out: the halo rows received
+  std::vector<std::vector<float>> Data; ///< out: their values, the stripe's width a row
+};
 
 /// The steps each way of the enhanced LIC's second pass: half the first pass's, as the built-in.
 inline int EnhancedSecondPassSteps(int steps)

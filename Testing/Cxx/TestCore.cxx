@@ -450,6 +450,96 @@ TEST_CASE("LIC pipeline margins", "[stripes]")
   m = LICPipelineMargins(40, 0.25, 1.0, 0.0, true, 2);
   REQUIRE(m.Zone == 0);
   REQUIRE(m.FirstPass == 0);
+  // halo exchange: the first pass on the owned rows only, the high-pass's rows from neighbours
+  m = LICPipelineMargins(40, 0.25, 1.0, 1.0, true, 2, true);
+  REQUIRE(m.FirstPass == 0);
+  REQUIRE(m.HighPass == 2 + 6);
+  REQUIRE(m.Halo == 2 + 6 + 1);
+  REQUIRE(m.Zone == 11);
+  m = LICPipelineMargins(40, 0.25, 1.0, 1.0, true, 0, true);
+  REQUIRE(m.Halo == 7);
+  REQUIRE(m.Zone == 11);
+  // long second passes: the halo outgrows the first pass's reach
+  m = LICPipelineMargins(4, 1.0, 1.0, 1.0, true, 3, true);
+  REQUIRE(m.Halo == 3 + 3 + 1);
+  REQUIRE(m.Zone == 7);
+  // the single-pass LIC exchanges nothing
+  m = LICPipelineMargins(40, 0.25, 1.0, 1.0, false, 2, true);
+  REQUIRE(m.Halo == 0);
+  REQUIRE(m.FirstPass == 2);
+  REQUIRE(m.Zone == 2 + 11);
+}
+
+namespace {
+// Every rank's halo rows, and who sends them, checked against the boundaries.
+void CheckHalo(const std::vector<int>& b, int halo)
+{
+  const int n = static_cast<int>(b.size()) - 1, height = b.back();
+  std::vector<HaloPlan> plans;
+  for (int r = 0; r < n; ++r)
+  {
+    plans.push_back(PlanHalo(b, r, halo));
+  }
+  for (int r = 0; r < n; ++r)
+  {
+    const RowRange own = StripeRows(b, r);
+    // the rows received: exactly the halo rows, each once, from the rank that owns it
+    std::vector<int> got(static_cast<std::size_t>(height), 0);
+    for (const RowTransfer& t : plans[r].Receives)
+    {
+      const RowRange theirs = StripeRows(b, t.Peer);
+      REQUIRE(t.Peer != r);
+      REQUIRE(t.Rows.Begin >= theirs.Begin);
+      REQUIRE(t.Rows.End <= theirs.End);
+      for (int y = t.Rows.Begin; y < t.Rows.End; ++y)
+      {
+        ++got[y];
+      }
+      // the matching send
+      int matches = 0;
+      for (const RowTransfer& s : plans[t.Peer].Sends)
+      {
+        matches += s.Peer == r && s.Rows.Begin == t.Rows.Begin && s.Rows.End == t.Rows.End;
+      }
+      REQUIRE(matches == 1);
+    }
+    for (int y = 0; y < height; ++y)
+    {
+      const bool wanted = !own.Empty() && ((y < own.Begin && y >= own.Begin - halo) ||
+                                            (y >= own.End && y < own.End + halo));
+      REQUIRE(got[y] == (wanted ? 1 : 0));
+    }
+    // every send is some receive of its peer
+    for (const RowTransfer& s : plans[r].Sends)
+    {
+      int matches = 0;
+      for (const RowTransfer& t : plans[s.Peer].Receives)
+      {
+        matches += t.Peer == r && s.Rows.Begin == t.Rows.Begin && s.Rows.End == t.Rows.End;
+      }
+      REQUIRE(matches == 1);
+    }
+  }
+}
+}
+
+TEST_CASE("halo exchange plan", "[stripes]")
+{
+  CheckHalo({ 0, 100, 200, 300 }, 7);
+  CheckHalo({ 0, 40, 44, 46, 60, 100 }, 7);     // stripes thinner than the halo: several senders
+  CheckHalo({ 0, 0, 50, 50, 50, 100, 100 }, 9); // empty stripes send and receive nothing
+  CheckHalo({ 0, 3 }, 7);                       // one rank
+  CheckHalo({ 0, 1, 2, 3, 4, 5, 6, 7 }, 3);     // one row a rank
+  // the two-stripe case by hand
+  const HaloPlan p = PlanHalo({ 0, 100, 200 }, 0, 7);
+  REQUIRE(p.Sends.size() == 1);
+  REQUIRE(p.Sends[0].Peer == 1);
+  REQUIRE(p.Sends[0].Rows.Begin == 93);
+  REQUIRE(p.Sends[0].Rows.End == 100);
+  REQUIRE(p.Receives.size() == 1);
+  REQUIRE(p.Receives[0].Rows.Begin == 100);
+  REQUIRE(p.Receives[0].Rows.End == 107);
+  REQUIRE(PlanHalo({ 0, 100, 200 }, 0, 0).Receives.empty());
 }
 
 TEST_CASE("image metrics", "[metrics]")
