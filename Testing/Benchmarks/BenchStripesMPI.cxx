@@ -18,7 +18,8 @@
 // collective, so every rank has finished). Writes one JSON document; Testing/Benchmarks/
 // stripes_report.py turns the documents of several N into the table and the plot.
 // --link-replay: after every frame the ranks send the root that frame's stripe bytes again, timed
-// alone (LinkReplay.h; scripts/bench-hosts, ranks on simulated hosts): "link_s", "link_bytes".
+// alone (LinkReplay.h; scripts/bench-hosts, ranks on simulated hosts): "link_s", "link_bytes",
+// and "link_latency_s", the same replay with one byte a sender.
 #include "LinkReplay.h"
 #include "PSLTestScenes.h"
 
@@ -115,6 +116,10 @@ int main(int argc, char* argv[])
     // RK4, the integrator of the reference and of the recorded tables (the pass's default is RK2)
     pass->SetIntegrator(vtkParallelSurfaceLICPass::RK4);
     // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
+    // --enhanced 0 and --zone-scale S: diagnostics of the stripes' overheads (single-pass LIC;
+    // buffer zones S times their needed height: 0 gives seams)
+    pass->SetEnhancedLIC(Arg(argc, argv, "--enhanced", "1") != "0");
+    pass->SetBufferZoneScale(std::stod(Arg(argc, argv, "--zone-scale", "1")));
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
     const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
@@ -219,15 +224,18 @@ int main(int argc, char* argv[])
         sc.Window->Render();
         sc.Window->WaitForCompletion();
         const double wall = psl::WallSeconds() - w0;
-        LinkReplayResult link;
+        LinkReplayResult link, latency;
         if (linkReplay && n > 1)
         {
-          std::vector<double> bytes(n, 0.0);
+          std::vector<double> bytes(n, 0.0), one(n, 0.0);
           for (int r = 1; rank == 0 && r < n; ++r)
           {
             bytes[r] = pass->GetLastRankValue(r, "bytes");
+            one[r] = bytes[r] > 0 ? 1.0 : 0.0;
           }
           link = ReplayLink(ctrl, bytes);
+          // the same senders with one byte each: the link's fixed cost of a frame's transfer
+          latency = ReplayLink(ctrl, one);
         }
         if (rank != 0)
         {
@@ -236,7 +244,8 @@ int main(int argc, char* argv[])
         js << (f ? ", " : "") << "{\"wall\": " << wall;
         if (linkReplay)
         {
-          js << ", \"link_s\": " << link.Seconds << ", \"link_bytes\": " << link.Bytes;
+          js << ", \"link_s\": " << link.Seconds << ", \"link_bytes\": " << link.Bytes
+             << ", \"link_latency_s\": " << latency.Seconds;
         }
         vtkNew<vtkIntArray> b;
         pass->GetLastStripeBoundaries(b);

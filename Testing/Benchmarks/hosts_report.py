@@ -10,10 +10,13 @@ prints the tables.
 Per link: the measured transfer of a frame is its link replay (the frame's stripe bytes sent to
 the root again, timed alone: first send to last arrival); the modelled transfer is those bytes /
 the link rate (G * 1e9 / 8 bytes a second). Both are medians over every frame of every balancing
-mode. The modelled frame with the measured link is stripes_report's modelled frame with the
-measured transfer in place of bytes / 800 MB/s.
---check: exit 1 unless every test passed and every link's measured transfer is within 25% of the
-model.
+mode. The link's latency is the same replay with one byte a sender (its median); the check's
+model is latency + bytes / rate (at 10 Gbit/s on some machines the fixed cost of a frame's
+transfer is a third of it; the ratio against bytes / rate alone is reported beside it). The
+modelled frame with the measured link is stripes_report's modelled frame with the measured
+transfer in place of bytes / 800 MB/s.
+--check: exit 1 unless every test passed and every link's measured transfer is within 25% of
+latency + bytes / rate.
 """
 import glob
 import json
@@ -78,6 +81,9 @@ def link_entry(out, d, ranks, base):
     measured = [1e3 * fr["link_s"] for fr in frames]
     modelled = [1e3 * fr["link_bytes"] / rate for fr in frames]
     ratio = statistics.median(a / b for a, b in zip(measured, modelled) if b > 0)
+    latency = [1e3 * fr.get("link_latency_s", 0.0) for fr in frames]
+    ratio_lat = statistics.median(a / (b + c) for a, b, c in zip(measured, modelled, latency)
+                                  if b + c > 0)
     tests = tests_of(d)
     rx = None
     rx_path = os.path.join(d, "root_rx_bytes.txt")
@@ -92,7 +98,10 @@ def link_entry(out, d, ranks, base):
         "measured_transfer_ms": statistics.median(measured),
         "modelled_transfer_ms": statistics.median(modelled),
         "measured_over_modelled": ratio,
-        "within_25_percent": abs(ratio - 1) <= TOLERANCE,
+        "latency_ms": statistics.median(latency),
+        "measured_over_latency_plus_modelled": ratio_lat,
+        "within_25_percent_of_bytes_over_rate": abs(ratio - 1) <= TOLERANCE,
+        "within_25_percent": abs(ratio_lat - 1) <= TOLERANCE,
         "bytes_per_frame": statistics.median(fr["link_bytes"] for fr in frames),
         "tests_passed": all(t["passed"] for t in tests.values()) and len(tests) > 0,
         "tests": tests,
@@ -175,13 +184,15 @@ def main():
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     lines = ["| link | ranks | measured transfer/frame (ms) | bytes / link rate (ms) | ratio "
+             "| latency (ms) | ratio to latency + bytes / rate "
              "| KB/frame | tests across the namespaces | speedup pixel / time / static: measured link "
-             "(800 MB/s model) |", "|---|---|---|---|---|---|---|---|"]
+             "(800 MB/s model) |", "|---|---|---|---|---|---|---|---|---|---|"]
     for l in links:
         sp = l["speedup"]
-        lines.append("| %g Gbit/s | %d | %.3f | %.3f | %.2f | %.0f | %s | %s |" % (
+        lines.append("| %g Gbit/s | %d | %.3f | %.3f | %.2f | %.3f | %.2f | %.0f | %s | %s |" % (
             l["gbit"], l["ranks"], l["measured_transfer_ms"], l["modelled_transfer_ms"],
-            l["measured_over_modelled"], l["bytes_per_frame"] / 1e3,
+            l["measured_over_modelled"], l["latency_ms"], l["measured_over_latency_plus_modelled"],
+            l["bytes_per_frame"] / 1e3,
             ", ".join("%s %s" % (k, "pass" if t["passed"] else "FAIL")
                       for k, t in l["tests"].items()),
             " / ".join("%.2f (%.2f)" % (sp[m]["measured_link"], sp[m]["model_ib"])
@@ -202,8 +213,10 @@ def main():
     if check:
         bad = [l for l in links if not (l["tests_passed"] and l["within_25_percent"])]
         for l in bad:
-            print("CHECK FAILED: %g Gbit/s: tests passed %s, measured/modelled %.2f" % (
-                l["gbit"], l["tests_passed"], l["measured_over_modelled"]))
+            print("CHECK FAILED: %g Gbit/s: tests passed %s, measured / (latency + bytes / rate) "
+                  "%.2f (against bytes / rate alone %.2f)" % (
+                      l["gbit"], l["tests_passed"], l["measured_over_latency_plus_modelled"],
+                      l["measured_over_modelled"]))
         if bad or not links:
             sys.exit(1)
         print("check: every test passed and every link within 25% of the model")
