@@ -436,13 +436,14 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
     return true;
   }
   // (2) the rows this rank's bricks (or pieces) reach on screen, projected alone
-  psl::RowRange reach;
+  // (and the columns: the projection is scissored to them)
+  psl::RowRange reach, columns{ 0, -1 };
   if (error.empty() && (!mine.empty() || distributed))
   {
     vtkNew<vtkMatrix4x4> wcdc;
     psl::gl::WorldToDevice(ren, wcdc);
     reach = I.Surfaces->RowsReached(I.FrameActors, wcdc->GetData(), H,
-      distributed ? 0 : mine.size(), P->UsesVectorVolume(), P->VectorArrayName);
+      distributed ? 0 : mine.size(), P->UsesVectorVolume(), P->VectorArrayName, W, &columns);
   }
   // the whole exchange is the "brick" stage (the stages run inside it are not counted again)
   if (P->Measure())
@@ -452,7 +453,11 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   const double brickWall0 = psl::WallSeconds(), brickCpu0 = psl::CpuSeconds();
   const auto savedTimes = I.Times;
   const auto savedCpuTimes = I.CpuTimes;
+  I.ProjectColumns[0] = columns.Begin;
+  I.ProjectColumns[1] = columns.End;
   const bool projected = this->ProjectPart(ren, reach, error);
+  I.ProjectColumns[0] = 0;
+  I.ProjectColumns[1] = -1;
   const double brickCpu1 = psl::CpuSeconds();
   // (3) the pieces to the stripes they reach, depth-composited into this stripe's field
   const int pieces = C->ExchangeField(I.Stripe->GetField(), reach, projected, W, error);
@@ -479,10 +484,10 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
           << " x " << whole.Lo[2] << ".." << whole.Hi[2];
   }
   const psl::RowRange proj = C->GetProjectedRows();
-  entry << ", projected rows " << reach.Begin << ".." << reach.End << ", " << pieces
-        << " piece(s) composited into rows " << proj.Begin << ".." << proj.End << ", "
-        << C->GetLastPixelsTaken() << " pixels taken, " << C->GetLastPieceBytesSent()
-        << " bytes sent)";
+  entry << ", projected rows " << reach.Begin << ".." << reach.End << " x columns " << columns.Begin
+        << ".." << columns.End << ", " << pieces << " piece(s) composited into rows " << proj.Begin
+        << ".." << proj.End << ", " << C->GetLastPixelsTaken() << " pixels taken, "
+        << C->GetLastPieceBytesSent() << " bytes sent)";
   return true;
 }
 

@@ -342,6 +342,10 @@ bool vtkPSLProjectionStage::Project(
   glClearBufferfv(GL_COLOR, 0, zero);
   glClearBufferfv(GL_DEPTH, 0, &far);
   glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  int cx = 0, cw = 0;
+  r.Columns(cx, cw);
+  st->vtkglScissor(cx, 0, cw, fh); // (after the clears: the other columns stay uncovered)
+  st->vtkglEnable(GL_SCISSOR_TEST);
   const bool own =
     r.Path == Request::DrawPath::Own || (r.Path == Request::DrawPath::Auto && r.BricksOnly);
   bool ok = true;
@@ -457,7 +461,9 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
   // pixels are the whole image's); vtkOpenGLPolyDataMapper draws each surface's triangles
   vtkOpenGLState* st = this->Context->GetState();
   st->vtkglViewport(0, -r.RowBegin, r.Width, r.Height);
-  st->vtkglScissor(0, 0, r.Width, r.RowEnd - r.RowBegin);
+  int cx = 0, cw = 0;
+  r.Columns(cx, cw);
+  st->vtkglScissor(cx, 0, cw, r.RowEnd - r.RowBegin);
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglEnable(GL_DEPTH_TEST);
   st->vtkglDisable(GL_BLEND);
@@ -528,7 +534,9 @@ int vtkPSLProjectionStage::DrawColors(const Request& r)
   st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // the stripe's rows of the full-viewport image; the mappers' own depth test decides visibility
   st->vtkglViewport(0, -r.RowBegin, r.Width, r.Height);
-  st->vtkglScissor(0, 0, r.Width, fh);
+  int cx = 0, cw = 0;
+  r.Columns(cx, cw);
+  st->vtkglScissor(cx, 0, cw, fh);
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglEnable(GL_DEPTH_TEST);
   st->vtkglDepthFunc(GL_LEQUAL);

@@ -29,8 +29,9 @@
 #include "vtkObject.h"
 #include "vtkWeakPointer.h" // for vtkWeakPointer
 
-#include <string> // for std::string
-#include <vector> // for std::vector
+#include <algorithm> // for std::min, std::max
+#include <string>    // for std::string
+#include <vector>    // for std::vector
 
 class vtkActor;
 class vtkFloatArray;
@@ -70,9 +71,19 @@ public:
     double MaxMagnitude = 1.0;    ///< the magnitude mapped to full length when not normalised
     int Width = 0, Height = 0;    ///< the viewport
     int RowBegin = 0, RowEnd = 0; ///< the projected rows
-    bool MaskOnSurface = true;    ///< the mask flag's magnitude (psl::MaskMagnitude) ...
-    double MaskThreshold = 0;     ///< ... and threshold: masked where the magnitude <= it
-    bool MaskByArray = false;     ///< compare the surface's mask array instead (mapper path)
+    /// The columns drawn ([begin, end), end -1: the whole width): a rank's bricks reach only
+    /// part of the viewport; the rest stays cleared (uncovered).
+    int ColumnBegin = 0, ColumnEnd = -1;
+    /// The drawn columns clamped to the viewport, as a scissor box's x and width.
+    void Columns(int& x, int& w) const
+    {
+      const int e = this->ColumnEnd < 0 ? this->Width : std::min(this->ColumnEnd, this->Width);
+      x = std::min(std::max(this->ColumnBegin, 0), this->Width);
+      w = std::max(0, e - x);
+    }
+    bool MaskOnSurface = true; ///< the mask flag's magnitude (psl::MaskMagnitude) ...
+    double MaskThreshold = 0;  ///< ... and threshold: masked where the magnitude <= it
+    bool MaskByArray = false;  ///< compare the surface's mask array instead (mapper path)
     /// How the vectors are drawn: Auto (the mapper, bricks by the stage's own buffers), or
     /// always by the Mapper or by the stage's Own buffers (for the benchmark).
     enum class DrawPath

@@ -210,6 +210,8 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   r.Height = h;
   r.RowBegin = rows.Begin;
   r.RowEnd = rows.End;
+  r.ColumnBegin = in.ColumnBegin;
+  r.ColumnEnd = in.ColumnEnd;
   r.MaskOnSurface = S.MaskOnSurface;
   r.MaskByArray = S.Masking == 1;
   std::string said; // (the LIC stage reports the mask's sanitised values)

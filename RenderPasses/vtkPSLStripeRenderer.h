@@ -84,6 +84,8 @@ public:
     std::function<void(unsigned long long* counts, int n, psl::HaloRows* halo)> Reduce;
     /// The enhanced LIC's first pass takes its halo rows from the neighbours (parallel frames).
     bool HaloExchange = false;
+    /// The columns the projection is scissored to ([begin, end); end -1: the whole width).
+    int ColumnBegin = 0, ColumnEnd = -1;
     /// Sets up the renderer's lights for the mappers (the colour pass).
     std::function<void()> Lights;
   };

@@ -604,13 +604,15 @@ bool vtkPSLSurfaceGeometry::AssignBricks(const std::vector<vtkImageData*>& mine,
 
 //------------------------------------------------------------------------------
 psl::RowRange vtkPSLSurfaceGeometry::RowsReached(const std::vector<vtkActor*>& actors,
-  const double wcdc[16], int H, std::size_t bricks, bool volumeMode, const std::string& vectorArray)
+  const double wcdc[16], int H, std::size_t bricks, bool volumeMode, const std::string& vectorArray,
+  int W, psl::RowRange* columns)
 {
   // the rows of the LIC surfaces' chunks inside each brick (each chunk's world box clipped to the
   // brick), much tighter than the bricks' own boxes; distributed surfaces (no brick): every chunk
   psl::RowRange reach;
   reach.Begin = H;
   reach.End = 0;
+  psl::RowRange cols{ W, 0 };
   const bool distributed = bricks == 0;
   const double everywhere[6] = { -1e300, 1e300, -1e300, 1e300, -1e300, 1e300 };
   for (vtkActor* actor : actors)
@@ -631,9 +633,20 @@ psl::RowRange vtkPSLSurfaceGeometry::RowsReached(const std::vector<vtkActor*>& a
         {
           reach.Begin = std::min(reach.Begin, r.Begin);
           reach.End = std::max(reach.End, r.End);
+          const psl::RowRange c = columns ? psl::ColumnsOfBox(box, wcdc, W) : psl::RowRange();
+          if (!c.Empty())
+          {
+            cols.Begin = std::min(cols.Begin, c.Begin);
+            cols.End = std::max(cols.End, c.End);
+          }
         }
       }
     }
+  }
+  if (columns)
+  {
+    // (rows reached but no column: the whole width, conservatively)
+    *columns = cols.End <= cols.Begin ? psl::RowRange{ 0, std::max(W, 0) } : cols;
   }
   return reach.End <= reach.Begin ? psl::RowRange() : reach;
 }

@@ -178,10 +178,12 @@ public:
   /**
    * The rows of an H-row viewport (world-to-device matrix `wcdc`, row-major) that the actors'
    * chunks inside this rank's first `bricks` volumes can reach (each chunk's world box clipped to
-   * the brick); `bricks` 0: every chunk (distributed surfaces). Empty when none.
+   * the brick); `bricks` 0: every chunk (distributed surfaces). Empty when none. `columns`, if
+   * given: the columns of a W-column viewport they can reach, likewise.
    */
   psl::RowRange RowsReached(const std::vector<vtkActor*>& actors, const double wcdc[16], int H,
-    std::size_t bricks, bool volumeMode, const std::string& vectorArray);
+    std::size_t bricks, bool volumeMode, const std::string& vectorArray, int W = 0,
+    psl::RowRange* columns = nullptr);
 
   /// The texture bytes of the valid volumes.
   double GetVolumeTextureBytes() const;

@@ -844,6 +844,8 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
     this->CallReduceHistogram(counts, n, halo);
   };
   in.HaloExchange = I.ParallelActive;
+  in.ColumnBegin = I.ProjectColumns[0];
+  in.ColumnEnd = I.ProjectColumns[1];
   in.Lights = [this, ren]() {
     this->UpdateLightGeometry(ren);
     this->UpdateLights(ren);

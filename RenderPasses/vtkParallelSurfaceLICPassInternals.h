@@ -56,6 +56,8 @@ public:
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;
   bool ParallelActive = false; // inside a parallel frame: the contrast reductions are collective
+  // the columns the projection of this rank's part (bricks, pieces) is scissored to; -1: all
+  int ProjectColumns[2] = { 0, -1 };
   psl::ProgressiveModel Progressive; // the still and interactive frames' times (InteractiveLIC)
   // the testing interface's stand-in for the reduction over the ranks (vtkPSLPassTesting)
   std::function<void(unsigned long long*, int)> TestReduction;

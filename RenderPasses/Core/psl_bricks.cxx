@@ -201,7 +201,10 @@ bool Owns(const double b[6], const bool lastOnAxis[3], const double p[3])
   return true;
 }
 
-RowRange RowsOfBox(const double bounds[6], const double m[16], int height)
+namespace {
+// The range of the box's projected corners along clip axis `axis` (0: x, 1: y) of an image of
+// `size` pixels on that axis.
+RowRange RangeOfBox(const double bounds[6], const double m[16], int height, int axis)
 {
   RowRange all;
   all.Begin = 0;
@@ -211,7 +214,8 @@ RowRange RowsOfBox(const double bounds[6], const double m[16], int height)
   {
     const double p[3] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
       bounds[4 + ((corner >> 2) & 1)] };
-    const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
+    const double* a = m + 4 * axis;
+    const double y = a[0] * p[0] + a[1] * p[1] + a[2] * p[2] + a[3];
     const double w = m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
     if (!(w > 1e-12) || !std::isfinite(y))
     {
@@ -229,6 +233,17 @@ RowRange RowsOfBox(const double bounds[6], const double m[16], int height)
     r.Begin = r.End = 0;
   }
   return r;
+}
+}
+
+RowRange RowsOfBox(const double bounds[6], const double m[16], int height)
+{
+  return RangeOfBox(bounds, m, height, 1);
+}
+
+RowRange ColumnsOfBox(const double bounds[6], const double m[16], int width)
+{
+  return RangeOfBox(bounds, m, width, 0);
 }
 
 std::vector<int> StripesReached(const RowRange& rows, const std::vector<int>& boundaries, int zone)

@@ -83,6 +83,9 @@ bool Owns(const double b[6], const bool lastOnAxis[3], const double p[3]);
  */
 RowRange RowsOfBox(const double bounds[6], const double m[16], int height);
 
+/// As RowsOfBox() for the columns of a width-column image (the range is [Begin, End) columns).
+RowRange ColumnsOfBox(const double bounds[6], const double m[16], int width);
+
 /**
  * The ranks whose projected rows (stripe plus buffer zones, see ProjectedRows) intersect `rows`:
  * the stripes a brick must send a piece of its projected field to.

@@ -161,6 +161,13 @@ TEST_CASE("rows a box reaches and the stripes it must send to", "[bricks]")
   const RowRange all = RowsOfBox(box, behind, 100);
   REQUIRE(all.Begin == 0);
   REQUIRE(all.End == 100);
+  // the columns: x from -0.5 to 0.5 of 80 columns is 20..60, widened by one
+  const RowRange c = ColumnsOfBox(box, id, 80);
+  REQUIRE(c.Begin == 19);
+  REQUIRE(c.End == 61);
+  const double right[6] = { 1.5, 2.0, -0.5, 0.5, -0.5, 0.5 };
+  REQUIRE(ColumnsOfBox(right, id, 80).Empty());
+  REQUIRE(ColumnsOfBox(box, behind, 80).End == 80);
   const std::vector<int> b = { 0, 25, 50, 75, 100 };
   REQUIRE(StripesReached(r, b, 0) == std::vector<int>({ 0, 1, 2 }));
   RowRange low;
