@@ -518,7 +518,22 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
 }
 
 //------------------------------------------------------------------------------
-int vtkPSLProjectionStage::DrawColors(const Request& r)
+void vtkPSLProjectionStage::ClearColors()
+{
+  vtkOpenGLState* st = this->Context->GetState();
+  psl::gl::SavedState saved(st);
+  st->PushFramebufferBindings();
+  this->ColorFBO->Bind();
+  this->ColorFBO->ActivateDrawBuffers(1);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  st->vtkglClearColor(0, 0, 0, 0);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT);
+  st->PopFramebufferBindings();
+}
+
+//------------------------------------------------------------------------------
+int vtkPSLProjectionStage::DrawColors(const Request& r, bool keepMask)
 {
   vtkOpenGLState* st = this->Context->GetState();
   const int fh = r.RowEnd - r.RowBegin;
@@ -530,7 +545,7 @@ int vtkPSLProjectionStage::DrawColors(const Request& r)
   st->vtkglClearColor(0, 0, 0, 0);
   st->vtkglClearDepth(1.0);
   st->vtkglDepthMask(GL_TRUE);
-  st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, keepMask ? GL_FALSE : GL_TRUE);
   st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // the stripe's rows of the full-viewport image; the mappers' own depth test decides visibility
   st->vtkglViewport(0, -r.RowBegin, r.Width, r.Height);
@@ -546,6 +561,7 @@ int vtkPSLProjectionStage::DrawColors(const Request& r)
   {
     drawn += actor->RenderOpaqueGeometry(r.Renderer) > 0 ? 1 : 0;
   }
+  st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   st->PopFramebufferBindings();
   return drawn;
 }

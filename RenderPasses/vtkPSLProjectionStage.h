@@ -113,9 +113,13 @@ public:
   /**
    * Draw the actors' colours by their own mappers into the colour target (the viewport shifted
    * down by the first projected row). The renderer's lights must be set up. Returns the number of
-   * props drawn.
+   * props drawn. `keepMask`: the alpha (the mask flags of an uploaded field) is kept.
    */
-  int DrawColors(const Request& r);
+  int DrawColors(const Request& r, bool keepMask = false);
+
+  /// Clear the colour target (no colours: a rank's bricks send their vectors and mask flags only,
+  /// the stripe's owner draws the colours).
+  void ClearColors();
 
   /// Upload a composited w x rows field into the targets (instead of Project()).
   void UploadField(const psl::ProjectedField& field, int w, int rows);

@@ -175,19 +175,35 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   in.Renderer->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
   const int fh = rows.End - rows.Begin;
   this->Tic();
+  vtkPSLProjectionStage::Request r;
+  r.Renderer = in.Renderer;
+  r.Actors = &in.Actors;
+  r.Width = w;
+  r.Height = h;
+  r.RowBegin = rows.Begin;
+  r.RowEnd = rows.End;
+  // a bricked field on replicated surfaces: the pieces carry vectors and mask flags, the colours
+  // (which do not depend on the field) are drawn on the stripe's owner, as without bricks
+  const bool ownerColors = !S.DistributedSurfaces;
   if (mode == psl::FieldMode::FromField)
   {
     // bricked: the projected field was composited from the ranks' pieces
     this->Projection->UploadField(this->Field, w, fh);
     this->Toc("projection");
     plan.Add("projection", psl::StageStatus::Ran)
-      << "composited from the bricks' pieces (" << w << "x" << fh << " rows " << rows.Begin << ".."
-      << rows.End << ")";
+      << "composited from the " << (ownerColors ? "bricks'" : "surfaces'") << " pieces (" << w
+      << "x" << fh << " rows " << rows.Begin << ".." << rows.End << ")";
+    if (ownerColors)
+    {
+      this->Tic();
+      in.Lights();
+      const int coloured = this->Projection->DrawColors(r, true);
+      this->Toc("colors");
+      plan.Add("colors", psl::StageStatus::Ran)
+        << "ran (" << coloured << " prop(s) drawn by their own mappers, the pieces' mask kept)";
+    }
     return true;
   }
-  vtkPSLProjectionStage::Request r;
-  r.Renderer = in.Renderer;
-  r.Actors = &in.Actors;
   r.Geometry = this->Geometry;
   r.VectorArray = in.VectorArray;
   r.VolumeMode = in.VolumeMode;
@@ -206,10 +222,6 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   r.Volumes = volumes.size();
   r.Normalize = S.NormalizeVectors;
   r.MaxMagnitude = S.MaxVectorMagnitude;
-  r.Width = w;
-  r.Height = h;
-  r.RowBegin = rows.Begin;
-  r.RowEnd = rows.End;
   r.ColumnBegin = in.ColumnBegin;
   r.ColumnEnd = in.ColumnEnd;
   r.MaskOnSurface = S.MaskOnSurface;
@@ -221,8 +233,16 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   // mappers light with the renderer's lights (ParaView's light kit), which the delegate's lights
   // pass sets up only where the delegate runs
   this->Tic();
-  in.Lights();
-  const int coloured = this->Projection->DrawColors(r);
+  int coloured = 0;
+  if (r.BricksOnly && ownerColors)
+  {
+    this->Projection->ClearColors(); // (the stripe's owner draws them)
+  }
+  else
+  {
+    in.Lights();
+    coloured = this->Projection->DrawColors(r);
+  }
   this->Toc("colors");
   this->Tic();
   std::size_t triangles = 0;
@@ -235,8 +255,15 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   }
   this->PropsDrawn = props;
   this->Toc("projection");
-  plan.Add("colors", psl::StageStatus::Ran)
-    << "ran (" << coloured << " prop(s) drawn by their own mappers)";
+  if (r.BricksOnly && ownerColors)
+  {
+    plan.Add("colors", psl::StageStatus::Skipped) << "skipped (the stripe's owner draws them)";
+  }
+  else
+  {
+    plan.Add("colors", psl::StageStatus::Ran)
+      << "ran (" << coloured << " prop(s) drawn by their own mappers)";
+  }
   plan.Add("projection", psl::StageStatus::Ran)
     << "ran (" << in.Actors.size() << " prop(s), " << triangles << " triangles, "
     << (r.BricksOnly    ? std::to_string(volumes.size()) + " brick(s)"
