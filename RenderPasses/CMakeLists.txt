@@ -44,6 +44,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
   SOURCES
     vtkPSLGLUtilities.cxx
     vtkPSLParallelFrame.cxx
+    vtkPSLStripeCompositerSortLast.cxx
     ${psl_shader_sources}
   HEADERS
     Core/psl_frame_settings.h
@@ -51,6 +52,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLGLUtilities.h
     vtkPSLParallelFrame.h
     vtkParallelSurfaceLICPassInternals.h
+    vtkPSLStripeCompositerInternals.h
     ${psl_shader_headers})
 vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)
 # The pass's header holds its settings in a psl::FrameSettings (Core/psl_frame_settings.h, header

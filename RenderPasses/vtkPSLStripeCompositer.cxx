@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPSLStripeCompositer.h"
+#include "vtkPSLStripeCompositerInternals.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -30,6 +31,8 @@
 //==============================================================================
 // The parallel frame
 //==============================================================================
+using psl_compositer::WaitAllSleeping;
+
 namespace {
 // Rows of the blocks a rasteriser shades together (llvmpipe: 4x4 stamps, run as 4x2 halves).
 // Stripe boundaries and buffer zones are multiples of it, so that no stripe pays for rows of its
@@ -52,50 +55,9 @@ enum HeaderSlot
   H_SETTINGS // then the settings, then n + 1 boundaries
 };
 
-// Complete non-blocking requests, napping between checks instead of spinning.
-void WaitAllSleeping(std::vector<vtkMPICommunicator::Request>& reqs)
-{
-  for (;;)
-  {
-    bool all = true;
-    for (auto& r : reqs)
-    {
-      all = r.Test() && all;
-    }
-    if (all)
-    {
-      return;
-    }
-    std::this_thread::sleep_for(std::chrono::microseconds(50));
-  }
 }
-}
-
-//------------------------------------------------------------------------------
-struct vtkPSLStripeCompositer::FrameState
-{
-  psl::RowRange Own, Proj;
-  std::vector<psl::RankReport> Reports;
-  std::vector<int> NextBoundaries;       // root: the time-based plan for the next frame
-  psl::TimeBalancer TimeBalance;         // root: learned per-row cost (time-based balancing)
-  psl::PixelCountBalancer PixelBalancer; // root: pixel counting's shares and controller
-  double TotalEstimatedPixels = 0;       // root: the weights of the whole image
-  StripeRequest Request;                 // the last PlanStripes()'s
-  std::vector<std::vector<std::uint8_t>> PiecesOut, PiecesIn;
-  std::vector<float> PieceDepth, PiecePayload, Payload, Depth;
-  std::vector<int> From;
-  psl::HaloPlan Halo; // the enhanced LIC's halo exchange of this frame
-};
 
 vtkStandardNewMacro(vtkPSLStripeCompositer);
-
-//------------------------------------------------------------------------------
-struct vtkPSLStripeCompositer::ScratchBuffers
-{
-  std::vector<std::uint8_t> Message, Gathered;
-  psl::StripeScratch Codec;
-  psl::StripeImage Image; // root: the assembled image
-};
 
 vtkPSLStripeCompositer::vtkPSLStripeCompositer()
   : Scratch(new ScratchBuffers)
@@ -566,219 +528,6 @@ std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
     plan.Add("balance", psl::StageStatus::Note) << "pixel counting (boundaries from the root)";
   }
   return std::vector<int>(bb.begin(), bb.end());
-}
-
-//------------------------------------------------------------------------------
-void vtkPSLStripeCompositer::ShareBricks(
-  const std::vector<double>& mine, std::vector<psl::BrickGrid>& grids, std::size_t& firstMine)
-{
-  this->Trace("ShareBricks");
-  vtkMultiProcessController* ctrl = this->Controller;
-  const int n = ctrl->GetNumberOfProcesses();
-  const int rank = ctrl->GetLocalProcessId();
-  const int per = 12;
-  vtkIdType myLen = static_cast<vtkIdType>(mine.size());
-  std::vector<vtkIdType> lens(n, 0), offs(n, 0);
-  ctrl->AllGather(&myLen, lens.data(), 1);
-  vtkIdType total = 0;
-  for (int r = 0; r < n; ++r)
-  {
-    offs[r] = total;
-    total += lens[r];
-  }
-  std::vector<double> all(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
-  double dummy = 0;
-  ctrl->AllGatherV(mine.empty() ? &dummy : const_cast<double*>(mine.data()), all.data(), myLen,
-    lens.data(), offs.data());
-  grids.clear();
-  firstMine = 0;
-  for (int r = 0; r < n; ++r)
-  {
-    if (r == rank)
-    {
-      firstMine = grids.size();
-    }
-    for (vtkIdType k = 0; k < lens[r] / per; ++k)
-    {
-      const double* d = all.data() + offs[r] + per * k;
-      psl::BrickGrid g;
-      g.Rank = r;
-      for (int a = 0; a < 3; ++a)
-      {
-        g.E.Lo[a] = static_cast<int>(d[2 * a]);
-        g.E.Hi[a] = static_cast<int>(d[2 * a + 1]);
-        g.Origin[a] = d[6 + a];
-        g.Spacing[a] = d[9 + a];
-      }
-      grids.push_back(g);
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkPSLStripeCompositer::PackPieces(
-  const psl::ProjectedField& field, const psl::RowRange& reach, int W, std::string& error)
-{
-  // one piece for every stripe the projection reaches: its projected rows, covered pixels only
-  FrameState& F = *this->Frame;
-  ScratchBuffers& sb = *this->Scratch;
-  const int n = this->Controller->GetNumberOfProcesses();
-  F.PiecesOut.resize(n);
-  for (int t = 0; t < n; ++t)
-  {
-    F.PiecesOut[t].clear();
-    const psl::RowRange pt = psl::ProjectedRows(this->Boundaries, t, this->Zone);
-    int r0 = std::max(pt.Begin, reach.Begin), r1 = std::min(pt.End, reach.End);
-    if (r1 <= r0)
-    {
-      continue;
-    }
-    // only the rows with covered pixels travel
-    const std::size_t off = static_cast<std::size_t>(W) * (r0 - reach.Begin);
-    int first = 0, tileRows = 0;
-    if (!psl::PackCoveredRows(field.Depth.data() + off, W, r1 - r0,
-          { { field.Vectors.data() + 2 * off, 8 }, { field.Colors.data() + 4 * off, 4 },
-            { field.Depth.data() + off, 4 } },
-          sb.Codec.Values, sb.Codec.Mask, first, tileRows))
-    {
-      continue;
-    }
-    psl::TileHeader th;
-    th.Y0 = r0 + first;
-    th.Width = W;
-    th.Height = tileRows;
-    th.Channels = 4;
-    std::string err;
-    if (!psl::EncodeTile(th, sb.Codec.Values.data(), sb.Codec.Mask.data(), F.PiecesOut[t], err,
-          psl::TileEncodeOptions(), &sb.Codec.Codec))
-    {
-      F.PiecesOut[t].clear();
-      error = "brick piece encoding failed: " + err;
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-int vtkPSLStripeCompositer::ExchangeField(
-  psl::ProjectedField& field, const psl::RowRange& reach, bool projected, int W, std::string& error)
-{
-  this->Trace("ExchangeField");
-  vtkMultiProcessController* ctrl = this->Controller;
-  auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
-  FrameState& F = *this->Frame;
-  const int n = ctrl->GetNumberOfProcesses();
-  const int rank = ctrl->GetLocalProcessId();
-  const double pack0 = psl::CpuSeconds();
-  // (cleared, not reallocated: the pieces keep their capacity from frame to frame)
-  F.PiecesOut.resize(n);
-  for (auto& o : F.PiecesOut)
-  {
-    o.clear();
-  }
-  if (projected)
-  {
-    this->PackPieces(field, reach, W, error);
-  }
-  // sizes to everyone, then the pieces point to point (waiting is not the pieces' work)
-  const double waitWall0 = psl::WallSeconds(), waitCpu0 = psl::CpuSeconds();
-  this->LastPackCPUTime = waitCpu0 - pack0;
-  std::vector<vtkIdType> sizes(n), matrix(static_cast<std::size_t>(n) * n);
-  for (int t = 0; t < n; ++t)
-  {
-    sizes[t] = static_cast<vtkIdType>(F.PiecesOut[t].size());
-  }
-  ctrl->AllGather(sizes.data(), matrix.data(), n);
-  F.PiecesIn.resize(n);
-  for (auto& i : F.PiecesIn)
-  {
-    i.clear();
-  }
-  std::vector<vtkMPICommunicator::Request> reqs;
-  reqs.reserve(2 * n);
-  const int tag = 0x50534c50; // "PSLP"
-  double bytesSent = 0;
-  for (int s = 0; s < n && comm; ++s)
-  {
-    const vtkIdType len = matrix[static_cast<std::size_t>(s) * n + rank];
-    if (s != rank && len > 0)
-    {
-      F.PiecesIn[s].resize(static_cast<std::size_t>(len));
-      reqs.emplace_back();
-      comm->NoBlockReceive(
-        reinterpret_cast<char*>(F.PiecesIn[s].data()), static_cast<int>(len), s, tag, reqs.back());
-    }
-  }
-  for (int t = 0; t < n && comm; ++t)
-  {
-    if (t != rank && !F.PiecesOut[t].empty())
-    {
-      reqs.emplace_back();
-      comm->NoBlockSend(reinterpret_cast<const char*>(F.PiecesOut[t].data()),
-        static_cast<int>(F.PiecesOut[t].size()), t, tag, reqs.back());
-      bytesSent += static_cast<double>(F.PiecesOut[t].size());
-    }
-  }
-  WaitAllSleeping(reqs);
-  this->LastWaitTime = psl::WallSeconds() - waitWall0;
-  this->LastWaitCPUTime = psl::CpuSeconds() - waitCpu0;
-  F.PiecesIn[rank].swap(F.PiecesOut[rank]);
-  this->LastPieceBytesSent = bytesSent;
-  return this->CompositePieces(field, W, error);
-}
-
-//------------------------------------------------------------------------------
-int vtkPSLStripeCompositer::CompositePieces(psl::ProjectedField& field, int W, std::string& error)
-{
-  // depth-composite the pieces into this stripe's projected field
-  FrameState& F = *this->Frame;
-  ScratchBuffers& sb = *this->Scratch;
-  const int pb = F.Proj.Begin, pe = F.Proj.End;
-  const std::size_t px = static_cast<std::size_t>(W) * std::max(pe - pb, 0);
-  F.Payload.assign(3 * px, 0.0f);
-  F.Depth.assign(px, 1.0f);
-  F.From.assign(px, -1);
-  int pieces = 0;
-  std::size_t taken = 0;
-  for (int s = 0; s < static_cast<int>(F.PiecesIn.size()); ++s)
-  {
-    if (F.PiecesIn[s].empty())
-    {
-      continue;
-    }
-    psl::TileHeader th;
-    std::string err;
-    if (!psl::DecodeTile(F.PiecesIn[s].data(), F.PiecesIn[s].size(), th, sb.Codec.Values,
-          sb.Codec.Mask, err, 1.0f, psl::TileLimits(), &sb.Codec.Codec) ||
-        th.Channels != 4 || th.Width != W || th.Y0 < pb || th.Y0 + th.Height > pe)
-    {
-      error += (error.empty() ? "" : "; ") + std::string("piece from rank ") + std::to_string(s) +
-               " rejected" + (err.empty() ? "" : ": " + err);
-      continue;
-    }
-    const std::size_t tpx = static_cast<std::size_t>(W) * th.Height;
-    F.PieceDepth.resize(tpx);
-    F.PiecePayload.resize(3 * tpx);
-    for (std::size_t i = 0; i < tpx; ++i)
-    {
-      F.PieceDepth[i] = sb.Codec.Mask[i] ? sb.Codec.Values[4 * i + 3] : 1.0f;
-      std::memcpy(&F.PiecePayload[3 * i], &sb.Codec.Values[4 * i], 3 * sizeof(float));
-    }
-    const std::size_t o = static_cast<std::size_t>(W) * (th.Y0 - pb);
-    taken += psl::DepthComposite(F.Depth.data() + o, F.Payload.data() + 3 * o, F.From.data() + o,
-      tpx, F.PieceDepth.data(), F.PiecePayload.data(), 3, s);
-    ++pieces;
-  }
-  field.Vectors.resize(2 * px);
-  field.Colors.resize(4 * px);
-  field.Depth.assign(F.Depth.begin(), F.Depth.end()); // a copy: both keep their capacity
-  for (std::size_t i = 0; i < px; ++i)
-  {
-    field.Vectors[2 * i] = F.Payload[3 * i];
-    field.Vectors[2 * i + 1] = F.Payload[3 * i + 1];
-    std::memcpy(&field.Colors[4 * i], &F.Payload[3 * i + 2], 4);
-  }
-  this->LastPixelsTaken = static_cast<double>(taken);
-  return pieces;
 }
 
 //------------------------------------------------------------------------------

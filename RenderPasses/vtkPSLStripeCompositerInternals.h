@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The stripe compositer's per-frame state and helpers, shared by its two implementation files:
+ * vtkPSLStripeCompositer.cxx (the frame, the stripes, the reductions, the gather) and
+ * vtkPSLStripeCompositerSortLast.cxx (the bricks' or pieces' exchange and depth compositing).
+ * Not installed.
+ */
+#ifndef vtkPSLStripeCompositerInternals_h
+#define vtkPSLStripeCompositerInternals_h
+
+#include "vtkMPICommunicator.h"
+#include "vtkPSLStripeCompositer.h"
+
+#include "psl_pixel_balancer.h"
+#include "psl_rank_report.h"
+#include "psl_stripe_image.h"
+#include "psl_stripes.h"
+#include "psl_tile_codec.h"
+
+#include <chrono>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+namespace psl_compositer {
+/// Complete non-blocking requests, napping between checks instead of spinning.
+inline void WaitAllSleeping(std::vector<vtkMPICommunicator::Request>& reqs)
+{
+  for (;;)
+  {
+    bool all = true;
+    for (auto& r : reqs)
+    {
+      all = r.Test() && all;
+    }
+    if (all)
+    {
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+}
+}
+
+struct vtkPSLStripeCompositer::FrameState
+{
+  psl::RowRange Own, Proj;
+  std::vector<psl::RankReport> Reports;
+  std::vector<int> NextBoundaries;       // root: the time-based plan for the next frame
+  psl::TimeBalancer TimeBalance;         // root: learned per-row cost (time-based balancing)
+  psl::PixelCountBalancer PixelBalancer; // root: pixel counting's shares and controller
+  double TotalEstimatedPixels = 0;       // root: the weights of the whole image
+  StripeRequest Request;                 // the last PlanStripes()'s
+  std::vector<std::vector<std::uint8_t>> PiecesOut, PiecesIn;
+  std::vector<float> PieceDepth, PiecePayload, Payload, Depth;
+  std::vector<int> From;
+  psl::HaloPlan Halo; // the enhanced LIC's halo exchange of this frame
+};
+
+struct vtkPSLStripeCompositer::ScratchBuffers
+{
+  std::vector<std::uint8_t> Message, Gathered;
+  psl::StripeScratch Codec;
+  psl::StripeImage Image; // root: the assembled image
+};
+
+#endif
