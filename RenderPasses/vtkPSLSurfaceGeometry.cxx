@@ -656,15 +656,19 @@ void vtkPSLSurfaceGeometry::ReleaseGraphicsResources(vtkWindow* w, bool contextL
 {
   if (contextLost)
   {
-    // no GL calls: the handles go with the dead context (the objects are left to the exit)
+    // no GL calls: the handles go with the dead context, and the objects, whose destructors would
+    // make GL calls, are left to the exit (kept reachable, so that leak checkers do not report
+    // them)
+    static auto* leftSurfaces = new std::vector<std::unique_ptr<Surface>>();
+    static auto* leftVolumes = new std::vector<std::unique_ptr<Volume>>();
     for (auto& s : this->Surfaces)
     {
-      s.second.release();
+      leftSurfaces->push_back(std::move(s.second));
     }
     this->Surfaces.clear();
     for (auto& v : this->Volumes)
     {
-      v.release();
+      leftVolumes->push_back(std::move(v));
     }
     this->Volumes.clear();
     this->Input->Clear();
