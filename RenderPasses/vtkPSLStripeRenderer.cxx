@@ -166,6 +166,28 @@ bool vtkPSLStripeRenderer::AllocateTargets(int w, int rows, int h)
 }
 
 //------------------------------------------------------------------------------
+void vtkPSLStripeRenderer::ColorStage(
+  const vtkPSLProjectionStage::Request& r, bool skip, bool keepMask, psl::StagePlan& plan)
+{
+  // The mappers light with the renderer's lights (ParaView's light kit), which the delegate's
+  // lights pass sets up only where the delegate runs.
+  this->Tic();
+  if (skip)
+  {
+    this->Projection->ClearColors();
+    this->Toc("colors");
+    plan.Add("colors", psl::StageStatus::Skipped) << "skipped (the stripe's owner draws them)";
+    return;
+  }
+  this->Inputs.Lights();
+  const int coloured = this->Projection->DrawColors(r, keepMask);
+  this->Toc("colors");
+  plan.Add("colors", psl::StageStatus::Ran)
+    << "ran (" << coloured << " prop(s) drawn by their own mappers"
+    << (keepMask ? ", the pieces' mask kept" : "") << ")";
+}
+
+//------------------------------------------------------------------------------
 bool vtkPSLStripeRenderer::ProjectionStage(
   const psl::RowRange& rows, psl::FieldMode mode, psl::StagePlan& plan, std::string& error)
 {
@@ -182,25 +204,19 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   r.Height = h;
   r.RowBegin = rows.Begin;
   r.RowEnd = rows.End;
-  // a bricked field on replicated surfaces: the pieces carry vectors and mask flags, the colours
-  // (which do not depend on the field) are drawn on the stripe's owner, as without bricks
-  const bool ownerColors = !S.DistributedSurfaces;
+  // A bricked field on replicated surfaces: a rank's pieces carry vectors and mask flags, and the
+  // colours (which do not depend on the field) are drawn on the stripe's owner, as without
+  // bricks. Distributed surfaces: the pieces carry the colours of the surfaces they hold.
   if (mode == psl::FieldMode::FromField)
   {
-    // bricked: the projected field was composited from the ranks' pieces
     this->Projection->UploadField(this->Field, w, fh);
     this->Toc("projection");
     plan.Add("projection", psl::StageStatus::Ran)
-      << "composited from the " << (ownerColors ? "bricks'" : "surfaces'") << " pieces (" << w
-      << "x" << fh << " rows " << rows.Begin << ".." << rows.End << ")";
-    if (ownerColors)
+      << "composited from the " << (S.DistributedSurfaces ? "surfaces'" : "bricks'") << " pieces ("
+      << w << "x" << fh << " rows " << rows.Begin << ".." << rows.End << ")";
+    if (!S.DistributedSurfaces)
     {
-      this->Tic();
-      in.Lights();
-      const int coloured = this->Projection->DrawColors(r, true);
-      this->Toc("colors");
-      plan.Add("colors", psl::StageStatus::Ran)
-        << "ran (" << coloured << " prop(s) drawn by their own mappers, the pieces' mask kept)";
+      this->ColorStage(r, false, true, plan);
     }
     return true;
   }
@@ -229,21 +245,8 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   std::string said; // (the LIC stage reports the mask's sanitised values)
   r.MaskThreshold = this->MaskOf(said).Threshold;
   this->Toc("projection");
-  // the colours first: the vector pass then writes each pixel's mask flag into their alpha. The
-  // mappers light with the renderer's lights (ParaView's light kit), which the delegate's lights
-  // pass sets up only where the delegate runs
-  this->Tic();
-  int coloured = 0;
-  if (r.BricksOnly && ownerColors)
-  {
-    this->Projection->ClearColors(); // (the stripe's owner draws them)
-  }
-  else
-  {
-    in.Lights();
-    coloured = this->Projection->DrawColors(r);
-  }
-  this->Toc("colors");
+  // the colours first: the vector pass then writes each pixel's mask flag into their alpha
+  this->ColorStage(r, r.BricksOnly, false, plan);
   this->Tic();
   std::size_t triangles = 0;
   int props = 0;
@@ -255,15 +258,6 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   }
   this->PropsDrawn = props;
   this->Toc("projection");
-  if (r.BricksOnly && ownerColors)
-  {
-    plan.Add("colors", psl::StageStatus::Skipped) << "skipped (the stripe's owner draws them)";
-  }
-  else
-  {
-    plan.Add("colors", psl::StageStatus::Ran)
-      << "ran (" << coloured << " prop(s) drawn by their own mappers)";
-  }
   plan.Add("projection", psl::StageStatus::Ran)
     << "ran (" << in.Actors.size() << " prop(s), " << triangles << " triangles, "
     << (r.BricksOnly    ? std::to_string(volumes.size()) + " brick(s)"

@@ -24,6 +24,7 @@
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkNew.h"                // for vtkNew
 #include "vtkObject.h"
+#include "vtkPSLProjectionStage.h" // for vtkPSLProjectionStage::Request
 
 #include "psl_clock.h"          // for psl::StageClock
 #include "psl_field.h"          // for psl::ProjectedField
@@ -42,7 +43,6 @@ class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkPSLLICStage;
 class vtkPSLPixelCountStage;
-class vtkPSLProjectionStage;
 class vtkPSLShadeStage;
 class vtkPSLSurfaceGeometry;
 class vtkRenderer;
@@ -149,6 +149,10 @@ private:
   psl::MaskParams MaskOf(std::string& warnings) const;
   // The warning that a bricked field cannot be masked by the mask array (Masking 1).
   void MaskArrayWarnings(std::string& warnings);
+  /// The colours' draw (`skip`: cleared, a rank's bricks; `keepMask`: over a composited field's
+  /// mask flags) with its timing and its line of the plan.
+  void ColorStage(
+    const vtkPSLProjectionStage::Request& r, bool skip, bool keepMask, psl::StagePlan& plan);
   bool ProjectionStage(
     const psl::RowRange& rows, psl::FieldMode mode, psl::StagePlan& plan, std::string& error);
   bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,

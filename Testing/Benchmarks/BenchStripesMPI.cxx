@@ -42,6 +42,229 @@
 
 using namespace psltest;
 
+namespace {
+const char* const Stages[] = { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
+  "shade", "readback", "encode", "decode", "composite", "brick.project", "brick.pack",
+  "brick.composite", "balance" };
+
+// The tornado field on [-1, 1]^3 at fieldN^3 samples, only the sub-extent `ue` computed (null:
+// all).
+vtkSmartPointer<vtkImageData> TornadoField(int fieldN, int* ue)
+{
+  vtkNew<vtkPSLFlowSource> src;
+  src->SetFieldType(0); // tornado
+  src->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
+  src->SetOrigin(-1, -1, -1);
+  const double sp = 2.0 / (fieldN - 1);
+  src->SetSpacing(sp, sp, sp);
+  if (ue)
+  {
+    src->UpdateExtent(ue);
+  }
+  else
+  {
+    src->Update();
+  }
+  return src->GetOutput();
+}
+
+// --bricked: rank `rank` of n generates and keeps only its k neighbouring bricks of the field.
+void LoadLocalBricks(vtkParallelSurfaceLICPass* pass, int n, int rank, int fieldN, int k)
+{
+  psl::Extent whole;
+  whole.Hi[0] = whole.Hi[1] = whole.Hi[2] = fieldN - 1;
+  const std::vector<psl::Extent> all = psl::SplitExtent(whole, n * k);
+  for (int j = 0; j < k; ++j)
+  {
+    const psl::Extent& mine = all[rank * k + j];
+    int ue[6] = { mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2] };
+    vtkSmartPointer<vtkImageData> brick = TornadoField(fieldN, ue);
+    if (j == 0)
+    {
+      pass->SetVectorVolume(brick);
+    }
+    else
+    {
+      pass->AddVectorBrick(brick);
+    }
+  }
+  pass->BrickedVectorFieldOn();
+}
+
+// What the command line asks for.
+struct Options
+{
+  int Frames = 36, Warmup = 5, FieldN = 128;
+  double Degrees = 10;
+  std::string Modes, JsonPath;
+  bool LinkReplay = false, SeamCheck = true, Bricked = false;
+};
+
+// The last frame of a mode, for its comparison with the same frame rendered by the root alone.
+struct LastFrame
+{
+  std::string Mode;
+  std::vector<float> Image;
+  int Width = 0, Height = 0;
+  double Orientation[3] = { 0, 0, 0 };
+};
+
+// The root renders `lf` alone (bricked: from the whole field, which it generates for this check
+// only, once) and compares; returns the JSON members of the comparison.
+std::string CompareWithOneRank(Scene& sc, const LastFrame& lf, const Options& o, int n,
+  vtkSmartPointer<vtkImageData>& wholeField)
+{
+  vtkParallelSurfaceLICPass* pass = sc.Pass;
+  vtkSmartPointer<vtkImageData> brick = pass->GetVectorVolume();
+  if (o.Bricked)
+  {
+    if (!wholeField)
+    {
+      wholeField = TornadoField(o.FieldN, nullptr);
+    }
+    pass->SetVectorVolume(wholeField);
+    pass->BrickedVectorFieldOff();
+  }
+  double saved[3];
+  sc.Actor->GetOrientation(saved);
+  sc.Actor->SetOrientation(lf.Orientation[0], lf.Orientation[1], lf.Orientation[2]);
+  pass->StripeCompositingOff();
+  vtkPSLPassTesting::SetCaptureIntermediates(pass, true);
+  sc.Window->Render();
+  int w1, h1;
+  const std::vector<float> single = ReadRGB(sc.Window, w1, h1);
+  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(pass);
+  const int w = lf.Width, h = lf.Height;
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
+  std::size_t covered = 0;
+  for (std::size_t k = 0; k < mask.size() && static_cast<vtkIdType>(k) < depth->GetNumberOfTuples();
+       ++k)
+  {
+    mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+    covered += mask[k];
+  }
+  const psl::ErrorStats st =
+    psl::CompareImages(lf.Image.data(), single.data(), mask.data(), w, h, 3);
+  std::ostringstream out;
+  out << ", \"" << lf.Mode << "_seam\": {\"covered_pixels\": " << covered
+      << ", \"fraction_within_1\": " << st.FractionWithin << ", \"max\": " << st.Max * 255
+      << ", \"worst_band_mean\": " << st.WorstBandMean * 255 << "}";
+  vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
+  pass->StripeCompositingOn();
+  sc.Actor->SetOrientation(saved);
+  if (o.Bricked)
+  {
+    pass->SetVectorVolume(brick);
+    pass->BrickedVectorFieldOn();
+  }
+  std::cerr << "np " << n << " " << lf.Mode << ": last frame against one rank: " << st.ToString()
+            << "\nlast plan:\n"
+            << pass->GetLastStagePlan();
+  return out.str();
+}
+
+// One timed frame: its wall time and, with --link-replay, the link's replays.
+struct FrameRecord
+{
+  double Wall = 0;
+  LinkReplayResult Link, Latency;
+};
+
+// Collective with --link-replay: the frame's stripe bytes again, then one byte a sender (the
+// link's fixed cost of a frame's transfer).
+void ReplayFrame(vtkMPIController* ctrl, vtkParallelSurfaceLICPass* pass, FrameRecord& rec)
+{
+  const int n = ctrl->GetNumberOfProcesses();
+  std::vector<double> bytes(n, 0.0), one(n, 0.0);
+  for (int r = 1; ctrl->GetLocalProcessId() == 0 && r < n; ++r)
+  {
+    bytes[r] = pass->GetLastRankValue(r, "bytes");
+    one[r] = bytes[r] > 0 ? 1.0 : 0.0;
+  }
+  rec.Link = ReplayLink(ctrl, bytes);
+  rec.Latency = ReplayLink(ctrl, one);
+}
+
+// The root's JSON of one frame: the boundaries and every rank's stage CPU times and bytes.
+void WriteFrame(
+  std::ostream& js, vtkParallelSurfaceLICPass* pass, int n, const FrameRecord& rec, bool linkReplay)
+{
+  js << "{\"wall\": " << rec.Wall;
+  if (linkReplay)
+  {
+    js << ", \"link_s\": " << rec.Link.Seconds << ", \"link_bytes\": " << rec.Link.Bytes
+       << ", \"link_latency_s\": " << rec.Latency.Seconds;
+  }
+  vtkNew<vtkIntArray> b;
+  pass->GetLastStripeBoundaries(b);
+  js << ", \"boundaries\": [";
+  for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
+  {
+    js << (i ? ", " : "") << b->GetValue(i);
+  }
+  js << "], \"per_rank\": [";
+  for (int r = 0; r < n; ++r)
+  {
+    js << (r ? ", " : "") << "{";
+    bool first = true;
+    for (const char* st : Stages)
+    {
+      double v = n > 1 ? pass->GetLastRankValue(r, (std::string("cpu.") + st).c_str())
+                       : pass->GetLastStageCPUTime(st);
+      js << (first ? "" : ", ") << "\"" << st << "\": " << v;
+      first = false;
+    }
+    const double licWall =
+      n > 1 ? pass->GetLastRankValue(r, "wall.lic") : pass->GetLastStageTime("lic");
+    js << ", \"lic_wall\": " << licWall;
+    for (const char* key :
+      { "brick.bytes", "volume.texture.bytes", "volume.host.bytes", "rss.peak.bytes" })
+    {
+      js << ", \"" << key << "\": " << (n > 1 ? pass->GetLastRankValue(r, key) : 0.0);
+    }
+    js << ", \"bytes\": " << (n > 1 ? pass->GetLastRankValue(r, "bytes") : 0.0)
+       << ", \"raw\": " << (n > 1 ? pass->GetLastRankValue(r, "raw") : 0.0) << "}";
+  }
+  js << "]}";
+}
+
+// The warm-up and the timed frames of one balancing mode; the root writes them to `js`.
+void RunMode(
+  vtkMPIController* ctrl, Scene& sc, const Options& o, const std::string& mode, std::ostream& js)
+{
+  vtkParallelSurfaceLICPass* pass = sc.Pass;
+  const int n = ctrl->GetNumberOfProcesses();
+  pass->SetLoadBalancing(mode == "static" ? vtkParallelSurfaceLICPass::STATIC_STRIPES
+                         : mode == "time" ? vtkParallelSurfaceLICPass::TIME_BASED
+                                          : vtkParallelSurfaceLICPass::PIXEL_COUNTING);
+  sc.Actor->SetOrientation(0, 0, 0);
+  for (int k = 0; k < o.Warmup; ++k)
+  {
+    sc.Window->Render(); // warm-up: shaders, targets, time-based balancing's first frames
+  }
+  js << "\"" << mode << "\": [";
+  for (int f = 0; f < o.Frames; ++f)
+  {
+    sc.Actor->RotateZ(o.Degrees); // every rank turns its copy the same way
+    FrameRecord rec;
+    const double w0 = psl::WallSeconds();
+    sc.Window->Render();
+    sc.Window->WaitForCompletion();
+    rec.Wall = psl::WallSeconds() - w0;
+    if (o.LinkReplay && n > 1)
+    {
+      ReplayFrame(ctrl, pass, rec);
+    }
+    if (ctrl->GetLocalProcessId() == 0)
+    {
+      js << (f ? ", " : "");
+      WriteFrame(js, pass, n, rec, o.LinkReplay);
+    }
+  }
+  js << "]";
+}
+}
+
 int main(int argc, char* argv[])
 {
   vtkNew<vtkMPIController> ctrl;
@@ -54,20 +277,21 @@ int main(int argc, char* argv[])
     opt.Width = std::stoi(Arg(argc, argv, "--width", "800"));
     opt.Height = std::stoi(Arg(argc, argv, "--height", "800"));
     opt.VolumeResolution = std::stoi(Arg(argc, argv, "--volume", "128"));
-    const int frames = std::stoi(Arg(argc, argv, "--frames", "36"));
-    const double degrees = std::stod(Arg(argc, argv, "--degrees", "10"));
-    const std::string modes = Arg(argc, argv, "--modes", "static,time,pixel");
-    const std::string jsonPath = Arg(argc, argv, "--json", "");
-    const int warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
-    const bool linkReplay = HasFlag(argc, argv, "--link-replay");
+    Options o;
+    o.Frames = std::stoi(Arg(argc, argv, "--frames", "36"));
+    o.Degrees = std::stod(Arg(argc, argv, "--degrees", "10"));
+    o.Modes = Arg(argc, argv, "--modes", "static,time,pixel");
+    o.JsonPath = Arg(argc, argv, "--json", "");
+    o.Warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
+    o.LinkReplay = HasFlag(argc, argv, "--link-replay");
     // --seam-check 0: no comparison of each mode's last frame with a one-rank render (bricked, it
     // needs the whole field on the root)
-    const bool seamCheck = Arg(argc, argv, "--seam-check", "1") != "0";
+    o.SeamCheck = Arg(argc, argv, "--seam-check", "1") != "0";
     // --bricked: every rank generates and keeps only its brick of the field (the analytic source
     // computes just the requested sub-extent), the scene's own volume is a token 8^3
-    const bool bricked = HasFlag(argc, argv, "--bricked");
-    const int fieldN = opt.VolumeResolution;
-    if (bricked)
+    o.Bricked = HasFlag(argc, argv, "--bricked");
+    o.FieldN = opt.VolumeResolution;
+    if (o.Bricked)
     {
       opt.VolumeResolution = 8;
     }
@@ -81,207 +305,42 @@ int main(int argc, char* argv[])
       sc.Renderer->GetActiveCamera()->Zoom(zoom);
       sc.Renderer->ResetCameraClippingRange();
     }
-    if (bricked)
+    if (o.Bricked)
     {
       // --bricks-per-rank K: the field in n*K bricks, rank r holding K neighbouring ones
-      const int k = std::max(1, std::stoi(Arg(argc, argv, "--bricks-per-rank", "1")));
-      psl::Extent whole;
-      whole.Hi[0] = whole.Hi[1] = whole.Hi[2] = fieldN - 1;
-      const std::vector<psl::Extent> all = psl::SplitExtent(whole, n * k);
-      for (int j = 0; j < k; ++j)
-      {
-        const psl::Extent& mine = all[rank * k + j];
-        vtkNew<vtkPSLFlowSource> src;
-        src->SetFieldType(0); // tornado
-        src->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
-        src->SetOrigin(-1, -1, -1);
-        const double sp = 2.0 / (fieldN - 1);
-        src->SetSpacing(sp, sp, sp);
-        int ue[6] = { mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2] };
-        src->UpdateExtent(ue);
-        vtkSmartPointer<vtkImageData> brick = src->GetOutput();
-        if (j == 0)
-        {
-          pass->SetVectorVolume(brick);
-        }
-        else
-        {
-          pass->AddVectorBrick(brick);
-        }
-      }
-      pass->BrickedVectorFieldOn();
+      LoadLocalBricks(
+        pass, n, rank, o.FieldN, std::max(1, std::stoi(Arg(argc, argv, "--bricks-per-rank", "1"))));
     }
     pass->MeasureStageTimesOn();
     pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
     // RK4, the integrator of the reference and of the recorded tables (the pass's default is RK2)
     pass->SetIntegrator(vtkParallelSurfaceLICPass::RK4);
-    // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
     // --enhanced 0 and --zone-scale S: diagnostics of the stripes' overheads (single-pass LIC;
     // buffer zones S times their needed height: 0 gives seams)
     pass->SetEnhancedLIC(Arg(argc, argv, "--enhanced", "1") != "0");
     pass->SetBufferZoneScale(std::stod(Arg(argc, argv, "--zone-scale", "1")));
+    // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
     pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
     pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
-    const char* stages[] = { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
-      "shade", "readback", "encode", "decode", "composite", "brick.project", "brick.pack",
-      "brick.composite", "balance" };
     std::ostringstream js;
     js.precision(6);
     js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height
-       << ", \"volume\": " << fieldN << ", \"bricked\": " << (bricked ? "true" : "false")
-       << ", \"frames\": " << frames << ", \"degrees\": " << degrees << ", \"warmup\": " << warmup
-       << ", \"steps\": " << pass->GetNumberOfSteps() << ", \"step_size\": " << pass->GetStepSize()
-       << ", \"modes\": {";
-    // the last frame of a mode and its comparison with the same frame rendered by the root alone
-    // (bricked: from the whole field, which the root generates for this check only)
-    struct LastFrame
-    {
-      std::string Mode;
-      std::vector<float> Image;
-      int Width = 0, Height = 0;
-      double Orientation[3] = { 0, 0, 0 };
-    };
+       << ", \"volume\": " << o.FieldN << ", \"bricked\": " << (o.Bricked ? "true" : "false")
+       << ", \"frames\": " << o.Frames << ", \"degrees\": " << o.Degrees
+       << ", \"warmup\": " << o.Warmup << ", \"steps\": " << pass->GetNumberOfSteps()
+       << ", \"step_size\": " << pass->GetStepSize() << ", \"modes\": {";
     std::vector<LastFrame> lastFrames;
     vtkSmartPointer<vtkImageData> wholeField;
-    auto compare = [&](const LastFrame& lf) {
-      vtkSmartPointer<vtkImageData> brick = pass->GetVectorVolume();
-      if (bricked)
-      {
-        if (!wholeField)
-        {
-          vtkNew<vtkPSLFlowSource> wholeFlow;
-          wholeFlow->SetFieldType(0);
-          wholeFlow->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
-          wholeFlow->SetOrigin(-1, -1, -1);
-          const double sp = 2.0 / (fieldN - 1);
-          wholeFlow->SetSpacing(sp, sp, sp);
-          wholeFlow->Update();
-          wholeField = wholeFlow->GetOutput();
-        }
-        pass->SetVectorVolume(wholeField);
-        pass->BrickedVectorFieldOff();
-      }
-      double saved[3];
-      sc.Actor->GetOrientation(saved);
-      sc.Actor->SetOrientation(lf.Orientation[0], lf.Orientation[1], lf.Orientation[2]);
-      pass->StripeCompositingOff();
-      vtkPSLPassTesting::SetCaptureIntermediates(pass, true);
-      sc.Window->Render();
-      int w1, h1;
-      const std::vector<float> single = ReadRGB(sc.Window, w1, h1);
-      vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(pass);
-      const int w = lf.Width, h = lf.Height;
-      std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
-      for (std::size_t k = 0;
-           k < mask.size() && static_cast<vtkIdType>(k) < depth->GetNumberOfTuples(); ++k)
-      {
-        mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
-      }
-      const psl::ErrorStats st =
-        psl::CompareImages(lf.Image.data(), single.data(), mask.data(), w, h, 3);
-      std::size_t covered = 0;
-      for (const std::uint8_t m : mask)
-      {
-        covered += m;
-      }
-      std::ostringstream o;
-      o << ", \"" << lf.Mode << "_seam\": {\"covered_pixels\": " << covered
-        << ", \"fraction_within_1\": " << st.FractionWithin << ", \"max\": " << st.Max * 255
-        << ", \"worst_band_mean\": " << st.WorstBandMean * 255 << "}";
-      vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
-      pass->StripeCompositingOn();
-      sc.Actor->SetOrientation(saved);
-      if (bricked)
-      {
-        pass->SetVectorVolume(brick);
-        pass->BrickedVectorFieldOn();
-      }
-      std::cerr << "np " << n << " " << lf.Mode
-                << ": last frame against one rank: " << st.ToString() << "\nlast plan:\n"
-                << pass->GetLastStagePlan();
-      return o.str();
-    };
-    std::istringstream ms(modes);
+    std::istringstream ms(o.Modes);
     std::string mode;
     bool firstMode = true;
     while (std::getline(ms, mode, ','))
     {
-      const int m = mode == "static" ? vtkParallelSurfaceLICPass::STATIC_STRIPES
-                    : mode == "time" ? vtkParallelSurfaceLICPass::TIME_BASED
-                                     : vtkParallelSurfaceLICPass::PIXEL_COUNTING;
-      pass->SetLoadBalancing(m);
-      sc.Actor->SetOrientation(0, 0, 0);
-      for (int k = 0; k < warmup; ++k)
-      {
-        sc.Window->Render(); // warm-up: shaders, targets, time-based balancing's first frames
-      }
-      js << (firstMode ? "" : ", ") << "\"" << mode << "\": [";
+      js << (firstMode ? "" : ", ");
       firstMode = false;
-      for (int f = 0; f < frames; ++f)
-      {
-        sc.Actor->RotateZ(degrees); // every rank turns its copy the same way
-        const double w0 = psl::WallSeconds();
-        sc.Window->Render();
-        sc.Window->WaitForCompletion();
-        const double wall = psl::WallSeconds() - w0;
-        LinkReplayResult link, latency;
-        if (linkReplay && n > 1)
-        {
-          std::vector<double> bytes(n, 0.0), one(n, 0.0);
-          for (int r = 1; rank == 0 && r < n; ++r)
-          {
-            bytes[r] = pass->GetLastRankValue(r, "bytes");
-            one[r] = bytes[r] > 0 ? 1.0 : 0.0;
-          }
-          link = ReplayLink(ctrl, bytes);
-          // the same senders with one byte each: the link's fixed cost of a frame's transfer
-          latency = ReplayLink(ctrl, one);
-        }
-        if (rank != 0)
-        {
-          continue;
-        }
-        js << (f ? ", " : "") << "{\"wall\": " << wall;
-        if (linkReplay)
-        {
-          js << ", \"link_s\": " << link.Seconds << ", \"link_bytes\": " << link.Bytes
-             << ", \"link_latency_s\": " << latency.Seconds;
-        }
-        vtkNew<vtkIntArray> b;
-        pass->GetLastStripeBoundaries(b);
-        js << ", \"boundaries\": [";
-        for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
-        {
-          js << (i ? ", " : "") << b->GetValue(i);
-        }
-        js << "], \"per_rank\": [";
-        for (int r = 0; r < n; ++r)
-        {
-          js << (r ? ", " : "") << "{";
-          bool first = true;
-          for (const char* st : stages)
-          {
-            double v = n > 1 ? pass->GetLastRankValue(r, (std::string("cpu.") + st).c_str())
-                             : pass->GetLastStageCPUTime(st);
-            js << (first ? "" : ", ") << "\"" << st << "\": " << v;
-            first = false;
-          }
-          const double licWall =
-            n > 1 ? pass->GetLastRankValue(r, "wall.lic") : pass->GetLastStageTime("lic");
-          js << ", \"lic_wall\": " << licWall;
-          for (const char* key :
-            { "brick.bytes", "volume.texture.bytes", "volume.host.bytes", "rss.peak.bytes" })
-          {
-            js << ", \"" << key << "\": " << (n > 1 ? pass->GetLastRankValue(r, key) : 0.0);
-          }
-          js << ", \"bytes\": " << (n > 1 ? pass->GetLastRankValue(r, "bytes") : 0.0)
-             << ", \"raw\": " << (n > 1 ? pass->GetLastRankValue(r, "raw") : 0.0) << "}";
-        }
-        js << "]}";
-      }
-      js << "]";
+      RunMode(ctrl, sc, o, mode, js);
       // seam check of the last frame: the root renders it alone and compares
-      if (rank == 0 && seamCheck)
+      if (rank == 0 && o.SeamCheck)
       {
         LastFrame lf;
         lf.Mode = mode;
@@ -290,30 +349,27 @@ int main(int argc, char* argv[])
         lastFrames.push_back(lf);
         // bricked above 256^3: after the last mode (the whole field is generated only then, so it
         // never counts in the timed frames' memory)
-        if (!bricked || fieldN <= 256)
+        if (!o.Bricked || o.FieldN <= 256)
         {
-          js << compare(lastFrames.back());
+          js << CompareWithOneRank(sc, lastFrames.back(), o, n, wholeField);
           lastFrames.clear();
         }
       }
     }
-    if (rank == 0)
+    for (const LastFrame& lf : lastFrames)
     {
-      for (const LastFrame& lf : lastFrames)
-      {
-        js << compare(lf);
-      }
+      js << CompareWithOneRank(sc, lf, o, n, wholeField);
     }
     js << "}}\n";
     if (rank == 0)
     {
-      if (jsonPath.empty())
+      if (o.JsonPath.empty())
       {
         std::cout << js.str();
       }
       else
       {
-        std::ofstream(jsonPath) << js.str();
+        std::ofstream(o.JsonPath) << js.str();
       }
     }
   }
