@@ -31,7 +31,6 @@
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
-#include "vtkPSLFlowSource.h"
 #include "vtkPSLPassTesting.h"
 #include "vtkPSLStripeCompositer.h"
 #include "vtkSmartPointer.h"
@@ -47,27 +46,6 @@ const char* const Stages[] = { "count", "delegate", "noise", "brick", "projectio
   "shade", "readback", "encode", "decode", "composite", "brick.project", "brick.pack",
   "brick.composite", "balance" };
 
-// The tornado field on [-1, 1]^3 at fieldN^3 samples, only the sub-extent `ue` computed (null:
-// all).
-vtkSmartPointer<vtkImageData> TornadoField(int fieldN, int* ue)
-{
-  vtkNew<vtkPSLFlowSource> src;
-  src->SetFieldType(0); // tornado
-  src->SetWholeExtent(0, fieldN - 1, 0, fieldN - 1, 0, fieldN - 1);
-  src->SetOrigin(-1, -1, -1);
-  const double sp = 2.0 / (fieldN - 1);
-  src->SetSpacing(sp, sp, sp);
-  if (ue)
-  {
-    src->UpdateExtent(ue);
-  }
-  else
-  {
-    src->Update();
-  }
-  return src->GetOutput();
-}
-
 // --bricked: rank `rank` of n generates and keeps only its k neighbouring bricks of the field.
 void LoadLocalBricks(vtkParallelSurfaceLICPass* pass, int n, int rank, int fieldN, int k)
 {
@@ -78,7 +56,7 @@ void LoadLocalBricks(vtkParallelSurfaceLICPass* pass, int n, int rank, int field
   {
     const psl::Extent& mine = all[rank * k + j];
     int ue[6] = { mine.Lo[0], mine.Hi[0], mine.Lo[1], mine.Hi[1], mine.Lo[2], mine.Hi[2] };
-    vtkSmartPointer<vtkImageData> brick = TornadoField(fieldN, ue);
+    vtkSmartPointer<vtkImageData> brick = MakeTornado(fieldN, ue);
     if (j == 0)
     {
       pass->SetVectorVolume(brick);
@@ -120,7 +98,7 @@ std::string CompareWithOneRank(Scene& sc, const LastFrame& lf, const Options& o,
   {
     if (!wholeField)
     {
-      wholeField = TornadoField(o.FieldN, nullptr);
+      wholeField = MakeTornado(o.FieldN);
     }
     pass->SetVectorVolume(wholeField);
     pass->BrickedVectorFieldOff();

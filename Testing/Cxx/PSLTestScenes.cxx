@@ -63,7 +63,7 @@ vtkSmartPointer<vtkPolyData> MakeTeapot(int resolution)
   return out;
 }
 
-vtkSmartPointer<vtkImageData> MakeTornado(int n)
+vtkSmartPointer<vtkImageData> MakeTornado(int n, int* extent)
 {
   vtkNew<vtkPSLFlowSource> src;
   src->SetFieldType(0); // tornado
@@ -71,7 +71,14 @@ vtkSmartPointer<vtkImageData> MakeTornado(int n)
   src->SetOrigin(-1, -1, -1);
   const double sp = 2.0 / (n - 1);
   src->SetSpacing(sp, sp, sp);
-  src->Update();
+  if (extent)
+  {
+    src->UpdateExtent(extent); // only this sub-extent is computed
+  }
+  else
+  {
+    src->Update();
+  }
   vtkSmartPointer<vtkImageData> out = src->GetOutput();
   return out;
 }

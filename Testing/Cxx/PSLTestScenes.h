@@ -50,9 +50,10 @@ struct SceneOptions
   bool Offscreen = true;
 };
 
-/// Teapot (world coordinates, fits in [-0.9, 0.9]^3, +Z up) and the tornado volume on [-1,1]^3.
+/// Teapot (world coordinates, fits in [-0.9, 0.9]^3, +Z up) and the tornado volume on [-1,1]^3
+/// (with `extent`: only that sub-extent of the n^3 samples is computed).
 vtkSmartPointer<vtkPolyData> MakeTeapot(int resolution);
-vtkSmartPointer<vtkImageData> MakeTornado(int n);
+vtkSmartPointer<vtkImageData> MakeTornado(int n, int* extent = nullptr);
 /// The extent of an image as a psl::Extent, and the samples of extent `e` as a brick of its own.
 psl::Extent ImageExtent(vtkImageData* image);
 vtkSmartPointer<vtkImageData> ExtractBrick(vtkImageData* image, const psl::Extent& e);
