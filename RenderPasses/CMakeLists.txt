@@ -42,6 +42,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLPixelCountStage
     vtkPSLStripeRenderer
   SOURCES
+    vtkPSLColorVectors.cxx
     vtkPSLGLUtilities.cxx
     vtkPSLParallelFrame.cxx
     vtkPSLStripeCompositerSortLast.cxx
@@ -49,6 +50,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
   HEADERS
     Core/psl_frame_settings.h
   PRIVATE_HEADERS
+    vtkPSLColorVectors.h
     vtkPSLGLUtilities.h
     vtkPSLParallelFrame.h
     vtkParallelSurfaceLICPassInternals.h

@@ -16,8 +16,10 @@
 #include "vtkOpenGLShaderProperty.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPSLColorVectors.h"
 #include "vtkPSLGLUtilities.h"
 #include "vtkPSLSurfaceGeometry.h"
+#include "vtkPSLSurfaceInput.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -166,53 +168,108 @@ enum VectorVariant
   BrickVectors = 2
 };
 
+// A mapper for the vector draws: a vtkOpenGLPolyDataMapper with the stage's vertex attributes
+// mapped and positions as given (not shifted and scaled by each piece's own bounds: a distributed
+// surface's pieces must rasterise exactly as the whole surface does), drawn by a new actor, its
+// uniforms set by `uniforms`.
+vtkSmartPointer<vtkActor> NewVectorActor(vtkCommand* uniforms)
+{
+  vtkNew<vtkOpenGLPolyDataMapper> mapper;
+  mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  mapper->MapDataArrayToVertexAttribute(
+    "pslVectorMC", "pslVectors", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  mapper->MapDataArrayToVertexAttribute(
+    "pslNormalMC", "pslNormals", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  mapper->MapDataArrayToVertexAttribute(
+    "pslMaskMC", "pslMask", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  mapper->AddObserver(vtkCommand::UpdateShaderEvent, uniforms);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+// The projection's shader replacements (psl_vectors_*.glsl) of shader variant `variant` on
+// `actor`. Without colours they replace the mapper's lighting; with colours (one draw) they
+// follow VTK's colouring and lighting, whose colour they move to the colour target.
+void SetVectorReplacements(vtkActor* actor, int variant, bool withColors)
+{
+  auto* sp = vtkOpenGLShaderProperty::SafeDownCast(actor->GetShaderProperty());
+  sp->ClearAllShaderReplacements();
+  const std::string defines = std::string("#define PSL_VECTOR_VOLUME ") +
+                              (variant != PointVectors ? "1" : "0") + "\n#define PSL_BRICKED " +
+                              (variant == BrickVectors ? "1" : "0") + "\n#define PSL_WITH_COLORS " +
+                              (withColors ? "1" : "0") + "\n";
+  sp->AddVertexShaderReplacement(
+    "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n" + Part(psl_vectors_vs, false), false);
+  sp->AddVertexShaderReplacement(
+    "//VTK::Normal::Impl", true, "//VTK::Normal::Impl\n" + Part(psl_vectors_vs, true), false);
+  sp->AddFragmentShaderReplacement("//VTK::Normal::Dec", true,
+    "//VTK::Normal::Dec\n" + defines + Part(psl_vectors_fs, false), false);
+  if (withColors)
+  {
+    // after the colour is final (textures applied, transparent fragments discarded)
+    sp->AddFragmentShaderReplacement(
+      "//VTK::Picking::Impl", true, "//VTK::Picking::Impl\n" + Part(psl_vectors_fs, true), false);
+  }
+  else
+  {
+    sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, Part(psl_vectors_fs, true), false);
+  }
+}
+
 // The mapper that draws a surface's image-space vectors: a vtkOpenGLPolyDataMapper of the
-// surface's VectorInput, its lighting replaced by the projection (psl_vectors_*.glsl) of the
-// shader variant `variant` (replaced when it changes).
+// surface's VectorInput, its lighting replaced by the projection of the shader variant
+// `variant` (replaced when it changes).
 void PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g, int variant)
 {
+  if (!g.VectorUniforms)
+  {
+    g.VectorUniforms = vtkSmartPointer<VectorUniforms>::New();
+  }
   if (!g.VectorMapper)
   {
-    vtkNew<vtkOpenGLPolyDataMapper> mapper;
-    mapper->ScalarVisibilityOff();
-    // positions as given, not shifted and scaled by each piece's own bounds: a distributed
-    // surface's pieces must rasterise exactly as the whole surface does
-    mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
-    mapper->MapDataArrayToVertexAttribute(
-      "pslVectorMC", "pslVectors", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-    mapper->MapDataArrayToVertexAttribute(
-      "pslNormalMC", "pslNormals", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-    mapper->MapDataArrayToVertexAttribute(
-      "pslMaskMC", "pslMask", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->LightingOff(); // the vectors replace the lighting
-    vtkNew<VectorUniforms> uniforms;
-    mapper->AddObserver(vtkCommand::UpdateShaderEvent, uniforms);
-    g.VectorMapper = mapper;
-    g.VectorActor = actor;
-    g.VectorUniforms = uniforms;
+    g.VectorActor = NewVectorActor(g.VectorUniforms);
+    g.VectorMapper = vtkPolyDataMapper::SafeDownCast(g.VectorActor->GetMapper());
+    g.VectorMapper->ScalarVisibilityOff();
+    g.VectorActor->GetProperty()->LightingOff(); // the vectors replace the lighting
   }
   if (g.VectorVariant != variant)
   {
-    auto* sp = vtkOpenGLShaderProperty::SafeDownCast(g.VectorActor->GetShaderProperty());
-    sp->ClearAllShaderReplacements();
-    const std::string defines = std::string("#define PSL_VECTOR_VOLUME ") +
-                                (variant != PointVectors ? "1" : "0") + "\n#define PSL_BRICKED " +
-                                (variant == BrickVectors ? "1" : "0") + "\n";
-    sp->AddVertexShaderReplacement(
-      "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n" + Part(psl_vectors_vs, false), false);
-    sp->AddVertexShaderReplacement(
-      "//VTK::Normal::Impl", true, "//VTK::Normal::Impl\n" + Part(psl_vectors_vs, true), false);
-    sp->AddFragmentShaderReplacement("//VTK::Normal::Dec", true,
-      "//VTK::Normal::Dec\n" + defines + Part(psl_vectors_fs, false), false);
-    sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, Part(psl_vectors_fs, true), false);
+    SetVectorReplacements(g.VectorActor, variant, false);
     g.VectorVariant = variant;
   }
   if (g.VectorMapper->GetInput() != g.VectorInput)
   {
     g.VectorMapper->SetInputData(g.VectorInput);
   }
+}
+
+// The actor that draws a surface's colours and vectors in one draw (vtkPSLColorVectors.h): its
+// mapper's colouring and its property those of `actor`, whose LIC surface is `surface`.
+vtkActor* PrepareOneDrawMapper(
+  vtkPSLSurfaceGeometry::Surface& g, vtkActor* actor, vtkPolyData* surface, int variant)
+{
+  if (!g.VectorUniforms)
+  {
+    g.VectorUniforms = vtkSmartPointer<VectorUniforms>::New();
+  }
+  if (!g.ColorVectorMapper)
+  {
+    g.ColorVectorActor = NewVectorActor(g.VectorUniforms);
+    g.ColorVectorMapper = vtkPolyDataMapper::SafeDownCast(g.ColorVectorActor->GetMapper());
+  }
+  if (g.ColorVectorVariant != variant)
+  {
+    SetVectorReplacements(g.ColorVectorActor, variant, true);
+    g.ColorVectorVariant = variant;
+  }
+  vtkPolyData* input = psl::onedraw::ColorVectorInput(g, surface);
+  if (g.ColorVectorMapper->GetInput() != input)
+  {
+    g.ColorVectorMapper->SetInputData(input);
+  }
+  psl::onedraw::MirrorColoring(actor, g.ColorVectorActor);
+  return g.ColorVectorActor;
 }
 // The normal matrix (inverse transpose of the model-view's 3x3), column-major.
 void NormalMatrix(vtkMatrix4x4* mcvc, float out[9])
@@ -341,7 +398,14 @@ bool vtkPSLProjectionStage::Project(
   const float zero[4] = { 0, 0, 0, 0 }, far = 1.0f;
   glClearBufferfv(GL_COLOR, 0, zero);
   glClearBufferfv(GL_DEPTH, 0, &far);
-  glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  if (r.OneDraw)
+  {
+    glClearBufferfv(GL_COLOR, 1, zero); // the colours are drawn here too
+  }
+  else
+  {
+    glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  }
   int cx = 0, cw = 0;
   r.Columns(cx, cw);
   st->vtkglScissor(cx, 0, cw, fh); // (after the clears: the other columns stay uncovered)
@@ -482,7 +546,16 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
     {
       continue;
     }
-    PrepareVectorMapper(g, variant);
+    vtkActor* drawn = nullptr;
+    if (r.OneDraw)
+    {
+      drawn = PrepareOneDrawMapper(g, actor, r.Geometry->GetInput()->SurfaceOf(actor), variant);
+    }
+    else
+    {
+      PrepareVectorMapper(g, variant);
+      drawn = g.VectorActor;
+    }
     auto* u = static_cast<VectorUniforms*>(g.VectorUniforms.GetPointer());
     vtkNew<vtkMatrix4x4> mcvc;
     vtkMatrix4x4::Multiply4x4(wcvc, actor->GetMatrix(), mcvc);
@@ -503,18 +576,36 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
         : 0;
     u->VolumeMode = r.VolumeMode;
     u->Bricked = r.BricksOnly;
-    g.VectorActor->SetUserMatrix(actor->GetMatrix());
+    drawn->SetUserMatrix(actor->GetMatrix());
     for (std::size_t v = 0; v < passes; ++v)
     {
       Volume* bound = r.VolumeMode ? ActivateVolume(r, v) : nullptr;
       u->Vol = bound;
-      g.VectorActor->RenderOpaqueGeometry(r.Renderer);
+      drawn->RenderOpaqueGeometry(r.Renderer);
       DeactivateVolume(bound);
       triangles += static_cast<std::size_t>(g.IndexCount / 3);
     }
     ++props;
   }
   st->vtkglDisable(GL_SCISSOR_TEST);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPSLProjectionStage::WhyNotOneDraw(const Request& r)
+{
+  if (r.BricksOnly || r.Path == Request::DrawPath::Own)
+  {
+    return "the vectors are drawn from the stage's own buffers";
+  }
+  for (vtkActor* actor : *r.Actors)
+  {
+    const std::string why = psl::onedraw::WhyNotOneDraw(actor, r.Geometry->GetInput());
+    if (!why.empty())
+    {
+      return why;
+    }
+  }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------

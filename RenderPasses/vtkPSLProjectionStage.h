@@ -15,7 +15,9 @@
  *   runs of the chunks that lie inside each brick and can reach the rows: the mapper would draw
  *   the whole surface once per brick (2-3x the time; psl_bench_projection, docs/design.md);
  * - the colours: the LIC actors drawn by their own mappers (DrawColors()), so the surface has
- *   exactly the Surface representation's colours and lighting.
+ *   exactly the Surface representation's colours and lighting; or, where WhyNotOneDraw() allows
+ *   it (Request::OneDraw), in the vectors' draw by a mapper whose colouring and property mirror
+ *   the actor's (vtkPSLColorVectors.h): one draw of the triangles instead of two.
  *
  * A sort-last exchange reads the field back (ReadField()) and hands the composited one in
  * (UploadField()). The targets keep a capacity so that stripes of changing heights do not
@@ -93,7 +95,18 @@ public:
       Own
     };
     DrawPath Path = DrawPath::Auto;
+    /// Draw the colours with the vectors, one draw a surface (vtkPSLColorVectors.h), where
+    /// WhyNotOneDraw() is empty; the renderer's lights must be set up. Default off: DrawColors()
+    /// draws them before.
+    bool OneDraw = false;
   };
+
+  /**
+   * Why the request's surfaces cannot have their colours drawn with their vectors (OneDraw);
+   * empty when they can: none draws its vectors from the stage's own buffers, and every actor
+   * qualifies (psl::onedraw::WhyNotOneDraw()).
+   */
+  static std::string WhyNotOneDraw(const Request& r);
 
   /**
    * Make the targets Width x rows or taller (up to maxRows: a capacity, never shrunk while the
@@ -104,8 +117,9 @@ public:
   int GetCapacity() const { return this->Size[1]; }
 
   /**
-   * Project the vectors (see the class description), after DrawColors(): each fragment's mask
-   * flag (psl_mask.h: alpha 0 where masked) goes into the colours' alpha. Returns false with
+   * Project the vectors (see the class description), after DrawColors() (with OneDraw: the
+   * colours too): each fragment's mask flag (psl_mask.h: alpha 0 where masked) goes into the
+   * colours' alpha. Returns false with
    * `error` set when the shader did not compile. `triangles` and `props`: what was drawn.
    */
   bool Project(const Request& r, std::size_t& triangles, int& props, std::string& error);

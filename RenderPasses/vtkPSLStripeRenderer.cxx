@@ -166,8 +166,8 @@ bool vtkPSLStripeRenderer::AllocateTargets(int w, int rows, int h)
 }
 
 //------------------------------------------------------------------------------
-void vtkPSLStripeRenderer::ColorStage(
-  const vtkPSLProjectionStage::Request& r, bool skip, bool keepMask, psl::StagePlan& plan)
+void vtkPSLStripeRenderer::ColorStage(const vtkPSLProjectionStage::Request& r, bool skip,
+  bool keepMask, psl::StagePlan& plan, const std::string& twoDraws)
 {
   // The mappers light with the renderer's lights (ParaView's light kit), which the delegate's
   // lights pass sets up only where the delegate runs.
@@ -184,7 +184,8 @@ void vtkPSLStripeRenderer::ColorStage(
   this->Toc("colors");
   plan.Add("colors", psl::StageStatus::Ran)
     << "ran (" << coloured << " prop(s) drawn by their own mappers"
-    << (keepMask ? ", the pieces' mask kept" : "") << ")";
+    << (keepMask ? ", the pieces' mask kept" : "")
+    << (twoDraws.empty() ? std::string() : ", not in the vectors' draw: " + twoDraws) << ")";
 }
 
 //------------------------------------------------------------------------------
@@ -244,9 +245,23 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   r.MaskByArray = S.Masking == 1;
   std::string said; // (the LIC stage reports the mask's sanitised values)
   r.MaskThreshold = this->MaskOf(said).Threshold;
+  // the colours in the vectors' draw where the actors allow it, else first: the vector pass then
+  // writes each pixel's mask flag into their alpha
+  const std::string twoDraws =
+    r.BricksOnly ? std::string() : vtkPSLProjectionStage::WhyNotOneDraw(r);
+  r.OneDraw = !r.BricksOnly && twoDraws.empty();
   this->Toc("projection");
-  // the colours first: the vector pass then writes each pixel's mask flag into their alpha
-  this->ColorStage(r, r.BricksOnly, false, plan);
+  if (r.OneDraw)
+  {
+    this->Inputs.Lights();
+    plan.Add("colors", psl::StageStatus::Ran)
+      << "ran (in the vectors' draw: " << in.Actors.size()
+      << " prop(s) coloured by mappers that mirror their own)";
+  }
+  else
+  {
+    this->ColorStage(r, r.BricksOnly, false, plan, twoDraws);
+  }
   this->Tic();
   std::size_t triangles = 0;
   int props = 0;

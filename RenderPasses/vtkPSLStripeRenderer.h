@@ -150,9 +150,10 @@ private:
   // The warning that a bricked field cannot be masked by the mask array (Masking 1).
   void MaskArrayWarnings(std::string& warnings);
   /// The colours' draw (`skip`: cleared, a rank's bricks; `keepMask`: over a composited field's
-  /// mask flags) with its timing and its line of the plan.
-  void ColorStage(
-    const vtkPSLProjectionStage::Request& r, bool skip, bool keepMask, psl::StagePlan& plan);
+  /// mask flags) with its timing and its line of the plan (`twoDraws`: why the colours are not
+  /// drawn with the vectors, for the plan).
+  void ColorStage(const vtkPSLProjectionStage::Request& r, bool skip, bool keepMask,
+    psl::StagePlan& plan, const std::string& twoDraws = std::string());
   bool ProjectionStage(
     const psl::RowRange& rows, psl::FieldMode mode, psl::StagePlan& plan, std::string& error);
   bool LICStage(int w, int h, const psl::RowRange& own, const psl::RowRange& proj,

@@ -676,9 +676,12 @@ void vtkPSLSurfaceGeometry::ReleaseGraphicsResources(vtkWindow* w, bool contextL
   }
   for (auto& s : this->Surfaces)
   {
-    if (s.second->VectorMapper)
+    for (vtkPolyDataMapper* m : { s.second->VectorMapper.Get(), s.second->ColorVectorMapper.Get() })
     {
-      s.second->VectorMapper->ReleaseGraphicsResources(w);
+      if (m)
+      {
+        m->ReleaseGraphicsResources(w);
+      }
     }
   }
   this->ForgetAll();

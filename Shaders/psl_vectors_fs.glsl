@@ -6,7 +6,9 @@
 // non-finite values become zero. Output: gl_FragData[0].xy (RG32F). With PSL_VECTOR_VOLUME 1
 // the vector is sampled from the bound vector volume at the fragment's world position instead;
 // with PSL_BRICKED 1 only the fragments inside this rank's brick are drawn (both defined by the
-// stage before this part).
+// stage before this part). With PSL_WITH_COLORS 1 (one draw, after VTK's colouring and
+// lighting) the fragment's colour goes to gl_FragData[1].rgb, else (after DrawColors(), whose
+// RGB the colour mask keeps) only the mask flag is written.
 in vec3 pslVectorVC;
 in vec3 pslNormalVC;
 in vec3 pslPosVC;
@@ -29,6 +31,9 @@ bool pslFinite(vec3 v)
   return !(any(isnan(v)) || any(isinf(v)));
 }
 //PSL::Impl
+#if PSL_WITH_COLORS
+  vec4 pslColor = gl_FragData[0]; // VTK's colour and lighting of this fragment
+#endif
 #if PSL_BRICKED
   if (!pslOwned(pslPosWC))
   {
@@ -51,4 +56,8 @@ bool pslFinite(vec3 v)
   float pslM = pslMaskByArray == 1 ? pslMaskValue
     : pslMaskOnSurface == 1        ? length(pslT.xy)
                                    : length(pslV);
+#if PSL_WITH_COLORS
+  gl_FragData[1] = vec4(pslColor.rgb, pslM > pslMaskThreshold ? 1.0 : 0.0);
+#else
   gl_FragData[1] = vec4(0.0, 0.0, 0.0, pslM > pslMaskThreshold ? 1.0 : 0.0);
+#endif

@@ -19,6 +19,7 @@
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLookupTable.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -31,6 +32,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "psl_field.h"
@@ -223,7 +225,8 @@ using DrawPath = vtkPSLProjectionStage::Request::DrawPath;
 
 Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
   vtkImageData* volume, bool normalize, int pb, int pe, DrawPath path = DrawPath::Auto,
-  int maskOnSurface = 1, double maskThreshold = 0.0, const char* maskArray = nullptr)
+  int maskOnSurface = 1, double maskThreshold = 0.0, const char* maskArray = nullptr,
+  bool oneDraw = false)
 {
   Projected out;
   vtkNew<vtkPSLSurfaceGeometry> geometry;
@@ -261,7 +264,21 @@ Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
   geometry->SetMaskArray(maskArray ? maskArray : "");
   std::size_t triangles = 0;
   int props = 0;
-  stage->DrawColors(r); // (first: the projection writes the mask flag into the colours' alpha)
+  if (oneDraw)
+  {
+    // the colours in the vectors' draw, where the actor allows it
+    const std::string whyNot = vtkPSLProjectionStage::WhyNotOneDraw(r);
+    if (!whyNot.empty())
+    {
+      std::cout << "no one draw: " << whyNot << "\n";
+      return out;
+    }
+    r.OneDraw = true;
+  }
+  else
+  {
+    stage->DrawColors(r); // (first: the projection writes the mask flag into the colours' alpha)
+  }
   if (!stage->Project(r, triangles, props, error) || props != 1)
   {
     std::cout << "projection failed: " << error << "\n";
@@ -448,6 +465,73 @@ int CheckMasks(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor, co
   return failures;
 }
 
+// The colours and vectors in one draw (Request::OneDraw) against the reference, the actor's own
+// render and the two-draw path's mask flags, with the property's colour and with scalars mapped
+// through a lookup table; an actor with edges is refused. The number of failed checks.
+int CheckOneDraw(vtkRenderWindow* win, vtkRenderer* ren, vtkActor* actor, vtkImageData* volume,
+  const Expected& e, const Projected& twoDraws)
+{
+  auto* ctx = vtkOpenGLRenderWindow::SafeDownCast(win);
+  int failures = 0;
+  auto rendered = [&]() {
+    win->Render();
+    vtkSmartPointer<vtkUnsignedCharArray> rgba = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    win->GetRGBACharPixelData(0, 0, W - 1, H - 1, 0, rgba);
+    ctx->MakeCurrent();
+    return rgba;
+  };
+  const Projected one =
+    Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Auto, 1, 0.0, nullptr, true);
+  if (!one.Ok)
+  {
+    return 1;
+  }
+  failures += Check("point vectors, one draw", Compare(one, e, 0, H, true, 0), 0.01, 0.1, 1e-4);
+  failures += CheckColors(one, rendered());
+  int maskDiffers = 0;
+  for (std::size_t i = 3; i < one.Field.Colors.size(); i += 4)
+  {
+    maskDiffers += (one.Field.Colors[i] >= 128) != (twoDraws.Field.Colors[i] >= 128) ? 1 : 0;
+  }
+  std::printf("projection stage, one draw: mask flags differing from two draws: %d  %s\n",
+    maskDiffers, maskDiffers == 0 ? "PASS" : "FAIL");
+  failures += maskDiffers == 0 ? 0 : 1;
+  const Projected vol =
+    Project(ctx, ren, actor, volume, true, 0, H, DrawPath::Auto, 1, 0.0, nullptr, true);
+  failures +=
+    vol.Ok ? Check("vector volume, one draw", Compare(vol, e, 0, H, true, 0), 0.05, 0.5, 1e-4) : 1;
+  const Projected stripe =
+    Project(ctx, ren, actor, nullptr, true, 30, 82, DrawPath::Auto, 1, 0.0, nullptr, true);
+  failures += stripe.Ok ? Check("stripe rows 30..82, one draw", Compare(stripe, e, 30, 82, true, 0),
+                            0.01, 0.1, 1e-4)
+                        : 1;
+  // coloured by the point array "M" through a lookup table, interpolated before mapping
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.66, 0.0);
+  lut->Build();
+  mapper->SetLookupTable(lut);
+  mapper->ScalarVisibilityOn();
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("M");
+  mapper->SetScalarRange(0.0, 1.0);
+  mapper->InterpolateScalarsBeforeMappingOn();
+  const vtkSmartPointer<vtkUnsignedCharArray> scalarsRendered = rendered();
+  const Projected mapped =
+    Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Auto, 1, 0.0, nullptr, true);
+  failures += mapped.Ok ? CheckColors(mapped, scalarsRendered) : 1;
+  mapper->ScalarVisibilityOff();
+  // an actor the one draw cannot reproduce
+  actor->GetProperty()->EdgeVisibilityOn();
+  const Projected refused =
+    Project(ctx, ren, actor, nullptr, true, 0, H, DrawPath::Auto, 1, 0.0, nullptr, true);
+  actor->GetProperty()->EdgeVisibilityOff();
+  std::printf("projection stage, one draw refused for an actor with edges  %s\n",
+    refused.Ok ? "FAIL" : "PASS");
+  failures += refused.Ok ? 1 : 0;
+  return failures;
+}
+
 int main()
 {
   vtkNew<vtkPlaneSource> plane;
@@ -544,6 +628,7 @@ int main()
   failures += ownVol.Ok ? Check("vector volume, the stage's own buffers",
                             Compare(ownVol, e, 0, H, true, 0), 0.05, 0.5, 1e-4)
                         : 1;
+  failures += CheckOneDraw(win, ren, actor, volume, e, whole);
   const int pb = 30, pe = 82;
   const Projected stripe = Project(ctx, ren, actor, nullptr, true, pb, pe);
   failures += stripe.Ok ? Check("stripe rows 30..82 (40..72 and 10-row zones)",
