@@ -48,10 +48,17 @@ std::string MapperProblem(vtkActor* actor, vtkPolyDataMapper* mapper)
   if (auto* cm = vtkCompositePolyDataMapper2::SafeDownCast(mapper))
   {
     vtkCompositeDataDisplayAttributes* a = cm->GetCompositeDataDisplayAttributes();
-    if (a && (a->HasBlockVisibilities() || a->HasBlockColors() || a->HasBlockOpacities() ||
-               a->HasBlockMaterials()))
+    bool hidden = false; // (ParaView lists every block as visible)
+    if (a)
     {
-      return "the mapper has per-block attributes";
+      a->VisitVisibilities([&hidden](vtkDataObject*, bool visible) {
+        hidden = !visible;
+        return hidden;
+      });
+    }
+    if (a && (hidden || a->HasBlockColors() || a->HasBlockOpacities() || a->HasBlockMaterials()))
+    {
+      return "the mapper has per-block colours, opacities, materials or hidden blocks";
     }
   }
   vtkShaderProperty* sp = actor->GetShaderProperty();
