@@ -45,66 +45,52 @@ std::string ExtentString(const Extent& e)
 }
 }
 
-bool ValidateBricks(const std::vector<BrickGrid>& bricks, std::vector<Extent>& global,
-  Extent& whole, std::string& error)
+namespace {
+// Brick g's extent on the grid of brick `ref` (its origin shifted by whole samples) into `e`;
+// why not, or empty.
+std::string OnGrid(const BrickGrid& g, const BrickGrid& ref, Extent& e)
 {
-  global.clear();
-  whole = Extent();
-  error.clear();
-  if (bricks.empty())
+  for (int a = 0; a < 3; ++a)
   {
-    error = "no rank holds a brick of the vector field";
-    return false;
-  }
-  const BrickGrid& ref = bricks[0];
-  auto fail = [&](const BrickGrid& g, const std::string& why) {
-    std::ostringstream o;
-    o << "vector field brick of rank " << g.Rank << " (extent " << ExtentString(g.E)
-      << "): " << why;
-    error = o.str();
-    global.clear();
-    return false;
-  };
-  for (const BrickGrid& g : bricks)
-  {
-    Extent e;
-    for (int a = 0; a < 3; ++a)
+    if (g.E.Hi[a] < g.E.Lo[a])
     {
-      if (g.E.Hi[a] < g.E.Lo[a])
-      {
-        return fail(g, "empty extent");
-      }
-      if (!std::isfinite(g.Origin[a]) || !std::isfinite(g.Spacing[a]) || !(g.Spacing[a] > 0))
-      {
-        return fail(g, "origin and spacing must be finite, spacing positive");
-      }
-      if (std::abs(g.Spacing[a] - ref.Spacing[a]) > 1e-6 * ref.Spacing[a])
-      {
-        std::ostringstream o;
-        o.precision(9);
-        o << "spacing " << g.Spacing[0] << " " << g.Spacing[1] << " " << g.Spacing[2]
-          << " differs from rank " << ref.Rank << "'s " << ref.Spacing[0] << " " << ref.Spacing[1]
-          << " " << ref.Spacing[2];
-        return fail(g, o.str());
-      }
-      const double shift = (g.Origin[a] - ref.Origin[a]) / ref.Spacing[a];
-      const double k = std::round(shift);
-      if (std::abs(shift - k) > 1e-4 || std::abs(k) > 1e9)
-      {
-        std::ostringstream o;
-        o.precision(9);
-        o << "origin " << g.Origin[0] << " " << g.Origin[1] << " " << g.Origin[2]
-          << " is not on the grid of rank " << ref.Rank << "'s brick (origin " << ref.Origin[0]
-          << " " << ref.Origin[1] << " " << ref.Origin[2] << ")";
-        return fail(g, o.str());
-      }
-      e.Lo[a] = g.E.Lo[a] + static_cast<int>(k);
-      e.Hi[a] = g.E.Hi[a] + static_cast<int>(k);
+      return "empty extent";
     }
-    global.push_back(e);
+    if (!std::isfinite(g.Origin[a]) || !std::isfinite(g.Spacing[a]) || !(g.Spacing[a] > 0))
+    {
+      return "origin and spacing must be finite, spacing positive";
+    }
+    if (std::abs(g.Spacing[a] - ref.Spacing[a]) > 1e-6 * ref.Spacing[a])
+    {
+      std::ostringstream o;
+      o.precision(9);
+      o << "spacing " << g.Spacing[0] << " " << g.Spacing[1] << " " << g.Spacing[2]
+        << " differs from rank " << ref.Rank << "'s " << ref.Spacing[0] << " " << ref.Spacing[1]
+        << " " << ref.Spacing[2];
+      return o.str();
+    }
+    const double shift = (g.Origin[a] - ref.Origin[a]) / ref.Spacing[a];
+    const double k = std::round(shift);
+    if (std::abs(shift - k) > 1e-4 || std::abs(k) > 1e9)
+    {
+      std::ostringstream o;
+      o.precision(9);
+      o << "origin " << g.Origin[0] << " " << g.Origin[1] << " " << g.Origin[2]
+        << " is not on the grid of rank " << ref.Rank << "'s brick (origin " << ref.Origin[0] << " "
+        << ref.Origin[1] << " " << ref.Origin[2] << ")";
+      return o.str();
+    }
+    e.Lo[a] = g.E.Lo[a] + static_cast<int>(k);
+    e.Hi[a] = g.E.Hi[a] + static_cast<int>(k);
   }
-  whole = global[0];
-  for (const Extent& e : global)
+  return std::string();
+}
+
+// The bounding extent of non-empty `extents`.
+Extent Union(const std::vector<Extent>& extents)
+{
+  Extent whole = extents[0];
+  for (const Extent& e : extents)
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -112,12 +98,22 @@ bool ValidateBricks(const std::vector<BrickGrid>& bricks, std::vector<Extent>& g
       whole.Hi[a] = std::max(whole.Hi[a], e.Hi[a]);
     }
   }
+  return whole;
+}
+
+// Whether the bricks' `global` extents tile `whole` without overlap or gap; else the index of the
+// brick that overlaps an earlier one (`overlapped`: that one), or -1 for a gap, in `at`, and the
+// cells left uncovered in `uncovered`.
+bool Tiles(const std::vector<Extent>& global, const Extent& whole, int& at, int& overlapped,
+  long double& uncovered, long double& total)
+{
   // cells per axis: [Lo, Hi), or the single layer [Lo, Lo + 1) where the whole is one layer
   auto cells = [&](const Extent& e, int a, long long& lo, long long& hi) {
     lo = e.Lo[a];
     hi = whole.Hi[a] > whole.Lo[a] ? e.Hi[a] : e.Lo[a] + 1;
   };
-  long double covered = 0, total = 1;
+  long double covered = 0;
+  total = 1;
   for (int a = 0; a < 3; ++a)
   {
     long long lo, hi;
@@ -146,25 +142,69 @@ bool ValidateBricks(const std::vector<BrickGrid>& bricks, std::vector<Extent>& g
       }
       if (overlap)
       {
-        std::ostringstream o;
-        o << "overlaps the brick of rank " << bricks[j].Rank << " (extent "
-          << ExtentString(bricks[j].E) << "); neighbouring bricks may share only their face's "
-          << "sample layer";
-        return fail(bricks[i], o.str());
+        at = static_cast<int>(i);
+        overlapped = static_cast<int>(j);
+        return false;
       }
     }
   }
-  if (covered < total)
+  uncovered = total - covered;
+  at = -1;
+  return !(covered < total);
+}
+}
+
+bool ValidateBricks(const std::vector<BrickGrid>& bricks, std::vector<Extent>& global,
+  Extent& whole, std::string& error)
+{
+  global.clear();
+  whole = Extent();
+  error.clear();
+  if (bricks.empty())
   {
+    error = "no rank holds a brick of the vector field";
+    return false;
+  }
+  auto fail = [&](const BrickGrid& g, const std::string& why) {
     std::ostringstream o;
-    o << "the bricks leave " << static_cast<long long>(total - covered) << " of "
-      << static_cast<long long>(total) << " cells of the whole extent " << ExtentString(whole)
-      << " uncovered (a gap between bricks, or a missing brick)";
+    o << "vector field brick of rank " << g.Rank << " (extent " << ExtentString(g.E)
+      << "): " << why;
     error = o.str();
     global.clear();
     return false;
+  };
+  for (const BrickGrid& g : bricks)
+  {
+    Extent e;
+    const std::string why = OnGrid(g, bricks[0], e);
+    if (!why.empty())
+    {
+      return fail(g, why);
+    }
+    global.push_back(e);
   }
-  return true;
+  whole = Union(global);
+  int at = -1, overlapped = -1;
+  long double uncovered = 0, total = 0;
+  if (Tiles(global, whole, at, overlapped, uncovered, total))
+  {
+    return true;
+  }
+  if (at >= 0)
+  {
+    std::ostringstream o;
+    o << "overlaps the brick of rank " << bricks[overlapped].Rank << " (extent "
+      << ExtentString(bricks[overlapped].E) << "); neighbouring bricks may share only their "
+      << "face's sample layer";
+    return fail(bricks[at], o.str());
+  }
+  std::ostringstream o;
+  o << "the bricks leave " << static_cast<long long>(uncovered) << " of "
+    << static_cast<long long>(total) << " cells of the whole extent " << ExtentString(whole)
+    << " uncovered (a gap between bricks, or a missing brick)";
+  error = o.str();
+  global.clear();
+  return false;
 }
 
 std::vector<Extent> SplitExtent(const Extent& whole, int pieces)

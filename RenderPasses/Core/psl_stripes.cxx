@@ -362,6 +362,81 @@ std::vector<int> TimeBalancer::Update(const std::vector<int>& b, const std::vect
   return this->UpdateWithFixedCosts(b, times, profiles, {}, rate, minHeight);
 }
 
+std::vector<double> TimeBalancer::WithoutFixedCosts(
+  const std::vector<double>& rankTimes, const std::vector<double>& fixed)
+{
+  std::vector<double> times(rankTimes);
+  if (fixed.size() != rankTimes.size())
+  {
+    this->Fixed.clear();
+    return times;
+  }
+  this->Fixed.assign(times.size(), 0.0);
+  for (std::size_t k = 0; k < times.size(); ++k)
+  {
+    const double f = fixed[k] >= 0 && std::isfinite(fixed[k]) ? fixed[k] : 0.0;
+    if (std::isfinite(times[k]) && times[k] >= 0)
+    {
+      times[k] = std::max(times[k] - f, 0.0);
+    }
+    this->Fixed[k] = f;
+  }
+  return times;
+}
+
+void TimeBalancer::LearnStripe(
+  int begin, int end, double time, const std::vector<double>* profile, double rate)
+{
+  const int h = end - begin;
+  // the stripe's time spread over its rows: by the measured profile, or evenly
+  double psum = 0;
+  for (int k = 0; profile && k < h; ++k)
+  {
+    const double v = (*profile)[k];
+    psum += v >= 0 && std::isfinite(v) ? v : 0.0;
+  }
+  if (!(psum > 0))
+  {
+    profile = nullptr;
+  }
+  for (int y = begin; y < end; ++y)
+  {
+    double d = time / h;
+    if (profile)
+    {
+      const double v = (*profile)[y - begin];
+      d = time * (v >= 0 && std::isfinite(v) ? v : 0.0) / psum;
+    }
+    this->RowDensity[y] = this->Seen[y] ? (1.0 - rate) * this->RowDensity[y] + rate * d : d;
+    this->Seen[y] = 1;
+  }
+}
+
+std::vector<double> TimeBalancer::PredictedDensity() const
+{
+  const std::size_t height = this->RowDensity.size();
+  double sum = 0;
+  int seen = 0;
+  for (std::size_t y = 0; y < height; ++y)
+  {
+    sum += this->Seen[y] ? this->RowDensity[y] : 0.0;
+    seen += this->Seen[y] ? 1 : 0;
+  }
+  if (!(sum > 0) || seen == 0)
+  {
+    return {};
+  }
+  const double mean = sum / seen;
+  std::vector<double> density(height);
+  for (std::size_t y = 0; y < height; ++y)
+  {
+    // unseen rows get the mean; a small floor keeps empty regions from collapsing every stripe
+    // onto the busy rows
+    density[y] = (this->Seen[y] ? this->RowDensity[y] : mean) + 1e-3 * mean;
+  }
+  return density;
+}
+
 std::vector<int> TimeBalancer::UpdateWithFixedCosts(const std::vector<int>& b,
   const std::vector<double>& rankTimes, const std::vector<std::vector<double>>& profiles,
   const std::vector<double>& fixed, double rate, int minHeight)
@@ -371,26 +446,8 @@ std::vector<int> TimeBalancer::UpdateWithFixedCosts(const std::vector<int>& b,
   {
     return b;
   }
-  // the fixed part of each rank's time, blended over frames; the rest is the stripe's row cost
-  const bool withFixed = static_cast<int>(fixed.size()) == n;
-  std::vector<double> times(rankTimes);
-  if (withFixed)
-  {
-    this->Fixed.assign(n, 0.0);
-    for (int k = 0; k < n; ++k)
-    {
-      const double f = fixed[k] >= 0 && std::isfinite(fixed[k]) ? fixed[k] : 0.0;
-      if (std::isfinite(times[k]) && times[k] >= 0)
-      {
-        times[k] = std::max(times[k] - f, 0.0);
-      }
-      this->Fixed[k] = f;
-    }
-  }
-  else
-  {
-    this->Fixed.clear();
-  }
+  // the fixed part of each rank's time (the last frame's); the rest is the stripe's row cost
+  const std::vector<double> times = this->WithoutFixedCosts(rankTimes, fixed);
   const int height = b.back();
   if (static_cast<int>(this->RowDensity.size()) != height)
   {
@@ -405,53 +462,16 @@ std::vector<int> TimeBalancer::UpdateWithFixedCosts(const std::vector<int>& b,
     {
       continue;
     }
-    // the stripe's time spread over its rows: by the measured profile, or evenly
-    const std::vector<double>* prof =
-      r < static_cast<int>(profiles.size()) && static_cast<int>(profiles[r].size()) == h
-        ? &profiles[r]
-        : nullptr;
-    double psum = 0;
-    for (int k = 0; prof && k < h; ++k)
-    {
-      const double v = (*prof)[k];
-      psum += v >= 0 && std::isfinite(v) ? v : 0.0;
-    }
-    if (!(psum > 0))
-    {
-      prof = nullptr;
-    }
-    for (int y = b[r]; y < b[r + 1]; ++y)
-    {
-      double d = times[r] / h;
-      if (prof)
-      {
-        const double v = (*prof)[y - b[r]];
-        d = times[r] * (v >= 0 && std::isfinite(v) ? v : 0.0) / psum;
-      }
-      this->RowDensity[y] = this->Seen[y] ? (1.0 - rate) * this->RowDensity[y] + rate * d : d;
-      this->Seen[y] = 1;
-    }
+    const bool profiled =
+      r < static_cast<int>(profiles.size()) && static_cast<int>(profiles[r].size()) == h;
+    this->LearnStripe(b[r], b[r + 1], times[r], profiled ? &profiles[r] : nullptr, rate);
   }
-  double sum = 0;
-  int seen = 0;
-  for (int y = 0; y < height; ++y)
-  {
-    sum += this->Seen[y] ? this->RowDensity[y] : 0.0;
-    seen += this->Seen[y] ? 1 : 0;
-  }
-  if (!(sum > 0) || seen == 0)
+  const std::vector<double> density = this->PredictedDensity();
+  if (density.empty())
   {
     return b;
   }
-  const double mean = sum / seen;
-  std::vector<double> density(height);
-  for (int y = 0; y < height; ++y)
-  {
-    // unseen rows get the mean; a small floor keeps empty regions from collapsing every stripe
-    // onto the busy rows
-    density[y] = (this->Seen[y] ? this->RowDensity[y] : mean) + 1e-3 * mean;
-  }
-  if (!withFixed)
+  if (this->Fixed.empty())
   {
     return QuantiseBoundaries(InvertCumulative(density, n), height, minHeight);
   }

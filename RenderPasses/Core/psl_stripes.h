@@ -199,6 +199,18 @@ public:
   const std::vector<double>& FixedCosts() const { return this->Fixed; }
 
 private:
+  // Each rank's time less its fixed cost (which Fixed keeps), or the times as they are (Fixed
+  // cleared) when `fixed` does not have one value a rank.
+  std::vector<double> WithoutFixedCosts(
+    const std::vector<double>& times, const std::vector<double>& fixed);
+  // Blend `time` of the stripe [begin, end) into the rows' learned cost at `rate`, spread by
+  // `profile` (one weight a row) or evenly.
+  void LearnStripe(
+    int begin, int end, double time, const std::vector<double>* profile, double rate);
+  // The next frame's cost per row: the learned one, the mean where nothing was learned, plus a
+  // small floor; empty while nothing has a positive cost.
+  std::vector<double> PredictedDensity() const;
+
   std::vector<double> RowDensity;
   std::vector<unsigned char> Seen;
   std::vector<double> Fixed;
