@@ -703,8 +703,8 @@ void vtkPSLStripeCompositer::UpdateBalancers(const std::vector<std::vector<doubl
     // a rank's own work before the gather (the root's includes the other props), so that
     // time-based balancing equalises the critical path up to the assembly
     auto& st = this->RankStats[r];
-    for (const char* stage :
-      { "count", "delegate", "noise", "brick", "projection", "lic", "shade", "readback", "encode" })
+    for (const char* stage : { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
+           "shade", "readback", "encode" })
     {
       times[r] += st[std::string("cpu.") + stage];
     }

@@ -509,7 +509,7 @@ public:
    * The last parallel frame: stripe boundaries (ranks + 1 values, row 0 at the bottom; empty after
    * a single-rank frame), the error reported on every rank (empty when none), and on the root
    * each rank's statistics: keys "cpu.<stage>" and "wall.<stage>" (seconds; stages count,
-   * projection, lic, shade, readback, encode; delegate, decode, composite and balance (the
+   * projection, colors, lic, shade, readback, encode; delegate, decode, composite and balance (the
    * balancer's model update) for the root), "work"
    * (the sum of those before the gather: what time-based balancing equalises), "own.begin",
    * "own.end", "proj.begin", "proj.end", "bytes" (received from that rank), "raw" (its stripe's
