@@ -241,6 +241,97 @@ void RunMode(
   }
   js << "]";
 }
+
+// The benchmark's options from the command line (the scene's into `opt`).
+Options ReadOptions(int argc, char* argv[], SceneOptions& opt)
+{
+  opt.Width = std::stoi(Arg(argc, argv, "--width", "800"));
+  opt.Height = std::stoi(Arg(argc, argv, "--height", "800"));
+  opt.VolumeResolution = std::stoi(Arg(argc, argv, "--volume", "128"));
+  Options o;
+  o.Frames = std::stoi(Arg(argc, argv, "--frames", "36"));
+  o.Degrees = std::stod(Arg(argc, argv, "--degrees", "10"));
+  o.Modes = Arg(argc, argv, "--modes", "static,time,pixel");
+  o.JsonPath = Arg(argc, argv, "--json", "");
+  o.Warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
+  o.LinkReplay = HasFlag(argc, argv, "--link-replay");
+  // --seam-check 0: no comparison of each mode's last frame with a one-rank render (bricked, it
+  // needs the whole field on the root)
+  o.SeamCheck = Arg(argc, argv, "--seam-check", "1") != "0";
+  // --bricked: every rank generates and keeps only its brick of the field (the analytic source
+  // computes just the requested sub-extent), the scene's own volume is a token 8^3
+  o.Bricked = HasFlag(argc, argv, "--bricked");
+  o.FieldN = opt.VolumeResolution;
+  if (o.Bricked)
+  {
+    opt.VolumeResolution = 8;
+  }
+  return o;
+}
+
+// The pass's settings of the benchmark (the recorded tables' where they differ from the defaults).
+void ConfigurePass(vtkParallelSurfaceLICPass* pass, int argc, char* argv[])
+{
+  pass->MeasureStageTimesOn();
+  pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
+  // RK4, the integrator of the reference and of the recorded tables (the pass's default is RK2)
+  pass->SetIntegrator(vtkParallelSurfaceLICPass::RK4);
+  // --enhanced 0 and --zone-scale S: diagnostics of the stripes' overheads (single-pass LIC;
+  // buffer zones S times their needed height: 0 gives seams)
+  pass->SetEnhancedLIC(Arg(argc, argv, "--enhanced", "1") != "0");
+  pass->SetBufferZoneScale(std::stod(Arg(argc, argv, "--zone-scale", "1")));
+  // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
+  pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
+  pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
+}
+
+// Every mode of o.Modes in turn, each with its last frame compared with a one-rank render; the
+// JSON document (complete on the root).
+std::string RunModes(vtkMPIController* ctrl, Scene& sc, const Options& o, int width, int height)
+{
+  const int rank = ctrl->GetLocalProcessId(), n = ctrl->GetNumberOfProcesses();
+  vtkParallelSurfaceLICPass* pass = sc.Pass;
+  std::ostringstream js;
+  js.precision(6);
+  js << "{\"ranks\": " << n << ", \"width\": " << width << ", \"height\": " << height
+     << ", \"volume\": " << o.FieldN << ", \"bricked\": " << (o.Bricked ? "true" : "false")
+     << ", \"frames\": " << o.Frames << ", \"degrees\": " << o.Degrees
+     << ", \"warmup\": " << o.Warmup << ", \"steps\": " << pass->GetNumberOfSteps()
+     << ", \"step_size\": " << pass->GetStepSize() << ", \"modes\": {";
+  std::vector<LastFrame> lastFrames;
+  vtkSmartPointer<vtkImageData> wholeField;
+  std::istringstream ms(o.Modes);
+  std::string mode;
+  bool firstMode = true;
+  while (std::getline(ms, mode, ','))
+  {
+    js << (firstMode ? "" : ", ");
+    firstMode = false;
+    RunMode(ctrl, sc, o, mode, js);
+    // seam check of the last frame: the root renders it alone and compares
+    if (rank == 0 && o.SeamCheck)
+    {
+      LastFrame lf;
+      lf.Mode = mode;
+      lf.Image = ReadRGB(sc.Window, lf.Width, lf.Height);
+      sc.Actor->GetOrientation(lf.Orientation);
+      lastFrames.push_back(lf);
+      // bricked above 256^3: after the last mode (the whole field is generated only then, so it
+      // never counts in the timed frames' memory)
+      if (!o.Bricked || o.FieldN <= 256)
+      {
+        js << CompareWithOneRank(sc, lastFrames.back(), o, n, wholeField);
+        lastFrames.clear();
+      }
+    }
+  }
+  for (const LastFrame& lf : lastFrames)
+  {
+    js << CompareWithOneRank(sc, lf, o, n, wholeField);
+  }
+  js << "}}\n";
+  return js.str();
+}
 }
 
 int main(int argc, char* argv[])
@@ -252,30 +343,9 @@ int main(int argc, char* argv[])
   const int n = ctrl->GetNumberOfProcesses();
   {
     SceneOptions opt;
-    opt.Width = std::stoi(Arg(argc, argv, "--width", "800"));
-    opt.Height = std::stoi(Arg(argc, argv, "--height", "800"));
-    opt.VolumeResolution = std::stoi(Arg(argc, argv, "--volume", "128"));
-    Options o;
-    o.Frames = std::stoi(Arg(argc, argv, "--frames", "36"));
-    o.Degrees = std::stod(Arg(argc, argv, "--degrees", "10"));
-    o.Modes = Arg(argc, argv, "--modes", "static,time,pixel");
-    o.JsonPath = Arg(argc, argv, "--json", "");
-    o.Warmup = std::stoi(Arg(argc, argv, "--warmup", "5"));
-    o.LinkReplay = HasFlag(argc, argv, "--link-replay");
-    // --seam-check 0: no comparison of each mode's last frame with a one-rank render (bricked, it
-    // needs the whole field on the root)
-    o.SeamCheck = Arg(argc, argv, "--seam-check", "1") != "0";
-    // --bricked: every rank generates and keeps only its brick of the field (the analytic source
-    // computes just the requested sub-extent), the scene's own volume is a token 8^3
-    o.Bricked = HasFlag(argc, argv, "--bricked");
-    o.FieldN = opt.VolumeResolution;
-    if (o.Bricked)
-    {
-      opt.VolumeResolution = 8;
-    }
+    const Options o = ReadOptions(argc, argv, opt);
     Scene sc;
     MakeScene(Arg(argc, argv, "--scene", "teapot"), opt, sc);
-    vtkParallelSurfaceLICPass* pass = sc.Pass;
     // --zoom Z: the camera closer (Z > 1) or farther, for frames of other covered-pixel counts
     const double zoom = std::stod(Arg(argc, argv, "--zoom", "1"));
     if (zoom != 1.0)
@@ -286,68 +356,20 @@ int main(int argc, char* argv[])
     if (o.Bricked)
     {
       // --bricks-per-rank K: the field in n*K bricks, rank r holding K neighbouring ones
-      LoadLocalBricks(
-        pass, n, rank, o.FieldN, std::max(1, std::stoi(Arg(argc, argv, "--bricks-per-rank", "1"))));
+      LoadLocalBricks(sc.Pass, n, rank, o.FieldN,
+        std::max(1, std::stoi(Arg(argc, argv, "--bricks-per-rank", "1"))));
     }
-    pass->MeasureStageTimesOn();
-    pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
-    // RK4, the integrator of the reference and of the recorded tables (the pass's default is RK2)
-    pass->SetIntegrator(vtkParallelSurfaceLICPass::RK4);
-    // --enhanced 0 and --zone-scale S: diagnostics of the stripes' overheads (single-pass LIC;
-    // buffer zones S times their needed height: 0 gives seams)
-    pass->SetEnhancedLIC(Arg(argc, argv, "--enhanced", "1") != "0");
-    pass->SetBufferZoneScale(std::stod(Arg(argc, argv, "--zone-scale", "1")));
-    // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
-    pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
-    pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
-    std::ostringstream js;
-    js.precision(6);
-    js << "{\"ranks\": " << n << ", \"width\": " << opt.Width << ", \"height\": " << opt.Height
-       << ", \"volume\": " << o.FieldN << ", \"bricked\": " << (o.Bricked ? "true" : "false")
-       << ", \"frames\": " << o.Frames << ", \"degrees\": " << o.Degrees
-       << ", \"warmup\": " << o.Warmup << ", \"steps\": " << pass->GetNumberOfSteps()
-       << ", \"step_size\": " << pass->GetStepSize() << ", \"modes\": {";
-    std::vector<LastFrame> lastFrames;
-    vtkSmartPointer<vtkImageData> wholeField;
-    std::istringstream ms(o.Modes);
-    std::string mode;
-    bool firstMode = true;
-    while (std::getline(ms, mode, ','))
-    {
-      js << (firstMode ? "" : ", ");
-      firstMode = false;
-      RunMode(ctrl, sc, o, mode, js);
-      // seam check of the last frame: the root renders it alone and compares
-      if (rank == 0 && o.SeamCheck)
-      {
-        LastFrame lf;
-        lf.Mode = mode;
-        lf.Image = ReadRGB(sc.Window, lf.Width, lf.Height);
-        sc.Actor->GetOrientation(lf.Orientation);
-        lastFrames.push_back(lf);
-        // bricked above 256^3: after the last mode (the whole field is generated only then, so it
-        // never counts in the timed frames' memory)
-        if (!o.Bricked || o.FieldN <= 256)
-        {
-          js << CompareWithOneRank(sc, lastFrames.back(), o, n, wholeField);
-          lastFrames.clear();
-        }
-      }
-    }
-    for (const LastFrame& lf : lastFrames)
-    {
-      js << CompareWithOneRank(sc, lf, o, n, wholeField);
-    }
-    js << "}}\n";
+    ConfigurePass(sc.Pass, argc, argv);
+    const std::string js = RunModes(ctrl, sc, o, opt.Width, opt.Height);
     if (rank == 0)
     {
       if (o.JsonPath.empty())
       {
-        std::cout << js.str();
+        std::cout << js;
       }
       else
       {
-        std::ofstream(o.JsonPath) << js.str();
+        std::ofstream(o.JsonPath) << js;
       }
     }
   }

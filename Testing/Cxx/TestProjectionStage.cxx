@@ -532,7 +532,9 @@ int CheckOneDraw(vtkRenderWindow* win, vtkRenderer* ren, vtkActor* actor, vtkIma
   return failures;
 }
 
-int main()
+// The test plane with its vector field "V" and the mask array "M" (the plane parameter s of each
+// point).
+vtkSmartPointer<vtkPolyData> TestPlane()
 {
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(O[0], O[1], O[2]);
@@ -540,22 +542,25 @@ int main()
   plane->SetPoint2(O[0] + B[0], O[1] + B[1], O[2] + B[2]);
   plane->SetResolution(12, 9);
   plane->Update();
-  vtkPolyData* pd = plane->GetOutput();
+  vtkSmartPointer<vtkPolyData> pd = plane->GetOutput();
   pd->GetPointData()->AddArray(FieldArray(pd));
+  vtkNew<vtkFloatArray> m;
+  m->SetName("M");
+  m->SetNumberOfTuples(pd->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
   {
-    // the mask array "M": the plane parameter s of each point
-    vtkNew<vtkFloatArray> m;
-    m->SetName("M");
-    m->SetNumberOfTuples(pd->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-    {
-      double p[3], s = 0, t = 0;
-      pd->GetPoint(i, p);
-      Params(p, s, t);
-      m->SetValue(i, static_cast<float>(s));
-    }
-    pd->GetPointData()->AddArray(m);
+    double p[3], s = 0, t = 0;
+    pd->GetPoint(i, p);
+    Params(p, s, t);
+    m->SetValue(i, static_cast<float>(s));
   }
+  pd->GetPointData()->AddArray(m);
+  return pd;
+}
+
+int main()
+{
+  vtkSmartPointer<vtkPolyData> pd = TestPlane();
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(pd);
   mapper->ScalarVisibilityOff();
