@@ -217,31 +217,48 @@ void SetVectorReplacements(vtkActor* actor, int variant, bool withColors)
   }
 }
 
-// The mapper that draws a surface's image-space vectors: a vtkOpenGLPolyDataMapper of the
+// The vector mapper of `slot` (created with `uniforms` when missing, `created` then true), its
+// replacements those of `variant` (replaced when it changes), its input `input`.
+vtkActor* PrepareSlot(vtkSmartPointer<vtkActor>& slot, int& slotVariant, int variant,
+  bool withColors, vtkPolyData* input, vtkCommand* uniforms, bool& created)
+{
+  created = !slot;
+  if (created)
+  {
+    slot = NewVectorActor(uniforms);
+  }
+  if (slotVariant != variant)
+  {
+    SetVectorReplacements(slot, variant, withColors);
+    slotVariant = variant;
+  }
+  vtkMapper* mapper = slot->GetMapper();
+  if (mapper->GetInputDataObject(0, 0) != input)
+  {
+    mapper->SetInputDataObject(0, input);
+  }
+  return slot;
+}
+
+// The actor that draws a surface's image-space vectors: a vtkOpenGLPolyDataMapper of the
 // surface's VectorInput, its lighting replaced by the projection of the shader variant
-// `variant` (replaced when it changes).
-void PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g, int variant)
+// `variant`.
+vtkActor* PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g, int variant)
 {
   if (!g.VectorUniforms)
   {
     g.VectorUniforms = vtkSmartPointer<VectorUniforms>::New();
   }
-  if (!g.VectorMapper)
+  bool created = false;
+  vtkActor* drawn = PrepareSlot(
+    g.VectorActor, g.VectorVariant, variant, false, g.VectorInput, g.VectorUniforms, created);
+  if (created)
   {
-    g.VectorActor = NewVectorActor(g.VectorUniforms);
-    g.VectorMapper = vtkPolyDataMapper::SafeDownCast(g.VectorActor->GetMapper());
+    g.VectorMapper = vtkPolyDataMapper::SafeDownCast(drawn->GetMapper());
     g.VectorMapper->ScalarVisibilityOff();
-    g.VectorActor->GetProperty()->LightingOff(); // the vectors replace the lighting
+    drawn->GetProperty()->LightingOff(); // the vectors replace the lighting
   }
-  if (g.VectorVariant != variant)
-  {
-    SetVectorReplacements(g.VectorActor, variant, false);
-    g.VectorVariant = variant;
-  }
-  if (g.VectorMapper->GetInput() != g.VectorInput)
-  {
-    g.VectorMapper->SetInputData(g.VectorInput);
-  }
+  return drawn;
 }
 
 // The actor that draws a surface's colours and vectors in one draw (vtkPSLColorVectors.h): its
@@ -253,24 +270,13 @@ vtkActor* PrepareOneDrawMapper(
   {
     g.VectorUniforms = vtkSmartPointer<VectorUniforms>::New();
   }
-  if (!g.ColorVectorMapper)
-  {
-    g.ColorVectorActor = NewVectorActor(g.VectorUniforms);
-    g.ColorVectorMapper = vtkPolyDataMapper::SafeDownCast(g.ColorVectorActor->GetMapper());
-  }
-  if (g.ColorVectorVariant != variant)
-  {
-    SetVectorReplacements(g.ColorVectorActor, variant, true);
-    g.ColorVectorVariant = variant;
-  }
-  vtkPolyData* input = psl::onedraw::ColorVectorInput(g, surface);
-  if (g.ColorVectorMapper->GetInput() != input)
-  {
-    g.ColorVectorMapper->SetInputData(input);
-  }
-  psl::onedraw::MirrorColoring(actor, g.ColorVectorActor);
-  return g.ColorVectorActor;
+  bool created = false;
+  vtkActor* drawn = PrepareSlot(g.ColorVectorActor, g.ColorVectorVariant, variant, true,
+    psl::onedraw::ColorVectorInput(g, surface), g.VectorUniforms, created);
+  psl::onedraw::MirrorColoring(actor, drawn);
+  return drawn;
 }
+
 // The normal matrix (inverse transpose of the model-view's 3x3), column-major.
 void NormalMatrix(vtkMatrix4x4* mcvc, float out[9])
 {
@@ -546,16 +552,9 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
     {
       continue;
     }
-    vtkActor* drawn = nullptr;
-    if (r.OneDraw)
-    {
-      drawn = PrepareOneDrawMapper(g, actor, r.Geometry->GetInput()->SurfaceOf(actor), variant);
-    }
-    else
-    {
-      PrepareVectorMapper(g, variant);
-      drawn = g.VectorActor;
-    }
+    vtkActor* drawn =
+      r.OneDraw ? PrepareOneDrawMapper(g, actor, r.Geometry->GetInput()->SurfaceOf(actor), variant)
+                : PrepareVectorMapper(g, variant);
     auto* u = static_cast<VectorUniforms*>(g.VectorUniforms.GetPointer());
     vtkNew<vtkMatrix4x4> mcvc;
     vtkMatrix4x4::Multiply4x4(wcvc, actor->GetMatrix(), mcvc);

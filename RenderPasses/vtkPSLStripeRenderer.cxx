@@ -247,9 +247,8 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   r.MaskThreshold = this->MaskOf(said).Threshold;
   // the colours in the vectors' draw where the actors allow it, else first: the vector pass then
   // writes each pixel's mask flag into their alpha
-  const std::string twoDraws =
-    r.BricksOnly ? std::string() : vtkPSLProjectionStage::WhyNotOneDraw(r);
-  r.OneDraw = !r.BricksOnly && twoDraws.empty();
+  const std::string twoDraws = vtkPSLProjectionStage::WhyNotOneDraw(r);
+  r.OneDraw = twoDraws.empty();
   this->Toc("projection");
   if (r.OneDraw)
   {

@@ -676,11 +676,11 @@ void vtkPSLSurfaceGeometry::ReleaseGraphicsResources(vtkWindow* w, bool contextL
   }
   for (auto& s : this->Surfaces)
   {
-    for (vtkPolyDataMapper* m : { s.second->VectorMapper.Get(), s.second->ColorVectorMapper.Get() })
+    for (vtkActor* a : { s.second->VectorActor.Get(), s.second->ColorVectorActor.Get() })
     {
-      if (m)
+      if (a)
       {
-        m->ReleaseGraphicsResources(w);
+        a->GetMapper()->ReleaseGraphicsResources(w);
       }
     }
   }

@@ -81,9 +81,9 @@ public:
     int VectorVariant = -1;                     // the replacements' variant (-1: none yet)
     /// The colours and the vectors in one draw (vtkPSLColorVectors.h): VectorInput with the LIC
     /// surface's point arrays (the colours' scalars, its normals), drawn by a second mapper
-    /// whose colouring mirrors the actor's and whose actor shares the actor's property.
+    /// (ColorVectorActor's) whose colouring mirrors the actor's and whose actor shares the
+    /// actor's property.
     vtkSmartPointer<vtkPolyData> ColorVectorInput;
-    vtkSmartPointer<vtkPolyDataMapper> ColorVectorMapper;
     vtkSmartPointer<vtkActor> ColorVectorActor;
     vtkMTimeType ColorVectorInputTime = 0; // the BuildTime ColorVectorInput was made for
     int ColorVectorVariant = -1;
