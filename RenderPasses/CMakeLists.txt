@@ -41,6 +41,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLShadeStage
     vtkPSLPixelCountStage
     vtkPSLStripeRenderer
+    vtkPSLVectorMapper
   SOURCES
     vtkPSLColorVectors.cxx
     vtkPSLGLUtilities.cxx

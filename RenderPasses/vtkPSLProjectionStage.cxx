@@ -20,6 +20,7 @@
 #include "vtkPSLGLUtilities.h"
 #include "vtkPSLSurfaceGeometry.h"
 #include "vtkPSLSurfaceInput.h"
+#include "vtkPSLVectorMapper.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -174,7 +175,7 @@ enum VectorVariant
 // uniforms set by `uniforms`.
 vtkSmartPointer<vtkActor> NewVectorActor(vtkCommand* uniforms)
 {
-  vtkNew<vtkOpenGLPolyDataMapper> mapper;
+  vtkNew<vtkPSLVectorMapper> mapper;
   mapper->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
   mapper->MapDataArrayToVertexAttribute(
     "pslVectorMC", "pslVectors", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
@@ -274,6 +275,10 @@ vtkActor* PrepareOneDrawMapper(
   vtkActor* drawn = PrepareSlot(g.ColorVectorActor, g.ColorVectorVariant, variant, true,
     psl::onedraw::ColorVectorInput(g, surface), g.VectorUniforms, created);
   psl::onedraw::MirrorColoring(actor, drawn);
+  // the position and normal that VTK's lit shader interpolates anyway (vtkPSLVectorMapper.h)
+  auto* mapper = static_cast<vtkPSLVectorMapper*>(drawn->GetMapper());
+  mapper->ShareViewVaryingsOn();
+  mapper->SetShareNormals(g.NormalsFromInput);
   return drawn;
 }
 

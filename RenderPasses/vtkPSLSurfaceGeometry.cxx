@@ -132,8 +132,8 @@ vtkSmartPointer<vtkPolyData> VectorPolyData(const std::vector<float>& pts,
   return out;
 }
 
-// The points, and the finite point normals of the input or computed ones.
-void HostArrays(vtkPolyData* pd, std::vector<float>& pts, std::vector<unsigned int>& tris,
+// The points, and the finite point normals of the input or computed ones; true: the input's.
+bool HostArrays(vtkPolyData* pd, std::vector<float>& pts, std::vector<unsigned int>& tris,
   std::vector<float>& nrm)
 {
   const vtkIdType np = pd->GetNumberOfPoints();
@@ -167,6 +167,7 @@ void HostArrays(vtkPolyData* pd, std::vector<float>& pts, std::vector<unsigned i
   {
     ComputeNormals(pts, tris, nrm);
   }
+  return normalsOk;
 }
 
 vtkDataArray* PointVectors(vtkPolyData* pd, const std::string& name)
@@ -374,7 +375,7 @@ vtkPSLSurfaceGeometry::Surface& vtkPSLSurfaceGeometry::Build(
   g.Release();
   std::vector<float> pts, nrm;
   std::vector<unsigned int> tris;
-  HostArrays(pd, pts, tris, nrm);
+  g.NormalsFromInput = HostArrays(pd, pts, tris, nrm);
   const vtkIdType np = pd->GetNumberOfPoints();
   std::vector<float> vec(3 * np, 0.0f);
   if (!volumeMode)

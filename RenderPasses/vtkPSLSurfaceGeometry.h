@@ -90,6 +90,9 @@ public:
     /// With a mask array (SetMaskArray()): empty when VectorInput holds it as "pslMask", else
     /// why not (missing, or not one component).
     std::string MaskProblem;
+    /// Whether "pslNormals" are the surface's own point normals (all finite), the normals the
+    /// actor's mapper reads too; otherwise they are computed from the triangles.
+    bool NormalsFromInput = false;
 
     Surface();
     ~Surface();

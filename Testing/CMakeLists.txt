@@ -22,6 +22,7 @@ add_executable(psl_unit_tests
   Cxx/TestTileCodec.cxx
   Cxx/TestBricks.cxx
   Cxx/TestContrast.cxx
+  Cxx/TestSharedVaryings.cxx
   Cxx/TestPixelBalancer.cxx
   Cxx/TestFrameData.cxx)
 target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")

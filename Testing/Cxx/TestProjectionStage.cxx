@@ -25,6 +25,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPSLProjectionStage.h"
 #include "vtkPSLSurfaceGeometry.h"
+#include "vtkPSLVectorMapper.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -219,6 +220,8 @@ struct Projected
   std::vector<float> Vectors, Depth;
   psl::ProjectedField Field;
   bool Ok = false;
+  // the one draw: whether it read VTK's interpolated position and normal (vtkPSLVectorMapper)
+  bool SharedPosition = false, SharedNormal = false;
 };
 
 using DrawPath = vtkPSLProjectionStage::Request::DrawPath;
@@ -291,6 +294,14 @@ Projected Project(vtkOpenGLRenderWindow* ctx, vtkRenderer* ren, vtkActor* actor,
   out.Vectors.assign(v->GetPointer(0), v->GetPointer(0) + v->GetNumberOfValues());
   out.Depth.assign(d->GetPointer(0), d->GetPointer(0) + d->GetNumberOfValues());
   out.Ok = out.Vectors.size() == 2u * W * fh && out.Depth.size() == 1u * W * fh;
+  if (oneDraw)
+  {
+    vtkPSLSurfaceGeometry::Surface& g = geometry->Build(actor, r.VolumeMode, r.VectorArray);
+    auto* m = g.ColorVectorActor ? vtkPSLVectorMapper::SafeDownCast(g.ColorVectorActor->GetMapper())
+                                 : nullptr;
+    out.SharedPosition = m && m->GetSharedPosition();
+    out.SharedNormal = m && m->GetSharedNormal();
+  }
   stage->ReleaseGraphicsResources(ctx, false);
   geometry->ReleaseGraphicsResources(ctx, false);
   return out;
@@ -487,6 +498,12 @@ int CheckOneDraw(vtkRenderWindow* win, vtkRenderer* ren, vtkActor* actor, vtkIma
     return 1;
   }
   failures += Check("point vectors, one draw", Compare(one, e, 0, H, true, 0), 0.01, 0.1, 1e-4);
+  // (the plane's point normals are the mapper's too: both of VTK's interpolants are read)
+  const bool shared = one.SharedPosition && one.SharedNormal;
+  std::printf("projection stage, one draw: VTK's interpolated position %s, normal %s  %s\n",
+    one.SharedPosition ? "read" : "not read", one.SharedNormal ? "read" : "not read",
+    shared ? "PASS" : "FAIL");
+  failures += shared ? 0 : 1;
   failures += CheckColors(one, rendered());
   int maskDiffers = 0;
   for (std::size_t i = 3; i < one.Field.Colors.size(); i += 4)

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPSLVectorMapper.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkShader.h"
+
+#include "psl_shared_varyings.h"
+
+#include <ostream>
+#include <string>
+
+vtkStandardNewMacro(vtkPSLVectorMapper);
+
+//------------------------------------------------------------------------------
+void vtkPSLVectorMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  this->SharedPosition = this->SharedNormal = false;
+  vtkShader* vs = shaders[vtkShader::Vertex];
+  vtkShader* fs = shaders[vtkShader::Fragment];
+  if (!this->ShareViewVaryings || !vs || !fs)
+  {
+    return;
+  }
+  vtkShader* gs = shaders[vtkShader::Geometry];
+  std::string fsSource = fs->GetSource();
+  const psl::SharedVaryings shared = psl::ShareViewVaryings(
+    vs->GetSource(), gs ? gs->GetSource() : std::string(), fsSource, this->ShareNormals);
+  if (shared.Position || shared.Normal)
+  {
+    fs->SetSource(fsSource);
+  }
+  this->SharedPosition = shared.Position;
+  this->SharedNormal = shared.Normal;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLVectorMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ShareViewVaryings: " << this->ShareViewVaryings << "\n";
+  os << indent << "ShareNormals: " << this->ShareNormals << "\n";
+  os << indent << "SharedPosition: " << this->SharedPosition << "\n";
+  os << indent << "SharedNormal: " << this->SharedNormal << "\n";
+}
