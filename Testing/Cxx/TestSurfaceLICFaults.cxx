@@ -116,6 +116,262 @@ std::size_t SurfacePixels(const std::vector<float>& rgb)
   }
   return n;
 }
+
+// The scene of every check, its one-rank reference (the root's) and this rank's piece.
+struct Context
+{
+  Scene& Sc;
+  vtkParallelSurfaceLICPass* Pass;
+  vtkPolyDataMapper* Mapper;
+  vtkSmartPointer<vtkPolyData> Whole, Piece;
+  std::vector<float> Ref;         // the root's one-rank image
+  std::vector<std::uint8_t> Mask; // its covered pixels
+  int W = 0, H = 0;
+};
+
+// The one-rank reference (root only: StripeCompositing off is not collective).
+void RenderReference(Context& c)
+{
+  if (Rank != 0)
+  {
+    return;
+  }
+  c.Pass->StripeCompositingOff();
+  vtkPSLPassTesting::SetCaptureIntermediates(c.Pass, true);
+  c.Sc.Window->Render();
+  c.Ref = ReadRGB(c.Sc.Window, c.W, c.H);
+  vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(c.Pass);
+  c.Mask.resize(static_cast<std::size_t>(c.W) * c.H);
+  for (std::size_t k = 0; k < c.Mask.size(); ++k)
+  {
+    c.Mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
+  }
+  vtkPSLPassTesting::SetCaptureIntermediates(c.Pass, false);
+  c.Pass->StripeCompositingOn();
+}
+
+struct Fault
+{
+  const char* Stage;
+  bool RootOnly; // a stage only the root runs (the pixel count)
+  bool NonRoot;  // a stage only non-root ranks run (the read-back of the stripe)
+};
+
+// Root: whether the failed rank's rows show the surface without LIC (and which rows).
+bool FailedRowsPlain(Context& c, const Fault& f, int bad, std::string& detail)
+{
+  vtkNew<vtkIntArray> b;
+  c.Pass->GetLastStripeBoundaries(b);
+  int rb = 0, re = c.H;
+  // (a failed composite loses every stripe: the whole image falls back)
+  if (Ranks > 1 && b->GetNumberOfTuples() == Ranks + 1 && std::strcmp(f.Stage, "composite") != 0)
+  {
+    rb = b->GetValue(bad);
+    re = b->GetValue(bad + 1);
+  }
+  int w2, h2;
+  const std::vector<float> img = ReadRGB(c.Sc.Window, w2, h2);
+  const double frac = SurfaceFraction(img, c.Mask, c.W, rb, re);
+  const char* fallback = c.Pass->GetLastStageStatus("fallback");
+  detail = "rows " + std::to_string(rb) + ".." + std::to_string(re) + ": " +
+           std::to_string(100 * frac) + "% of the surface drawn";
+  return frac >= 0.95 &&
+         std::string(c.Pass->GetLastStagePlan()).find("fallback:") != std::string::npos &&
+         fallback && std::string(fallback) == "ran";
+}
+
+// A rank-local failure in one stage: every rank reports it in time, the failed rows fall back.
+void StageFault(Context& c, const Fault& f)
+{
+  if ((f.NonRoot || f.RootOnly) && Ranks == 1)
+  {
+    return; // no such stage on one rank
+  }
+  vtkParallelSurfaceLICPass* pass = c.Pass;
+  const int bad = f.RootOnly ? 0 : Ranks - 1;
+  pass->SetLoadBalancing(f.RootOnly ? vtkParallelSurfaceLICPass::PIXEL_COUNTING
+                                    : vtkParallelSurfaceLICPass::STATIC_STRIPES);
+  vtkPSLPassTesting::InjectFailure(pass, f.Stage, bad);
+  const double t0 = psl::WallSeconds();
+  c.Sc.Window->Render();
+  const double seconds = psl::WallSeconds() - t0;
+  const std::string err = pass->GetLastError();
+  const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";
+  const bool named = !err.empty() && err.find(tag) != std::string::npos;
+  Verdict(named && seconds < 30.0, std::string("failure '") + f.Stage + "' on rank " +
+                                     std::to_string(bad) + ": every rank reports it within 30 s (" +
+                                     std::to_string(seconds) + " s; \"" +
+                                     err.substr(0, err.find('\n')) + "\")");
+  std::string detail;
+  const bool plain = Rank == 0 ? FailedRowsPlain(c, f, bad, detail) : true;
+  Verdict(plain, std::string("failure '") + f.Stage +
+                   "': the failed rows show the surface without LIC (" + detail + ")");
+  vtkPSLPassTesting::InjectFailure(pass, "");
+}
+
+// Rank-local failures in every stage, then a clean frame.
+void StageFaults(Context& c)
+{
+  const Fault faults[] = { { "projection", false, false }, { "lic", false, false },
+    { "shade", false, false }, { "readback", false, true }, { "exception", false, false },
+    { "glerror", false, false }, { "alloc", false, false }, { "count", true, false },
+    { "composite", true, false } };
+  for (const Fault& f : faults)
+  {
+    StageFault(c, f);
+  }
+  c.Sc.Window->Render();
+  Verdict(std::strlen(c.Pass->GetLastError()) == 0, "the frame after the failures is clean");
+}
+
+// Distributed surfaces (each rank a piece): a clean frame equals the one-rank image.
+void DistributedPieces(Context& c)
+{
+  vtkParallelSurfaceLICPass* pass = c.Pass;
+  pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
+  pass->DistributedSurfacesOn();
+  pass->OtherPropsOnEveryRankOn();
+  c.Piece = Piece(c.Whole, Rank, Ranks);
+  c.Mapper->SetInputData(c.Piece);
+  c.Sc.Window->Render();
+  c.Sc.Window->Render(); // (pixel counting's shares settle)
+  bool ok = std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0;
+  std::string detail;
+  if (Rank == 0)
+  {
+    int w2, h2;
+    const std::vector<float> img = ReadRGB(c.Sc.Window, w2, h2);
+    const psl::ErrorStats st =
+      psl::CompareImages(img.data(), c.Ref.data(), c.Mask.data(), c.W, c.H, 3);
+    ok = ok && st.FractionWithin >= 0.999 && st.Max <= 16.0 / 255 && st.WorstBandMean <= 0.25 / 255;
+    detail = st.ToString();
+  }
+  Verdict(ok, "distributed pieces against the one-rank image: " + detail);
+}
+
+// A failure in one rank's projection of its pieces: they are missing from every stripe, so every
+// rank draws its pieces without LIC over the whole image; the next frame is clean.
+void DistributedProjectionFault(Context& c)
+{
+  vtkParallelSurfaceLICPass* pass = c.Pass;
+  const int bad = Ranks - 1;
+  vtkPSLPassTesting::InjectFailure(pass, "projection", bad);
+  c.Sc.Window->Render();
+  vtkPSLPassTesting::InjectFailure(pass, "");
+  const std::string err = pass->GetLastError();
+  const std::string plan = pass->GetLastStagePlan();
+  const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";
+  int w2, h2;
+  const std::size_t drawn = SurfacePixels(ReadRGB(c.Sc.Window, w2, h2));
+  const bool ok = !err.empty() && err.find(tag) != std::string::npos &&
+                  plan.find("fallback: the LIC surfaces drawn without LIC in rows 0.." +
+                            std::to_string(h2)) != std::string::npos &&
+                  drawn > 300;
+  Verdict(ok, "distributed pieces, failure 'projection' on rank " + std::to_string(bad) +
+                ": every rank reports it and draws its piece without LIC over the whole image (" +
+                std::to_string(drawn) + " pixels here)");
+  c.Sc.Window->Render();
+  Verdict(std::strlen(pass->GetLastError()) == 0, "the next distributed frame is clean");
+}
+
+struct BadVectorCase
+{
+  const char* Name;
+  const char* Expect;
+};
+
+// This rank's piece with the vectors as `bd` says: missing, 2 components, or cell data.
+vtkSmartPointer<vtkPolyData> PieceWithBadVectors(vtkPolyData* whole, const BadVectorCase& bd)
+{
+  vtkSmartPointer<vtkPolyData> p = Piece(whole, Rank, Ranks);
+  vtkNew<vtkPointData> pdata; // without "Velocity"
+  p->GetPointData()->ShallowCopy(pdata);
+  if (std::strcmp(bd.Name, "2 components") == 0)
+  {
+    vtkNew<vtkDoubleArray> two;
+    two->SetName("Velocity");
+    two->SetNumberOfComponents(2);
+    two->SetNumberOfTuples(p->GetNumberOfPoints());
+    two->Fill(1.0);
+    p->GetPointData()->AddArray(two);
+  }
+  else if (std::strcmp(bd.Name, "cell data") == 0)
+  {
+    vtkNew<vtkFloatArray> cv;
+    cv->SetName("Velocity");
+    cv->SetNumberOfComponents(3);
+    cv->SetNumberOfTuples(p->GetNumberOfCells());
+    cv->Fill(1.0);
+    p->GetCellData()->AddArray(cv);
+  }
+  return p;
+}
+
+// One rank's piece with bad vectors: the warning naming it reaches every rank, no error, and
+// that rank draws its piece without LIC.
+void BadVectors(Context& c)
+{
+  const BadVectorCase bads[] = { { "missing", "no point array 'Velocity'" },
+    { "2 components", "has 2 components" }, { "cell data", "it is cell data" } };
+  const int badRank = Ranks - 1;
+  for (const BadVectorCase& bd : bads)
+  {
+    c.Mapper->SetInputData(
+      Rank == badRank ? PieceWithBadVectors(c.Whole, bd) : Piece(c.Whole, Rank, Ranks));
+    c.Sc.Window->Render();
+    const std::string warn = c.Pass->GetLastWarning();
+    const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(badRank) + ":";
+    const bool reported = warn.find(tag) != std::string::npos &&
+                          warn.find(bd.Expect) != std::string::npos &&
+                          std::strlen(c.Pass->GetLastError()) == 0;
+    bool drawn = true;
+    if (Rank == badRank)
+    {
+      int w2, h2;
+      drawn = SurfacePixels(ReadRGB(c.Sc.Window, w2, h2)) > 500;
+    }
+    Verdict(reported && drawn,
+      std::string("vectors ") + bd.Name + " on rank " + std::to_string(badRank) +
+        ": the warning reaches every rank and the piece is drawn without LIC (\"" +
+        warn.substr(0, warn.find('\n')) + "\")");
+  }
+}
+
+// An empty rank (with several), then every rank empty, then a clean frame.
+void EmptyPieces(Context& c)
+{
+  vtkParallelSurfaceLICPass* pass = c.Pass;
+  const int badRank = Ranks - 1;
+  vtkNew<vtkPolyData> empty;
+  c.Mapper->SetInputData(Rank == badRank ? static_cast<vtkPolyData*>(empty) : c.Piece.Get());
+  c.Sc.Window->Render();
+  if (Ranks > 1)
+  {
+    bool ok = std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0;
+    if (Rank == 0)
+    {
+      int w2, h2;
+      ok = ok && SurfacePixels(ReadRGB(c.Sc.Window, w2, h2)) > 1000;
+    }
+    Verdict(ok, "rank " + std::to_string(badRank) + " with an empty piece: no error, no warning");
+  }
+  c.Mapper->SetInputData(empty);
+  c.Sc.Window->Render();
+  const std::string warn = pass->GetLastWarning();
+  bool ok = std::strlen(pass->GetLastError()) == 0 &&
+            warn.find("every LIC surface is empty") != std::string::npos;
+  if (Rank == 0)
+  {
+    int w2, h2;
+    ok = ok && SurfacePixels(ReadRGB(c.Sc.Window, w2, h2)) == 0;
+  }
+  Verdict(ok, "every rank empty: the warning on every rank, a background image (\"" +
+                warn.substr(0, warn.find('\n')) + "\")");
+  c.Mapper->SetInputData(c.Piece);
+  c.Sc.Window->Render();
+  Verdict(std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0,
+    "a clean frame afterwards");
+}
 }
 
 int main(int argc, char* argv[])
@@ -132,226 +388,15 @@ int main(int argc, char* argv[])
     opt.Height = 220;
     Scene sc;
     MakeScene("teapot-points", opt, sc);
-    vtkParallelSurfaceLICPass* pass = sc.Pass;
-    pass->SetMinimumStripeHeight(1);
-    auto* mapper = vtkPolyDataMapper::SafeDownCast(sc.Actor->GetMapper());
-    vtkSmartPointer<vtkPolyData> whole = sc.Surface;
-
-    // the one-rank reference (root only: StripeCompositing off is not collective)
-    std::vector<float> ref;
-    std::vector<std::uint8_t> mask;
-    int w = 0, h = 0;
-    if (Rank == 0)
-    {
-      pass->StripeCompositingOff();
-      vtkPSLPassTesting::SetCaptureIntermediates(pass, true);
-      sc.Window->Render();
-      ref = ReadRGB(sc.Window, w, h);
-      vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(pass);
-      mask.resize(static_cast<std::size_t>(w) * h);
-      for (std::size_t k = 0; k < mask.size(); ++k)
-      {
-        mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
-      }
-      vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
-      pass->StripeCompositingOn();
-    }
-
-    // ---- rank-local failures in every stage ----
-    struct Fault
-    {
-      const char* Stage;
-      bool RootOnly; // a stage only the root runs (the pixel count)
-      bool NonRoot;  // a stage only non-root ranks run (the read-back of the stripe)
-    };
-    const Fault faults[] = { { "projection", false, false }, { "lic", false, false },
-      { "shade", false, false }, { "readback", false, true }, { "exception", false, false },
-      { "glerror", false, false }, { "alloc", false, false }, { "count", true, false },
-      { "composite", true, false } };
-    for (const Fault& f : faults)
-    {
-      if ((f.NonRoot || f.RootOnly) && Ranks == 1)
-      {
-        continue; // no such stage on one rank
-      }
-      const int bad = f.RootOnly ? 0 : Ranks - 1;
-      pass->SetLoadBalancing(f.RootOnly ? vtkParallelSurfaceLICPass::PIXEL_COUNTING
-                                        : vtkParallelSurfaceLICPass::STATIC_STRIPES);
-      vtkPSLPassTesting::InjectFailure(pass, f.Stage, bad);
-      const double t0 = psl::WallSeconds();
-      sc.Window->Render();
-      const double seconds = psl::WallSeconds() - t0;
-      const std::string err = pass->GetLastError();
-      const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";
-      const bool named = !err.empty() && err.find(tag) != std::string::npos;
-      Verdict(named && seconds < 30.0,
-        std::string("failure '") + f.Stage + "' on rank " + std::to_string(bad) +
-          ": every rank reports it within 30 s (" + std::to_string(seconds) + " s; \"" +
-          err.substr(0, err.find('\n')) + "\")");
-      bool plain = true;
-      std::string detail;
-      if (Rank == 0)
-      {
-        vtkNew<vtkIntArray> b;
-        pass->GetLastStripeBoundaries(b);
-        int rb = 0, re = h;
-        // (a failed composite loses every stripe: the whole image falls back)
-        if (Ranks > 1 && b->GetNumberOfTuples() == Ranks + 1 &&
-            std::strcmp(f.Stage, "composite") != 0)
-        {
-          rb = b->GetValue(bad);
-          re = b->GetValue(bad + 1);
-        }
-        int w2, h2;
-        const std::vector<float> img = ReadRGB(sc.Window, w2, h2);
-        const double frac = SurfaceFraction(img, mask, w, rb, re);
-        const char* fallback = pass->GetLastStageStatus("fallback");
-        plain = frac >= 0.95 &&
-                std::string(pass->GetLastStagePlan()).find("fallback:") != std::string::npos &&
-                fallback && std::string(fallback) == "ran";
-        detail = "rows " + std::to_string(rb) + ".." + std::to_string(re) + ": " +
-                 std::to_string(100 * frac) + "% of the surface drawn";
-      }
-      Verdict(plain, std::string("failure '") + f.Stage +
-                       "': the failed rows show the surface without LIC (" + detail + ")");
-      vtkPSLPassTesting::InjectFailure(pass, "");
-    }
-    sc.Window->Render();
-    Verdict(std::strlen(pass->GetLastError()) == 0, "the frame after the failures is clean");
-
-    // ---- distributed surfaces: each rank a piece ----
-    pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
-    pass->DistributedSurfacesOn();
-    pass->OtherPropsOnEveryRankOn();
-    vtkSmartPointer<vtkPolyData> piece = Piece(whole, Rank, Ranks);
-    mapper->SetInputData(piece);
-    sc.Window->Render();
-    sc.Window->Render(); // (pixel counting's shares settle)
-    {
-      bool ok = std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0;
-      std::string detail;
-      if (Rank == 0)
-      {
-        int w2, h2;
-        const std::vector<float> img = ReadRGB(sc.Window, w2, h2);
-        const psl::ErrorStats st = psl::CompareImages(img.data(), ref.data(), mask.data(), w, h, 3);
-        ok = ok && st.FractionWithin >= 0.999 && st.Max <= 16.0 / 255 &&
-             st.WorstBandMean <= 0.25 / 255;
-        detail = st.ToString();
-      }
-      Verdict(ok, "distributed pieces against the one-rank image: " + detail);
-    }
-
-    // a failure in one rank's projection of its pieces: they are missing from every stripe, so
-    // every rank draws its pieces without LIC over the whole image
-    {
-      const int bad = Ranks - 1;
-      vtkPSLPassTesting::InjectFailure(pass, "projection", bad);
-      sc.Window->Render();
-      vtkPSLPassTesting::InjectFailure(pass, "");
-      const std::string err = pass->GetLastError();
-      const std::string plan = pass->GetLastStagePlan();
-      const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";
-      int w2, h2;
-      const std::size_t drawn = SurfacePixels(ReadRGB(sc.Window, w2, h2));
-      const bool ok = !err.empty() && err.find(tag) != std::string::npos &&
-                      plan.find("fallback: the LIC surfaces drawn without LIC in rows 0.." +
-                                std::to_string(h2)) != std::string::npos &&
-                      drawn > 300;
-      Verdict(
-        ok, "distributed pieces, failure 'projection' on rank " + std::to_string(bad) +
-              ": every rank reports it and draws its piece without LIC over the whole image (" +
-              std::to_string(drawn) + " pixels here)");
-    }
-    sc.Window->Render();
-    Verdict(std::strlen(pass->GetLastError()) == 0, "the next distributed frame is clean");
-
-    // one rank's piece with bad vectors
-    struct Bad
-    {
-      const char* Name;
-      const char* Expect;
-    };
-    const Bad bads[] = { { "missing", "no point array 'Velocity'" },
-      { "2 components", "has 2 components" }, { "cell data", "it is cell data" } };
-    const int badRank = Ranks - 1;
-    for (const Bad& bd : bads)
-    {
-      vtkSmartPointer<vtkPolyData> p = Piece(whole, Rank, Ranks);
-      if (Rank == badRank)
-      {
-        vtkNew<vtkPointData> pdata; // without "Velocity"
-        p->GetPointData()->ShallowCopy(pdata);
-        if (std::strcmp(bd.Name, "2 components") == 0)
-        {
-          vtkNew<vtkDoubleArray> two;
-          two->SetName("Velocity");
-          two->SetNumberOfComponents(2);
-          two->SetNumberOfTuples(p->GetNumberOfPoints());
-          two->Fill(1.0);
-          p->GetPointData()->AddArray(two);
-        }
-        else if (std::strcmp(bd.Name, "cell data") == 0)
-        {
-          vtkNew<vtkFloatArray> cv;
-          cv->SetName("Velocity");
-          cv->SetNumberOfComponents(3);
-          cv->SetNumberOfTuples(p->GetNumberOfCells());
-          cv->Fill(1.0);
-          p->GetCellData()->AddArray(cv);
-        }
-      }
-      mapper->SetInputData(p);
-      sc.Window->Render();
-      const std::string warn = pass->GetLastWarning();
-      const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(badRank) + ":";
-      const bool reported = warn.find(tag) != std::string::npos &&
-                            warn.find(bd.Expect) != std::string::npos &&
-                            std::strlen(pass->GetLastError()) == 0;
-      bool drawn = true;
-      if (Rank == badRank)
-      {
-        int w2, h2;
-        drawn = SurfacePixels(ReadRGB(sc.Window, w2, h2)) > 500;
-      }
-      Verdict(reported && drawn,
-        std::string("vectors ") + bd.Name + " on rank " + std::to_string(badRank) +
-          ": the warning reaches every rank and the piece is drawn without LIC (\"" +
-          warn.substr(0, warn.find('\n')) + "\")");
-    }
-
-    // an empty rank (with several), then every rank empty
-    vtkNew<vtkPolyData> empty;
-    mapper->SetInputData(Rank == badRank ? static_cast<vtkPolyData*>(empty) : piece.Get());
-    sc.Window->Render();
-    if (Ranks > 1)
-    {
-      bool ok = std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0;
-      if (Rank == 0 && Ranks > 1)
-      {
-        int w2, h2;
-        ok = ok && SurfacePixels(ReadRGB(sc.Window, w2, h2)) > 1000;
-      }
-      Verdict(ok, "rank " + std::to_string(badRank) + " with an empty piece: no error, no warning");
-    }
-    mapper->SetInputData(empty);
-    sc.Window->Render();
-    {
-      const std::string warn = pass->GetLastWarning();
-      bool ok = std::strlen(pass->GetLastError()) == 0 &&
-                warn.find("every LIC surface is empty") != std::string::npos;
-      if (Rank == 0)
-      {
-        int w2, h2;
-        ok = ok && SurfacePixels(ReadRGB(sc.Window, w2, h2)) == 0;
-      }
-      Verdict(ok, "every rank empty: the warning on every rank, a background image (\"" +
-                    warn.substr(0, warn.find('\n')) + "\")");
-    }
-    mapper->SetInputData(piece);
-    sc.Window->Render();
-    Verdict(std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0,
-      "a clean frame afterwards");
+    sc.Pass->SetMinimumStripeHeight(1);
+    Context c{ sc, sc.Pass, vtkPolyDataMapper::SafeDownCast(sc.Actor->GetMapper()), sc.Surface,
+      nullptr };
+    RenderReference(c);
+    StageFaults(c);
+    DistributedPieces(c);
+    DistributedProjectionFault(c);
+    BadVectors(c);
+    EmptyPieces(c);
   }
   int all = 0;
   ctrl->AllReduce(&Failures, &all, 1, vtkCommunicator::MAX_OP);
