@@ -580,6 +580,7 @@ void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& tria
         : 0;
     u->VolumeMode = r.VolumeMode;
     u->Bricked = r.BricksOnly;
+    static_cast<vtkPSLVectorMapper*>(drawn->GetMapper())->SetInterpolateMask(u->MaskByArray != 0);
     drawn->SetUserMatrix(actor->GetMatrix());
     for (std::size_t v = 0; v < passes; ++v)
     {

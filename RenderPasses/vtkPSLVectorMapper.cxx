@@ -19,20 +19,25 @@ void vtkPSLVectorMapper::ReplaceShaderValues(
   this->SharedPosition = this->SharedNormal = false;
   vtkShader* vs = shaders[vtkShader::Vertex];
   vtkShader* fs = shaders[vtkShader::Fragment];
-  if (!this->ShareViewVaryings || !vs || !fs)
+  if (!vs || !fs)
   {
     return;
   }
-  vtkShader* gs = shaders[vtkShader::Geometry];
   std::string fsSource = fs->GetSource();
-  const psl::SharedVaryings shared = psl::ShareViewVaryings(
-    vs->GetSource(), gs ? gs->GetSource() : std::string(), fsSource, this->ShareNormals);
-  if (shared.Position || shared.Normal)
+  bool changed = !this->InterpolateMask && psl::DropMaskValue(fsSource);
+  if (this->ShareViewVaryings)
+  {
+    vtkShader* gs = shaders[vtkShader::Geometry];
+    const psl::SharedVaryings shared = psl::ShareViewVaryings(
+      vs->GetSource(), gs ? gs->GetSource() : std::string(), fsSource, this->ShareNormals);
+    this->SharedPosition = shared.Position;
+    this->SharedNormal = shared.Normal;
+    changed = changed || shared.Position || shared.Normal;
+  }
+  if (changed)
   {
     fs->SetSource(fsSource);
   }
-  this->SharedPosition = shared.Position;
-  this->SharedNormal = shared.Normal;
 }
 
 //------------------------------------------------------------------------------
@@ -41,6 +46,7 @@ void vtkPSLVectorMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ShareViewVaryings: " << this->ShareViewVaryings << "\n";
   os << indent << "ShareNormals: " << this->ShareNormals << "\n";
+  os << indent << "InterpolateMask: " << this->InterpolateMask << "\n";
   os << indent << "SharedPosition: " << this->SharedPosition << "\n";
   os << indent << "SharedNormal: " << this->SharedNormal << "\n";
 }

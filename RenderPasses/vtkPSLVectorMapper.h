@@ -38,6 +38,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Whether the fragment shader reads the interpolated mask array (masking by an array); off,
+   * the value is a constant and not interpolated (psl::DropMaskValue()). Default on.
+   */
+  vtkSetMacro(InterpolateMask, bool);
+  vtkGetMacro(InterpolateMask, bool);
+  ///@}
+
+  ///@{
   /// What the last shader build shared (false before the first build).
   bool GetSharedPosition() const { return this->SharedPosition; }
   bool GetSharedNormal() const { return this->SharedNormal; }
@@ -52,6 +61,7 @@ protected:
 
   bool ShareViewVaryings = false;
   bool ShareNormals = false;
+  bool InterpolateMask = true;
   bool SharedPosition = false;
   bool SharedNormal = false;
 

@@ -51,4 +51,10 @@ SharedVaryings ShareViewVaryings(
   }
   return shared;
 }
+
+//------------------------------------------------------------------------------
+bool DropMaskValue(std::string& fs)
+{
+  return ReplaceOnce(fs, "in float pslMaskValue;", "const float pslMaskValue = 0.0;");
+}
 }

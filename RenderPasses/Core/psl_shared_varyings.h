@@ -40,6 +40,11 @@ struct SharedVaryings
 /// it (see the file description). `gs`: the geometry shader's source, empty when there is none.
 SharedVaryings ShareViewVaryings(
   const std::string& vs, const std::string& gs, std::string& fs, bool normals);
+
+/// Without masking by an array the fragment shader never reads the interpolated mask value:
+/// its declaration `in float pslMaskValue;` becomes a constant 0, so that the value is no longer
+/// interpolated. False when the declaration is absent.
+bool DropMaskValue(std::string& fs);
 }
 
 #endif

@@ -87,3 +87,12 @@ TEST_CASE("shared varyings: the stage's declarations missing", "[varyings]")
   CHECK_FALSE(s.Position);
   CHECK_FALSE(s.Normal);
 }
+
+TEST_CASE("mask value: a constant without masking by an array", "[varyings]")
+{
+  std::string fs = "in float pslMaskValue;\nvoid main() {}\n";
+  CHECK(DropMaskValue(fs));
+  CHECK(Has(fs, "const float pslMaskValue = 0.0;"));
+  CHECK_FALSE(Has(fs, "in float pslMaskValue;"));
+  CHECK_FALSE(DropMaskValue(fs)); // (nothing left to replace)
+}
