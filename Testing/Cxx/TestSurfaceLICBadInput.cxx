@@ -61,14 +61,11 @@ bool CapturedFinite(Scene& sc)
 }
 }
 
-int main(int, char*[])
+namespace {
+// Missing, 2-component and NaN/Inf/zero/huge vector arrays: reported, the surface still drawn,
+// the LIC finite.
+void BadArrays(const SceneOptions& opt, vtkCallbackCommand* cb)
 {
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetCallback(OnMessage);
-  SceneOptions opt;
-  opt.Width = 200;
-  opt.Height = 180;
-
   {
     Scene sc;
     MakeScene("teapot-points", opt, sc);
@@ -128,7 +125,11 @@ int main(int, char*[])
       Check(SurfacePixels(sc) > 1000, "NaN/Inf vectors: surface drawn");
     }
   }
+}
 
+// Absurd parameters, tiny viewports and a volume without vectors: a finite image.
+void BadParameters(const SceneOptions& opt, vtkCallbackCommand* cb)
+{
   {
     Scene sc;
     MakeScene("teapot", opt, sc);
@@ -171,6 +172,18 @@ int main(int, char*[])
     sc.Window->Render();
     Check(CapturedFinite(sc), "volume without vectors: finite image");
   }
+}
+}
+
+int main(int, char*[])
+{
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetCallback(OnMessage);
+  SceneOptions opt;
+  opt.Width = 200;
+  opt.Height = 180;
+  BadArrays(opt, cb);
+  BadParameters(opt, cb);
   std::cout << (Failures ? "FAILED" : "all passed") << "\n";
   return Failures ? 1 : 0;
 }
