@@ -255,8 +255,7 @@ vtkActor* PrepareVectorMapper(vtkPSLSurfaceGeometry::Surface& g, int variant)
     g.VectorActor, g.VectorVariant, variant, false, g.VectorInput, g.VectorUniforms, created);
   if (created)
   {
-    g.VectorMapper = vtkPolyDataMapper::SafeDownCast(drawn->GetMapper());
-    g.VectorMapper->ScalarVisibilityOff();
+    drawn->GetMapper()->ScalarVisibilityOff();
     drawn->GetProperty()->LightingOff(); // the vectors replace the lighting
   }
   return drawn;
@@ -275,9 +274,13 @@ vtkActor* PrepareOneDrawMapper(
   vtkActor* drawn = PrepareSlot(g.ColorVectorActor, g.ColorVectorVariant, variant, true,
     psl::onedraw::ColorVectorInput(g, surface), g.VectorUniforms, created);
   psl::onedraw::MirrorColoring(actor, drawn);
-  // the position and normal that VTK's lit shader interpolates anyway (vtkPSLVectorMapper.h)
+  // the position and normal that VTK's lit shader interpolates anyway (vtkPSLVectorMapper.h);
+  // the normal only while the stage's normals are the surface's own
   auto* mapper = static_cast<vtkPSLVectorMapper*>(drawn->GetMapper());
-  mapper->ShareViewVaryingsOn();
+  if (created)
+  {
+    mapper->ShareViewVaryingsOn();
+  }
   mapper->SetShareNormals(g.NormalsFromInput);
   return drawn;
 }

@@ -42,7 +42,6 @@ class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkPSLSurfaceInput;
 class vtkPolyData;
-class vtkPolyDataMapper;
 class vtkProp;
 class vtkTextureObject;
 class vtkWindow;
@@ -72,10 +71,9 @@ public:
     std::vector<std::array<double, 6>> ChunkBounds;
     /// The same triangles, normals and vectors ("pslNormals", "pslVectors"; zero vectors when
     /// they come from a volume) as a polydata, which the projection stage draws with its own
-    /// mapper (VectorMapper, VectorActor: created and configured by vtkPSLProjectionStage for
-    /// the shader variant VectorVariant).
+    /// mapper (VectorActor's: created and configured by vtkPSLProjectionStage for the shader
+    /// variant VectorVariant).
     vtkSmartPointer<vtkPolyData> VectorInput;
-    vtkSmartPointer<vtkPolyDataMapper> VectorMapper;
     vtkSmartPointer<vtkActor> VectorActor;
     vtkSmartPointer<vtkCommand> VectorUniforms; // sets the vector mapper's uniforms
     int VectorVariant = -1;                     // the replacements' variant (-1: none yet)
