@@ -17,7 +17,9 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -596,7 +598,9 @@ void vtkParallelSurfaceLICPass::RenderDelegate(const vtkRenderState* s, bool und
   // A vtkRenderStepsPass delegate (the default, and ParaView's) runs in two parts around the LIC
   // surfaces: camera, lights and opaque geometry under them, then translucent geometry, volumes
   // and 2D overlays (a scalar bar) over them, which the LIC's shading would otherwise overwrite
-  // (translucent geometry writes no depth). Any other delegate runs whole, under the LIC.
+  // (translucent geometry writes no depth). Any other delegate runs whole, under the LIC. The
+  // renderer's FXAA comes where vtkOpenGLRenderer puts it: after the translucent geometry,
+  // before volumes and overlays.
   auto* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
   if (!steps)
   {
@@ -604,6 +608,10 @@ void vtkParallelSurfaceLICPass::RenderDelegate(const vtkRenderState* s, bool und
     {
       this->DelegatePass->Render(s);
       this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+    }
+    else
+    {
+      this->ApplyFXAA(s->GetRenderer());
     }
     return;
   }
@@ -629,7 +637,36 @@ void vtkParallelSurfaceLICPass::RenderDelegate(const vtkRenderState* s, bool und
       pass->Render(s);
       this->NumberOfRenderedProps += pass->GetNumberOfRenderedProps();
     }
+    if (pass == over[0])
+    {
+      this->ApplyFXAA(s->GetRenderer());
+    }
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ApplyFXAA(vtkRenderer* ren)
+{
+  // A renderer with a render pass skips its own FXAA step, so the pass runs VTK's FXAA filter
+  // when the renderer asks for FXAA. Parallel renderers (vtkSynchronizedRenderers, IceT) turn
+  // the renderer's flag off for the frame and apply FXAA to the composited image instead: the
+  // same filter on the same assembled image, so the picture does not depend on the rank count.
+  auto* glRen = vtkOpenGLRenderer::SafeDownCast(ren);
+  psl::StagePlan& plan = this->Internals->StagePlan;
+  if (!glRen || !glRen->GetUseFXAA())
+  {
+    plan.Add("fxaa", psl::StageStatus::Skipped)
+      << "skipped (the renderer's UseFXAA is off; a parallel renderer applies its FXAA after "
+         "compositing)";
+    return;
+  }
+  vtkOpenGLFXAAFilter* fxaa = this->Internals->FXAA;
+  if (glRen->GetFXAAOptions())
+  {
+    fxaa->UpdateConfiguration(glRen->GetFXAAOptions());
+  }
+  fxaa->Execute(glRen);
+  plan.Add("fxaa", psl::StageStatus::Ran) << "ran (the renderer's UseFXAA, VTK's FXAA filter)";
 }
 
 //------------------------------------------------------------------------------

@@ -763,6 +763,8 @@ private:
   // The delegate's steps under the LIC surfaces (underLIC) or over them (translucent geometry,
   // volumes, overlays).
   void RenderDelegate(const vtkRenderState* s, bool underLIC);
+  // The renderer's FXAA (a renderer with a pass skips its own), when its UseFXAA is on.
+  void ApplyFXAA(vtkRenderer* ren);
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
   void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, psl::StagePlan& plan);

@@ -11,6 +11,7 @@
 
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPSLStripeCompositer.h"
 #include "vtkPSLStripeRenderer.h"
@@ -52,6 +53,7 @@ public:
   std::string LastReportedError; // to report a repeated error once
   std::vector<vtkActor*> FrameActors;
   bool MeasureFrame = false;
+  vtkNew<vtkOpenGLFXAAFilter> FXAA; // the renderer's FXAA, when it asks for it (ApplyFXAA)
 
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;
@@ -94,6 +96,10 @@ public:
     const bool lost =
       w && !w->GetGenericDisplayId() && !(this->Context && this->Context->IsCurrent());
     this->Stripe->ReleaseGraphicsResources(w, lost);
+    if (!lost)
+    {
+      this->FXAA->ReleaseGraphicsResources();
+    }
     this->Context = nullptr;
   }
 };

@@ -102,6 +102,13 @@ endforeach ()
 
 psl_add_scene_test(psl.stripes TestSurfaceLICStripes)
 
+# several renderers in one window (side by side, a 2x2 grid), each with its own pass: each
+# viewport equals a separate render of its size
+add_executable(TestSurfaceLICViewports Cxx/TestSurfaceLICViewports.cxx)
+target_link_libraries(TestSurfaceLICViewports PRIVATE psl_test_scenes)
+add_test(NAME psl.viewports
+  COMMAND ${PSL_X_RETRY} $<TARGET_FILE:TestSurfaceLICViewports> --output "${psl_test_output}")
+
 # the LIC stage on its own, against the CPU reference (and a stripe against the whole image)
 add_executable(TestStages Cxx/TestStages.cxx)
 target_link_libraries(TestStages PRIVATE psl_test_scenes)
@@ -340,6 +347,23 @@ if (PSL_PVBATCH)
       psl_pv_test(psl.pv.pvbatch.mixed.np${np} "${psl_mixed}/mixed"
         ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchMixed.py"
         "${psl_plugin_file}" "${psl_mixed}")
+    endforeach ()
+    # the view's FXAA (ParaView's default) with our representation shown: other geometry and the
+    # LIC surfaces' silhouettes anti-aliased as with the Surface representation; 3 ranks against
+    # the separate 1-rank run (FXAA after the stripes are assembled)
+    foreach (scene IN ITEMS teapot slice)
+      set(psl_fx1 "${psl_test_output}/pv_fxaa_${scene}_np1")
+      set(psl_fx3 "${psl_test_output}/pv_fxaa_${scene}_np3")
+      psl_pv_test(psl.pv.pvbatch.fxaa.${scene}.np1 "${psl_fx1}/fxaa"
+        "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchFXAA.py" "${psl_plugin_file}" "${psl_fx1}"
+        ${scene})
+      set_tests_properties(psl.pv.pvbatch.fxaa.${scene}.np1 PROPERTIES
+        FIXTURES_SETUP psl_pv_fxaa_${scene})
+      psl_pv_test(psl.pv.pvbatch.fxaa.${scene}.np3 "${psl_fx3}/fxaa"
+        ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+        "${psl_pv_dir}/TestPVBatchFXAA.py" "${psl_plugin_file}" "${psl_fx3}" ${scene} "${psl_fx1}")
+      set_tests_properties(psl.pv.pvbatch.fxaa.${scene}.np3 PROPERTIES
+        FIXTURES_REQUIRED psl_pv_fxaa_${scene})
     endforeach ()
     # a real simulation result through ParaView's OpenFOAM reader (3D lid-driven cavity): against
     # the Surface representation at 1 and 3 ranks, 3 ranks against the separate 1-rank run

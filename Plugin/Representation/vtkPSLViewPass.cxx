@@ -30,8 +30,6 @@ struct ViewAccess : public vtkPVRenderView
   {
     return view->*(&ViewAccess::GeometryBounds);
   }
-  /// The view's FXAA flag, written without Modified(): see DisableFXAA().
-  static bool& FXAA(vtkPVRenderView* view) { return view->*(&ViewAccess::UseFXAA); }
 };
 
 // A prop that draws nothing and has given bounds. IceT composites only the ranks whose visible
@@ -73,26 +71,7 @@ struct ViewPass
   vtkSmartPointer<vtkRenderPass> Previous;
   vtkNew<vtkPSLBoundsProp> Bounds;
   int Users = 0;
-  bool RestoreFXAA = false; // the view had FXAA on when the pass turned it off
 };
-// FXAA is off in a view while it shows LIC: the LIC's noise is pixel-scale contrast, which FXAA
-// blurs. ParaView applies FXAA after IceT's composite, that is only when rendering on several
-// ranks (on one rank our render pass replaces the renderer's own FXAA step), so with FXAA the
-// LIC image depended on the number of ranks. vtkPVRenderView::Render() hands its UseFXAA to the
-// renderer and to IceT after the representations' REQUEST_RENDER, so the view's flag itself is
-// cleared there, before each frame (the user's setting is kept and restored with the pass). It
-// is written without Modified(): the view's modification time must not change in the middle of
-// a render (ParaView's ranks compare it to decide on data delivery).
-void DisableFXAA(vtkPVRenderView* rv, ViewPass& vp)
-{
-  bool& fxaa = ViewAccess::FXAA(rv);
-  if (fxaa)
-  {
-    vp.RestoreFXAA = true;
-    fxaa = false;
-  }
-}
-
 std::map<vtkPVRenderView*, ViewPass>& ViewPasses()
 {
   static std::map<vtkPVRenderView*, ViewPass> passes;
@@ -150,10 +129,6 @@ void vtkPSLViewPass::Release(vtkPVRenderView* rv, vtkActor* actor)
     }
   }
   rv->GetRenderer()->RemoveActor(vp.Bounds);
-  if (vp.RestoreFXAA)
-  {
-    ViewAccess::FXAA(rv) = true;
-  }
   ViewPasses().erase(it);
 }
 
@@ -173,6 +148,5 @@ vtkParallelSurfaceLICPass* vtkPSLViewPass::PrepareFrame(vtkPVRenderView* rv)
     return nullptr;
   }
   it->second.Bounds->SetBox(ViewAccess::GlobalBounds(rv));
-  DisableFXAA(rv, it->second);
   return it->second.Pass;
 }

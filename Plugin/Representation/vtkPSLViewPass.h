@@ -9,14 +9,14 @@
  * successor and is restored when the last representation leaves), with a vtkRenderStepsPass
  * delegate (it draws the props the pass hands it; ParaView's default pass draws every prop) and
  * OtherPropsOnEveryRank on (IceT merges the ranks' images). Before each frame PrepareFrame()
- * turns the view's FXAA off (it would blur the LIC; the user's setting is restored with the
- * pass) and gives every rank a prop with the bounds of all the visible geometry (IceT composites
- * only ranks whose props reach the view; the pass assembles the LIC on the root, which may hold
- * no piece of the surface).
+ * gives every rank a prop with the bounds of all the visible geometry (IceT composites only
+ * ranks whose props reach the view; the pass assembles the LIC on the root, which may hold no
+ * piece of the surface). The view's FXAA is left as the user set it: the pass applies it on one
+ * rank, ParaView after compositing on several.
  *
- * ParaView 5.11 keeps the synchronized renderers, the global geometry bounds and the FXAA flag in
- * protected members of vtkPVRenderView; this class reaches them through pointers to members
- * formed in a derived class, and nothing else in the plugin does.
+ * ParaView 5.11 keeps the synchronized renderers and the global geometry bounds in protected
+ * members of vtkPVRenderView; this class reads them through pointers to members formed in a
+ * derived class (it writes none of them), and nothing else in the plugin does.
  */
 #ifndef vtkPSLViewPass_h
 #define vtkPSLViewPass_h
@@ -36,13 +36,13 @@ public:
    */
   static vtkParallelSurfaceLICPass* Acquire(vtkPVRenderView* view, vtkActor* actor);
 
-  /// Remove `actor`; the last representation restores the view's previous pass and FXAA.
+  /// Remove `actor`; the last representation restores the view's previous pass.
   static void Release(vtkPVRenderView* view, vtkActor* actor);
 
   /// The view's pass, or null.
   static vtkParallelSurfaceLICPass* Find(vtkPVRenderView* view);
 
-  /// Before a frame: FXAA off, the bounds prop set. Returns the view's pass, or null.
+  /// Before a frame: the bounds prop set. Returns the view's pass, or null.
   static vtkParallelSurfaceLICPass* PrepareFrame(vtkPVRenderView* view);
 };
 

@@ -41,6 +41,9 @@ LoadPlugin(plugin, remote=False)
 # frame on (the view's threshold alone left the first frames to the client now and then)
 GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0
 view = CreateView("RenderView")
+# the LIC's stripes bounds and baselines without FXAA (the view's FXAA has its own test,
+# TestPVBatchFXAA.py: it anti-aliases the streaks too, spreading 1/255 differences)
+view.UseFXAA = 0
 view.RemoteRenderThreshold = 0
 src, disp = psl_pv_scene.build_scene(view)
 

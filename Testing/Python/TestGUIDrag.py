@@ -18,6 +18,9 @@ LoadPlugin(os.environ["PSL_PLUGIN"], remote=False)
 GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0
 view = GetActiveViewOrCreate("RenderView")
 view.RemoteRenderThreshold = 0
+# the silhouettes are compared pixel by pixel between a plain and a LIC drag: without FXAA, whose
+# edge blend depends on the colours on both sides (FXAA with the LIC: TestPVBatchFXAA.py)
+view.UseFXAA = 0
 # a tilted quadrilateral of 8 x 8 quads with a swirl: ParaView's LOD (quadric clustering) keeps
 # its straight edges, which the analysis checks every frame by
 plane = Plane(Origin=[-40, -40, -8], Point1=[40, -40, 8], Point2=[-40, 40, 4], XResolution=8,

@@ -20,6 +20,9 @@ if os.path.exists(out + ".ok"):
     os.remove(out + ".ok")
 LoadPlugin(os.environ["PSL_PLUGIN"], remote=False)
 view = GetActiveViewOrCreate("RenderView")
+# the LIC's stripes bounds and baselines without FXAA (the view's FXAA has its own test,
+# TestPVBatchFXAA.py: it anti-aliases the streaks too, spreading 1/255 differences)
+view.UseFXAA = 0
 src, disp = psl_pv_scene.build_scene(view)
 Render(view)
 SaveScreenshot(out, view, ImageResolution=psl_pv_scene.SIZE)

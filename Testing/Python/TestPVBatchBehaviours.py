@@ -30,6 +30,9 @@ import psl_pv_scene
 
 plugin, outdir = sys.argv[1], sys.argv[2]
 root, ranks = psl_pv_scene.start(plugin, outdir)
+# FXAA off in every view, also one made by loading a state (FXAA with the LIC has its own test,
+# TestPVBatchFXAA.py; here images are compared pixel by pixel)
+GetSettingsProxy("RenderViewSettings").UseFXAA = 0
 SIZE = psl_pv_scene.SIZE
 checks = []  # (name, callable returning (ok, text)), run on the root after the renders
 
@@ -233,8 +236,6 @@ Show(sl, view)
 Render(view)
 
 # ---- 8. lines and vertices: drawn as the Surface representation draws them ----
-# (FXAA off for both: with no LIC shown, the view would anti-alias the Surface image)
-view.UseFXAA = 0
 Hide(sl, view)
 line = Line(Point1=[-30, -20, 0], Point2=[30, 20, 0], Resolution=50)
 tube_src = Calculator(Input=line, ResultArrayName="V", AttributeType="Point Data")

@@ -44,6 +44,9 @@ ranks = pm.GetNumberOfLocalPartitions()
 # with pvbatch --symmetric every rank runs this script: all render, the root alone checks
 root = pm.GetPartitionId() == 0
 view = CreateView("RenderView")
+# the LIC's stripes bounds and baselines without FXAA (the view's FXAA has its own test,
+# TestPVBatchFXAA.py: it anti-aliases the streaks too, spreading 1/255 differences)
+view.UseFXAA = 0
 if args.scene == "slice":
     sl, disp = psl_pv_scene.build_slice_scene(view, args.representation)
 else:
