@@ -44,8 +44,8 @@
       </IntVectorProperty>
       <IntVectorProperty name="ColorMode" label="Color Mode" command="SetLICColorMode"
         number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum"><Entry text="Blend" value="0" /><Entry text="Multiply" value="1" /></EnumerationDomain>
-        <Documentation>How the LIC is combined with the surface colour, as the built-in: Blend mixes the colour with the LIC grey by LIC Intensity; Multiply scales the colour by the LIC plus Map Mode Bias, clamped to [0, 1] (LIC Intensity is not used). Default Blend.</Documentation>
+        <EnumerationDomain name="enum"><Entry text="Blend" value="0" /><Entry text="Multiply" value="1" /><Entry text="Lightness" value="2" /></EnumerationDomain>
+        <Documentation>How the LIC is combined with the surface colour: Blend mixes the colour with the LIC grey by LIC Intensity; Multiply scales the colour by the LIC plus Map Mode Bias, clamped to [0, 1] (LIC Intensity is not used), both as the built-in; Lightness (ours) moves only the colour's CIELAB lightness by LIC Intensity, keeping its hue and chroma, so that the colour map stays readable. Default Blend.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MapModeBias" label="Map Mode Bias" command="SetMapModeBias"
         number_of_elements="1" default_values="0">

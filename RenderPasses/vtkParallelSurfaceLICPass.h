@@ -163,8 +163,9 @@ public:
 
   enum ColorModeType
   {
-    BLEND = 0,   ///< mix(surface colour, LIC grey, LICIntensity)
-    MULTIPLY = 1 ///< surface colour * clamp(LIC + MapModeBias, 0, 1)
+    BLEND = 0,    ///< mix(surface colour, LIC grey, LICIntensity)
+    MULTIPLY = 1, ///< surface colour * clamp(LIC + MapModeBias, 0, 1)
+    LIGHTNESS = 2 ///< the LIC moves the colour's CIELAB lightness by LICIntensity; hue, chroma kept
   };
 
   enum LoadBalancingType
@@ -343,11 +344,13 @@ public:
   /**
    * Shading (psl::ShadeColor, the built-in's): ColorMode BLEND mixes the lit surface colour with
    * the LIC grey by LICIntensity, in [0, 1]; MULTIPLY scales the colour by the LIC plus
-   * MapModeBias, clamp(lic + bias, 0, 1), and ignores LICIntensity. MapModeBias is clamped to
-   * [-1, 1] (ParaView offers -0.25 .. 0.25). Defaults: ColorMode BLEND, LICIntensity 0.8,
-   * MapModeBias 0.
+   * MapModeBias, clamp(lic + bias, 0, 1), and ignores LICIntensity. LIGHTNESS (ours, beyond the
+   * built-in) moves only the CIELAB lightness of the colour, by LICIntensity x 100 x (lic - 1/2),
+   * keeping its hue and chroma (psl::LICOntoCIELightness): the colour map stays readable under
+   * the streaks. MapModeBias is clamped to [-1, 1] (ParaView offers -0.25 .. 0.25). Defaults:
+   * ColorMode BLEND, LICIntensity 0.8, MapModeBias 0.
    */
-  vtkPSLSettingClampMacro(ColorMode, int, BLEND, MULTIPLY);
+  vtkPSLSettingClampMacro(ColorMode, int, BLEND, LIGHTNESS);
   vtkPSLSettingGetMacro(ColorMode, int);
   vtkPSLSettingClampMacro(LICIntensity, double, 0.0, 1.0);
   vtkPSLSettingGetMacro(LICIntensity, double);

@@ -365,6 +365,17 @@ if (PSL_PVBATCH)
       set_tests_properties(psl.pv.pvbatch.fxaa.${scene}.np3 PROPERTIES
         FIXTURES_REQUIRED psl_pv_fxaa_${scene})
     endforeach ()
+    # ColorMode Lightness keeps the colour map's chroma under the streaks; the look of Blend,
+    # Multiply and Lightness against the built-in and the Surface representation (1 and 3 ranks)
+    set(psl_lt1 "${psl_test_output}/pv_lightness_np1")
+    set(psl_lt3 "${psl_test_output}/pv_lightness_np3")
+    psl_pv_test(psl.pv.pvbatch.lightness.np1 "${psl_lt1}/lightness"
+      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchLightness.py" "${psl_plugin_file}" "${psl_lt1}")
+    set_tests_properties(psl.pv.pvbatch.lightness.np1 PROPERTIES FIXTURES_SETUP psl_pv_lightness)
+    psl_pv_test(psl.pv.pvbatch.lightness.np3 "${psl_lt3}/lightness"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchLightness.py" "${psl_plugin_file}" "${psl_lt3}" "${psl_lt1}")
+    set_tests_properties(psl.pv.pvbatch.lightness.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_lightness)
     # a real simulation result through ParaView's OpenFOAM reader (3D lid-driven cavity): against
     # the Surface representation at 1 and 3 ranks, 3 ranks against the separate 1-rank run
     set(psl_foam_case "${PROJECT_SOURCE_DIR}/Data/OpenFOAM/cavity3d/cavity3d.foam")

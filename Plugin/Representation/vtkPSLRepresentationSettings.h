@@ -8,7 +8,7 @@
 // X(type, member, default, lo, hi): a setting whose setter clamps to [lo, hi]
 #define PSL_REPRESENTATION_CLAMPED(X) \
   X(int, NumberOfSteps, 40, 0, 1000) \
-  X(int, LICColorMode, 0, 0, 1) \
+  X(int, LICColorMode, 0, 0, 2) \
   X(double, MapModeBias, 0.0, -1.0, 1.0) \
   X(double, LICIntensity, 0.8, 0.0, 1.0) \
   X(int, Integrator, 1, 0, 2) \

@@ -399,11 +399,102 @@ ContrastBounds StretchCovered(
   return b;
 }
 
+namespace {
+float ToLinear(float c)
+{
+  c = std::min(1.0f, std::max(0.0f, c));
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+float ToSRGB(float c)
+{
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+float LabF(float t)
+{
+  return t > 0.008856452f ? std::cbrt(t) : t / 0.12841855f + 0.13793103f;
+}
+float LabFInverse(float t)
+{
+  return t > 0.20689655f ? t * t * t : 0.12841855f * (t - 0.13793103f);
+}
+// CIELAB to linear RGB, unclamped (outside [0, 1] where the colour is out of the sRGB gamut).
+void LabToLinear(const float lab[3], float lin[3])
+{
+  const float fy = (lab[0] + 16.0f) / 116.0f;
+  const float x = 0.95047f * LabFInverse(fy + lab[1] / 500.0f);
+  const float y = LabFInverse(fy);
+  const float z = 1.08883f * LabFInverse(fy - lab[2] / 200.0f);
+  lin[0] = 3.2404542f * x - 1.5371385f * y - 0.4985314f * z;
+  lin[1] = -0.9692660f * x + 1.8760108f * y + 0.0415560f * z;
+  lin[2] = 0.0556434f * x - 0.2040259f * y + 1.0572252f * z;
+}
+bool InGamut(const float lin[3])
+{
+  const float eps = 1e-4f;
+  return lin[0] >= -eps && lin[0] <= 1 + eps && lin[1] >= -eps && lin[1] <= 1 + eps &&
+         lin[2] >= -eps && lin[2] <= 1 + eps;
+}
+}
+
+void RGBToLab(const float rgb[3], float lab[3])
+{
+  const float r = ToLinear(rgb[0]), g = ToLinear(rgb[1]), b = ToLinear(rgb[2]);
+  const float x = (0.4124564f * r + 0.3575761f * g + 0.1804375f * b) / 0.95047f;
+  const float y = 0.2126729f * r + 0.7151522f * g + 0.0721750f * b;
+  const float z = (0.0193339f * r + 0.1191920f * g + 0.9503041f * b) / 1.08883f;
+  const float fx = LabF(x), fy = LabF(y), fz = LabF(z);
+  lab[0] = 116.0f * fy - 16.0f;
+  lab[1] = 500.0f * (fx - fy);
+  lab[2] = 200.0f * (fy - fz);
+}
+
+void LabToRGB(const float lab[3], float rgb[3])
+{
+  float lin[3];
+  LabToLinear(lab, lin);
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = std::min(1.0f, std::max(0.0f, ToSRGB(std::min(1.0f, std::max(0.0f, lin[c])))));
+  }
+}
+
+void LICOntoCIELightness(float rgb[3], float lic, float intensity)
+{
+  if (!std::isfinite(lic) || !std::isfinite(intensity))
+  {
+    return;
+  }
+  float lab[3];
+  RGBToLab(rgb, lab);
+  lab[0] = std::min(100.0f, std::max(0.0f, lab[0] + 100.0f * intensity * (lic - 0.5f)));
+  float lin[3];
+  LabToLinear(lab, lin);
+  if (!InGamut(lin))
+  {
+    // the largest chroma scale in [0, 1] that stays in the gamut (a grey always does)
+    float lo = 0.0f, hi = 1.0f;
+    for (int k = 0; k < 12; ++k)
+    {
+      const float mid = 0.5f * (lo + hi);
+      const float t[3] = { lab[0], lab[1] * mid, lab[2] * mid };
+      LabToLinear(t, lin);
+      (InGamut(lin) ? lo : hi) = mid;
+    }
+    lab[1] *= lo;
+    lab[2] *= lo;
+  }
+  LabToRGB(lab, rgb);
+}
+
 void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float bias)
 {
   if (colorMode == 1)
   {
     MapLICOntoLightness(rgb, lic, bias);
+  }
+  else if (colorMode == 2)
+  {
+    LICOntoCIELightness(rgb, lic, intensity);
   }
   else
   {

@@ -185,12 +185,30 @@ void StretchLightness(float rgb[3], const ContrastBounds& b);
 void MapLICOntoLightness(float rgb[3], float lic, float bias);
 
 /**
+ * sRGB (D65, each channel clamped to [0, 1]) to CIELAB: L* in [0, 100], a*, b*; and back
+ * (LabToRGB clamps the result to [0, 1]). Computed in float, as the shading's GLSL does.
+ */
+void RGBToLab(const float rgb[3], float lab[3]);
+void LabToRGB(const float lab[3], float rgb[3]);
+
+/**
+ * ColorMode 2 "Lightness" (ours, beyond the built-in): the LIC modulates only the CIELAB lightness
+ * of the surface colour, keeping its hue and chroma, so that the colour map stays readable:
+ *   L' = clamp(L + 100 intensity (lic - 1/2), 0, 100), a* and b* kept,
+ * and where (L', a*, b*) lies outside the sRGB gamut the chroma is reduced (hue and L' kept) to
+ * the gamut's edge (bisection). The mean lightness over the streaks is the colour's own (the LIC's
+ * mean is about 1/2); intensity 1 swings the lightness by +-50 units, as Blend at 1 swings grey.
+ */
+void LICOntoCIELightness(float rgb[3], float lic, float intensity);
+
+/**
  * What the shading writes for a covered pixel (the specification of psl_shade_fs.glsl, the
  * built-in's vtkSurfaceLICInterface_SC.glsl): the lit surface colour `rgb` and the stretched LIC
  * value `lic` in [0, 1] combined by `colorMode`:
  *  - 0 Blend: rgb + intensity (lic - rgb) (LICIntensity: 0 the surface, 1 the LIC grey);
  *  - 1 Multiply: MapLICOntoLightness(rgb, lic, bias) (MapModeBias; LICIntensity is not used,
  *    as in the built-in);
+ *  - 2 Lightness: LICOntoCIELightness(rgb, lic, intensity);
  * each channel clamped to [0, 1].
  */
 void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float bias);

@@ -471,3 +471,74 @@ TEST_CASE("LIC mapped onto the colour (ColorMode Multiply)", "[contrast]")
   REQUIRE(h1[2] == Approx(0.7 * h0[2]).margin(1e-6));
   REQUIRE(h1[0] == Approx(h0[0]).margin(1e-6));
 }
+
+TEST_CASE("CIELAB round trip and known colours", "[contrast]")
+{
+  float lab[3], rgb[3];
+  const float white[3] = { 1, 1, 1 }, black[3] = { 0, 0, 0 }, red[3] = { 1, 0, 0 };
+  RGBToLab(white, lab);
+  REQUIRE(lab[0] == Approx(100).margin(1e-2));
+  REQUIRE(std::fabs(lab[1]) < 1e-2);
+  REQUIRE(std::fabs(lab[2]) < 1e-2);
+  RGBToLab(black, lab);
+  REQUIRE(lab[0] == Approx(0).margin(1e-3));
+  RGBToLab(red, lab); // sRGB red: L* 53.24, a* 80.09, b* 67.20
+  REQUIRE(lab[0] == Approx(53.24).margin(0.05));
+  REQUIRE(lab[1] == Approx(80.09).margin(0.05));
+  REQUIRE(lab[2] == Approx(67.20).margin(0.05));
+  for (float r : { 0.0f, 0.2f, 0.55f, 1.0f })
+  {
+    for (float g : { 0.0f, 0.4f, 0.9f })
+    {
+      for (float b : { 0.1f, 0.7f })
+      {
+        const float c[3] = { r, g, b };
+        RGBToLab(c, lab);
+        LabToRGB(lab, rgb);
+        for (int k = 0; k < 3; ++k)
+        {
+          REQUIRE(rgb[k] == Approx(c[k]).margin(1e-4));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("LIC onto the CIELAB lightness (ColorMode Lightness)", "[contrast]")
+{
+  const auto shade = [](const float c[3], float lic, float intensity, float lab[3]) {
+    float o[3] = { c[0], c[1], c[2] };
+    ShadeColor(o, lic, 2, intensity, 0.0f);
+    RGBToLab(o, lab);
+  };
+  // a colour inside the gamut at every lightness reached: hue and chroma kept, lightness moved
+  const float muted[3] = { 0.45f, 0.5f, 0.6f };
+  float lab0[3], lab[3];
+  RGBToLab(muted, lab0);
+  shade(muted, 0.7f, 0.8f, lab);
+  REQUIRE(lab[0] == Approx(lab0[0] + 100 * 0.8 * 0.2).margin(0.2));
+  REQUIRE(lab[1] == Approx(lab0[1]).margin(0.3));
+  REQUIRE(lab[2] == Approx(lab0[2]).margin(0.3));
+  shade(muted, 0.5f, 0.8f, lab); // the LIC's mean: the colour itself
+  REQUIRE(lab[0] == Approx(lab0[0]).margin(0.2));
+  shade(muted, 0.9f, 0.0f, lab); // intensity 0: the colour itself
+  REQUIRE(lab[0] == Approx(lab0[0]).margin(0.2));
+  REQUIRE(lab[1] == Approx(lab0[1]).margin(0.3));
+
+  // a saturated colour pushed out of the gamut: the hue kept, the chroma reduced, not the lightness
+  const float red[3] = { 0.9f, 0.1f, 0.1f };
+  RGBToLab(red, lab0);
+  shade(red, 1.0f, 0.8f, lab);
+  const double h0 = std::atan2(lab0[2], lab0[1]), h1 = std::atan2(lab[2], lab[1]);
+  REQUIRE(lab[0] == Approx(std::min(100.0, lab0[0] + 40.0)).margin(0.5));
+  REQUIRE(std::fabs(h1 - h0) < 0.05);
+  REQUIRE(std::hypot(lab[1], lab[2]) < std::hypot(lab0[1], lab0[2]));
+  // a grey stays grey; non-finite input leaves the colour alone
+  const float grey[3] = { 0.5f, 0.5f, 0.5f };
+  shade(grey, 0.0f, 1.0f, lab);
+  REQUIRE(std::hypot(lab[1], lab[2]) < 0.05);
+  float o[3] = { 0.3f, 0.6f, 0.2f };
+  LICOntoCIELightness(o, std::nanf(""), 0.8f);
+  REQUIRE(o[0] == 0.3f);
+  REQUIRE(o[1] == 0.6f);
+}

@@ -179,15 +179,15 @@ std::vector<float> RunStage(vtkOpenGLRenderWindow* ctx, const psl::VectorImage& 
 }
 // The shade stage on the whole viewport's LIC against psl::ShadeColor, psl::MaskedColor and
 // psl::StretchLightness: blend, multiply with and without MapModeBias, masked pixels, the colour
-// contrast, with a LIC stretch; failures.
+// contrast, the CIELAB lightness, with a LIC stretch; failures.
 int CheckShadeStage(
   vtkOpenGLRenderWindow* ctx, const psl::VectorImage& f, const std::vector<float>& depth)
 {
   int failures = 0;
-  for (int mode : { 0, 1, 2, 3, 4 })
+  for (int mode : { 0, 1, 2, 3, 4, 5 })
   {
     ShadeCheck sc;
-    sc.ColorMode = mode == 1 || mode == 2 ? 1 : 0;
+    sc.ColorMode = mode == 1 || mode == 2 ? 1 : mode == 5 ? 2 : 0;
     sc.Bias = mode == 2 ? -0.2 : 0.0;
     sc.MaskSome = mode == 3;
     sc.Lightness.Valid = mode == 4; // the colour contrast (HSL lightness stretched to 0.2..0.7)
@@ -237,7 +237,8 @@ int CheckShadeStage(
                    : mode == 1 ? "multiply"
                    : mode == 2 ? "multiply, MapModeBias -0.2"
                    : mode == 3 ? "blend, a third masked (MaskIntensity 0.7)"
-                               : "blend, colour contrast (lightness 0.2..0.7 stretched)")
+                   : mode == 4 ? "blend, colour contrast (lightness 0.2..0.7 stretched)"
+                               : "lightness (CIELAB)")
               << ", intensity 0.6, stretch 0.2..0.8: " << checked << " covered pixels, worst "
               << 255 * worst << "/255, " << bad << " wrong" << (ok ? "  PASS" : "  FAIL") << "\n";
     failures += ok ? 0 : 1;

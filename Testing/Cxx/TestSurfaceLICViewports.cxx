@@ -32,14 +32,14 @@ Scene SceneForViewport(const std::string& name)
 
 struct Stats
 {
-  double Within1 = 0; // fraction of the viewport's pixels within 1/255 of the reference
-  int Max = 0;        // the largest difference, in 1/255
+  double Within1 = 0;  // fraction of the viewport's pixels within 1/255 of the reference
+  int Max = 0;         // the largest difference, in 1/255
   double Contrast = 0; // mean |grey difference| of horizontal neighbours (streaks: > 0.015)
 };
 
 // The viewport at pixel column x0, row y0 of a window image (w wide) against the reference.
-Stats CompareViewport(const std::vector<float>& win, int w, int x0, int y0,
-  const std::vector<float>& ref)
+Stats CompareViewport(
+  const std::vector<float>& win, int w, int x0, int y0, const std::vector<float>& ref)
 {
   Stats s;
   int within = 0;
@@ -93,8 +93,8 @@ int RunLayout(const std::string names[2], int cols, int rows, const std::vector<
   window->Render();
   if (!output.empty())
   {
-    SavePNG(window, output + "/viewports_" + std::to_string(cols) + "x" +
-        std::to_string(rows) + ".png");
+    SavePNG(
+      window, output + "/viewports_" + std::to_string(cols) + "x" + std::to_string(rows) + ".png");
   }
   int w = 0, h = 0;
   const std::vector<float> img = ReadRGB(window, w, h);
@@ -109,10 +109,10 @@ int RunLayout(const std::string names[2], int cols, int rows, const std::vector<
       std::cout << name << " " << cols << "x" << rows << " viewport (" << i << ", " << j
                 << "): " << s.Within1 << " within 1/255 of a separate render, max " << s.Max
                 << "/255, neighbour contrast " << s.Contrast << "\n";
-      failures += ReportCheck(name + " " + std::to_string(cols) + "x" + std::to_string(rows) +
-          " viewport (" + std::to_string(i) + ", " + std::to_string(j) +
-          ") is the separate render",
-        ok);
+      failures +=
+        ReportCheck(name + " " + std::to_string(cols) + "x" + std::to_string(rows) + " viewport (" +
+                      std::to_string(i) + ", " + std::to_string(j) + ") is the separate render",
+          ok);
     }
   }
   for (Scene& sc : scenes)

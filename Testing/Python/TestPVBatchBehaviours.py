@@ -274,6 +274,7 @@ if ranks == 1:
     LoadPlugin(plugin, remote=False)
     LoadState(state)
     v2 = GetActiveViewOrCreate("RenderView")
+    v2.UseFXAA = 0  # (the loaded view takes ParaView's FXAA setting, reset with the session)
     Render(v2)
     after = shot(v2, "state_after")
     reps = [p for p in GetSources().values()]
