@@ -64,7 +64,7 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
   FrameInputs& in = this->Inputs;
   const psl::FrameSettings& S = in.Settings;
   int w = 0, h = 0, x0 = 0, y0 = 0;
-  in.Renderer->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  this->FrameViewport(w, h, x0, y0);
   // Rows of the viewport this renderer projects (proj) and owns (own).
   own.Begin = std::min(std::max(own.Begin, 0), h);
   own.End = std::min(std::max(own.End, own.Begin), h);
@@ -151,6 +151,20 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
 }
 
 //------------------------------------------------------------------------------
+void vtkPSLStripeRenderer::FrameViewport(int& w, int& h, int& x0, int& y0) const
+{
+  const FrameInputs& in = this->Inputs;
+  in.Renderer->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (in.Tile.Tiled)
+  {
+    w = in.Tile.FullSize[0];
+    h = in.Tile.FullSize[1];
+    x0 -= in.Tile.Offset[0];
+    y0 -= in.Tile.Offset[1];
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkPSLStripeRenderer::AllocateTargets(int w, int rows, int h)
 {
   FrameInputs& in = this->Inputs;
@@ -195,7 +209,7 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   FrameInputs& in = this->Inputs;
   const psl::FrameSettings& S = in.Settings;
   int w = 0, h = 0, x0 = 0, y0 = 0;
-  in.Renderer->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  this->FrameViewport(w, h, x0, y0);
   const int fh = rows.End - rows.Begin;
   this->Tic();
   vtkPSLProjectionStage::Request r;

@@ -31,6 +31,7 @@
 #include "psl_frame_settings.h" // for psl::FrameSettings
 #include "psl_mask.h"           // for psl::MaskParams
 #include "psl_noise.h"          // for psl::NoiseParams
+#include "psl_tiles.h"          // for psl::TileFrame
 
 #include <functional> // for std::function
 #include <iosfwd>     // for std::ostream
@@ -88,6 +89,8 @@ public:
     int ColumnBegin = 0, ColumnEnd = -1;
     /// Sets up the renderer's lights for the mappers (the colour pass).
     std::function<void()> Lights;
+    /// A tile of a larger image: the stages render the whole image (psl_tiles.h).
+    psl::TileFrame Tile;
   };
   FrameInputs& GetInputs() { return this->Inputs; }
 
@@ -142,6 +145,9 @@ private:
   void operator=(const vtkPSLStripeRenderer&) = delete;
 
   bool AllocateTargets(int w, int rows, int h);
+  // The frame's viewport: the renderer's, or for a tile of a larger image the whole image, its
+  // origin moved so that the tile's pixels land on the renderer's.
+  void FrameViewport(int& w, int& h, int& x0, int& y0) const;
   // The generated noise's parameters of the frame's settings for a w x h viewport, sanitised
   // (a line in `warnings` for each value changed, when GenerateNoiseTexture is on).
   psl::NoiseParams NoiseOf(int w, int h, std::string& warnings) const;

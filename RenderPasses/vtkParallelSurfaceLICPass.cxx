@@ -39,6 +39,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarsToColors.h"
 #include "vtkShaderProgram.h"
@@ -383,6 +384,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   // the LIC props with usable vectors are ours, the rest (and their remainders) the delegate's
   std::vector<vtkProp*> others;
   this->SplitProps(s, others, plan);
+  this->BeginTiles(ren, plan);
   vtkRenderState s2(ren);
   s2.SetPropArrayAndCount(
     others.empty() ? nullptr : others.data(), static_cast<int>(others.size()));
@@ -419,6 +421,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   {
     this->EndProgressiveFrame(progressive, still, frameStart);
   }
+  this->UseTileCamera(ren, true);
   this->ReportWarnings();
   I.Plan = plan.Text();
   I.Compositer->Trace("Render end");
@@ -529,7 +532,7 @@ void vtkParallelSurfaceLICPass::RenderSerial(
   this->RenderDelegate(s2, true);
   I.Toc(this->Measure(), "delegate");
   int w = 0, h = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  this->FrameViewport(ren, w, h, x0, y0);
   psl::RowRange own{ 0, h }, proj{ 0, h };
   if (this->StripeSet)
   {
@@ -600,7 +603,19 @@ void vtkParallelSurfaceLICPass::RenderDelegate(const vtkRenderState* s, bool und
   // and 2D overlays (a scalar bar) over them, which the LIC's shading would otherwise overwrite
   // (translucent geometry writes no depth). Any other delegate runs whole, under the LIC. The
   // renderer's FXAA comes where vtkOpenGLRenderer puts it: after the translucent geometry,
-  // before volumes and overlays.
+  // before volumes and overlays. The delegate draws with the tile's camera (tiled screenshots).
+  const bool whole = this->Internals->WholeImageCamera;
+  this->UseTileCamera(s->GetRenderer(), true);
+  this->RenderDelegateSteps(s, underLIC);
+  if (whole)
+  {
+    this->UseTileCamera(s->GetRenderer(), false);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::RenderDelegateSteps(const vtkRenderState* s, bool underLIC)
+{
   auto* steps = vtkRenderStepsPass::SafeDownCast(this->DelegatePass);
   if (!steps)
   {
@@ -703,6 +718,9 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
   }
   int w = 0, h = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  const int tileRow = I.Tile.Tiled ? I.Tile.Offset[1] : 0; // rows are the whole image's
+  const bool whole = I.WholeImageCamera;
+  this->UseTileCamera(ren, true);
   vtkOpenGLState* st = I.Context->GetState();
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(st, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglScissor scissorBoxSaver(st);
@@ -717,7 +735,7 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
   std::ostringstream which;
   for (const auto& r : rows)
   {
-    const int b = std::max(0, r.first), e = std::min(h, r.second);
+    const int b = std::max(0, r.first - tileRow), e = std::min(h, r.second - tileRow);
     if (e <= b)
     {
       continue;
@@ -729,8 +747,104 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
       actor->RenderOpaqueGeometry(ren);
     }
   }
+  if (whole)
+  {
+    this->UseTileCamera(ren, false);
+  }
   plan.Add("fallback", psl::StageStatus::Ran)
     << "the LIC surfaces drawn without LIC in rows " << which.str() << " (the frame failed there)";
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::BeginTiles(vtkRenderer* ren, psl::StagePlan& plan)
+{
+  vtkInternals& I = *this->Internals;
+  vtkRenderWindow* win = ren->GetRenderWindow();
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  int scale[2] = { 1, 1 };
+  double tile[4] = { 0, 0, 1, 1 };
+  win->GetTileScale(scale);
+  win->GetTileViewport(tile);
+  std::string why;
+  I.Tile = psl::PlanTileFrame(scale, tile, ren->GetViewport(), w, h, why);
+  if (!why.empty())
+  {
+    const std::string warning =
+      "Tiled screenshot: each tile's LIC on its own (streaks break at the tile borders): " + why;
+    plan.Add("tiles", psl::StageStatus::Note) << warning;
+    I.FrameWarnings += warning + ".\n";
+    return;
+  }
+  if (!I.Tile.Tiled)
+  {
+    return;
+  }
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->GetWindowCenter(I.TileCamera);
+  I.TileCamera[2] = cam->GetViewAngle();
+  I.TileCamera[3] = cam->GetParallelScale();
+  // IceT's compositing pass renders with an explicit projection (the tile's)
+  I.TileProjection = cam->GetUseExplicitProjectionTransformMatrix()
+                       ? cam->GetExplicitProjectionTransformMatrix()
+                       : nullptr;
+  if (I.TileProjection)
+  {
+    double tileP[16], wholeP[16];
+    vtkMatrix4x4::DeepCopy(tileP, I.TileProjection);
+    psl::UntiledProjection(I.Tile, tileP, wholeP);
+    I.WholeProjection->DeepCopy(wholeP);
+  }
+  this->UseTileCamera(ren, false);
+  plan.Add("tiles", psl::StageStatus::Note)
+    << "tile (" << I.Tile.Index[0] << ", " << I.Tile.Index[1] << ") of " << I.Tile.Scale[0] << "x"
+    << I.Tile.Scale[1] << ": the LIC of the whole " << I.Tile.FullSize[0] << "x"
+    << I.Tile.FullSize[1] << " image, shaded into the tile";
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::UseTileCamera(vtkRenderer* ren, bool tile)
+{
+  vtkInternals& I = *this->Internals;
+  if (!I.Tile.Tiled || I.WholeImageCamera == !tile)
+  {
+    return;
+  }
+  vtkCamera* cam = ren->GetActiveCamera();
+  if (I.TileProjection)
+  {
+    cam->SetExplicitProjectionTransformMatrix(
+      tile ? I.TileProjection.GetPointer() : I.WholeProjection.GetPointer());
+  }
+  else if (tile)
+  {
+    cam->SetWindowCenter(I.TileCamera[0], I.TileCamera[1]);
+    cam->SetViewAngle(I.TileCamera[2]);
+    cam->SetParallelScale(I.TileCamera[3]);
+  }
+  else
+  {
+    double center[2];
+    psl::UntiledWindowCenter(I.Tile, I.TileCamera, center);
+    cam->SetWindowCenter(center[0], center[1]);
+    cam->SetViewAngle(psl::UntiledViewAngle(I.Tile, I.TileCamera[2]));
+    cam->SetParallelScale(psl::UntiledParallelScale(I.Tile, I.TileCamera[3]));
+  }
+  I.WholeImageCamera = !tile;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::FrameViewport(vtkRenderer* ren, int& w, int& h, int& x0, int& y0)
+{
+  const psl::TileFrame& t = this->Internals->Tile;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (t.Tiled)
+  {
+    w = t.FullSize[0];
+    h = t.FullSize[1];
+    x0 -= t.Offset[0];
+    y0 -= t.Offset[1];
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -883,6 +997,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
   in.HaloExchange = I.ParallelActive;
   in.ColumnBegin = I.ProjectColumns[0];
   in.ColumnEnd = I.ProjectColumns[1];
+  in.Tile = I.Tile;
   in.Lights = [this, ren]() {
     this->UpdateLightGeometry(ren);
     this->UpdateLights(ren);

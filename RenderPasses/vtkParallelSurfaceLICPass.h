@@ -766,8 +766,16 @@ private:
   // The delegate's steps under the LIC surfaces (underLIC) or over them (translucent geometry,
   // volumes, overlays).
   void RenderDelegate(const vtkRenderState* s, bool underLIC);
+  void RenderDelegateSteps(const vtkRenderState* s, bool underLIC);
   // The renderer's FXAA (a renderer with a pass skips its own), when its UseFXAA is on.
   void ApplyFXAA(vtkRenderer* ren);
+  // A tile of a larger image (psl_tiles.h): plan the frame as the whole image's part and give the
+  // LIC stages the camera before tiling (or say why each tile is shaded on its own).
+  void BeginTiles(vtkRenderer* ren, psl::StagePlan& plan);
+  // The camera of the tile (tile) or of the whole image (!tile) while a tile is rendered.
+  void UseTileCamera(vtkRenderer* ren, bool tile);
+  // The LIC's viewport: the renderer's, or the whole image's with the origin moved (tiles).
+  void FrameViewport(vtkRenderer* ren, int& w, int& h, int& x0, int& y0);
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
   void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, psl::StagePlan& plan);

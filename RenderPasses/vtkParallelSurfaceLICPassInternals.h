@@ -10,6 +10,7 @@
 #include "vtkParallelSurfaceLICPass.h"
 
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -24,6 +25,7 @@
 
 #include "psl_progressive.h"
 #include "psl_stage_plan.h"
+#include "psl_tiles.h"
 
 #include <functional>
 #include <map>
@@ -53,7 +55,12 @@ public:
   std::string LastReportedError; // to report a repeated error once
   std::vector<vtkActor*> FrameActors;
   bool MeasureFrame = false;
-  vtkNew<vtkOpenGLFXAAFilter> FXAA; // the renderer's FXAA, when it asks for it (ApplyFXAA)
+  vtkNew<vtkOpenGLFXAAFilter> FXAA;       // the renderer's FXAA, when it asks for it (ApplyFXAA)
+  psl::TileFrame Tile;                    // the frame's place in a tiled screenshot (BeginTiles)
+  double TileCamera[4] = { 0, 0, 30, 1 }; // the tile's WindowCenter, ViewAngle, ParallelScale
+  bool WholeImageCamera = false;          // the camera is the whole image's (UseTileCamera)
+  vtkSmartPointer<vtkMatrix4x4> TileProjection; // a camera's explicit projection (IceT's)
+  vtkNew<vtkMatrix4x4> WholeProjection;         // ... and the whole image's
 
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;

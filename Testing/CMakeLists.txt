@@ -376,6 +376,17 @@ if (PSL_PVBATCH)
       ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
       "${psl_pv_dir}/TestPVBatchLightness.py" "${psl_plugin_file}" "${psl_lt3}" "${psl_lt1}")
     set_tests_properties(psl.pv.pvbatch.lightness.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_lightness)
+    # screenshots beyond the view's size (ParaView renders them in tiles) equal a render of a
+    # view of that size: 2x, 4x and 700x500; 3 ranks against the separate 1-rank run
+    set(psl_ti1 "${psl_test_output}/pv_tiles_np1")
+    set(psl_ti3 "${psl_test_output}/pv_tiles_np3")
+    psl_pv_test(psl.pv.pvbatch.tiles.np1 "${psl_ti1}/tiles"
+      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchTiles.py" "${psl_plugin_file}" "${psl_ti1}")
+    set_tests_properties(psl.pv.pvbatch.tiles.np1 PROPERTIES FIXTURES_SETUP psl_pv_tiles)
+    psl_pv_test(psl.pv.pvbatch.tiles.np3 "${psl_ti3}/tiles"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchTiles.py" "${psl_plugin_file}" "${psl_ti3}" "${psl_ti1}")
+    set_tests_properties(psl.pv.pvbatch.tiles.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_tiles)
     # a real simulation result through ParaView's OpenFOAM reader (3D lid-driven cavity): against
     # the Surface representation at 1 and 3 ranks, 3 ranks against the separate 1-rank run
     set(psl_foam_case "${PROJECT_SOURCE_DIR}/Data/OpenFOAM/cavity3d/cavity3d.foam")

@@ -16,7 +16,8 @@ add_library(psl_core STATIC
   psl_stripe_image.cxx
   psl_stage_plan.cxx
   psl_progressive.cxx
-  psl_shared_varyings.cxx)
+  psl_shared_varyings.cxx
+  psl_tiles.cxx)
 target_include_directories(psl_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(psl_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -9,6 +9,7 @@
 #include "psl_noise.h"
 #include "psl_progressive.h"
 #include "psl_stripes.h"
+#include "psl_tiles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -719,4 +720,82 @@ TEST_CASE("progressive LIC: the steps that fit the budget, streak length kept", 
   MeasuredStill(bad, -1, 0.1);
   MeasuredStill(bad, std::nan(""), 0.1);
   REQUIRE_FALSE(bad.Valid);
+}
+
+TEST_CASE("a tile of a screenshot is placed in the whole image", "[tiles]")
+{
+  const int scale[2] = { 2, 2 };
+  const double whole[4] = { 0, 0, 1, 1 };
+  const double tile[4] = { 0.5, 0.0, 1.0, 0.5 };
+  std::string why;
+  psl::TileFrame t = psl::PlanTileFrame(scale, tile, whole, 400, 300, why);
+  REQUIRE(why.empty());
+  REQUIRE(t.Tiled);
+  REQUIRE(t.FullSize[0] == 800);
+  REQUIRE(t.FullSize[1] == 600);
+  REQUIRE(t.Offset[0] == 400);
+  REQUIRE(t.Offset[1] == 0);
+  // the tiler's camera of this tile (window centre (1, -1), the angle's tangent halved) back
+  const double wc[2] = { 1.0, -1.0 };
+  double c[2];
+  psl::UntiledWindowCenter(t, wc, c);
+  REQUIRE(c[0] == Approx(0.0).margin(1e-12));
+  REQUIRE(c[1] == Approx(0.0).margin(1e-12));
+  REQUIRE(psl::UntiledViewAngle(t, 15.2615) == Approx(30.0).margin(1e-3));
+  REQUIRE(psl::UntiledParallelScale(t, 2.5) == Approx(5.0));
+  // an explicit projection: the tile's is the whole image's narrowed to the tile; back again
+  const double wholeP[16] = { 1.2, 0, 0.1, 0, 0, 1.6, -0.2, 0, 0, 0, -1.1, -2.0, 0, 0, -1, 0 };
+  double narrowed[16], back[16];
+  for (int k = 0; k < 16; ++k)
+  {
+    narrowed[k] = wholeP[k];
+  }
+  for (int c = 0; c < 4; ++c) // tile (1, 0) of 2x2: x' = 2x - 1 w, y' = 2y + 1 w
+  {
+    narrowed[c] = 2 * wholeP[c] - 1 * wholeP[12 + c];
+    narrowed[4 + c] = 2 * wholeP[4 + c] + 1 * wholeP[12 + c];
+  }
+  psl::UntiledProjection(t, narrowed, back);
+  for (int k = 0; k < 16; ++k)
+  {
+    REQUIRE(back[k] == Approx(wholeP[k]).margin(1e-12));
+  }
+  // 4x4: tile (3, 1)
+  const int s4[2] = { 4, 4 };
+  const double t4[4] = { 0.75, 0.25, 1.0, 0.5 };
+  t = psl::PlanTileFrame(s4, t4, whole, 100, 100, why);
+  REQUIRE(t.Tiled);
+  REQUIRE(t.Offset[0] == 300);
+  REQUIRE(t.Offset[1] == 100);
+  const double wc4[2] = { 3.0, -1.0 }; // 2i + 1 - s
+  psl::UntiledWindowCenter(t, wc4, c);
+  REQUIRE(c[0] == Approx(0.0).margin(1e-12));
+  REQUIRE(c[1] == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("tiles the pass cannot render as the whole image fall back, saying why", "[tiles]")
+{
+  const double whole[4] = { 0, 0, 1, 1 };
+  const double tile[4] = { 0, 0, 0.5, 0.5 };
+  std::string why;
+  const int one[2] = { 1, 1 };
+  const double all[4] = { 0, 0, 1, 1 };
+  REQUIRE_FALSE(psl::PlanTileFrame(one, all, whole, 300, 200, why).Tiled);
+  REQUIRE(why.empty());
+  const int uneven[2] = { 2, 3 };
+  REQUIRE_FALSE(psl::PlanTileFrame(uneven, tile, whole, 300, 200, why).Tiled);
+  REQUIRE(why.find("2x3") != std::string::npos);
+  const int two[2] = { 2, 2 };
+  const double half[4] = { 0, 0, 0.5, 1 };
+  REQUIRE_FALSE(psl::PlanTileFrame(two, tile, half, 300, 200, why).Tiled);
+  REQUIRE(why.find("viewport") != std::string::npos);
+  const double odd[4] = { 0.3, 0, 0.8, 0.5 };
+  REQUIRE_FALSE(psl::PlanTileFrame(two, odd, whole, 300, 200, why).Tiled);
+  REQUIRE(why.find("grid") != std::string::npos);
+  const int big[2] = { 64, 64 };
+  const double first[4] = { 0, 0, 1.0 / 64, 1.0 / 64 };
+  const psl::TileFrame t = psl::PlanTileFrame(big, first, whole, 400, 400, why);
+  REQUIRE_FALSE(t.Tiled);
+  REQUIRE(why.find("larger") != std::string::npos);
+  REQUIRE(t.FullSize[0] == 400); // the fallback: the tile on its own
 }
