@@ -472,6 +472,16 @@ void vtkParallelSurfaceLICPass::SplitProps(
       others.push_back(prop);
       continue;
     }
+    if (actor->GetProperty()->GetOpacity() < 1.0 &&
+        I.FrameWarnings.find("Opacity") == std::string::npos)
+    {
+      // (translucent LIC surfaces are not implemented: say so rather than draw them silently)
+      I.FrameWarnings +=
+        "Surface LIC: Opacity below 1 is not honoured yet; the LIC surface is drawn opaque.\n";
+      plan.Add("opacity", psl::StageStatus::Note)
+        << "a LIC prop's Opacity " << actor->GetProperty()->GetOpacity()
+        << " is not honoured (drawn opaque)";
+    }
     I.FrameActors.push_back(actor);
     this->AddRemainder(actor, others, plan);
     this->CheckMaskArray(actor);

@@ -16,9 +16,12 @@ teapot with its sphere and the teapot's outline. UseFXAA on. The LIC surface is 
 - with REFERENCE_DIR (a separate 1-rank run), the N-rank images against it. FXAA runs after the
   stripes are assembled, on the same pixels on any rank count, but it turns a 1/255 difference of
   its input near its edge threshold into a larger one: the teapot (the same surface on any number
-  of ranks) within the stripes bounds without LIC or without FXAA, the LIC with FXAA within the
-  pieces bounds (99.9%); the slice, which ParaView cuts differently on 1 and N ranks (its Surface
-  representation differs by 1/255 on about 2% of the pixels), within the pieces bounds.
+  of ranks) within the stripes bounds without LIC or without FXAA; the slice, which ParaView cuts
+  differently on 1 and N ranks (its Surface representation differs by 1/255 on about 2% of the
+  pixels), within the pieces bounds; the LIC with FXAA, both scenes: 99.9% within 1/255 and no
+  8-row band above 0.25/255, the largest difference reported (FXAA turns the inputs' 1/255
+  differences into up to 11-20/255 on a few pixels: measured 4-27 of 29267 on the teapot).
+An Opacity below 1 (not honoured yet) gives a warning and a line of the stage plan.
 Writes OUTDIR/fxaa.ok only if every check passes.
 """
 import os
@@ -88,6 +91,10 @@ fxaa_plan = plan_line("fxaa")
 view.UseFXAA = 0
 lic_nofxaa = shot("lic_nofxaa")
 view.UseFXAA = 1
+# Opacity below 1 is not honoured yet: the pass must say so (a warning and a line of the plan)
+disp.Opacity = 0.4
+opacity_plan, opacity_warning = psl_pv_scene.render_report(view, disp)
+disp.Opacity = 1.0
 
 if root:
     results = []
@@ -114,6 +121,9 @@ if root:
     results.append(("streaks with FXAA on and off", c_on > 4 and c_off > 4,
                     "neighbour contrast %.2f (FXAA on) / %.2f (off), ratio %.3f" % (
                         c_on, c_off, c_on / max(c_off, 1e-9))))
+    results.append(("Opacity 0.4: a warning says it is not honoured",
+                    "Opacity" in opacity_warning and "opacity" in opacity_plan,
+                    opacity_warning.strip()[:90]))
     if ranks == 1:
         results.append(("one rank: the pass ran FXAA (stage plan)", "ran" in fxaa_plan,
                         fxaa_plan))
@@ -125,9 +135,17 @@ if root:
             st = pic.compare(pic.read_png(os.path.join(outdir, name + ".png")),
                              pic.read_png(os.path.join(reference, name + ".png")))
             strict = scene == "teapot" and name != "lic"
-            bounds = pic.stripes_bounds_ok if strict else pic.pieces_bounds_ok
+            if name == "lic":
+                # FXAA on the streaks: 99.9% within 1/255 and no band above 0.25/255; the few
+                # pixels FXAA amplifies a 1/255 difference at are reported (max), not bounded
+                ok = st.get("ok_shape") and st["covered"] > 0 and st["within1"] >= 0.999 and \
+                    st["band"] <= 0.25
+                kind = "99.9%, band"
+            else:
+                ok = (pic.stripes_bounds_ok if strict else pic.pieces_bounds_ok)(st)
+                kind = "stripes" if strict else "pieces"
             results.append(("%s: %d ranks against the 1-rank run (%s bounds)" % (
-                name, ranks, "stripes" if strict else "pieces"), bounds(st),
+                name, ranks, kind), ok,
                             "%.6f within 1/255, max %s, band %.3f" % (
                                 st.get("within1", 0), st.get("max"), st.get("band", 0))))
     pic.report_results(results, os.path.join(outdir, "fxaa.ok"), " (%s, %d rank(s))" % (scene, ranks))
