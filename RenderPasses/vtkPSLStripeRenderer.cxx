@@ -62,6 +62,7 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
 {
   psl::RowRange own = ownRows, proj = projRows;
   FrameInputs& in = this->Inputs;
+  this->HaveLastShade = false;
   const psl::FrameSettings& S = in.Settings;
   int w = 0, h = 0, x0 = 0, y0 = 0;
   this->FrameViewport(w, h, x0, y0);
@@ -147,7 +148,35 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
   shade.Origin[0] = x0;
   shade.Origin[1] = y0;
   shade.ToStripeTarget = toStripeTarget;
-  return this->ShadeStage(shade, plan, error);
+  const bool shaded = this->ShadeStage(shade, plan, error);
+  this->LastShade = shade;
+  this->HaveLastShade = shaded && !toStripeTarget && own.Begin == 0 && own.End == h;
+  return shaded;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLStripeRenderer::ReshadeTile(
+  const psl::TileFrame& tile, psl::StagePlan& plan, std::string& error)
+{
+  if (!this->HaveLastShade)
+  {
+    return false;
+  }
+  this->Inputs.Tile = tile;
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  this->FrameViewport(w, h, x0, y0);
+  psl::ShadeRequest shade = this->LastShade;
+  shade.Origin[0] = x0;
+  shade.Origin[1] = y0;
+  for (const char* stage : { "projection", "lic" })
+  {
+    plan.Add(stage, psl::StageStatus::Skipped)
+      << "skipped (the whole image's, computed for an earlier tile of this screenshot)";
+  }
+  psl::gl::ClearErrors();
+  const bool shaded = this->ShadeStage(shade, plan, error);
+  this->HaveLastShade = shaded;
+  return shaded;
 }
 
 //------------------------------------------------------------------------------
@@ -517,6 +546,7 @@ bool vtkPSLStripeRenderer::ShadeStage(
 //------------------------------------------------------------------------------
 void vtkPSLStripeRenderer::ReleaseGraphicsResources(vtkWindow* w, bool contextLost)
 {
+  this->HaveLastShade = false;
   this->Geometry->ReleaseGraphicsResources(w, contextLost);
   this->Projection->ReleaseGraphicsResources(w, contextLost);
   this->LIC->ReleaseGraphicsResources(w, contextLost);

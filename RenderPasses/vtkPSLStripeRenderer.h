@@ -25,6 +25,7 @@
 #include "vtkNew.h"                // for vtkNew
 #include "vtkObject.h"
 #include "vtkPSLProjectionStage.h" // for vtkPSLProjectionStage::Request
+#include "vtkPSLShadeStage.h"      // for psl::ShadeRequest
 
 #include "psl_clock.h"          // for psl::StageClock
 #include "psl_field.h"          // for psl::ProjectedField
@@ -109,6 +110,13 @@ public:
   vtkPSLPixelCountStage* GetCountStage() { return this->Count; }
   ///@}
 
+  /**
+   * The tiles of a screenshot after its first: shade the tile's part of the whole image's LIC
+   * that the last frame computed (Render() on the whole image, into the framebuffer, without an
+   * error) instead of computing it again. False, with nothing drawn, when there is none.
+   */
+  bool ReshadeTile(const psl::TileFrame& tile, psl::StagePlan& plan, std::string& error);
+
   /// The projected field a sort-last exchange reads and composites.
   psl::ProjectedField& GetField() { return this->Field; }
   /// The stage clock (the pass times its own steps on it too).
@@ -178,6 +186,8 @@ private:
   std::vector<int> RowCoverage;
   std::vector<unsigned char> OwnColors; // the owned rows' surface colours, for the stretches
   double ContrastRange[2] = { 0, 1 };
+  psl::ShadeRequest LastShade; // the last frame's shading of the whole viewport (ReshadeTile)
+  bool HaveLastShade = false;
   int PropsDrawn = 0;
   vtkNew<vtkFloatArray> CapturedVectors;
   vtkNew<vtkFloatArray> CapturedDepth;

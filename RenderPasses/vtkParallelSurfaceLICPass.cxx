@@ -12,6 +12,9 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMapper.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
@@ -66,6 +69,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -550,13 +554,22 @@ void vtkParallelSurfaceLICPass::RenderSerial(
     proj = { this->StripeRows[2], this->StripeRows[3] };
   }
   std::string error;
+  // a later tile of a screenshot whose whole-image LIC the last frame computed: shade it again
+  const std::vector<double> key = this->WholeImageKey(ren);
+  const bool reuse =
+    I.Tile.Tiled && !key.empty() && key == I.WholeImageKey &&
+    (I.Tile.Index[0] != I.WholeImageTile[0] || I.Tile.Index[1] != I.WholeImageTile[1]) &&
+    I.Stripe->ReshadeTile(I.Tile, plan, error);
   try
   {
     if (this->InjectedFailure("exception", error))
     {
       throw std::runtime_error(error);
     }
-    this->RenderLICStages(ren, own, proj, psl::FieldMode::Project, false, plan, error);
+    if (!reuse)
+    {
+      this->RenderLICStages(ren, own, proj, psl::FieldMode::Project, false, plan, error);
+    }
   }
   catch (const std::exception& e)
   {
@@ -568,6 +581,9 @@ void vtkParallelSurfaceLICPass::RenderSerial(
   {
     I.Warning = "Surface LIC: every LIC surface is empty (nothing to draw with LIC).\n";
   }
+  I.WholeImageKey = error.empty() ? key : std::vector<double>();
+  I.WholeImageTile[0] = I.Tile.Index[0];
+  I.WholeImageTile[1] = I.Tile.Index[1];
   if (!error.empty())
   {
     if (error != I.LastReportedError)
@@ -841,6 +857,58 @@ void vtkParallelSurfaceLICPass::UseTileCamera(vtkRenderer* ren, bool tile)
     cam->SetParallelScale(psl::UntiledParallelScale(I.Tile, I.TileCamera[3]));
   }
   I.WholeImageCamera = !tile;
+}
+
+//------------------------------------------------------------------------------
+std::vector<double> vtkParallelSurfaceLICPass::WholeImageKey(vtkRenderer* ren)
+{
+  // Everything the whole image's LIC of a tiled screenshot depends on: the image, the camera
+  // before tiling, the settings, and the modification times of the pass, the LIC props, their
+  // mappers, inputs and lookup tables, the vector volume and the lights. Empty (never equal)
+  // when not tiled.
+  vtkInternals& I = *this->Internals;
+  std::vector<double> key;
+  if (!I.Tile.Tiled || this->StripeSet)
+  {
+    return key;
+  }
+  const psl::TileFrame& t = I.Tile;
+  key.insert(key.end(), { double(t.FullSize[0]), double(t.FullSize[1]), double(t.Scale[0]) });
+  vtkCamera* cam = ren->GetActiveCamera();
+  const double* v[] = { cam->GetPosition(), cam->GetFocalPoint(), cam->GetViewUp() };
+  for (const double* p : v)
+  {
+    key.insert(key.end(), p, p + 3);
+  }
+  key.insert(
+    key.end(), { cam->GetViewAngle(), cam->GetParallelScale(), double(cam->GetParallelProjection()),
+                 cam->GetClippingRange()[0], cam->GetClippingRange()[1], cam->GetWindowCenter()[0],
+                 cam->GetWindowCenter()[1] });
+  std::vector<double> settings(psl::FrameSettings::Count, 0.0);
+  this->CurrentSettings().Write(settings.data());
+  key.insert(key.end(), settings.begin(), settings.end());
+  const auto stamp = [&key](vtkObject* o) {
+    key.push_back(o ? static_cast<double>(o->GetMTime()) : -1.0);
+  };
+  stamp(this);
+  stamp(this->VectorVolume);
+  for (vtkActor* actor : I.FrameActors)
+  {
+    key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(actor)));
+    stamp(actor);
+    vtkMapper* mapper = actor->GetMapper();
+    stamp(mapper);
+    stamp(mapper ? mapper->GetInputDataObject(0, 0) : nullptr);
+    stamp(mapper ? mapper->GetLookupTable() : nullptr);
+  }
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    stamp(light);
+  }
+  return key;
 }
 
 //------------------------------------------------------------------------------

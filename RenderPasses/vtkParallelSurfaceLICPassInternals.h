@@ -61,6 +61,10 @@ public:
   bool WholeImageCamera = false;          // the camera is the whole image's (UseTileCamera)
   vtkSmartPointer<vtkMatrix4x4> TileProjection; // a camera's explicit projection (IceT's)
   vtkNew<vtkMatrix4x4> WholeProjection;         // ... and the whole image's
+  // What the last frame's whole-image LIC depends on, and its tile: the later tiles of the same
+  // screenshot shade it again instead of computing it (one rank; RenderSerial)
+  std::vector<double> WholeImageKey;
+  int WholeImageTile[2] = { -1, -1 };
 
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;

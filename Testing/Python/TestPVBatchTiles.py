@@ -7,8 +7,10 @@ The tests' teapot with its sphere in a 300x300 view, coloured by |V|, FXAA off (
 runs per tile, so with FXAA no representation's tiles equal a direct render). SaveScreenshot at
 2x and 4x the view (ImageResolution 600x600 and 1200x1200: 4 and 16 tiles) and at 700x500
 (ParaView resizes the view to 175x125 and renders 4x4 tiles) against the view resized to that
-size and saved at its own size: >= 99.9% of the covered pixels within 1/255, no 8-row band
-above 0.25/255, and the stage plan names the tile. The same for the built-in Surface LIC is
+size and saved at its own size (and a 2x screenshot again after NumberOfSteps changed: its tiles
+must not reuse the earlier screenshot's LIC): >= 99.9% of the covered pixels within 1/255, no 8-row band
+above 0.25/255, and the stage plan names the tile; on one rank the tiles after the first shade
+the whole image's LIC computed for the first (the plan says so). The same for the built-in Surface LIC is
 measured and reported (not asserted: its streaks break at the tile borders). With REFERENCE_DIR
 (a separate 1-rank run) the tiled images also against the 1-rank ones (stripes bounds). Writes
 OUTDIR/tiles.ok only if every check passes.
@@ -67,6 +69,12 @@ def images(rep, tag):
 
 
 ours = images("Parallel Surface LIC", "ours")
+# a setting changed between two screenshots: the later one's tiles must not reuse the earlier LIC
+disp.NumberOfSteps = 12
+SHOTS = [([600, 600], "2x_12steps")]
+ours.update(images("Parallel Surface LIC", "ours"))
+disp.NumberOfSteps = 40
+SHOTS = [([600, 600], "2x"), ([1200, 1200], "4x"), ([700, 500], "700x500")]
 builtin = images("Surface LIC", "builtin")
 
 if root:
@@ -83,6 +91,14 @@ if root:
         results.append(("ours: %s: the stage plan names the tile" % k,
                         bool(tile_line) and "whole" in tile_line[0],
                         tile_line[0] if tile_line else "(no tiles line)"))
+        if ranks == 1:
+            # one rank: the last tile shades the whole image's LIC computed for the first
+            reused = "computed for an earlier tile" in plan
+            results.append(("ours: %s: the last tile reuses the whole image's LIC" % k, reused,
+                            [line.strip() for line in plan.splitlines()
+                             if line.strip().startswith("lic")][:1]))
+        if k not in builtin:
+            continue
         bt, bd, _, bttiled, btdirect = builtin[k]
         sb = pic.compare(pic.read_png(bt), pic.read_png(bd))
         results.append(("built-in (reported): %s tiled against the view of that size" % k, True,
