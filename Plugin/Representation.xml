@@ -122,6 +122,11 @@
         <BooleanDomain name="bool" />
         <Documentation>A second LIC pass (half the steps) over the high-pass filtered first one, for crisper streaks, as the built-in's; seam-free across ranks. Default on, as the built-in's (it costs about 1.5x the LIC stage).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RobustContrast" label="Robust Contrast" command="SetRobustContrast"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Ours: the crisper, harsher look of this plugin before December 2026: the enhanced LIC's first pass always stretched to the full range, and every contrast stretch over the robust range (0.5% of the values saturating at each end; the noise's value range then has no visible effect). Off: as the built-in, which stretches the first pass only under Enhance Contrast LIC Only or LIC and Color, and its stretches from the least to the greatest value. Default off.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AntiAlias" label="Anti-Alias" command="SetAntiAlias"
         number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="5" />
@@ -316,6 +321,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="RobustContrast" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
@@ -422,6 +428,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="RobustContrast" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
@@ -528,6 +535,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="RobustContrast" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />
@@ -634,6 +642,7 @@
           <Property name="LowColorContrastEnhancementFactor" exposed_name="PSLLowColorContrastEnhancementFactor" />
           <Property name="HighColorContrastEnhancementFactor" exposed_name="PSLHighColorContrastEnhancementFactor" />
           <Property name="EnhancedLIC" exposed_name="PSLEnhancedLIC" />
+          <Property name="RobustContrast" />
           <Property name="AntiAlias" exposed_name="PSLAntiAlias" />
           <Property name="NoiseGeneratorSeed" exposed_name="PSLNoiseGeneratorSeed" />
           <Property name="UseLICForLOD" exposed_name="PSLUseLICForLOD" />

@@ -76,7 +76,7 @@ bool vtkPSLLICStage::UpdateNoise(int w, int h, unsigned int seed, const psl::Noi
     return false;
   }
   psl::gl::SetUpTexture(this->NoiseTex, this->Context, true);
-  // (the texture keeps the formats of its last creation otherwise: R8 white noise, R32F generated)
+  // (the texture keeps the formats of its last creation otherwise)
   this->NoiseTex->ResetFormatAndType();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   if (generated)
@@ -90,7 +90,8 @@ bool vtkPSLLICStage::UpdateNoise(int w, int h, unsigned int seed, const psl::Noi
   {
     std::vector<std::uint8_t> bytes;
     psl::FillNoise(bytes, 0, 0, w, h, seed);
-    this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_UNSIGNED_CHAR, bytes.data());
+    std::vector<float> values = psl::NoiseToFloat(bytes); // psl::WhiteNoiseValue
+    this->NoiseTex->Create2DFromRaw(w, h, 1, VTK_FLOAT, values.data());
   }
   this->NoiseGenerated = generated != nullptr;
   this->NoiseSize[0] = w;
@@ -379,18 +380,20 @@ public:
   }
   // The robust bounds of a histogram summed over the ranks (`halo`: the reduction also exchanges
   // the halo rows).
-  psl::ContrastBounds GlobalBounds(
-    psl::ContrastHistogram& hist, double low, double high, psl::HaloRows* halo = nullptr)
+  psl::ContrastBounds GlobalBounds(psl::ContrastHistogram& hist, double low, double high,
+    psl::HaloRows* halo = nullptr, double tail = -1.0)
   {
     std::vector<unsigned long long> counts(hist.Count.begin(), hist.Count.end());
     this->C.Reduce(counts.data(), static_cast<int>(counts.size()), halo);
     std::copy(counts.begin(), counts.end(), hist.Count.begin());
     hist.RecountTotal();
-    return psl::RobustBounds(hist, low, high);
+    return psl::RobustBounds(hist, low, high, tail < 0 ? this->C.Tail : tail);
   }
   // The robust bounds of the LIC as it is now, over the covered pixels that are not masked
   // (`halo`: these owned rows go to the neighbours, their rows come back).
-  psl::ContrastBounds LICBounds(double low, double high, psl::HaloRows* halo = nullptr)
+  // (`tail` < 0: the request's; `mean`: the mean of every rank's values, if asked)
+  psl::ContrastBounds LICBounds(double low, double high, psl::HaloRows* halo = nullptr,
+    double tail = -1.0, double* mean = nullptr)
   {
     psl::ContrastHistogram hist;
     const float* lic = this->ReadLIC();
@@ -399,7 +402,12 @@ public:
     {
       halo->Own = lic;
     }
-    return this->GlobalBounds(hist, low, high, halo);
+    const psl::ContrastBounds b = this->GlobalBounds(hist, low, high, halo, tail);
+    if (mean)
+    {
+      *mean = psl::HistogramMean(hist);
+    }
+    return b;
   }
   std::size_t Size() const { return this->Pixels; }
 
@@ -422,12 +430,19 @@ bool EnhancedPasses(vtkPSLLICStage* stage, const vtkPSLLICStage::Request& r,
     plan.Add("enhanced lic", psl::StageStatus::Skipped) << "skipped (" << c.EnhancedSkipWhy << ")";
     return true;
   }
-  // the first pass is stretched to its full robust range (no factors), as the built-in does; in a
-  // parallel frame the rows beyond the stripe that the high-pass reads come from their owners
+  // the first pass is stretched to its full robust range (no factors) where the built-in does
+  // (or always, RobustContrast); in a parallel frame the rows beyond the stripe that the
+  // high-pass reads come from their owners. The range's reduction also carries that exchange,
+  // so it runs whether the stretch is used or not (every rank reaches it either way).
   float stretch[2];
   psl::HaloRows halo;
   const bool exchange = r.Margins.Halo > 0;
   vtkPSLLICStage::StretchOf(own.LICBounds(0.0, 0.0, exchange ? &halo : nullptr), stretch);
+  if (!c.StretchFirst)
+  {
+    stretch[0] = 0.0f;
+    stretch[1] = 1.0f;
+  }
   if (exchange)
   {
     stage->UploadHalo(r, halo);
@@ -436,8 +451,9 @@ bool EnhancedPasses(vtkPSLLICStage* stage, const vtkPSLLICStage::Request& r,
   const int steps2 = psl::EnhancedSecondPassSteps(r.Steps);
   const bool ok = high && stage->Convolve(r, true, steps2, r.Margins.SecondPass);
   plan.Add("enhanced lic", ok ? psl::StageStatus::Ran : psl::StageStatus::Failed)
-    << (ok ? "ran" : "failed") << " (high-pass 3x3, second LIC of " << steps2
-    << " steps each way; first pass "
+    << (ok ? "ran" : "failed") << " (high-pass 3x3 of the "
+    << (c.StretchFirst ? "stretched" : "unstretched, as the built-in without a LIC stretch,")
+    << " first pass, second LIC of " << steps2 << " steps each way; first pass "
     << (exchange ? "received " + std::to_string(r.Margins.Halo) + " rows beyond the stripe from " +
                      std::to_string(halo.Received.size()) + " transfer(s)"
                  : "computed " + std::to_string(r.Margins.FirstPass) + " rows beyond the stripe")
@@ -449,14 +465,20 @@ bool EnhancedPasses(vtkPSLLICStage* stage, const vtkPSLLICStage::Request& r,
 void Stretches(const vtkPSLLICStage::ContrastRequest& c, OwnRows& own, vtkPSLLICStage::Result& out,
   psl::StagePlan& plan)
 {
-  const bool licContrast = c.Mode == 1 || c.Mode == 3;
+  const bool licContrast = c.StretchLIC;
   const bool colorContrast = c.Mode == 2 || c.Mode == 3;
   if (licContrast)
   {
-    out.LICStretch = own.LICBounds(c.LowLIC, c.HighLIC);
+    // ColorMode Lightness alone stretches over the robust range (the LIC's spread, not its
+    // outliers, sets the streaks' lightness swing) and moves the colour about the LIC's mean
+    const bool lightnessOnly = !(c.Mode == 1 || c.Mode == 3);
+    double mean = 0.5;
+    out.LICStretch = own.LICBounds(
+      c.LowLIC, c.HighLIC, nullptr, lightnessOnly ? psl::DefaultContrastTail : -1.0, &mean);
+    out.LICCenter = psl::Stretch(static_cast<float>(mean), out.LICStretch);
     plan.Add("contrast", psl::StageStatus::Ran)
-      << "ran (LIC: robust range of the covered pixels over all ranks, "
-      << BoundsText(out.LICStretch) << ")";
+      << "ran (LIC" << (c.Mode == 1 || c.Mode == 3 ? "" : ", for ColorMode Lightness")
+      << ": range of the covered pixels over all ranks, " << BoundsText(out.LICStretch) << ")";
   }
   else
   {
@@ -473,7 +495,8 @@ void Stretches(const vtkPSLLICStage::ContrastRequest& c, OwnRows& own, vtkPSLLIC
     if (const unsigned char* rgba = own.Colors())
     {
       psl::BlendedLightnessHistogram(
-        own.LastLIC(), rgba, own.Size(), out.LICStretch, c.ColorMode, c.Intensity, c.Bias, hist);
+        own.LastLIC(), rgba, own.Size(), out.LICStretch, c.ColorMode, c.Intensity, c.Bias, hist,
+        out.LICCenter);
     }
     out.ColorStretch = own.GlobalBounds(hist, c.LowColor, c.HighColor);
     plan.Add("color contrast", psl::StageStatus::Ran)

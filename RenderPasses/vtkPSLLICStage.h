@@ -106,7 +106,11 @@ public:
   /// The contrast stretches of a LIC.
   struct ContrastRequest
   {
-    bool Enhanced = false;                           ///< the enhanced LIC (two passes)
+    bool Enhanced = false; ///< the enhanced LIC (two passes)
+    bool StretchFirst =
+      false; ///< its first pass stretched before the high-pass (psl_frame_settings.h)
+    double Tail = psl::DefaultContrastTail; ///< saturated share at each end (psl::ContrastTail)
+    bool StretchLIC = false; ///< the LIC stretched before the shading (psl::StretchesLIC)
     std::string EnhancedSkipWhy = "EnhancedLIC off"; ///< the stage plan's reason when not
     int Mode = 1; ///< 0 off, 1 LIC, 2 colour, 3 both (the pass's ContrastModes)
     double LowLIC = 0, HighLIC = 0, LowColor = 0, HighColor = 0; ///< the factors
@@ -129,6 +133,7 @@ public:
     psl::LICCoverage Coverage;     ///< covered pixels (box: the owned rows when not measured)
     bool CoverageMeasured = false; ///< Coverage.RowCounts holds the owned rows' counts
     psl::ContrastBounds LICStretch, ColorStretch;
+    float LICCenter = 0.5f; ///< the stretched LIC's mean (ColorMode Lightness moves about it)
   };
 
   /**

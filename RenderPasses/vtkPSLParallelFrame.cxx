@@ -200,9 +200,7 @@ void vtkPSLParallelFrame::PlanParallelStripes(
 int vtkPSLParallelFrame::ExpectedReductions() const
 {
   // one histogram reduction per stretch: the enhanced LIC's first pass, the LIC, the colour
-  return (P->Settings.EnhancedLIC ? 1 : 0) +
-         (P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC ||
-           P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR) +
+  return (P->Settings.EnhancedLIC ? 1 : 0) + (psl::StretchesLIC(P->Settings) ? 1 : 0) +
          (P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_COLOR ||
            P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR);
 }

@@ -107,6 +107,10 @@ bool vtkPSLShadeStage::Shade(const Request& r)
     q->Program->SetUniform2f("stretch", r.Stretch);
     q->Program->SetUniformf("licIntensity", static_cast<float>(r.Intensity));
     q->Program->SetUniformf("mapModeBias", static_cast<float>(r.Bias));
+    if (r.ColorMode == 2)
+    {
+      q->Program->SetUniformf("licCenter", r.LICCenter);
+    }
     q->Program->SetUniformf("maskIntensity", static_cast<float>(r.MaskIntensity));
     q->Program->SetUniform3f("maskColor", r.MaskColor);
     if (r.StretchLightness)

@@ -48,6 +48,7 @@ struct ShadeRequest
   int ColorMode = 0;                  ///< 0 blend, 1 multiply
   double Intensity = 0.8;             ///< LICIntensity (blend)
   double Bias = 0.0;                  ///< MapModeBias (multiply)
+  float LICCenter = 0.5f;             ///< the stretched LIC's mean (lightness)
   double MaskIntensity = 0.0;         ///< masked pixels (colour alpha 0): the mask colour's weight
   double MaskColor[3] = { 0.5, 0.5, 0.5 };
   float Stretch[2] = { 0.0f, 1.0f }; ///< the LIC stretch (offset, scale)

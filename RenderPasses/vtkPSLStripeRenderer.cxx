@@ -445,6 +445,9 @@ vtkPSLLICStage::ContrastRequest ContrastRequestOf(const psl::FrameSettings& S)
 {
   vtkPSLLICStage::ContrastRequest c;
   c.Enhanced = psl::EnhancedLICRuns(S);
+  c.StretchFirst = psl::StretchesFirstPass(S);
+  c.Tail = psl::ContrastTail(S);
+  c.StretchLIC = psl::StretchesLIC(S);
   c.EnhancedSkipWhy = S.EnhancedLIC
                         ? "the oriented LIC: a second pass would smear its streaks both ways"
                         : "EnhancedLIC off";
@@ -484,6 +487,7 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   this->RowCoverage = res.CoverageMeasured ? res.Coverage.RowCounts
                                            : std::vector<int>(std::max(own.End - own.Begin, 0), -1);
   vtkPSLLICStage::StretchOf(res.LICStretch, shade.Stretch);
+  shade.LICCenter = res.LICCenter;
   this->ContrastRange[0] = shade.Stretch[0];
   this->ContrastRange[1] = shade.Stretch[0] + 1.0 / shade.Stretch[1];
   this->Toc("lic");

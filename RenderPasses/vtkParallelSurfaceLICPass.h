@@ -291,15 +291,23 @@ public:
   ///@{
   /**
    * Enhanced LIC, as the built-in's (psl::ReferenceEnhancedLIC): a second LIC pass of half the
-   * steps over the high-pass filtered (sharpened), contrast-stretched result of the first, for
-   * crisper streaks; seam-free across stripes and bricks (the buffer zones cover both passes).
-   * Default on, as the built-in's: a script or state written for the built-in sets it by
-   * ParaView's link of the two properties only when it changes the built-in's value, so a
-   * different default would silently differ. It costs 1.47x the frame (docs/design.md).
+   * steps over the high-pass filtered (sharpened) result of the first, for crisper streaks;
+   * seam-free across stripes and bricks (the buffer zones cover both passes). The first pass is
+   * stretched to its full range before the high-pass where the built-in does so (a LIC contrast
+   * stretch, EnhanceContrast LIC or LIC and Color), and every stretch maps the least to the
+   * greatest value, as the built-in's. RobustContrast (ours) stretches the first pass always and
+   * every stretch over the robust range (0.5% saturating at each end): the crisper, harsher look
+   * of this plugin before December 2026 (the noise's value range then has no visible effect).
+   * EnhancedLIC is on by default as the built-in's: a script or state written for the built-in sets
+   * it by ParaView's link of the two properties only when it changes the built-in's value, so a
+   * different default would silently differ. Defaults: EnhancedLIC on, RobustContrast off.
    */
   vtkPSLSettingSetMacro(EnhancedLIC, bool);
   vtkPSLSettingGetMacro(EnhancedLIC, bool);
   vtkBooleanMacro(EnhancedLIC, bool);
+  vtkPSLSettingSetMacro(RobustContrast, bool);
+  vtkPSLSettingGetMacro(RobustContrast, bool);
+  vtkBooleanMacro(RobustContrast, bool);
   ///@}
 
   /// Contrast enhancement modes (ParaView's built-in Surface LIC has the same four).
@@ -346,9 +354,9 @@ public:
    * the LIC grey by LICIntensity, in [0, 1]; MULTIPLY scales the colour by the LIC plus
    * MapModeBias, clamp(lic + bias, 0, 1), and ignores LICIntensity. LIGHTNESS (ours, beyond the
    * built-in) moves only the CIELAB lightness of the colour, by LICIntensity x 100 x (lic - 1/2),
-   * keeping its hue and chroma (psl::LICOntoCIELightness): the colour map stays readable under
-   * the streaks. MapModeBias is clamped to [-1, 1] (ParaView offers -0.25 .. 0.25). Defaults:
-   * ColorMode BLEND, LICIntensity 0.8, MapModeBias 0.
+   * keeping its hue and chroma (psl::LICOntoCIELightness), the LIC stretched to its range first:
+   * the colour map stays readable under the streaks. MapModeBias is clamped to [-1, 1] (ParaView
+   * offers -0.25 .. 0.25). Defaults: ColorMode BLEND, LICIntensity 0.8, MapModeBias 0.
    */
   vtkPSLSettingClampMacro(ColorMode, int, BLEND, LIGHTNESS);
   vtkPSLSettingGetMacro(ColorMode, int);

@@ -6,7 +6,7 @@
 // vector it needs there for its next step: one bilinear fetch instead of two (Euler 1 fetch a
 // step instead of 2, RK2 2 instead of 3, RK4 4 instead of 5), with the same bilinear weights.
 uniform sampler2D vectorTex; // RG32F
-uniform sampler2D noiseTex;  // R8 or R32F
+uniform sampler2D noiseTex;  // R32F
 uniform ivec2 noiseOffset;   // noise texel = field texel + noiseOffset
 
 void main()

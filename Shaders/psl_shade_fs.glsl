@@ -15,6 +15,9 @@ uniform vec2 fragOffset;      // texel = gl_FragCoord.xy + fragOffset
 uniform vec2 stretch;         // (lo, 1 / (hi - lo)) or (0, 1)
 uniform float licIntensity;   // blend: 0 plain surface, 1 LIC only
 uniform float mapModeBias;    // multiply: the colour times clamp(LIC + bias, 0, 1)
+#if PSL_COLOR_MODE == 2
+uniform float licCenter;      // lightness: the stretched LIC's mean, the lightness kept there
+#endif
 uniform vec3 maskColor;       // masked pixels (colour alpha 0, written by the projection): ...
 uniform float maskIntensity;  // ... the lit colour blended with maskColor by maskIntensity
 #if PSL_COLOR_CONTRAST
@@ -104,7 +107,7 @@ bool inGamut(vec3 l)
 vec3 licOntoLightness(vec3 c, float lic, float intensity)
 {
   vec3 lab = rgb2lab(c);
-  lab.x = clamp(lab.x + 100.0 * intensity * (lic - 0.5), 0.0, 100.0);
+  lab.x = clamp(lab.x + 100.0 * intensity * (lic - licCenter), 0.0, 100.0);
   vec3 l = lab2linear(lab);
   if (!inGamut(l))
   {

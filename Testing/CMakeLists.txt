@@ -387,6 +387,13 @@ if (PSL_PVBATCH)
       ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
       "${psl_pv_dir}/TestPVBatchTiles.py" "${psl_plugin_file}" "${psl_ti3}" "${psl_ti1}")
     set_tests_properties(psl.pv.pvbatch.tiles.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_tiles)
+    # at the built-in's settings ours looks like it (lightness mean and spread, saturation) on a
+    # slice, a sphere and the OpenFOAM cavity, Blend and Multiply, EnhanceContrast Off and Color
+    # Only; the noise's value range acts as the built-in's
+    set(psl_look "${psl_test_output}/pv_look_np1")
+    psl_pv_test(psl.pv.pvbatch.look.np1 "${psl_look}/look"
+      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchLook.py" "${psl_plugin_file}" "${psl_look}"
+      "${PROJECT_SOURCE_DIR}/Data/OpenFOAM/cavity3d/cavity3d.foam")
     # a real simulation result through ParaView's OpenFOAM reader (3D lid-driven cavity): against
     # the Surface representation at 1 and 3 ranks, 3 ranks against the separate 1-rank run
     set(psl_foam_case "${PROJECT_SOURCE_DIR}/Data/OpenFOAM/cavity3d/cavity3d.foam")

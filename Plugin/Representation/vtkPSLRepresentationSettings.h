@@ -36,6 +36,7 @@
   X(double, MaxVectorMagnitude, 1e4) \
   X(int, EnhanceContrast, 0) \
   X(int, EnhancedLIC, 1) \
+  X(int, RobustContrast, 0) \
   X(int, AntiAlias, 0) \
   X(int, GenerateNoiseTexture, 0) \
   X(int, NoiseType, 1) \
@@ -69,6 +70,7 @@
   X(HighLICContrastEnhancementFactor, SetHighLICContrastEnhancementFactor) \
   X(LowColorContrastEnhancementFactor, SetLowColorContrastEnhancementFactor) \
   X(HighColorContrastEnhancementFactor, SetHighColorContrastEnhancementFactor) \
+  X(RobustContrast, SetRobustContrast) \
   X(AntiAlias, SetAntiAlias) \
   X(GenerateNoiseTexture, SetGenerateNoiseTexture) \
   X(NoiseType, SetNoiseType) \

@@ -197,6 +197,19 @@ void ContrastHistogram::RecountTotal()
   this->Total = t;
 }
 
+double HistogramMean(const ContrastHistogram& h)
+{
+  constexpr int B = ContrastHistogram::Bins;
+  double total = 0.0, sum = 0.0;
+  for (int i = 0; i < B; ++i)
+  {
+    const double c = static_cast<double>(h.Count[i]);
+    total += c;
+    sum += c * (i + 0.5) / B;
+  }
+  return total > 0.0 ? sum / total : 0.5;
+}
+
 ContrastBounds RobustBounds(
   const ContrastHistogram& h, double lowFactor, double highFactor, double tail)
 {
@@ -383,12 +396,12 @@ void MapLICOntoLightness(float rgb[3], float lic, float bias)
     rgb[c] = static_cast<float>(f * rgb[c]);
   }
 }
-ContrastBounds StretchCovered(
-  std::vector<float>& img, double lowFactor, double highFactor, const unsigned char* rgba)
+ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double highFactor,
+  const unsigned char* rgba, double tail)
 {
   ContrastHistogram h;
   LICHistogramOf(img.data(), rgba, img.size(), h);
-  const ContrastBounds b = RobustBounds(h, lowFactor, highFactor);
+  const ContrastBounds b = RobustBounds(h, lowFactor, highFactor, tail);
   for (float& v : img)
   {
     if (v >= 0)
@@ -458,15 +471,15 @@ void LabToRGB(const float lab[3], float rgb[3])
   }
 }
 
-void LICOntoCIELightness(float rgb[3], float lic, float intensity)
+void LICOntoCIELightness(float rgb[3], float lic, float intensity, float center)
 {
-  if (!std::isfinite(lic) || !std::isfinite(intensity))
+  if (!std::isfinite(lic) || !std::isfinite(intensity) || !std::isfinite(center))
   {
     return;
   }
   float lab[3];
   RGBToLab(rgb, lab);
-  lab[0] = std::min(100.0f, std::max(0.0f, lab[0] + 100.0f * intensity * (lic - 0.5f)));
+  lab[0] = std::min(100.0f, std::max(0.0f, lab[0] + 100.0f * intensity * (lic - center)));
   float lin[3];
   LabToLinear(lab, lin);
   if (!InGamut(lin))
@@ -486,7 +499,7 @@ void LICOntoCIELightness(float rgb[3], float lic, float intensity)
   LabToRGB(lab, rgb);
 }
 
-void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float bias)
+void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float bias, float center)
 {
   if (colorMode == 1)
   {
@@ -494,7 +507,7 @@ void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float b
   }
   else if (colorMode == 2)
   {
-    LICOntoCIELightness(rgb, lic, intensity);
+    LICOntoCIELightness(rgb, lic, intensity, center);
   }
   else
   {
@@ -511,7 +524,7 @@ void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float b
 
 void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std::size_t n,
   const ContrastBounds& licStretch, int colorMode, double intensity, double bias,
-  ContrastHistogram& h)
+  ContrastHistogram& h, double center)
 {
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -525,7 +538,7 @@ void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std:
       o[c] = rgba[4 * i + c] / 255.0f;
     }
     ShadeColor(o, Stretch(lic[i], licStretch), colorMode, static_cast<float>(intensity),
-      static_cast<float>(bias));
+      static_cast<float>(bias), static_cast<float>(center));
     h.Add(Lightness(o));
   }
 }

@@ -126,6 +126,9 @@ constexpr double MinContrastRange = 1e-6;
 ContrastBounds RobustBounds(const ContrastHistogram& h, double lowFactor, double highFactor,
   double tail = DefaultContrastTail);
 
+/// The mean of a histogram's values (its bins' centres weighted by their counts); 1/2 if empty.
+double HistogramMean(const ContrastHistogram& h);
+
 /// clamp((v - Lo) / (Hi - Lo), 0, 1); v itself when !b.Valid. NaN stays NaN.
 float Stretch(float v, const ContrastBounds& b);
 
@@ -147,12 +150,13 @@ void LICHistogramOf(
 /**
  * The specification of the pass's LIC contrast stretch on one image (the CPU reference): the
  * robust bounds of the histogram of its covered (non-negative) values with the given factors,
- * applied to every covered value (uncovered ones are left as they are). Returns the bounds.
+ * applied to every covered value (uncovered ones are left as they are); `tail` as RobustBounds'.
+ * Returns the bounds.
  * With `rgba` (the surface colours, see LICHistogramOf()), masked pixels are left out of the
  * histogram (and stretched all the same).
  */
 ContrastBounds StretchCovered(std::vector<float>& img, double lowFactor, double highFactor,
-  const unsigned char* rgba = nullptr);
+  const unsigned char* rgba = nullptr, double tail = DefaultContrastTail);
 
 /**
  * RGB -> HSL, all components in [0, 1] (H in [0, 1), a fraction of the colour wheel; red 0,
@@ -194,12 +198,13 @@ void LabToRGB(const float lab[3], float rgb[3]);
 /**
  * ColorMode 2 "Lightness" (ours, beyond the built-in): the LIC modulates only the CIELAB lightness
  * of the surface colour, keeping its hue and chroma, so that the colour map stays readable:
- *   L' = clamp(L + 100 intensity (lic - 1/2), 0, 100), a* and b* kept,
+ *   L' = clamp(L + 100 intensity (lic - center), 0, 100), a* and b* kept,
  * and where (L', a*, b*) lies outside the sRGB gamut the chroma is reduced (hue and L' kept) to
- * the gamut's edge (bisection). The mean lightness over the streaks is the colour's own (the LIC's
- * mean is about 1/2); intensity 1 swings the lightness by +-50 units, as Blend at 1 swings grey.
+ * the gamut's edge (bisection). The pass stretches the LIC to its range for this mode
+ * (psl::StretchesLIC) and passes the stretched LIC's mean as `center`, so that the mean lightness
+ * over the streaks is the colour's own; intensity 1 swings the lightness by +-50 units about it.
  */
-void LICOntoCIELightness(float rgb[3], float lic, float intensity);
+void LICOntoCIELightness(float rgb[3], float lic, float intensity, float center = 0.5f);
 
 /**
  * What the shading writes for a covered pixel (the specification of psl_shade_fs.glsl, the
@@ -208,10 +213,11 @@ void LICOntoCIELightness(float rgb[3], float lic, float intensity);
  *  - 0 Blend: rgb + intensity (lic - rgb) (LICIntensity: 0 the surface, 1 the LIC grey);
  *  - 1 Multiply: MapLICOntoLightness(rgb, lic, bias) (MapModeBias; LICIntensity is not used,
  *    as in the built-in);
- *  - 2 Lightness: LICOntoCIELightness(rgb, lic, intensity);
+ *  - 2 Lightness: LICOntoCIELightness(rgb, lic, intensity, center);
  * each channel clamped to [0, 1].
  */
-void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float bias);
+void ShadeColor(
+  float rgb[3], float lic, int colorMode, float intensity, float bias, float center = 0.5f);
 
 /**
  * The colour contrast's histogram: adds to h the HSL lightness of what the shading writes at each
@@ -221,7 +227,7 @@ void ShadeColor(float rgb[3], float lic, int colorMode, float intensity, float b
  */
 void BlendedLightnessHistogram(const float* lic, const unsigned char* rgba, std::size_t n,
   const ContrastBounds& licStretch, int colorMode, double intensity, double bias,
-  ContrastHistogram& h);
+  ContrastHistogram& h, double center = 0.5);
 }
 
 #endif

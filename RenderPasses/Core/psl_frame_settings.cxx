@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "psl_frame_settings.h"
 
+#include "psl_contrast.h"
+
 #include "psl_lic_reference.h"
 #include "psl_stripes.h"
 
@@ -68,6 +70,21 @@ bool FrameSettings::operator==(const FrameSettings& o) const
   return same;
 }
 
+bool StretchesFirstPass(const FrameSettings& s)
+{
+  return s.RobustContrast || s.EnhanceContrast == 1 || s.EnhanceContrast == 3;
+}
+
+bool StretchesLIC(const FrameSettings& s)
+{
+  return s.EnhanceContrast == 1 || s.EnhanceContrast == 3 || s.ColorMode == 2;
+}
+
+double ContrastTail(const FrameSettings& s)
+{
+  return s.RobustContrast ? DefaultContrastTail : 0.0;
+}
+
 std::vector<std::string> IneffectiveSettings(const FrameSettings& s)
 {
   const FrameSettings d;
@@ -78,7 +95,7 @@ std::vector<std::string> IneffectiveSettings(const FrameSettings& s)
                        s.ImpulseNoiseBackgroundValue != d.ImpulseNoiseBackgroundValue;
   const bool shape = s.NoiseType != d.NoiseType || s.NoiseTextureSize != d.NoiseTextureSize ||
                      s.NoiseGrainSize != d.NoiseGrainSize;
-  const bool licStretch = s.EnhanceContrast == 1 || s.EnhanceContrast == 3;
+  const bool licStretch = StretchesLIC(s);
   const bool colorStretch = s.EnhanceContrast == 2 || s.EnhanceContrast == 3;
   if (!s.GenerateNoiseTexture && (range || levels || impulse || shape))
   {
@@ -91,12 +108,13 @@ std::vector<std::string> IneffectiveSettings(const FrameSettings& s)
     out.emplace_back("Min/MaxNoiseValue, NumberOfNoiseLevels and the impulse controls are not used "
                      "by Perlin noise (NoiseType 2)");
   }
-  else if (s.GenerateNoiseTexture && range && (licStretch || s.EnhancedLIC))
+  else if (s.GenerateNoiseTexture && range && (licStretch || (s.EnhancedLIC && s.RobustContrast)))
   {
-    out.emplace_back(std::string("Min/MaxNoiseValue have no visible effect under ") +
-                     (licStretch ? "the LIC contrast stretch (EnhanceContrast LIC)"
-                                 : "the enhanced LIC's stretch of its first pass (EnhancedLIC)") +
-                     ": it maps the LIC's range to [0, 1] whatever the noise's");
+    out.emplace_back(
+      std::string("Min/MaxNoiseValue have no visible effect under ") +
+      (licStretch ? "the LIC contrast stretch (EnhanceContrast LIC, or ColorMode Lightness)"
+                  : "the enhanced LIC's stretch of its first pass (RobustContrast)") +
+      ": it maps the LIC's range to [0, 1] whatever the noise's");
   }
   if (s.MapModeBias != d.MapModeBias && s.ColorMode != 1)
   {

@@ -60,7 +60,8 @@
   X(double, MaskColorGreen, 0.5)                                                                   \
   X(double, MaskColorBlue, 0.5)                                                                    \
   X(double, MaskIntensity, 0.0)                                                                    \
-  X(int, Masking, 0)
+  X(int, Masking, 0)                                                                               \
+  X(bool, RobustContrast, false)
 
 namespace psl {
 
@@ -99,6 +100,27 @@ LICMargins MarginsOf(const FrameSettings& s, bool haloExchange = false);
 /// Whether the enhanced LIC's second pass runs: EnhancedLIC on and a kernel other than ORIENTED
 /// (a symmetric second pass would smear the oriented LIC's streaks both ways).
 bool EnhancedLICRuns(const FrameSettings& s);
+
+/**
+ * Whether the enhanced LIC stretches its first pass to the full range before the high-pass: with
+ * a LIC contrast stretch (EnhanceContrast LIC or LIC and Color), as the built-in does, or always
+ * with RobustContrast (ours: crisper, harsher streaks; the noise's value range then has no
+ * effect).
+ */
+bool StretchesFirstPass(const FrameSettings& s);
+
+/**
+ * The share of the values that saturates at each end of the stretches (psl::RobustBounds):
+ * 0, the range from the least to the greatest value, as the built-in; with RobustContrast the
+ * 0.5% and 99.5% quantiles (DefaultContrastTail): a few outliers do not hold the stretch back.
+ */
+double ContrastTail(const FrameSettings& s);
+
+/**
+ * Whether the LIC is stretched to its range before the shading: EnhanceContrast LIC or LIC and
+ * Color, and ColorMode Lightness (which moves the colour's lightness around the LIC's middle).
+ */
+bool StretchesLIC(const FrameSettings& s);
 
 /**
  * The settings of `s` that differ from their defaults but cannot change this frame's image, one

@@ -2,6 +2,7 @@
 #include "psl_lic_reference.h"
 
 #include "psl_contrast.h"
+#include "psl_noise.h"
 #include "psl_stripes.h"
 
 #include <algorithm>
@@ -297,12 +298,15 @@ void AntiAlias(std::vector<float>& img, int w, int h, int passes)
   }
 }
 
-void ReferenceEnhancedLIC(
-  const VectorImage& field, const float* noise, const LICParams& p, std::vector<float>& out)
+void ReferenceEnhancedLIC(const VectorImage& field, const float* noise, const LICParams& p,
+  std::vector<float>& out, bool stretchFirst, double tail)
 {
   std::vector<float> first, hp;
   ReferenceLIC(field, noise, p, first);
-  StretchCovered(first, 0.0, 0.0);
+  if (stretchFirst)
+  {
+    StretchCovered(first, 0.0, 0.0, nullptr, tail);
+  }
   HighPass(first, field.Width, field.Height, hp);
   LICParams second = p;
   second.Steps = EnhancedSecondPassSteps(p.Steps);
@@ -318,7 +322,7 @@ std::vector<float> NoiseToFloat(const std::vector<std::uint8_t>& bytes)
   std::vector<float> out(bytes.size());
   for (std::size_t k = 0; k < bytes.size(); ++k)
   {
-    out[k] = bytes[k] / 255.0f;
+    out[k] = WhiteNoiseValue(bytes[k]);
   }
   return out;
 }

@@ -134,13 +134,15 @@ void AntiAlias(std::vector<float>& img, int w, int h, int passes);
 /**
  * The enhanced LIC of `noise` along `field` (the specification of EnhancedLIC): the first pass
  * (ReferenceLIC with `p`), stretched to its robust range of covered pixels without factors
- * (StretchCovered(.., 0, 0)), high-pass filtered (HighPass), then convolved again along the same
+ * (StretchCovered(.., 0, 0), with `tail`: psl::ContrastTail) when `stretchFirst`
+ * (psl::StretchesFirstPass), high-pass filtered
+ * (HighPass), then convolved again along the same
  * field with EnhancedSecondPassSteps(p.Steps) steps each way. Uncovered pixels get -1.
  */
-void ReferenceEnhancedLIC(
-  const VectorImage& field, const float* noise, const LICParams& p, std::vector<float>& out);
+void ReferenceEnhancedLIC(const VectorImage& field, const float* noise, const LICParams& p,
+  std::vector<float>& out, bool stretchFirst = true, double tail = 0.005);
 
-/// Noise bytes to floats in [0,1] (byte / 255).
+/// White-noise bytes to their values (psl::WhiteNoiseValue), the LIC's input.
 std::vector<float> NoiseToFloat(const std::vector<std::uint8_t>& bytes);
 }
 

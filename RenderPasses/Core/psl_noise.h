@@ -30,6 +30,23 @@ inline std::uint8_t NoiseByte(std::int32_t x, std::int32_t y, std::uint32_t seed
  */
 void FillNoise(std::vector<std::uint8_t>& out, int x0, int y0, int w, int h, std::uint32_t seed);
 
+///@{
+/**
+ * The white noise's values (GenerateNoiseTexture off): noise byte b is
+ * WhiteNoiseOffset + WhiteNoiseScale b / 255, uniform over [0.09, 0.57], mean 0.33: the
+ * built-in Surface LIC's default noise has that mean, and its LIC (40 steps) the spread of this
+ * noise's LIC (its own per-pixel spread, 0.12, is smaller: its grains are correlated), so that
+ * the LIC has the built-in's brightness and contrast at the built-in's settings
+ * (docs/drop-in.md). A LIC stretch maps any affine change of the noise to the same image.
+ */
+constexpr float WhiteNoiseScale = 0.475f;
+constexpr float WhiteNoiseOffset = 0.0915f;
+inline float WhiteNoiseValue(std::uint8_t b)
+{
+  return WhiteNoiseOffset + WhiteNoiseScale * (static_cast<float>(b) / 255.0f);
+}
+///@}
+
 /**
  * The generated noise (GenerateNoiseTexture, the built-in's noise controls), evaluated per global
  * pixel, so that it stays screen-anchored and the same on every rank:

@@ -377,8 +377,11 @@ TEST_CASE("settings that cannot have an effect are named", "[settings]")
   CHECK(psl::IneffectiveSettings(s)[0].find("contrast") != std::string::npos);
   s.EnhanceContrast = 0;
   CHECK(psl::IneffectiveSettings(s).empty());
-  s.EnhancedLIC = true; // its first pass is stretched
+  s.EnhancedLIC = true; // its first pass is not stretched (as the built-in): the range shows
+  CHECK(psl::IneffectiveSettings(s).empty());
+  s.RobustContrast = true; // ... unless asked to
   CHECK(psl::IneffectiveSettings(s).size() == 1);
+  s.RobustContrast = false;
   s.EnhancedLIC = false;
   s.NoiseType = 2; // Perlin ignores the range
   REQUIRE(psl::IneffectiveSettings(s).size() == 1);

@@ -276,6 +276,7 @@ int CheckMaskedContrast(
   }
   ContrastCheck c;
   c.Request.Mode = 1; // LIC Only, the full robust range
+  c.Request.StretchLIC = true;
   c.Request.Reduce = [](unsigned long long*, int, psl::HaloRows*) {};
   c.Request.Colors = [&rgba]() { return rgba.data(); };
   RunStage(ctx, f, depth, 0, H, 0, H, 1, 0, nullptr, &c);

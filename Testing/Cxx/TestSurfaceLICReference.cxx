@@ -184,7 +184,11 @@ int CheckCase(Scene& sc, const Case& c, const std::string& sceneName)
   std::vector<float> ref;
   if (c.Enhanced && !oriented)
   {
-    psl::ReferenceEnhancedLIC(field, noise.data(), p, ref);
+    const int contrast = sc.Pass->GetEnhanceContrast();
+    psl::ReferenceEnhancedLIC(field, noise.data(), p, ref,
+      sc.Pass->GetRobustContrast() || contrast == vtkParallelSurfaceLICPass::CONTRAST_LIC ||
+        contrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR,
+      sc.Pass->GetRobustContrast() ? psl::DefaultContrastTail : 0.0);
   }
   else
   {
@@ -227,7 +231,8 @@ int CheckContrast(Scene& sc, const std::string& sceneName)
   {
     values[k] = depth->GetValue(k) < 1.0f ? values[k] : -1.0f;
   }
-  const psl::ContrastBounds b = psl::StretchCovered(values, 0.1, 0.05);
+  const psl::ContrastBounds b = psl::StretchCovered(values, 0.1, 0.05, nullptr,
+    sc.Pass->GetRobustContrast() ? psl::DefaultContrastTail : 0.0); // psl::ContrastTail
   double range[2];
   sc.Pass->GetLastContrastRange(range);
   const bool pass = b.Valid && std::abs(range[0] - b.Lo) <= 1.0 / 255 &&

@@ -30,11 +30,19 @@ Scene SceneForViewport(const std::string& name)
   return sc;
 }
 
+// A pixel of the surface, not of the background (whose colour is the reference's corner pixel).
+bool Surface(const float* c, const float* background)
+{
+  return std::fabs(c[0] - background[0]) + std::fabs(c[1] - background[1]) +
+           std::fabs(c[2] - background[2]) >
+         0.02f;
+}
+
 struct Stats
 {
   double Within1 = 0;  // fraction of the viewport's pixels within 1/255 of the reference
   int Max = 0;         // the largest difference, in 1/255
-  double Contrast = 0; // mean |grey difference| of horizontal neighbours (streaks: > 0.015)
+  double Contrast = 0; // mean |grey difference| of horizontal surface neighbours (streaks)
 };
 
 // The viewport at pixel column x0, row y0 of a window image (w wide) against the reference.
@@ -44,6 +52,7 @@ Stats CompareViewport(
   Stats s;
   int within = 0;
   double contrast = 0;
+  long pairs = 0;
   for (int y = 0; y < Size; ++y)
   {
     for (int x = 0; x < Size; ++x)
@@ -57,15 +66,17 @@ Stats CompareViewport(
       }
       within += d <= 1;
       s.Max = std::max(s.Max, d);
-      if (x > 0)
+      const float* l = a - 3;
+      // over the surface: both neighbours differ from the reference's background corner
+      if (x > 0 && Surface(a, &ref[0]) && Surface(l, &ref[0]))
       {
-        const float* l = a - 3;
         contrast += std::fabs((a[0] + a[1] + a[2]) - (l[0] + l[1] + l[2])) / 3;
+        ++pairs;
       }
     }
   }
   s.Within1 = static_cast<double>(within) / (Size * Size);
-  s.Contrast = contrast / (Size * (Size - 1));
+  s.Contrast = pairs ? contrast / pairs : 0.0;
   return s;
 }
 
@@ -105,7 +116,7 @@ int RunLayout(const std::string names[2], int cols, int rows, const std::vector<
     {
       const std::string& name = names[(i + j) % 2];
       const Stats s = CompareViewport(img, w, i * Size, j * Size, refs[(i + j) % 2]);
-      const bool ok = s.Within1 >= 0.999 && s.Max <= 16 && s.Contrast > 0.015;
+      const bool ok = s.Within1 >= 0.999 && s.Max <= 16 && s.Contrast > 0.02;
       std::cout << name << " " << cols << "x" << rows << " viewport (" << i << ", " << j
                 << "): " << s.Within1 << " within 1/255 of a separate render, max " << s.Max
                 << "/255, neighbour contrast " << s.Contrast << "\n";

@@ -223,7 +223,9 @@ back = shot(view, "series_step_0_again")
 def series_ok():
     imgs = [pic.read_png(p) for p in step_images]
     diffs = [float(np.abs(imgs[k] - imgs[k - 1]).mean()) for k in range(1, len(imgs))]
-    ok = len(steps) == 3 and all(streaks(i) > 4 for i in imgs) and all(d > 1 for d in diffs)
+    # (streaks: above 2.5, a plain surface about 1; the built-in's look is softer than 4 on the
+    # step with the weakest flow)
+    ok = len(steps) == 3 and all(streaks(i) > 2.5 for i in imgs) and all(d > 1 for d in diffs)
     ok = ok and same(step_images[0], back)[0]
     return ok, "%d steps, contrast %s, mean change between steps %s, back to step 0: %s" % (
         len(steps), [round(streaks(i), 1) for i in imgs], [round(d, 1) for d in diffs],

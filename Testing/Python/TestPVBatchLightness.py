@@ -61,18 +61,6 @@ for tag, rep, mode in CASES:
     paths[tag] = psl_pv_scene.screenshot(view, outdir, tag)
 
 
-def lab_image(img):
-    """CIELAB of an RGB uint8-valued image (sRGB, D65)."""
-    c = img.astype(float) / 255
-    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
-    m = np.array([[0.4124564, 0.3575761, 0.1804375], [0.2126729, 0.7151522, 0.0721750],
-                  [0.0193339, 0.1191920, 0.9503041]])
-    xyz = lin @ m.T / np.array([0.95047, 1.0, 1.08883])
-    f = np.where(xyz > 0.008856452, np.cbrt(xyz), xyz / 0.12841855 + 0.13793103)
-    return np.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]),
-                     200 * (f[..., 1] - f[..., 2])], axis=-1)
-
-
 def block_chroma(lab, cov, n=16):
     """Chroma of the mean a*, b* of each n x n block whose pixels are all covered."""
     h, w = cov.shape
@@ -88,11 +76,11 @@ def block_chroma(lab, cov, n=16):
 if root:
     surface = pic.read_png(paths["surface"])
     cov = surface.max(axis=2) > 0
-    base = block_chroma(lab_image(surface), cov)
+    base = block_chroma(pic.lab_image(surface), cov)
     stats = {}
     for tag, rep, mode in CASES:
         img = pic.read_png(paths[tag])
-        lab = lab_image(img)
+        lab = pic.lab_image(img)
         L = lab[..., 0]
         chroma = block_chroma(lab, cov)
         keys = [k for k in base if k in chroma]

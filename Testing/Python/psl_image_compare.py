@@ -117,3 +117,22 @@ def neighbour_contrast(img, mask=None):
         cov = cov & mask
     inner = cov[:, 1:] & cov[:, :-1]
     return float(np.abs(g[:, 1:] - g[:, :-1])[inner].mean()) if inner.any() else 0.0
+
+
+def lab_image(img):
+    """CIELAB (L*, a*, b*) of an RGB image with values 0..255 (sRGB, D65)."""
+    c = np.asarray(img, dtype=float)[..., :3] / 255
+    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    m = np.array([[0.4124564, 0.3575761, 0.1804375], [0.2126729, 0.7151522, 0.0721750],
+                  [0.0193339, 0.1191920, 0.9503041]])
+    xyz = lin @ m.T / np.array([0.95047, 1.0, 1.08883])
+    f = np.where(xyz > 0.008856452, np.cbrt(xyz), xyz / 0.12841855 + 0.13793103)
+    return np.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]),
+                     200 * (f[..., 1] - f[..., 2])], axis=-1)
+
+
+def hsv_saturation(img):
+    """HSV saturation (max - min) / max of an RGB image with values 0..255 (0 for black)."""
+    c = np.asarray(img, dtype=float)[..., :3]
+    mx, mn = c.max(axis=2), c.min(axis=2)
+    return np.where(mx > 0, (mx - mn) / np.maximum(mx, 1e-9), 0.0)
