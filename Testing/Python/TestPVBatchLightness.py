@@ -31,19 +31,10 @@ reference = sys.argv[3] if len(sys.argv) > 3 else None
 root, ranks = psl_pv_scene.start(plugin, outdir)
 GetSettingsProxy("RenderViewSettings").UseFXAA = 0
 view = CreateView("RenderView")
-sphere = Sphere(Radius=1.0, ThetaResolution=128, PhiResolution=128)
-calc = Calculator(Input=sphere, ResultArrayName="V", AttributeType="Point Data")
-calc.Function = "-coordsY*iHat + coordsX*jHat + 0.5*coordsZ*(coordsX*iHat + coordsY*jHat)"
-elev = Calculator(Input=calc, ResultArrayName="height", AttributeType="Point Data")
-elev.Function = "coordsZ + 0.5*coordsX"
-disp = Show(elev, view)
-disp.Representation = "Surface"
-disp.SelectInputVectors = ["POINTS", "V"]  # (a name shared with the built-in: sets both)
-ColorBy(disp, ("POINTS", "height"))
+disp = psl_pv_scene.build_sphere_scene(view)
 lut = GetColorTransferFunction("height")
 lut.AutomaticRescaleRangeMode = "Never"
 lut.RescaleTransferFunction(-1.2, 1.2)
-psl_pv_scene.setup_view(view, [0, -4.2, 1.5], [0, 0, 0], [0, 0, 1])
 
 CASES = [("surface", "Surface", None), ("builtin_blend", "Surface LIC", "Blend"),
          ("builtin_multiply", "Surface LIC", "Multiply"), ("ours_blend", "Parallel Surface LIC", "Blend"),

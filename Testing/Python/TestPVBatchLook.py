@@ -40,16 +40,7 @@ def slice_scene(view):
 
 
 def sphere_scene(view):
-    sphere = Sphere(Radius=1.0, ThetaResolution=128, PhiResolution=128)
-    calc = Calculator(Input=sphere, ResultArrayName="V", AttributeType="Point Data")
-    calc.Function = "-coordsY*iHat + coordsX*jHat + 0.5*coordsZ*(coordsX*iHat + coordsY*jHat)"
-    elev = Calculator(Input=calc, ResultArrayName="height", AttributeType="Point Data")
-    elev.Function = "coordsZ + 0.5*coordsX"
-    disp = Show(elev, view)
-    disp.SelectInputVectors = ["POINTS", "V"]
-    ColorBy(disp, ("POINTS", "height"))
-    psl_pv_scene.setup_view(view, [0, -4.2, 1.5], [0, 0, 0], [0, 0, 1])
-    return disp, "height", (-1.2, 1.2)
+    return psl_pv_scene.build_sphere_scene(view), "height", (-1.2, 1.2)
 
 
 def foam_scene(view):

@@ -111,6 +111,22 @@ def build_slice_scene(view, representation="Parallel Surface LIC"):
     return sl, disp
 
 
+def build_sphere_scene(view):
+    """A sphere (radius 1, 128 x 128) with a swirling point vector field "V", coloured by a scalar
+    "height" (z + x / 2, range about -1.2 .. 1.2), seen from the side: the colour-map tests'."""
+    sphere = Sphere(Radius=1.0, ThetaResolution=128, PhiResolution=128)
+    calc = Calculator(Input=sphere, ResultArrayName="V", AttributeType="Point Data")
+    calc.Function = "-coordsY*iHat + coordsX*jHat + 0.5*coordsZ*(coordsX*iHat + coordsY*jHat)"
+    elev = Calculator(Input=calc, ResultArrayName="height", AttributeType="Point Data")
+    elev.Function = "coordsZ + 0.5*coordsX"
+    disp = Show(elev, view)
+    disp.Representation = "Surface"
+    disp.SelectInputVectors = ["POINTS", "V"]  # (a name shared with the built-in: sets both)
+    ColorBy(disp, ("POINTS", "height"))
+    setup_view(view, [0, -4.2, 1.5], [0, 0, 0], [0, 0, 1])
+    return disp
+
+
 def start(plugin, outdir=None):
     """The start of a pvbatch test script: load the plugin, make OUTDIR; returns (root, ranks):
     whether this is rank 0 (with --symmetric every rank runs the script) and the rank count."""
