@@ -47,6 +47,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLGLUtilities.cxx
     vtkPSLParallelFrame.cxx
     vtkPSLStripeCompositerSortLast.cxx
+    vtkPSLTiledScreenshot.cxx
     ${psl_shader_sources}
   HEADERS
     Core/psl_frame_settings.h
@@ -56,6 +57,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLParallelFrame.h
     vtkParallelSurfaceLICPassInternals.h
     vtkPSLStripeCompositerInternals.h
+    vtkPSLTiledScreenshot.h
     ${psl_shader_headers})
 vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)
 # The pass's header holds its settings in a psl::FrameSettings (Core/psl_frame_settings.h, header

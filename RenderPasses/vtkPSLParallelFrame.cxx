@@ -129,7 +129,7 @@ void vtkPSLParallelFrame::BeginParallelFrame(
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   const int rank = P->Controller->GetLocalProcessId();
   int w = 0, h = 0, x0 = 0, y0 = 0;
-  P->FrameViewport(ren, w, h, x0, y0);
+  P->Internals->Tiles.FrameViewport(ren, w, h, x0, y0);
   W = w;
   H = h;
   std::vector<double> settings(psl::FrameSettings::Count, 0.0);
@@ -336,7 +336,7 @@ void vtkPSLParallelFrame::CompositeStripes(
       throw std::runtime_error(injected);
     }
     int vw = 0, vh = 0, origin[2] = { 0, 0 };
-    P->FrameViewport(ren, vw, vh, origin[0], origin[1]);
+    P->Internals->Tiles.FrameViewport(ren, vw, vh, origin[0], origin[1]);
     drawn =
       vw == W && vh == H && I.Stripe->GetShadeStage()->DrawAssembled(I.Compositer, origin, W, H);
   }

@@ -12,8 +12,6 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMapper.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -69,7 +67,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -425,7 +422,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   {
     this->EndProgressiveFrame(progressive, still, frameStart);
   }
-  this->UseTileCamera(ren, true);
+  this->Internals->Tiles.UseTileCamera(ren, true);
   this->ReportWarnings();
   I.Plan = plan.Text();
   I.Compositer->Trace("Render end");
@@ -546,7 +543,7 @@ void vtkParallelSurfaceLICPass::RenderSerial(
   this->RenderDelegate(s2, true);
   I.Toc(this->Measure(), "delegate");
   int w = 0, h = 0, x0 = 0, y0 = 0;
-  this->FrameViewport(ren, w, h, x0, y0);
+  this->Internals->Tiles.FrameViewport(ren, w, h, x0, y0);
   psl::RowRange own{ 0, h }, proj{ 0, h };
   if (this->StripeSet)
   {
@@ -556,10 +553,7 @@ void vtkParallelSurfaceLICPass::RenderSerial(
   std::string error;
   // a later tile of a screenshot whose whole-image LIC the last frame computed: shade it again
   const std::vector<double> key = this->WholeImageKey(ren);
-  const bool reuse =
-    I.Tile.Tiled && !key.empty() && key == I.WholeImageKey &&
-    (I.Tile.Index[0] != I.WholeImageTile[0] || I.Tile.Index[1] != I.WholeImageTile[1]) &&
-    I.Stripe->ReshadeTile(I.Tile, plan, error);
+  const bool reuse = I.Tiles.CanReuse(key) && I.Stripe->ReshadeTile(I.Tiles.Frame(), plan, error);
   try
   {
     if (this->InjectedFailure("exception", error))
@@ -581,9 +575,7 @@ void vtkParallelSurfaceLICPass::RenderSerial(
   {
     I.Warning = "Surface LIC: every LIC surface is empty (nothing to draw with LIC).\n";
   }
-  I.WholeImageKey = error.empty() ? key : std::vector<double>();
-  I.WholeImageTile[0] = I.Tile.Index[0];
-  I.WholeImageTile[1] = I.Tile.Index[1];
+  I.Tiles.Remember(key, error.empty());
   if (!error.empty())
   {
     if (error != I.LastReportedError)
@@ -630,12 +622,12 @@ void vtkParallelSurfaceLICPass::RenderDelegate(const vtkRenderState* s, bool und
   // (translucent geometry writes no depth). Any other delegate runs whole, under the LIC. The
   // renderer's FXAA comes where vtkOpenGLRenderer puts it: after the translucent geometry,
   // before volumes and overlays. The delegate draws with the tile's camera (tiled screenshots).
-  const bool whole = this->Internals->WholeImageCamera;
-  this->UseTileCamera(s->GetRenderer(), true);
+  const bool whole = this->Internals->Tiles.WholeImageCamera();
+  this->Internals->Tiles.UseTileCamera(s->GetRenderer(), true);
   this->RenderDelegateSteps(s, underLIC);
   if (whole)
   {
-    this->UseTileCamera(s->GetRenderer(), false);
+    this->Internals->Tiles.UseTileCamera(s->GetRenderer(), false);
   }
 }
 
@@ -744,9 +736,10 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
   }
   int w = 0, h = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  const int tileRow = I.Tile.Tiled ? I.Tile.Offset[1] : 0; // rows are the whole image's
-  const bool whole = I.WholeImageCamera;
-  this->UseTileCamera(ren, true);
+  const psl::TileFrame& tile = I.Tiles.Frame();
+  const int tileRow = tile.Tiled ? tile.Offset[1] : 0; // rows are the whole image's
+  const bool whole = I.Tiles.WholeImageCamera();
+  this->Internals->Tiles.UseTileCamera(ren, true);
   vtkOpenGLState* st = I.Context->GetState();
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(st, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglScissor scissorBoxSaver(st);
@@ -775,7 +768,7 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
   }
   if (whole)
   {
-    this->UseTileCamera(ren, false);
+    this->Internals->Tiles.UseTileCamera(ren, false);
   }
   plan.Add("fallback", psl::StageStatus::Ran)
     << "the LIC surfaces drawn without LIC in rows " << which.str() << " (the frame failed there)";
@@ -784,145 +777,32 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::BeginTiles(vtkRenderer* ren, psl::StagePlan& plan)
 {
-  vtkInternals& I = *this->Internals;
-  vtkRenderWindow* win = ren->GetRenderWindow();
-  int w = 0, h = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  int scale[2] = { 1, 1 };
-  double tile[4] = { 0, 0, 1, 1 };
-  win->GetTileScale(scale);
-  win->GetTileViewport(tile);
-  std::string why;
-  I.Tile = psl::PlanTileFrame(scale, tile, ren->GetViewport(), w, h, why);
-  if (!why.empty())
+  const std::string warning = this->Internals->Tiles.Begin(ren, plan);
+  if (!warning.empty())
   {
-    const std::string warning =
-      "Tiled screenshot: each tile's LIC on its own (streaks break at the tile borders): " + why;
-    plan.Add("tiles", psl::StageStatus::Note) << warning;
-    I.FrameWarnings += warning + ".\n";
-    return;
+    this->Internals->FrameWarnings += warning + ".\n";
   }
-  if (!I.Tile.Tiled)
-  {
-    return;
-  }
-  vtkCamera* cam = ren->GetActiveCamera();
-  cam->GetWindowCenter(I.TileCamera);
-  I.TileCamera[2] = cam->GetViewAngle();
-  I.TileCamera[3] = cam->GetParallelScale();
-  // IceT's compositing pass renders with an explicit projection (the tile's)
-  I.TileProjection = cam->GetUseExplicitProjectionTransformMatrix()
-                       ? cam->GetExplicitProjectionTransformMatrix()
-                       : nullptr;
-  if (I.TileProjection)
-  {
-    double tileP[16], wholeP[16];
-    vtkMatrix4x4::DeepCopy(tileP, I.TileProjection);
-    psl::UntiledProjection(I.Tile, tileP, wholeP);
-    I.WholeProjection->DeepCopy(wholeP);
-  }
-  this->UseTileCamera(ren, false);
-  plan.Add("tiles", psl::StageStatus::Note)
-    << "tile (" << I.Tile.Index[0] << ", " << I.Tile.Index[1] << ") of " << I.Tile.Scale[0] << "x"
-    << I.Tile.Scale[1] << ": the LIC of the whole " << I.Tile.FullSize[0] << "x"
-    << I.Tile.FullSize[1] << " image, shaded into the tile";
-}
-
-//------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::UseTileCamera(vtkRenderer* ren, bool tile)
-{
-  vtkInternals& I = *this->Internals;
-  if (!I.Tile.Tiled || I.WholeImageCamera == !tile)
-  {
-    return;
-  }
-  vtkCamera* cam = ren->GetActiveCamera();
-  if (I.TileProjection)
-  {
-    cam->SetExplicitProjectionTransformMatrix(
-      tile ? I.TileProjection.GetPointer() : I.WholeProjection.GetPointer());
-  }
-  else if (tile)
-  {
-    cam->SetWindowCenter(I.TileCamera[0], I.TileCamera[1]);
-    cam->SetViewAngle(I.TileCamera[2]);
-    cam->SetParallelScale(I.TileCamera[3]);
-  }
-  else
-  {
-    double center[2];
-    psl::UntiledWindowCenter(I.Tile, I.TileCamera, center);
-    cam->SetWindowCenter(center[0], center[1]);
-    cam->SetViewAngle(psl::UntiledViewAngle(I.Tile, I.TileCamera[2]));
-    cam->SetParallelScale(psl::UntiledParallelScale(I.Tile, I.TileCamera[3]));
-  }
-  I.WholeImageCamera = !tile;
 }
 
 //------------------------------------------------------------------------------
 std::vector<double> vtkParallelSurfaceLICPass::WholeImageKey(vtkRenderer* ren)
 {
-  // Everything the whole image's LIC of a tiled screenshot depends on: the image, the camera
-  // before tiling, the settings, and the modification times of the pass, the LIC props, their
-  // mappers, inputs and lookup tables, the vector volume and the lights. Empty (never equal)
-  // when not tiled.
   vtkInternals& I = *this->Internals;
-  std::vector<double> key;
-  if (!I.Tile.Tiled || this->StripeSet)
+  if (this->StripeSet)
   {
-    return key;
+    return std::vector<double>();
   }
-  const psl::TileFrame& t = I.Tile;
-  key.insert(key.end(), { double(t.FullSize[0]), double(t.FullSize[1]), double(t.Scale[0]) });
-  vtkCamera* cam = ren->GetActiveCamera();
-  const double* v[] = { cam->GetPosition(), cam->GetFocalPoint(), cam->GetViewUp() };
-  for (const double* p : v)
-  {
-    key.insert(key.end(), p, p + 3);
-  }
-  key.insert(
-    key.end(), { cam->GetViewAngle(), cam->GetParallelScale(), double(cam->GetParallelProjection()),
-                 cam->GetClippingRange()[0], cam->GetClippingRange()[1], cam->GetWindowCenter()[0],
-                 cam->GetWindowCenter()[1] });
   std::vector<double> settings(psl::FrameSettings::Count, 0.0);
   this->CurrentSettings().Write(settings.data());
-  key.insert(key.end(), settings.begin(), settings.end());
-  const auto stamp = [&key](vtkObject* o) {
-    key.push_back(o ? static_cast<double>(o->GetMTime()) : -1.0);
-  };
-  stamp(this);
-  stamp(this->VectorVolume);
+  std::vector<vtkObject*> objects = { this, this->VectorVolume };
   for (vtkActor* actor : I.FrameActors)
   {
-    key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(actor)));
-    stamp(actor);
     vtkMapper* mapper = actor->GetMapper();
-    stamp(mapper);
-    stamp(mapper ? mapper->GetInputDataObject(0, 0) : nullptr);
-    stamp(mapper ? mapper->GetLookupTable() : nullptr);
+    objects.insert(
+      objects.end(), { actor, mapper, mapper ? mapper->GetInputDataObject(0, 0) : nullptr,
+                       mapper ? mapper->GetLookupTable() : nullptr });
   }
-  vtkLightCollection* lights = ren->GetLights();
-  vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
-  {
-    stamp(light);
-  }
-  return key;
-}
-
-//------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::FrameViewport(vtkRenderer* ren, int& w, int& h, int& x0, int& y0)
-{
-  const psl::TileFrame& t = this->Internals->Tile;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  if (t.Tiled)
-  {
-    w = t.FullSize[0];
-    h = t.FullSize[1];
-    x0 -= t.Offset[0];
-    y0 -= t.Offset[1];
-  }
+  return I.Tiles.Key(ren, settings, objects);
 }
 
 //------------------------------------------------------------------------------
@@ -1075,7 +955,7 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
   in.HaloExchange = I.ParallelActive;
   in.ColumnBegin = I.ProjectColumns[0];
   in.ColumnEnd = I.ProjectColumns[1];
-  in.Tile = I.Tile;
+  in.Tile = I.Tiles.Frame();
   in.Lights = [this, ren]() {
     this->UpdateLightGeometry(ren);
     this->UpdateLights(ren);

@@ -780,13 +780,9 @@ private:
   // A tile of a larger image (psl_tiles.h): plan the frame as the whole image's part and give the
   // LIC stages the camera before tiling (or say why each tile is shaded on its own).
   void BeginTiles(vtkRenderer* ren, psl::StagePlan& plan);
-  // The camera of the tile (tile) or of the whole image (!tile) while a tile is rendered.
-  void UseTileCamera(vtkRenderer* ren, bool tile);
   // What the whole image's LIC of a tile depends on (empty when not tiled): equal keys of two
   // tiles of one screenshot let the second shade the first's LIC again.
   std::vector<double> WholeImageKey(vtkRenderer* ren);
-  // The LIC's viewport: the renderer's, or the whole image's with the origin moved (tiles).
-  void FrameViewport(vtkRenderer* ren, int& w, int& h, int& x0, int& y0);
   // Queue what the LIC does not draw of a LIC actor (lines, vertices, blocks lacking the vectors)
   // for the delegate, and warn about the blocks.
   void AddRemainder(vtkActor* actor, std::vector<vtkProp*>& others, psl::StagePlan& plan);

@@ -10,7 +10,6 @@
 #include "vtkParallelSurfaceLICPass.h"
 
 #include "vtkImageData.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -18,6 +17,7 @@
 #include "vtkPSLStripeRenderer.h"
 #include "vtkPSLSurfaceGeometry.h"
 #include "vtkPSLSurfaceInput.h"
+#include "vtkPSLTiledScreenshot.h"
 #include "vtkPropCollection.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
@@ -25,7 +25,6 @@
 
 #include "psl_progressive.h"
 #include "psl_stage_plan.h"
-#include "psl_tiles.h"
 
 #include <functional>
 #include <map>
@@ -55,16 +54,8 @@ public:
   std::string LastReportedError; // to report a repeated error once
   std::vector<vtkActor*> FrameActors;
   bool MeasureFrame = false;
-  vtkNew<vtkOpenGLFXAAFilter> FXAA;       // the renderer's FXAA, when it asks for it (ApplyFXAA)
-  psl::TileFrame Tile;                    // the frame's place in a tiled screenshot (BeginTiles)
-  double TileCamera[4] = { 0, 0, 30, 1 }; // the tile's WindowCenter, ViewAngle, ParallelScale
-  bool WholeImageCamera = false;          // the camera is the whole image's (UseTileCamera)
-  vtkSmartPointer<vtkMatrix4x4> TileProjection; // a camera's explicit projection (IceT's)
-  vtkNew<vtkMatrix4x4> WholeProjection;         // ... and the whole image's
-  // What the last frame's whole-image LIC depends on, and its tile: the later tiles of the same
-  // screenshot shade it again instead of computing it (one rank; RenderSerial)
-  std::vector<double> WholeImageKey;
-  int WholeImageTile[2] = { -1, -1 };
+  vtkNew<vtkOpenGLFXAAFilter> FXAA; // the renderer's FXAA, when it asks for it (ApplyFXAA)
+  vtkPSLTiledScreenshot Tiles;      // the frame's place in a tiled screenshot
 
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;

@@ -386,7 +386,8 @@ if (PSL_PVBATCH)
     psl_pv_test(psl.pv.pvbatch.tiles.np3 "${psl_ti3}/tiles"
       ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
       "${psl_pv_dir}/TestPVBatchTiles.py" "${psl_plugin_file}" "${psl_ti3}" "${psl_ti1}")
-    set_tests_properties(psl.pv.pvbatch.tiles.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_tiles)
+    set_tests_properties(psl.pv.pvbatch.tiles.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_tiles
+      ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=120") # (16 whole-image LICs for a 4x screenshot)
     # at the built-in's settings ours looks like it (lightness mean and spread, saturation) on a
     # slice, a sphere and the OpenFOAM cavity, Blend and Multiply, EnhanceContrast Off and Color
     # Only; the noise's value range acts as the built-in's

@@ -11,7 +11,7 @@ size and saved at its own size (and a 2x screenshot again after NumberOfSteps ch
 must not reuse the earlier screenshot's LIC): >= 99.9% of the covered pixels within 1/255, no 8-row band
 above 0.25/255, and the stage plan names the tile; on one rank the tiles after the first shade
 the whole image's LIC computed for the first (the plan says so). The same for the built-in Surface LIC is
-measured and reported (not asserted: its streaks break at the tile borders). With REFERENCE_DIR
+measured and reported on one rank (not asserted: its streaks break at the tile borders). With REFERENCE_DIR
 (a separate 1-rank run) the tiled images also against the 1-rank ones (stripes bounds). Writes
 OUTDIR/tiles.ok only if every check passes.
 """
@@ -69,13 +69,17 @@ def images(rep, tag):
 
 
 ours = images("Parallel Surface LIC", "ours")
-# a setting changed between two screenshots: the later one's tiles must not reuse the earlier LIC
-disp.NumberOfSteps = 12
-SHOTS = [([600, 600], "2x_12steps")]
-ours.update(images("Parallel Surface LIC", "ours"))
-disp.NumberOfSteps = 40
-SHOTS = [([600, 600], "2x"), ([1200, 1200], "4x"), ([700, 500], "700x500")]
-builtin = images("Surface LIC", "builtin")
+builtin = {}
+if ranks == 1:
+    # (one rank: the reuse of the whole image's LIC, and the built-in; several ranks compute every
+    # tile's whole image, the longest part of the test)
+    # a setting changed between two screenshots: the later one's tiles must not reuse the earlier
+    disp.NumberOfSteps = 12
+    SHOTS = [([600, 600], "2x_12steps")]
+    ours.update(images("Parallel Surface LIC", "ours"))
+    disp.NumberOfSteps = 40
+    SHOTS = [([600, 600], "2x"), ([1200, 1200], "4x"), ([700, 500], "700x500")]
+    builtin = images("Surface LIC", "builtin")
 
 if root:
     results = []
