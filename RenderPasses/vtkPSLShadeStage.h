@@ -45,7 +45,7 @@ struct ShadeRequest
   int OwnBegin = 0, OwnEnd = 0;       ///< the owned rows, shaded
   int Covered[4] = { 0, 0, 0, 0 };    ///< covered box in field coordinates (x0, y0, x1, y1)
   bool ToStripeTarget = false;        ///< into the stripe target, not the framebuffer
-  int ColorMode = 0;                  ///< 0 blend, 1 multiply
+  int ColorMode = 0;                  ///< 0 blend, 1 multiply, 2 lightness
   double Intensity = 0.8;             ///< LICIntensity (blend)
   double Bias = 0.0;                  ///< MapModeBias (multiply)
   float LICCenter = 0.5f;             ///< the stretched LIC's mean (lightness)
