@@ -4,8 +4,9 @@ pv_compare_builtin.py at 1 and 2 ranks. Per rank count and representation: the m
 the speedup of ours over the built-in at the same rank count, and the difference of the start view
 from the same representation's 1-rank image in the same session (the whole surface on one rank)
 and from the separate 1-rank run (fraction of covered pixels within 1/255, max, worst
-8-row band mean, in 1/255; covered = not background in either image). Writes DIR/summary.json and
-DIR/table.md, prints the table."""
+8-row band mean, in 1/255; covered = not background in either image). Writes DIR/summary.json,
+DIR/table.md and DIR/ours_vs_builtin.png (the 1-rank start views side by side: the README's
+figure), prints the table."""
 import json
 import os
 import statistics
@@ -74,6 +75,11 @@ def main():
     table = "\n".join(lines)
     open(os.path.join(out, "table.md"), "w").write(table + "\n")
     print(table)
+    # the README's figure: ours (left) beside the built-in (right), the 1-rank start views
+    pair = [os.path.join(out, "np1_%s.png" % name) for name in ("ours", "builtin")]
+    if all(os.path.exists(p) for p in pair):
+        side = np.concatenate([read(p) for p in pair], axis=1).astype(np.uint8)
+        Image.fromarray(side).save(os.path.join(out, "ours_vs_builtin.png"))
 
 
 if __name__ == "__main__":
