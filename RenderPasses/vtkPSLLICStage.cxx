@@ -494,9 +494,8 @@ void Stretches(const vtkPSLLICStage::ContrastRequest& c, OwnRows& own, vtkPSLLIC
     psl::ContrastHistogram hist;
     if (const unsigned char* rgba = own.Colors())
     {
-      psl::BlendedLightnessHistogram(
-        own.LastLIC(), rgba, own.Size(), out.LICStretch, c.ColorMode, c.Intensity, c.Bias, hist,
-        out.LICCenter);
+      psl::BlendedLightnessHistogram(own.LastLIC(), rgba, own.Size(), out.LICStretch, c.ColorMode,
+        c.Intensity, c.Bias, hist, out.LICCenter);
     }
     out.ColorStretch = own.GlobalBounds(hist, c.LowColor, c.HighColor);
     plan.Add("color contrast", psl::StageStatus::Ran)

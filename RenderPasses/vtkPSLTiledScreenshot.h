@@ -45,6 +45,33 @@ public:
   /// Whether the renderer has the whole image's camera now.
   bool WholeImageCamera() const { return this->Whole; }
 
+  /// The tile's camera for the scope's life (the delegate, the fallback), then the one before.
+  class TileCameraScope
+  {
+  public:
+    TileCameraScope(vtkPSLTiledScreenshot& tiles, vtkRenderer* ren)
+      : Tiles(tiles)
+      , Renderer(ren)
+      , Whole(tiles.WholeImageCamera())
+    {
+      this->Tiles.UseTileCamera(ren, true);
+    }
+    ~TileCameraScope()
+    {
+      if (this->Whole)
+      {
+        this->Tiles.UseTileCamera(this->Renderer, false);
+      }
+    }
+    TileCameraScope(const TileCameraScope&) = delete;
+    void operator=(const TileCameraScope&) = delete;
+
+  private:
+    vtkPSLTiledScreenshot& Tiles;
+    vtkRenderer* Renderer;
+    bool Whole;
+  };
+
   /// The LIC's viewport: the renderer's, or the whole image's with the origin moved.
   void FrameViewport(vtkRenderer* ren, int& w, int& h, int& x0, int& y0) const;
   const psl::TileFrame& Frame() const { return this->Tile; }

@@ -622,13 +622,8 @@ void vtkParallelSurfaceLICPass::RenderDelegate(const vtkRenderState* s, bool und
   // (translucent geometry writes no depth). Any other delegate runs whole, under the LIC. The
   // renderer's FXAA comes where vtkOpenGLRenderer puts it: after the translucent geometry,
   // before volumes and overlays. The delegate draws with the tile's camera (tiled screenshots).
-  const bool whole = this->Internals->Tiles.WholeImageCamera();
-  this->Internals->Tiles.UseTileCamera(s->GetRenderer(), true);
+  vtkPSLTiledScreenshot::TileCameraScope tileCamera(this->Internals->Tiles, s->GetRenderer());
   this->RenderDelegateSteps(s, underLIC);
-  if (whole)
-  {
-    this->Internals->Tiles.UseTileCamera(s->GetRenderer(), false);
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -738,8 +733,7 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
   ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
   const psl::TileFrame& tile = I.Tiles.Frame();
   const int tileRow = tile.Tiled ? tile.Offset[1] : 0; // rows are the whole image's
-  const bool whole = I.Tiles.WholeImageCamera();
-  this->Internals->Tiles.UseTileCamera(ren, true);
+  vtkPSLTiledScreenshot::TileCameraScope tileCamera(I.Tiles, ren);
   vtkOpenGLState* st = I.Context->GetState();
   vtkOpenGLState::ScopedglEnableDisable scissorSaver(st, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglScissor scissorBoxSaver(st);
@@ -766,10 +760,6 @@ void vtkParallelSurfaceLICPass::DrawPlainSurfaces(
       actor->RenderOpaqueGeometry(ren);
     }
   }
-  if (whole)
-  {
-    this->Internals->Tiles.UseTileCamera(ren, false);
-  }
   plan.Add("fallback", psl::StageStatus::Ran)
     << "the LIC surfaces drawn without LIC in rows " << which.str() << " (the frame failed there)";
 }
@@ -788,9 +778,9 @@ void vtkParallelSurfaceLICPass::BeginTiles(vtkRenderer* ren, psl::StagePlan& pla
 std::vector<double> vtkParallelSurfaceLICPass::WholeImageKey(vtkRenderer* ren)
 {
   vtkInternals& I = *this->Internals;
-  if (this->StripeSet)
+  if (this->StripeSet || !I.Tiles.Frame().Tiled)
   {
-    return std::vector<double>();
+    return std::vector<double>(); // (nothing to gather for an untiled frame)
   }
   std::vector<double> settings(psl::FrameSettings::Count, 0.0);
   this->CurrentSettings().Write(settings.data());

@@ -348,46 +348,32 @@ if (PSL_PVBATCH)
         ${psl_launch} "${PSL_PVBATCH}" --symmetric "${psl_pv_dir}/TestPVBatchMixed.py"
         "${psl_plugin_file}" "${psl_mixed}")
     endforeach ()
+    # psl_pv_rank_pair(NAME SCRIPT TAG OK ARGS...): NAME.np1 (pvbatch, OUTDIR pv_TAG_np1) and
+    # NAME.np3 (3 ranks, --symmetric, OUTDIR pv_TAG_np3, the 1-rank OUTDIR as the last argument);
+    # ARGS follow OUTDIR; OK is the verdict file's name in OUTDIR
+    function (psl_pv_rank_pair name script tag ok)
+      set(o1 "${psl_test_output}/pv_${tag}_np1")
+      set(o3 "${psl_test_output}/pv_${tag}_np3")
+      psl_pv_test(${name}.np1 "${o1}/${ok}"
+        "${PSL_PVBATCH}" "${psl_pv_dir}/${script}" "${psl_plugin_file}" "${o1}" ${ARGN})
+      set_tests_properties(${name}.np1 PROPERTIES FIXTURES_SETUP ${name}.reference)
+      psl_pv_test(${name}.np3 "${o3}/${ok}"
+        ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+        "${psl_pv_dir}/${script}" "${psl_plugin_file}" "${o3}" ${ARGN} "${o1}")
+      set_tests_properties(${name}.np3 PROPERTIES FIXTURES_REQUIRED ${name}.reference)
+    endfunction ()
     # the view's FXAA (ParaView's default) with our representation shown: other geometry and the
     # LIC surfaces' silhouettes anti-aliased as with the Surface representation; 3 ranks against
     # the separate 1-rank run (FXAA after the stripes are assembled)
     foreach (scene IN ITEMS teapot slice)
-      set(psl_fx1 "${psl_test_output}/pv_fxaa_${scene}_np1")
-      set(psl_fx3 "${psl_test_output}/pv_fxaa_${scene}_np3")
-      psl_pv_test(psl.pv.pvbatch.fxaa.${scene}.np1 "${psl_fx1}/fxaa"
-        "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchFXAA.py" "${psl_plugin_file}" "${psl_fx1}"
-        ${scene})
-      set_tests_properties(psl.pv.pvbatch.fxaa.${scene}.np1 PROPERTIES
-        FIXTURES_SETUP psl_pv_fxaa_${scene})
-      psl_pv_test(psl.pv.pvbatch.fxaa.${scene}.np3 "${psl_fx3}/fxaa"
-        ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
-        "${psl_pv_dir}/TestPVBatchFXAA.py" "${psl_plugin_file}" "${psl_fx3}" ${scene} "${psl_fx1}")
-      set_tests_properties(psl.pv.pvbatch.fxaa.${scene}.np3 PROPERTIES
-        FIXTURES_REQUIRED psl_pv_fxaa_${scene})
+      psl_pv_rank_pair(psl.pv.pvbatch.fxaa.${scene} TestPVBatchFXAA.py fxaa_${scene} fxaa ${scene})
     endforeach ()
     # ColorMode Lightness keeps the colour map's chroma under the streaks; the look of Blend,
     # Multiply and Lightness against the built-in and the Surface representation (1 and 3 ranks)
-    set(psl_lt1 "${psl_test_output}/pv_lightness_np1")
-    set(psl_lt3 "${psl_test_output}/pv_lightness_np3")
-    psl_pv_test(psl.pv.pvbatch.lightness.np1 "${psl_lt1}/lightness"
-      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchLightness.py" "${psl_plugin_file}" "${psl_lt1}")
-    set_tests_properties(psl.pv.pvbatch.lightness.np1 PROPERTIES FIXTURES_SETUP psl_pv_lightness)
-    psl_pv_test(psl.pv.pvbatch.lightness.np3 "${psl_lt3}/lightness"
-      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
-      "${psl_pv_dir}/TestPVBatchLightness.py" "${psl_plugin_file}" "${psl_lt3}" "${psl_lt1}")
-    set_tests_properties(psl.pv.pvbatch.lightness.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_lightness)
+    psl_pv_rank_pair(psl.pv.pvbatch.lightness TestPVBatchLightness.py lightness lightness)
     # screenshots beyond the view's size (ParaView renders them in tiles) equal a render of a
     # view of that size: 2x, 4x and 700x500; 3 ranks against the separate 1-rank run
-    set(psl_ti1 "${psl_test_output}/pv_tiles_np1")
-    set(psl_ti3 "${psl_test_output}/pv_tiles_np3")
-    psl_pv_test(psl.pv.pvbatch.tiles.np1 "${psl_ti1}/tiles"
-      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchTiles.py" "${psl_plugin_file}" "${psl_ti1}")
-    set_tests_properties(psl.pv.pvbatch.tiles.np1 PROPERTIES FIXTURES_SETUP psl_pv_tiles)
-    psl_pv_test(psl.pv.pvbatch.tiles.np3 "${psl_ti3}/tiles"
-      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
-      "${psl_pv_dir}/TestPVBatchTiles.py" "${psl_plugin_file}" "${psl_ti3}" "${psl_ti1}")
-    set_tests_properties(psl.pv.pvbatch.tiles.np3 PROPERTIES FIXTURES_REQUIRED psl_pv_tiles
-      ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=120") # (16 whole-image LICs for a 4x screenshot)
+    psl_pv_rank_pair(psl.pv.pvbatch.tiles TestPVBatchTiles.py tiles tiles)
     # at the built-in's settings ours looks like it (lightness mean and spread, saturation) on a
     # slice, a sphere and the OpenFOAM cavity, Blend and Multiply, EnhanceContrast Off and Color
     # Only; the noise's value range acts as the built-in's

@@ -8,6 +8,7 @@
 #include "PSLTestScenes.h"
 
 #include "psl_contrast.h"
+#include "psl_frame_settings.h"
 #include "psl_image_metrics.h"
 #include "psl_lic_reference.h"
 #include "psl_noise.h"
@@ -103,16 +104,9 @@ const Case Cases[] = {
     vtkParallelSurfaceLICPass::ORIENTED, false, 0, 0 },
 };
 
-// One case against the CPU reference: mean <= 0.5/255 and 99.9th percentile <= 4/255 over the
-// covered pixels; the number of failed checks.
-int CheckCase(Scene& sc, const Case& c, const std::string& sceneName)
+// The case's noise settings on the pass; the generated noise's parameters.
+psl::NoiseParams SetNoise(Scene& sc, const Case& c)
 {
-  const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
-  sc.Pass->SetIntegrator(c.Integrator);
-  sc.Pass->SetKernel(c.Kernel);
-  sc.Pass->SetAnimationPhase(c.Phase);
-  sc.Pass->SetEnhancedLIC(c.Enhanced);
-  sc.Pass->SetAntiAlias(c.AntiAlias);
   // generated noise: every control away from its default (grains of 3 px repeating every 96,
   // 16 levels over [0.1, 0.9], 70% impulse probability on a 0.3 background)
   psl::NoiseParams np;
@@ -141,6 +135,41 @@ int CheckCase(Scene& sc, const Case& c, const std::string& sceneName)
   sc.Pass->SetNumberOfNoiseLevels(np.Levels);
   sc.Pass->SetImpulseNoiseProbability(np.ImpulseProbability);
   sc.Pass->SetImpulseNoiseBackgroundValue(np.ImpulseBackground);
+  return np;
+}
+
+// The noise the pass convolved for the case: generated, the oriented kernel's droplets, or white.
+std::vector<float> ReferenceNoise(
+  Scene& sc, const Case& c, const psl::NoiseParams& np, int w, int h)
+{
+  std::vector<float> noise;
+  if (c.NoiseType >= 0 || c.Kernel == vtkParallelSurfaceLICPass::ORIENTED)
+  {
+    std::string changed;
+    const psl::NoiseParams used =
+      c.NoiseType >= 0 ? np : psl::DropletNoise(sc.Pass->GetNoiseSeed());
+    psl::FillGeneratedNoise(noise, 0, 0, w, h, psl::SanitizeNoise(used, w, h, changed));
+  }
+  else
+  {
+    std::vector<std::uint8_t> noiseBytes;
+    psl::FillNoise(noiseBytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
+    noise = psl::NoiseToFloat(noiseBytes);
+  }
+  return noise;
+}
+
+// One case against the CPU reference: mean <= 0.5/255 and 99.9th percentile <= 4/255 over the
+// covered pixels; the number of failed checks.
+int CheckCase(Scene& sc, const Case& c, const std::string& sceneName)
+{
+  const double meanBound = 0.5 / 255.0, p999Bound = 4.0 / 255.0;
+  sc.Pass->SetIntegrator(c.Integrator);
+  sc.Pass->SetKernel(c.Kernel);
+  sc.Pass->SetAnimationPhase(c.Phase);
+  sc.Pass->SetEnhancedLIC(c.Enhanced);
+  sc.Pass->SetAntiAlias(c.AntiAlias);
+  const psl::NoiseParams np = SetNoise(sc, c);
   sc.Window->Render();
   int size[2];
   vtkPSLPassTesting::GetCapturedSize(sc.Pass, size);
@@ -159,22 +188,8 @@ int CheckCase(Scene& sc, const Case& c, const std::string& sceneName)
     field.Covered[k] = depth->GetValue(k) < 1.0f ? 1 : 0;
     covered += field.Covered[k];
   }
-  std::vector<float> noise;
+  const std::vector<float> noise = ReferenceNoise(sc, c, np, w, h);
   const bool oriented = c.Kernel == vtkParallelSurfaceLICPass::ORIENTED;
-  if (c.NoiseType >= 0 || oriented)
-  {
-    // (the oriented kernel's droplets unless the noise is generated)
-    std::string changed;
-    const psl::NoiseParams used =
-      c.NoiseType >= 0 ? np : psl::DropletNoise(sc.Pass->GetNoiseSeed());
-    psl::FillGeneratedNoise(noise, 0, 0, w, h, psl::SanitizeNoise(used, w, h, changed));
-  }
-  else
-  {
-    std::vector<std::uint8_t> noiseBytes;
-    psl::FillNoise(noiseBytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
-    noise = psl::NoiseToFloat(noiseBytes);
-  }
   psl::LICParams p;
   p.Steps = sc.Pass->GetNumberOfSteps();
   p.StepSize = sc.Pass->GetStepSize();
@@ -184,11 +199,11 @@ int CheckCase(Scene& sc, const Case& c, const std::string& sceneName)
   std::vector<float> ref;
   if (c.Enhanced && !oriented)
   {
-    const int contrast = sc.Pass->GetEnhanceContrast();
-    psl::ReferenceEnhancedLIC(field, noise.data(), p, ref,
-      sc.Pass->GetRobustContrast() || contrast == vtkParallelSurfaceLICPass::CONTRAST_LIC ||
-        contrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR,
-      sc.Pass->GetRobustContrast() ? psl::DefaultContrastTail : 0.0);
+    psl::FrameSettings f; // the pass's stretch rules (psl_frame_settings.h)
+    f.EnhanceContrast = sc.Pass->GetEnhanceContrast();
+    f.RobustContrast = sc.Pass->GetRobustContrast();
+    psl::ReferenceEnhancedLIC(
+      field, noise.data(), p, ref, psl::StretchesFirstPass(f), psl::ContrastTail(f));
   }
   else
   {
@@ -231,8 +246,10 @@ int CheckContrast(Scene& sc, const std::string& sceneName)
   {
     values[k] = depth->GetValue(k) < 1.0f ? values[k] : -1.0f;
   }
-  const psl::ContrastBounds b = psl::StretchCovered(values, 0.1, 0.05, nullptr,
-    sc.Pass->GetRobustContrast() ? psl::DefaultContrastTail : 0.0); // psl::ContrastTail
+  psl::FrameSettings f;
+  f.RobustContrast = sc.Pass->GetRobustContrast();
+  const psl::ContrastBounds b =
+    psl::StretchCovered(values, 0.1, 0.05, nullptr, psl::ContrastTail(f));
   double range[2];
   sc.Pass->GetLastContrastRange(range);
   const bool pass = b.Valid && std::abs(range[0] - b.Lo) <= 1.0 / 255 &&

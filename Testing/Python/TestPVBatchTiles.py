@@ -12,7 +12,8 @@ must not reuse the earlier screenshot's LIC): >= 99.9% of the covered pixels wit
 above 0.25/255, and the stage plan names the tile; on one rank the tiles after the first shade
 the whole image's LIC computed for the first (the plan says so). The same for the built-in Surface LIC is
 measured and reported on one rank (not asserted: its streaks break at the tile borders). With REFERENCE_DIR
-(a separate 1-rank run) the tiled images also against the 1-rank ones (stripes bounds). Writes
+(a separate 1-rank run) the tiled images are compared with its direct renders (none is rendered
+again) and with its tiled images. Writes
 OUTDIR/tiles.ok only if every check passes.
 """
 import os
@@ -58,11 +59,17 @@ def images(rep, tag):
         if rep == "Parallel Surface LIC":
             disp.UpdatePropertyInformation()
             plan = disp.GetPropertyValue("LastStagePlan")
-        view.ViewSize = size
-        Render(view)
         direct = os.path.join(outdir, "%s_direct_%s.png" % (tag, k))
         t2 = time.time()
-        SaveScreenshot(direct, view, ImageResolution=size)
+        if reference:
+            # several ranks: against the 1-rank run's direct render (fewer resized renders, in
+            # which ParaView's delivery hang of issue 29 showed twice in this test)
+            direct = os.path.join(reference, os.path.basename(direct))
+        else:
+            view.ViewSize = size
+            Render(view)
+            t2 = time.time()
+            SaveScreenshot(direct, view, ImageResolution=size)
         out[k] = (tiled, direct, plan, t1 - t0, time.time() - t2)
     view.ViewSize = [300, 300]
     return out
@@ -109,7 +116,7 @@ if root:
                         "%.4f within 1/255, max %s; %.2f s tiled, %.2f s direct" % (
                             sb.get("within1", 0), sb.get("max"), bttiled, btdirect)))
         if reference:
-            for name in (tiled, direct):
+            for name in (tiled,):
                 st = pic.compare(pic.read_png(name),
                                  pic.read_png(os.path.join(reference, os.path.basename(name))))
                 results.append(("%s: %d ranks against the 1-rank run" % (
