@@ -15,7 +15,8 @@ set(psl_shaders
   psl_shade_fs
   psl_count_vs
   psl_count_fs
-  psl_composite_fs)
+  psl_composite_fs
+  psl_skin_fs)
 set(psl_shader_sources)
 set(psl_shader_headers)
 foreach (shader IN LISTS psl_shaders)
@@ -48,6 +49,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLParallelFrame.cxx
     vtkPSLStripeCompositerSortLast.cxx
     vtkPSLTiledScreenshot.cxx
+    vtkPSLTranslucentSurfaces.cxx
     ${psl_shader_sources}
   HEADERS
     Core/psl_frame_settings.h
@@ -58,6 +60,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkParallelSurfaceLICPassInternals.h
     vtkPSLStripeCompositerInternals.h
     vtkPSLTiledScreenshot.h
+    vtkPSLTranslucentSurfaces.h
     ${psl_shader_headers})
 vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)
 # The pass's header holds its settings in a psl::FrameSettings (Core/psl_frame_settings.h, header

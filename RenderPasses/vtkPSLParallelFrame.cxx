@@ -80,7 +80,10 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
       << "skipped (BrickedVectorField and DistributedSurfaces off)";
   }
 
-  // ---- 4. LIC of this rank's stripe (the contrast reductions are collective) ----
+  // ---- 4. LIC of this rank's stripe (the contrast reductions are collective); with a
+  // translucent LIC surface the root shades and composites into the LIC image ----
+  const bool toImage =
+    rank == 0 && I.Translucent->GetActive() && I.Translucent->BeginImage(I.Context, ren, error);
   const bool ran = this->RenderStripe(ren, own, proj, bricked, error, plan);
   C->JoinReductions(this->ExpectedReductions(), psl::ContrastHistogram::Bins);
 
@@ -116,9 +119,14 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
     root.WallTimes["composite"] = I.Times["composite"];
     C->FinishFrame(root, status, warnings, failedRows);
   }
+  if (toImage)
+  {
+    I.Translucent->EndImage();
+  }
 
   // ---- 8. every rank learns whether the frame failed anywhere, and its warnings ----
   C->BroadcastStatus(status, warnings, failedRows);
+  this->ShareImage(plan);
   this->FinishParallelFrame(ren, s2, status, warnings, failedRows, plan);
 }
 
@@ -351,6 +359,35 @@ void vtkPSLParallelFrame::CompositeStripes(
 }
 
 //------------------------------------------------------------------------------
+void vtkPSLParallelFrame::ShareImage(psl::StagePlan& plan)
+{
+  // Collective (a header from the root on every frame): the root's LIC image to every rank, whose
+  // skins draw its own LIC surfaces from it
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  const bool root = P->Controller->GetLocalProcessId() == 0;
+  std::vector<unsigned char>& rgba = I.Scratch.ImageRGBA;
+  std::vector<float>& depth = I.Scratch.ImageDepth;
+  bool share = I.Translucent->GetActive();
+  int size[2] = { 0, 0 };
+  if (root && share)
+  {
+    I.Translucent->GetImageSize(size);
+    I.Translucent->ReadImage(rgba, depth);
+  }
+  I.Tic(false);
+  const bool shared = I.Compositer->BroadcastImage(share, size[0], size[1], rgba, depth);
+  const bool written =
+    shared && (root || I.Translucent->WriteImage(I.Context, size[0], size[1], rgba, depth));
+  I.Toc(false, "image");
+  if (I.Translucent->GetActive())
+  {
+    plan.Add("image", written ? psl::StageStatus::Ran : psl::StageStatus::Failed)
+      << (root ? "sent" : "received") << " the LIC image of the translucent frame (" << size[0]
+      << "x" << size[1] << ")";
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* s2,
   const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
   psl::StagePlan& plan)
@@ -374,7 +411,10 @@ void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* 
       {
         rows.emplace_back(failedRows[k], failedRows[k + 1]);
       }
-      P->DrawPlainSurfaces(ren, rows, plan);
+      if (!I.Translucent->GetActive())
+      {
+        P->DrawPlainSurfaces(ren, rows, plan);
+      }
     }
     plan.Add("frame", psl::StageStatus::Failed) << "failed on some rank(s): " << I.Error;
     if (I.Error != I.LastReportedError)
@@ -385,8 +425,10 @@ void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* 
   }
   if (draws)
   {
+    P->DrawSkins(ren, I.Error.empty(), plan);
     P->RenderDelegate(s2, false);
   }
+  I.Translucent->Finish();
   I.LastReportedError = I.Error;
   I.ParallelActive = false;
 }

@@ -14,8 +14,10 @@
  * 5. RenderStripe(): the three stages on this rank's stripe (the contrast reductions);
  * 6. ReadBackStripe(), MakeReport(): the stripe and the report to the root;
  * 7. CompositeStripes() (root): the other ranks' stripes drawn, the reports read;
- * 8. FinishParallelFrame(): the frame's status on every rank, the fallback where it failed,
- *    the translucent geometry and overlays.
+ * 8. ShareImage(): with a translucent LIC surface, the root's LIC image to every rank (the
+ *    root shaded and composited into it in 5 and 7);
+ * 9. FinishParallelFrame(): the frame's status on every rank, the fallback where it failed,
+ *    the LIC surfaces' skins (translucent frames), the translucent geometry and overlays.
  *
  * It holds no state of its own: a frame's state is the pass's (vtkParallelSurfaceLICPass::
  * vtkInternals); GL work goes through the pass's stages, MPI through the compositer.
@@ -63,6 +65,8 @@ private:
   // Root: draw the other ranks' stripes; a failure in `error`.
   void CompositeStripes(
     vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
+  // Collective: the root's LIC image of a translucent frame to every rank (a header always).
+  void ShareImage(psl::StagePlan& plan);
   void FinishParallelFrame(vtkRenderer* ren, vtkRenderState* delegateState,
     const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
     psl::StagePlan& plan);

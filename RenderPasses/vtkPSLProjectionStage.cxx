@@ -658,11 +658,37 @@ int vtkPSLProjectionStage::DrawColors(const Request& r, bool keepMask)
   int drawn = 0;
   for (vtkActor* actor : *r.Actors)
   {
-    drawn += actor->RenderOpaqueGeometry(r.Renderer) > 0 ? 1 : 0;
+    drawn += this->ColorActor(actor)->RenderOpaqueGeometry(r.Renderer) > 0 ? 1 : 0;
   }
   st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   st->PopFramebufferBindings();
   return drawn;
+}
+
+//------------------------------------------------------------------------------
+vtkActor* vtkPSLProjectionStage::ColorActor(vtkActor* actor)
+{
+  if (actor->GetProperty()->GetOpacity() >= 1.0)
+  {
+    return actor;
+  }
+  OpaqueTwin& twin = this->OpaqueTwins[actor];
+  if (!twin.Actor)
+  {
+    twin.Actor = vtkSmartPointer<vtkActor>::New();
+  }
+  twin.Actor->SetMapper(actor->GetMapper());
+  // (copied when the actor's property changed: a copy every frame would modify the twin's)
+  if (twin.Copied < actor->GetProperty()->GetMTime())
+  {
+    twin.Actor->GetProperty()->DeepCopy(actor->GetProperty());
+    twin.Actor->GetProperty()->SetOpacity(1.0);
+    twin.Copied = actor->GetProperty()->GetMTime();
+  }
+  twin.Actor->SetBackfaceProperty(actor->GetBackfaceProperty());
+  twin.Actor->SetTexture(actor->GetTexture());
+  twin.Actor->SetUserMatrix(actor->GetMatrix());
+  return twin.Actor;
 }
 
 //------------------------------------------------------------------------------

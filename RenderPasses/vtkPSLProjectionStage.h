@@ -29,9 +29,11 @@
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkNew.h"                // for vtkNew
 #include "vtkObject.h"
-#include "vtkWeakPointer.h" // for vtkWeakPointer
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkWeakPointer.h"  // for vtkWeakPointer
 
 #include <algorithm> // for std::min, std::max
+#include <map>       // for std::map
 #include <string>    // for std::string
 #include <vector>    // for std::vector
 
@@ -175,6 +177,9 @@ private:
   void ProjectByMappers(const Request& r, std::size_t& triangles, int& props);
   // A rank's bricks (any field with DrawPath::Own): the stage's own shader and buffers.
   bool ProjectOwn(const Request& r, std::size_t& triangles, int& props, std::string& error);
+  // The actor whose colours DrawColors() draws: `actor`, or for a translucent one an opaque twin
+  // (its mapper, a copy of its property at Opacity 1): the LIC's colours are the opaque ones.
+  vtkActor* ColorActor(vtkActor* actor);
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   vtkNew<vtkTextureObject> VectorTex;
@@ -185,6 +190,12 @@ private:
   vtkNew<vtkOpenGLFramebufferObject> ColorFBO;
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   vtkShaderProgram* VAOProgram = nullptr; // the program the VAO's attributes are bound for
+  struct OpaqueTwin
+  {
+    vtkSmartPointer<vtkActor> Actor;
+    vtkMTimeType Copied = 0; // the actor's property's time when it was copied
+  };
+  std::map<vtkActor*, OpaqueTwin> OpaqueTwins; // ColorActor()
   bool Allocated = false;
   int Size[2] = { 0, 0 };
 };

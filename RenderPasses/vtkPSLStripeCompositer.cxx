@@ -790,6 +790,30 @@ void vtkPSLStripeCompositer::BroadcastStatus(
 }
 
 //------------------------------------------------------------------------------
+bool vtkPSLStripeCompositer::BroadcastImage(
+  bool& share, int& w, int& h, std::vector<unsigned char>& rgba, std::vector<float>& depth)
+{
+  vtkMultiProcessController* ctrl = this->Controller;
+  const bool root = ctrl->GetLocalProcessId() == 0;
+  const std::size_t n = static_cast<std::size_t>(std::max(w, 0)) * std::max(h, 0);
+  int header[3] = { share && (!root || (rgba.size() == 4 * n && depth.size() == n)) ? 1 : 0, w, h };
+  ctrl->Broadcast(header, 3, 0);
+  share = header[0] != 0;
+  w = header[1];
+  h = header[2];
+  if (!share)
+  {
+    return false;
+  }
+  const std::size_t count = static_cast<std::size_t>(w) * h;
+  rgba.resize(4 * count);
+  depth.resize(count);
+  ctrl->Broadcast(rgba.data(), static_cast<vtkIdType>(rgba.size()), 0);
+  ctrl->Broadcast(depth.data(), static_cast<vtkIdType>(depth.size()), 0);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 double vtkPSLStripeCompositer::GetRankValue(int rank, const std::string& key) const
 {
   if (rank < 0 || rank >= static_cast<int>(this->RankStats.size()))

@@ -228,6 +228,14 @@ public:
    */
   void BroadcastStatus(std::string& status, std::string& warnings, std::vector<int>& failedRows);
 
+  /**
+   * Collective. The root's image of w x h pixels (RGBA8 and depth) to every rank, when the root's
+   * `share` is true (a header first: every rank follows the root's choice and size). Returns
+   * whether an image was shared; the other ranks' `share`, `w`, `h` become the root's.
+   */
+  bool BroadcastImage(
+    bool& share, int& w, int& h, std::vector<unsigned char>& rgba, std::vector<float>& depth);
+
   /// Root: a value of a rank's last report (see psl::RankReport::Values(), plus "bytes", "raw"
   /// and "work"), 0 if unknown.
   double GetRankValue(int rank, const std::string& key) const;

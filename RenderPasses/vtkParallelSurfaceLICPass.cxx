@@ -448,6 +448,7 @@ void vtkParallelSurfaceLICPass::SplitProps(
     plan.Add("interactive", psl::StageStatus::Note)
       << "interactive render with UseLICForLOD off: the LIC props are drawn as plain surfaces";
   }
+  this->BeginTranslucentFrame(plain, plan);
   for (int k = 0; k < s->GetPropArrayCount(); ++k)
   {
     vtkProp* prop = s->GetPropArray()[k];
@@ -473,17 +474,16 @@ void vtkParallelSurfaceLICPass::SplitProps(
       others.push_back(prop);
       continue;
     }
-    if (actor->GetProperty()->GetOpacity() < 1.0 &&
-        I.FrameWarnings.find("Opacity") == std::string::npos)
-    {
-      // (translucent LIC surfaces are not implemented: say so rather than draw them silently)
-      I.FrameWarnings +=
-        "Surface LIC: Opacity below 1 is not honoured yet; the LIC surface is drawn opaque.\n";
-      plan.Add("opacity", psl::StageStatus::Note)
-        << "a LIC prop's Opacity " << actor->GetProperty()->GetOpacity()
-        << " is not honoured (drawn opaque)";
-    }
     I.FrameActors.push_back(actor);
+    if (I.Translucent->GetActive())
+    {
+      // drawn by its skin, the translucent ones in the delegate's translucent pass
+      vtkActor* skin = I.Translucent->SkinOf(actor, I.SurfaceOf(actor));
+      if (vtkPSLTranslucentSurfaces::IsTranslucent(actor))
+      {
+        others.push_back(skin);
+      }
+    }
     this->AddRemainder(actor, others, plan);
     this->CheckMaskArray(actor);
   }
@@ -500,6 +500,35 @@ void vtkParallelSurfaceLICPass::SplitProps(
       vtkPolyData* pd = I.SurfaceOf(actor);
       I.EmptyLICProps += (!pd || pd->GetNumberOfPoints() == 0) ? 1 : 0;
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::BeginTranslucentFrame(bool plain, psl::StagePlan& plan)
+{
+  // A frame with a visible translucent LIC prop draws its LIC surfaces by their skins from the
+  // LIC image (vtkPSLTranslucentSurfaces). Decided from the LIC props, which every rank of a
+  // ParaView view holds alike (the root's choice drives the image's broadcast all the same).
+  vtkInternals& I = *this->Internals;
+  double opacity = 1.0;
+  vtkCollectionSimpleIterator cit;
+  I.LICProps->InitTraversal(cit);
+  while (vtkProp* prop = I.LICProps->GetNextProp(cit))
+  {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    if (vtkPSLTranslucentSurfaces::IsTranslucent(actor))
+    {
+      opacity = std::min(opacity, actor->GetProperty()->GetOpacity());
+    }
+  }
+  const bool active = opacity < 1.0 && !plain;
+  I.Translucent->BeginFrame(active);
+  if (active)
+  {
+    plan.Add("translucent", psl::StageStatus::Note)
+      << "a LIC prop's Opacity is " << opacity
+      << ": the LIC of the nearest LIC layer into the LIC image, every LIC surface drawn by its "
+         "mapper from it (the translucent ones in the translucent pass)";
   }
 }
 
@@ -551,16 +580,20 @@ void vtkParallelSurfaceLICPass::RenderSerial(
     proj = { this->StripeRows[2], this->StripeRows[3] };
   }
   std::string error;
+  // a frame with a translucent LIC surface shades into the LIC image, not the framebuffer
+  const bool toImage =
+    I.Translucent->GetActive() && I.Translucent->BeginImage(I.Context, ren, error);
   // a later tile of a screenshot whose whole-image LIC the last frame computed: shade it again
   const std::vector<double> key = this->WholeImageKey(ren);
-  const bool reuse = I.Tiles.CanReuse(key) && I.Stripe->ReshadeTile(I.Tiles.Frame(), plan, error);
+  const bool reuse =
+    error.empty() && I.Tiles.CanReuse(key) && I.Stripe->ReshadeTile(I.Tiles.Frame(), plan, error);
   try
   {
     if (this->InjectedFailure("exception", error))
     {
       throw std::runtime_error(error);
     }
-    if (!reuse)
+    if (!reuse && error.empty())
     {
       this->RenderLICStages(ren, own, proj, psl::FieldMode::Project, false, plan, error);
     }
@@ -568,6 +601,10 @@ void vtkParallelSurfaceLICPass::RenderSerial(
   catch (const std::exception& e)
   {
     error = std::string("exception: ") + e.what();
+  }
+  if (toImage)
+  {
+    I.Translucent->EndImage();
   }
   I.Error = error;
   I.Warning = I.FrameWarnings;
@@ -582,10 +619,32 @@ void vtkParallelSurfaceLICPass::RenderSerial(
     {
       vtkErrorMacro("Surface LIC frame failed: " << error);
     }
-    this->DrawPlainSurfaces(ren, { { own.Begin, own.End } }, plan);
+    if (!I.Translucent->GetActive())
+    {
+      this->DrawPlainSurfaces(ren, { { own.Begin, own.End } }, plan);
+    }
   }
+  this->DrawSkins(ren, error.empty(), plan);
   this->RenderDelegate(s2, false);
+  I.Translucent->Finish();
   I.LastReportedError = error;
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::DrawSkins(vtkRenderer* ren, bool withLIC, psl::StagePlan& plan)
+{
+  // the opaque skins now, with the tile's camera as the delegate's props; the translucent ones
+  // are the delegate's (their LIC image stays bound until Finish())
+  vtkInternals& I = *this->Internals;
+  if (!I.Translucent->GetActive())
+  {
+    return;
+  }
+  vtkPSLTiledScreenshot::TileCameraScope tileCamera(I.Tiles, ren);
+  const int drawn = I.Translucent->DrawOpaqueSkins(ren, withLIC);
+  plan.Add("skins", psl::StageStatus::Ran)
+    << "ran (" << drawn << " opaque, " << I.Translucent->GetTranslucentSkins().size()
+    << " translucent LIC surfaces by their mappers" << (withLIC ? "" : ", without LIC") << ")";
 }
 
 //------------------------------------------------------------------------------
@@ -658,6 +717,7 @@ void vtkParallelSurfaceLICPass::RenderDelegateSteps(const vtkRenderState* s, boo
     steps->SetOverlayPass(keep[2]);
     return;
   }
+  over[0] = this->TranslucentPassOf(s, over[0]);
   for (vtkRenderPass* pass : over)
   {
     if (pass)
@@ -670,6 +730,50 @@ void vtkParallelSurfaceLICPass::RenderDelegateSteps(const vtkRenderState* s, boo
       this->ApplyFXAA(s->GetRenderer());
     }
   }
+}
+
+//------------------------------------------------------------------------------
+vtkRenderPass* vtkParallelSurfaceLICPass::TranslucentPassOf(
+  const vtkRenderState* s, vtkRenderPass* pass)
+{
+  // A renderer with a render pass skips its own translucency techniques, as it skips its FXAA:
+  // the delegate's translucent pass runs inside VTK's dual depth peeling pass when the renderer
+  // asks for depth peeling (ParaView's default; the renderer's peel count and occlusion ratio),
+  // else inside VTK's order-independent translucency pass, as vtkOpenGLRenderer draws it.
+  psl::StagePlan& plan = this->Internals->StagePlan;
+  vtkRenderer* ren = s->GetRenderer();
+  bool translucent = false;
+  for (int k = 0; k < s->GetPropArrayCount() && !translucent; ++k)
+  {
+    translucent = s->GetPropArray()[k]->HasTranslucentPolygonalGeometry() != 0;
+  }
+  if (!pass || !translucent)
+  {
+    plan.Add("translucency", psl::StageStatus::Skipped) << "skipped (no translucent geometry)";
+    return pass;
+  }
+  if (!ren->GetUseDepthPeeling())
+  {
+    vtkOrderIndependentTranslucentPass* oit = this->Internals->OIT;
+    if (oit->GetTranslucentPass() != pass)
+    {
+      oit->SetTranslucentPass(pass);
+    }
+    plan.Add("translucency", psl::StageStatus::Note)
+      << "order-independent (the renderer's UseDepthPeeling is off; VTK's OIT pass)";
+    return oit;
+  }
+  vtkDualDepthPeelingPass* peeling = this->Internals->Peeling;
+  if (peeling->GetTranslucentPass() != pass)
+  {
+    peeling->SetTranslucentPass(pass);
+  }
+  peeling->SetMaximumNumberOfPeels(ren->GetMaximumNumberOfPeels());
+  peeling->SetOcclusionRatio(ren->GetOcclusionRatio());
+  plan.Add("translucency", psl::StageStatus::Note)
+    << "depth peeling (the renderer's UseDepthPeeling; VTK's dual depth peeling, at most "
+    << ren->GetMaximumNumberOfPeels() << " peels)";
+  return peeling;
 }
 
 //------------------------------------------------------------------------------

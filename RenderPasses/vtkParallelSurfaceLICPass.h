@@ -765,6 +765,11 @@ private:
     psl::FieldMode mode, bool toStripeTarget, psl::StagePlan& plan, std::string& error);
   // Sort the frame's props: the LIC actors (FrameActors) and the rest for the delegate.
   void SplitProps(const vtkRenderState* s, std::vector<vtkProp*>& others, psl::StagePlan& plan);
+  // frames with a translucent LIC prop: the LIC image and the skins (vtkPSLTranslucentSurfaces)
+  void BeginTranslucentFrame(bool plain, psl::StagePlan& plan);
+  void DrawSkins(vtkRenderer* ren, bool withLIC, psl::StagePlan& plan);
+  // the delegate's translucent pass, inside depth peeling when the renderer asks for it
+  vtkRenderPass* TranslucentPassOf(const vtkRenderState* s, vtkRenderPass* pass);
   // The one-rank frame (also a stripe set by SetStripe()).
   void RenderSerial(vtkRenderer* ren, vtkRenderState* delegateState, psl::StagePlan& plan);
   void ReportWarnings();

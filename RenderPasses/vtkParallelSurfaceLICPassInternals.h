@@ -9,15 +9,18 @@
 
 #include "vtkParallelSurfaceLICPass.h"
 
+#include "vtkDualDepthPeelingPass.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOrderIndependentTranslucentPass.h"
 #include "vtkPSLStripeCompositer.h"
 #include "vtkPSLStripeRenderer.h"
 #include "vtkPSLSurfaceGeometry.h"
 #include "vtkPSLSurfaceInput.h"
 #include "vtkPSLTiledScreenshot.h"
+#include "vtkPSLTranslucentSurfaces.h"
 #include "vtkPropCollection.h"
 #include "vtkSmartPointer.h"
 #include "vtkWeakPointer.h"
@@ -54,8 +57,11 @@ public:
   std::string LastReportedError; // to report a repeated error once
   std::vector<vtkActor*> FrameActors;
   bool MeasureFrame = false;
-  vtkNew<vtkOpenGLFXAAFilter> FXAA; // the renderer's FXAA, when it asks for it (ApplyFXAA)
-  vtkPSLTiledScreenshot Tiles;      // the frame's place in a tiled screenshot
+  vtkNew<vtkOpenGLFXAAFilter> FXAA;        // the renderer's FXAA, when it asks for it (ApplyFXAA)
+  vtkNew<vtkDualDepthPeelingPass> Peeling; // its depth peeling (TranslucentPassOf)
+  vtkNew<vtkOrderIndependentTranslucentPass> OIT; // ... or its OIT (TranslucentPassOf)
+  vtkPSLTiledScreenshot Tiles;                    // the frame's place in a tiled screenshot
+  vtkNew<vtkPSLTranslucentSurfaces> Translucent;  // frames with a translucent LIC surface
 
   // sort-first state
   vtkNew<vtkPSLStripeCompositer> Compositer;
@@ -72,6 +78,8 @@ public:
   {
     std::vector<unsigned char> StripeRGBA;
     std::vector<float> StripeDepth;
+    std::vector<unsigned char> ImageRGBA; // the LIC image of a translucent frame (ShareImage)
+    std::vector<float> ImageDepth;
   } Scratch;
 
   void Tic(bool finish)
@@ -98,9 +106,12 @@ public:
     const bool lost =
       w && !w->GetGenericDisplayId() && !(this->Context && this->Context->IsCurrent());
     this->Stripe->ReleaseGraphicsResources(w, lost);
+    this->Translucent->ReleaseGraphicsResources(w, lost);
     if (!lost)
     {
       this->FXAA->ReleaseGraphicsResources();
+      this->Peeling->ReleaseGraphicsResources(w);
+      this->OIT->ReleaseGraphicsResources(w);
     }
     this->Context = nullptr;
   }
