@@ -45,6 +45,7 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
   // ---- 1. the root's camera, viewport and settings drive the frame; 2. the stripes ----
   int W = 0, H = 0;
   this->BeginParallelFrame(ren, W, H, error, plan);
+  this->AgreeOnTranslucentFrame(s2, plan);
   this->PlanParallelStripes(ren, W, H, error, plan);
   const psl::RowRange own = C->GetOwnRows(), proj = C->GetProjectedRows();
 
@@ -356,6 +357,30 @@ void vtkPSLParallelFrame::CompositeStripes(
   plan.Add("composite", drawn ? psl::StageStatus::Ran : psl::StageStatus::Skipped)
     << (drawn ? "ran" : "skipped (no covered pixel from other ranks)") << " (rows "
     << I.Compositer->GetAssembledRowBegin() << ".." << I.Compositer->GetAssembledRowEnd() << ")";
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLParallelFrame::AgreeOnTranslucentFrame(const vtkRenderState* s2, psl::StagePlan& plan)
+{
+  // Collective. A translucent frame when a LIC prop is translucent, or when any rank has other
+  // translucent geometry: ParaView composites the ranks' translucent pieces with each rank's
+  // image (by depth, or in visibility order), so every rank must hold the LIC surfaces under its
+  // own pieces, not the root alone.
+  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  bool translucent = I.Translucent->GetActive();
+  for (int k = 0; k < s2->GetPropArrayCount() && !translucent; ++k)
+  {
+    translucent = s2->GetPropArray()[k]->HasTranslucentPolygonalGeometry() != 0;
+  }
+  const bool lic = I.Translucent->GetActive();
+  const bool any = I.Compositer->AnyRank(translucent);
+  I.Translucent->SetActive(any);
+  if (any && !lic)
+  {
+    plan.Add("translucent", psl::StageStatus::Note)
+      << "other translucent geometry on some rank: the LIC image to every rank, every rank draws "
+         "its LIC surfaces by their mappers under its translucent pieces";
+  }
 }
 
 //------------------------------------------------------------------------------

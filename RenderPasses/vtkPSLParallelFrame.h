@@ -8,7 +8,8 @@
  * failed locally):
  *
  * 1. BeginParallelFrame(): the root's camera, viewport and settings;
- * 2. PlanParallelStripes(): the stripes (pixel counting: the count stage's covered rows);
+ * 2. AgreeOnTranslucentFrame(), PlanParallelStripes(): whether the frame draws the LIC surfaces
+ *    by their skins on every rank; the stripes (pixel counting: the count stage's covered rows);
  * 3. the other props: by the root (or every rank, an image compositor merging them);
  * 4. ExchangeBrickPieces(): sort-last, for bricked vector fields and distributed surfaces;
  * 5. RenderStripe(): the three stages on this rank's stripe (the contrast reductions);
@@ -65,6 +66,8 @@ private:
   // Root: draw the other ranks' stripes; a failure in `error`.
   void CompositeStripes(
     vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
+  // Collective: whether the frame is a translucent one (vtkPSLTranslucentSurfaces), agreed.
+  void AgreeOnTranslucentFrame(const vtkRenderState* delegateState, psl::StagePlan& plan);
   // Collective: the root's LIC image of a translucent frame to every rank (a header always).
   void ShareImage(psl::StagePlan& plan);
   void FinishParallelFrame(vtkRenderer* ren, vtkRenderState* delegateState,

@@ -790,6 +790,14 @@ void vtkPSLStripeCompositer::BroadcastStatus(
 }
 
 //------------------------------------------------------------------------------
+bool vtkPSLStripeCompositer::AnyRank(bool flag)
+{
+  int in = flag ? 1 : 0, out = 0;
+  this->Controller->AllReduce(&in, &out, 1, vtkCommunicator::MAX_OP);
+  return out != 0;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPSLStripeCompositer::BroadcastImage(
   bool& share, int& w, int& h, std::vector<unsigned char>& rgba, std::vector<float>& depth)
 {

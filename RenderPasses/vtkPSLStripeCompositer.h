@@ -236,6 +236,9 @@ public:
   bool BroadcastImage(
     bool& share, int& w, int& h, std::vector<unsigned char>& rgba, std::vector<float>& depth);
 
+  /// Collective. True on every rank when `flag` is true on any rank.
+  bool AnyRank(bool flag);
+
   /// Root: a value of a rank's last report (see psl::RankReport::Values(), plus "bytes", "raw"
   /// and "work"), 0 if unknown.
   double GetRankValue(int rank, const std::string& key) const;

@@ -16,7 +16,9 @@
  * composites them with the other translucent geometry. Deeper layers of a LIC surface (its back
  * behind a translucent front, or a LIC surface behind a translucent one) are drawn without LIC.
  *
- * Frames without a translucent LIC surface do not use this class.
+ * Parallel frames use it also when any rank's view has other translucent geometry: each rank then
+ * holds the LIC surfaces under its own translucent pieces, as ParaView's compositing of
+ * translucent geometry expects (not the LIC on the root only). Other frames do not use it.
  */
 #ifndef vtkPSLTranslucentSurfaces_h
 #define vtkPSLTranslucentSurfaces_h
@@ -51,10 +53,13 @@ public:
    */
   void BeginFrame(bool active);
   bool GetActive() const { return this->Active; }
+  /// A parallel frame's choice, agreed by the ranks (see vtkPSLParallelFrame::Render()).
+  void SetActive(bool active) { this->Active = active; }
 
   /**
    * The skin of LIC actor `actor` whose LIC surface is `surface` (see the class description),
-   * with the actor's current mapper settings, property and matrix; it is drawn this frame.
+   * with the actor's current mapper settings, property and matrix; it is drawn this frame if the
+   * frame is active (the opaque ones by DrawOpaqueSkins(), the translucent ones by the caller).
    */
   vtkActor* SkinOf(vtkActor* actor, vtkPolyData* surface);
 

@@ -475,14 +475,12 @@ void vtkParallelSurfaceLICPass::SplitProps(
       continue;
     }
     I.FrameActors.push_back(actor);
-    if (I.Translucent->GetActive())
+    // its skin, drawn in a translucent frame (the translucent ones in the delegate's
+    // translucent pass, which skips them when their Opacity is 1)
+    vtkActor* skin = I.Translucent->SkinOf(actor, I.SurfaceOf(actor));
+    if (vtkPSLTranslucentSurfaces::IsTranslucent(actor))
     {
-      // drawn by its skin, the translucent ones in the delegate's translucent pass
-      vtkActor* skin = I.Translucent->SkinOf(actor, I.SurfaceOf(actor));
-      if (vtkPSLTranslucentSurfaces::IsTranslucent(actor))
-      {
-        others.push_back(skin);
-      }
+      others.push_back(skin);
     }
     this->AddRemainder(actor, others, plan);
     this->CheckMaskArray(actor);

@@ -374,6 +374,10 @@ if (PSL_PVBATCH)
     # screenshots beyond the view's size (ParaView renders them in tiles) equal a render of a
     # view of that size: 2x, 4x and 700x500; 3 ranks against the separate 1-rank run
     psl_pv_rank_pair(psl.pv.pvbatch.tiles TestPVBatchTiles.py tiles tiles)
+    # a LIC surface at Opacity 0.4 blends as the Surface representation does (depth peeling on
+    # and off, an opaque sphere inside it, a translucent box in front); 3 ranks against 1 no
+    # worse than the Surface representation's own
+    psl_pv_rank_pair(psl.pv.pvbatch.translucent TestPVBatchTranslucent.py translucent translucent)
     # at the built-in's settings ours looks like it (lightness mean and spread, saturation) on a
     # slice, a sphere and the OpenFOAM cavity, Blend and Multiply, EnhanceContrast Off and Color
     # Only; the noise's value range acts as the built-in's

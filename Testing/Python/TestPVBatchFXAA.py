@@ -21,7 +21,8 @@ teapot with its sphere and the teapot's outline. UseFXAA on. The LIC surface is 
   pixels), within the pieces bounds; the LIC with FXAA, both scenes: 99.9% within 1/255 and no
   8-row band above 0.25/255, the largest difference reported (FXAA turns the inputs' 1/255
   differences into up to 11-20/255 on a few pixels: measured 4-27 of 29267 on the teapot).
-An Opacity below 1 (not honoured yet) gives a warning and a line of the stage plan.
+An Opacity below 1 makes a translucent frame (TestPVBatchTranslucent.py checks its images): the
+stage plan says so, with no warning.
 Writes OUTDIR/fxaa.ok only if every check passes.
 """
 import os
@@ -91,7 +92,7 @@ fxaa_plan = plan_line("fxaa")
 view.UseFXAA = 0
 lic_nofxaa = shot("lic_nofxaa")
 view.UseFXAA = 1
-# Opacity below 1 is not honoured yet: the pass must say so (a warning and a line of the plan)
+# Opacity below 1: a translucent frame, named by the stage plan
 disp.Opacity = 0.4
 opacity_plan, opacity_warning = psl_pv_scene.render_report(view, disp)
 disp.Opacity = 1.0
@@ -121,9 +122,9 @@ if root:
     results.append(("streaks with FXAA on and off", c_on > 4 and c_off > 4,
                     "neighbour contrast %.2f (FXAA on) / %.2f (off), ratio %.3f" % (
                         c_on, c_off, c_on / max(c_off, 1e-9))))
-    results.append(("Opacity 0.4: a warning says it is not honoured",
-                    "Opacity" in opacity_warning and "opacity" in opacity_plan,
-                    opacity_warning.strip()[:90]))
+    results.append(("Opacity 0.4: a translucent frame (stage plan), no warning",
+                    "translucent" in opacity_plan and "skins" in opacity_plan and
+                    "Opacity" not in opacity_warning, opacity_warning.strip()[:90]))
     if ranks == 1:
         results.append(("one rank: the pass ran FXAA (stage plan)", "ran" in fxaa_plan,
                         fxaa_plan))

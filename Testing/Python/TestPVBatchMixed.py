@@ -15,8 +15,8 @@
 4. a Calculator that makes the vectors only where its input array exists (rank 0's piece): LIC
    there, the Surface representation's image elsewhere, and no hang;
 5. a translucent sphere (Opacity 0.5) in front of the LIC slice stays visible: the LIC surface is
-   drawn before translucent geometry and overlays, not over them (asserted on one rank; on
-   several ranks a known limitation, reported).
+   drawn before translucent geometry and overlays, not over them; with LICIntensity 0 the
+   sphere's pixels equal the Surface representation's within 2/255 on 99% (1 and N ranks).
 Writes OUTDIR/mixed.ok only if every check passes.
 """
 import os
@@ -155,6 +155,9 @@ disp.Representation = "Surface"
 t_surface = shot("translucent_surface")
 disp.Representation = "Parallel Surface LIC"
 t_lic = shot("translucent_lic")
+disp.LICIntensity = 0.0
+t_plain = shot("translucent_plain")
+disp.LICIntensity = 0.8
 Hide(ball, view)
 Hide(sl, view)
 
@@ -162,12 +165,14 @@ Hide(sl, view)
 def translucent_ok():
     red = (t_surface[:, :, 0] > t_surface[:, :, 2] + 40)  # the sphere over the slice
     frac = float((t_lic[:, :, 0] > t_lic[:, :, 2] + 40)[red].mean()) if red.any() else 0.0
-    # asserted on one rank; on several ranks reported only (a known limitation: the LIC surface
-    # is in the root's image only, and ParaView's compositing of translucent pieces from the
-    # other ranks does not see it)
-    ok = frac > 0.95 and red.sum() > 2000
-    return ok or ranks > 1, "%.4f of %d sphere px red in ours%s" % (
-        frac, int(red.sum()), "" if ranks == 1 else " (reported only on several ranks)")
+    # the sphere blended over the LIC surface as over the Surface representation's slice: with
+    # LICIntensity 0 the same pixels (on several ranks too: every rank holds the LIC surfaces
+    # under its own translucent pieces); with the LIC, red over the streaks (dark streaks under
+    # the half-transparent red fail the "red" test on some pixels: reported)
+    w2 = within2(t_surface, t_plain, red)
+    ok = w2 >= 0.99 and red.sum() > 2000 and frac > 0.75
+    return ok, "LICIntensity 0: %.4f of %d sphere px within 2/255; with LIC %.4f of them red" % (
+        w2, int(red.sum()), frac)
 
 
 checks.append(("a translucent prop in front stays visible", translucent_ok))

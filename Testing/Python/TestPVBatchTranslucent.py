@@ -13,10 +13,14 @@ With the view's depth peeling on (ParaView's default) and off, the teapot is ren
   teapot well above the LICIntensity 0 image's), the opaque sphere behind the teapot is still
   seen through it (its pixels differ from the image without the sphere), and the stage plan says
   the frame is a translucent one;
-- an opaque LIC surface next to the translucent one (Opacity 1): unchanged by the translucent
-  frame (within 2/255 of the opaque-only frame outside the translucent teapot);
-- with REFERENCE_DIR (a separate 1-rank run): every image of N ranks against it (the stripes
-  bounds).
+- Opacity 1 behind the translucent box: LICIntensity 0 against the Surface representation
+  (>= 99% within 2/255; on several ranks this was the gap "translucent geometry in front of a
+  LIC surface shows only partly");
+- with REFERENCE_DIR (a separate 1-rank run): each image of ours at N ranks against its 1-rank
+  image, no worse (within 0.2% of the covered pixels within 1/255) than the Surface
+  representation's N-rank image against its 1-rank image in the same state: ParaView's IceT
+  composites the ranks' translucent layers by depth, so its own translucent images depend on
+  the rank count (measured: 56% of the covered pixels within 1/255 without depth peeling).
 Writes OUTDIR/translucent.ok only if every check passes; OUTDIR/translucent.json the numbers.
 """
 import json
@@ -82,11 +86,19 @@ sphere_disp = [r for r in view.Representations if r is not disp and r is not bdi
 for r in sphere_disp:
     r.Visibility = 0
 images["lic_nosphere"] = shot("lic_nosphere")
+disp.Representation = "Surface"
+images["surface_nosphere"] = shot("surface_nosphere")
+disp.Representation = "Parallel Surface LIC"
 for r in sphere_disp:
     r.Visibility = 1
+# Opacity 1: an opaque LIC surface behind the translucent box (the frame without skins)
 disp.Opacity = 1.0
 images["lic_opaque"] = shot("lic_opaque")
 costs["opaque_peel"] = timed("opaque")
+disp.LICIntensity = 0.0
+images["plain_opaque"] = shot("plain_opaque")
+disp.Representation = "Surface"
+images["surface_opaque"] = shot("surface_opaque")
 
 if root:
     results = []
@@ -110,6 +122,12 @@ if root:
                         [ln.strip() for ln in plans[tag].splitlines() if "skins" in ln][:1]))
         numbers[tag] = {"within2_vs_surface": w2, "contrast_lic": c_lic,
                         "contrast_plain": c_plain}
+    s, p = pic.read_png(images["surface_opaque"]), pic.read_png(images["plain_opaque"])
+    w2 = pic.within(s, p, 2)
+    results.append(("Opacity 1 behind a translucent box: LICIntensity 0 against Surface "
+                    "(>= 99% within 2/255)", w2 >= 0.99, "%.4f within 2/255, max %d" % (
+                        w2, int(np.abs(s - p).max()))))
+    numbers["opaque_within2_vs_surface"] = w2
     a, b = pic.read_png(images["lic_peel"]), pic.read_png(images["lic_nosphere"])
     seen = (np.abs(a - b).max(axis=2) > 8).sum()
     results.append(("the opaque sphere is seen through the translucent LIC teapot", seen > 500,
@@ -117,14 +135,26 @@ if root:
     for k in ("peel", "nopeel"):
         numbers["cost_ratio_" + k] = costs["translucent_" + k] / max(costs["opaque_peel"], 1e-9)
     if reference:
-        for name in sorted(images):
-            st = pic.compare(pic.read_png(images[name]),
-                             pic.read_png(os.path.join(reference, name + ".png")))
-            results.append(("%s: %d ranks against the 1-rank run (stripes bounds)" % (name, ranks),
-                            pic.stripes_bounds_ok(st),
-                            "%.6f within 1/255, max %s, band %.3f" % (
-                                st.get("within1", 0), st.get("max"), st.get("band", 0))))
-            numbers.setdefault("ranks_vs_1", {})[name] = st
+        # ParaView composites translucent geometry of several ranks by depth (IceT), so its own
+        # Surface representation differs between 1 and N ranks where translucent layers of
+        # different ranks overlap; ours must differ no more than it does in the same state
+        def against_reference(name):
+            return pic.compare(pic.read_png(images[name]),
+                               pic.read_png(os.path.join(reference, name + ".png")))
+        pairs = [("lic_peel", "surface_peel"), ("plain_peel", "surface_peel"),
+                 ("lic_nopeel", "surface_nopeel"), ("plain_nopeel", "surface_nopeel"),
+                 ("lic_nosphere", "surface_nosphere"), ("lic_opaque", "surface_opaque"),
+                 ("plain_opaque", "surface_opaque")]
+        for ours, theirs in pairs:
+            a, b = against_reference(ours), against_reference(theirs)
+            ok = a.get("ok_shape") and b.get("ok_shape") and a["covered"] > 0 and \
+                a["within1"] >= b["within1"] - 0.002
+            results.append(("%s: %d ranks against 1, no worse than %s's" % (ours, ranks, theirs),
+                            ok, "%.6f within 1/255 (max %s) against %.6f (max %s)" % (
+                                a.get("within1", 0), a.get("max"), b.get("within1", 0),
+                                b.get("max"))))
+            numbers.setdefault("ranks_vs_1", {})[ours] = a
+            numbers["ranks_vs_1"][theirs] = b
     with open(os.path.join(outdir, "translucent.json"), "w") as f:
         json.dump(numbers, f, indent=1, default=float)
     pic.report_results(results, os.path.join(outdir, "translucent.ok"), "translucent")
