@@ -46,7 +46,16 @@ bool vtkPSLLICStage::Allocate(vtkOpenGLRenderWindow* context, int w, int h, vtkT
   psl::gl::SetUpTexture(this->FieldTex, context, true);
   bool ok = this->LICTex->Allocate2D(w, h, 1, VTK_FLOAT);
   ok = ok && this->HighPassTex->Allocate2D(w, h, 1, VTK_FLOAT);
-  ok = ok && this->FieldTex->Allocate2D(w, h, 4, VTK_FLOAT);
+  // The field's rows are a power of two, so that its texture coordinates (p * 1/rows) are exact
+  // and a stripe's bilinear samples are bit for bit those of the whole image (the width is the
+  // same on every rank). The depth attachment may be smaller: the draws are scissored to it.
+  int rows = 1;
+  while (rows < h)
+  {
+    rows *= 2;
+  }
+  ok = ok && this->FieldTex->Allocate2D(w, rows, 4, VTK_FLOAT);
+  this->FieldRows = rows;
   if (ok)
   {
     this->LICFBO->SetContext(context);
@@ -185,13 +194,17 @@ bool vtkPSLLICStage::Convolve(const Request& r, bool highPassInput, int steps, i
   }
   const int fh = r.RowEnd - r.RowBegin;
   const float fieldSize[2] = { static_cast<float>(r.Width), static_cast<float>(fh) };
-  const float invFieldSize[2] = { 1.0f / r.Width, 1.0f / this->Size[1] };
+  const float invFieldSize[2] = { 1.0f / r.Width, 1.0f / static_cast<float>(this->FieldRows) };
   const float zero2[2] = { 0.0f, 0.0f };
+  // streamlines are integrated in the whole viewport's pixel coordinates (the same float values
+  // on every rank), the field's rows taken at the stripe's offset (an exact subtraction)
+  const float origin[2] = { 0.0f, static_cast<float>(r.RowBegin) };
   this->FieldTex->Activate();
   q->Program->SetUniformi("fieldTex", this->FieldTex->GetTextureUnit());
   q->Program->SetUniform2f("fieldSize", fieldSize);
   q->Program->SetUniform2f("invFieldSize", invFieldSize);
   q->Program->SetUniform2f("fragOffset", zero2);
+  q->Program->SetUniform2f("fieldOrigin", origin);
   q->Program->SetUniformi("steps", steps);
   q->Program->SetUniformf("stepSize", static_cast<float>(r.StepSize));
   if (kernel == 2)

@@ -184,6 +184,7 @@ private:
   vtkNew<vtkOpenGLFramebufferObject> FieldFBO;
   std::unique_ptr<psl::gl::QuadCache> Quads;
   bool Allocated = false;
+  int FieldRows = 0; // the field texture's rows (a power of two)
   int Size[2] = { 0, 0 };
   vtkTextureObject* Depth = nullptr;
   int NoiseSize[2] = { 0, 0 };

@@ -19,6 +19,7 @@ uniform sampler2D fieldTex;   // RGBA32F, GL_LINEAR, clamp to edge
 uniform vec2 fieldSize;       // rows and columns of the vector field in use (w, stripe rows)
 uniform vec2 invFieldSize;    // 1 / allocated size of the field texture (may be taller)
 uniform vec2 fragOffset;      // field coordinates = gl_FragCoord.xy + fragOffset
+uniform vec2 fieldOrigin;     // the field's origin in the whole viewport (0, the stripe's first row)
 uniform int steps;
 uniform float stepSize;
 uniform float phase;          // the animated kernel's phase, in [0, 1)
@@ -32,10 +33,12 @@ vec2 inField(vec2 p)
   return clamp(p, vec2(0.5), fieldSize - vec2(0.5));
 }
 
-// The vector (rg) and the noise (b) at p, interpolated bilinearly by the texture unit.
+// The vector (rg) and the noise (b) at p (whole-viewport coordinates: streamlines are integrated
+// there, with the same floats on every rank), interpolated bilinearly by the texture unit; the
+// field's texel rows are a power of two, so the texture coordinate is exact.
 vec4 F(vec2 p)
 {
-  return texture(fieldTex, inField(p) * invFieldSize);
+  return texture(fieldTex, inField(p - fieldOrigin) * invFieldSize);
 }
 
 vec2 V(vec2 p)
@@ -87,12 +90,13 @@ bool stepOnce(inout vec2 p, float h, vec2 k1)
   vec2 k4 = V(p + h * k3);
   p += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 #endif
-  return all(greaterThanEqual(p, vec2(0.0))) && all(lessThan(p, fieldSize));
+  vec2 q = p - fieldOrigin;
+  return all(greaterThanEqual(q, vec2(0.0))) && all(lessThan(q, fieldSize));
 }
 
 void main()
 {
-  vec2 p0 = gl_FragCoord.xy + fragOffset;
+  vec2 p0 = gl_FragCoord.xy + fragOffset + fieldOrigin;
   vec4 f0 = F(p0);
   float w0 = W(0);
   float acc = w0 * N(f0);

@@ -378,6 +378,15 @@ if (PSL_PVBATCH)
     # and off, an opaque sphere inside it, a translucent box in front); 3 ranks against 1 no
     # worse than the Surface representation's own
     psl_pv_rank_pair(psl.pv.pvbatch.translucent TestPVBatchTranslucent.py translucent translucent)
+    # a long session in short (scripts/soak --paraview runs 500 frames with a 1% memory bound):
+    # property changes, representation switches, hide/show, resizes and time steps at 2 ranks,
+    # every frame against its state's first render, file descriptors and GL objects unchanged
+    set(psl_soak "${psl_test_output}/pv_soak_np2")
+    psl_pv_test(psl.pv.pvbatch.soak.np2 "${psl_soak}/soak"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 2 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchSoak.py" "${psl_plugin_file}" "${psl_soak}"
+      --frames 200 --warmup 100 --rss-bound 0.03)
+    set_tests_properties(psl.pv.pvbatch.soak.np2 PROPERTIES ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=150")
     # at the built-in's settings ours looks like it (lightness mean and spread, saturation) on a
     # slice, a sphere and the OpenFOAM cavity, Blend and Multiply, EnhanceContrast Off and Color
     # Only; the noise's value range acts as the built-in's

@@ -21,7 +21,9 @@ With the view's depth peeling on (ParaView's default) and off, the teapot is ren
   representation's N-rank image against its 1-rank image in the same state: ParaView's IceT
   composites the ranks' translucent layers by depth, so its own translucent images depend on
   the rank count (measured: 56% of the covered pixels within 1/255 without depth peeling).
-Writes OUTDIR/translucent.ok only if every check passes; OUTDIR/translucent.json the numbers.
+Writes OUTDIR/translucent.ok only if every check passes; OUTDIR/translucent.json the numbers
+(the images' agreement and the median seconds of a still render: translucent and opaque frames,
+depth peeling on and off, the Surface representation's), OUTDIR/translucent.png the figure.
 """
 import json
 import os
@@ -72,6 +74,7 @@ for peeling in (1, 0):
     tag = "peel" if peeling else "nopeel"
     disp.Representation = "Surface"
     images["surface_" + tag] = shot("surface_" + tag)
+    costs["surface_" + tag] = timed(tag)
     disp.Representation = "Parallel Surface LIC"
     disp.LICIntensity = 0.0
     images["plain_" + tag] = shot("plain_" + tag)
@@ -95,6 +98,9 @@ for r in sphere_disp:
 disp.Opacity = 1.0
 images["lic_opaque"] = shot("lic_opaque")
 costs["opaque_peel"] = timed("opaque")
+view.DepthPeeling = 0
+costs["opaque_nopeel"] = timed("opaque")
+view.DepthPeeling = 1
 disp.LICIntensity = 0.0
 images["plain_opaque"] = shot("plain_opaque")
 disp.Representation = "Surface"
@@ -133,7 +139,9 @@ if root:
     results.append(("the opaque sphere is seen through the translucent LIC teapot", seen > 500,
                     "%d px change when the sphere is hidden" % seen))
     for k in ("peel", "nopeel"):
-        numbers["cost_ratio_" + k] = costs["translucent_" + k] / max(costs["opaque_peel"], 1e-9)
+        numbers["cost_ratio_" + k] = costs["translucent_" + k] / max(costs["opaque_" + k], 1e-9)
+    print("seconds per still render (median of 5): " + ", ".join(
+        "%s %.4f" % kv for kv in sorted(costs.items())))
     if reference:
         # ParaView composites translucent geometry of several ranks by depth (IceT), so its own
         # Surface representation differs between 1 and N ranks where translucent layers of
@@ -155,6 +163,22 @@ if root:
                                 b.get("max"))))
             numbers.setdefault("ranks_vs_1", {})[ours] = a
             numbers["ranks_vs_1"][theirs] = b
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        panels = [("surface_peel", "Surface, Opacity 0.4"), ("plain_peel", "ours, LICIntensity 0"),
+                  ("lic_peel", "ours, LIC (depth peeling)"), ("lic_nopeel", "ours, LIC (OIT)")]
+        fig, axes = plt.subplots(1, len(panels), figsize=(3.4 * len(panels), 2.9))
+        for ax, (name, title) in zip(axes, panels):
+            crop = pic.read_png(images[name])[::-1][90:310, 70:370]
+            ax.imshow(crop.astype(np.uint8), origin="upper")
+            ax.set_title(title, fontsize=9)
+            ax.axis("off")
+        fig.tight_layout()
+        fig.savefig(os.path.join(outdir, "translucent.png"), dpi=80)
+    except ImportError:
+        print("(matplotlib missing: no figure)")
     with open(os.path.join(outdir, "translucent.json"), "w") as f:
         json.dump(numbers, f, indent=1, default=float)
     pic.report_results(results, os.path.join(outdir, "translucent.ok"), "translucent")
