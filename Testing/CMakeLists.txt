@@ -385,7 +385,7 @@ if (PSL_PVBATCH)
     psl_pv_test(psl.pv.pvbatch.soak.np2 "${psl_soak}/soak"
       ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 2 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
       "${psl_pv_dir}/TestPVBatchSoak.py" "${psl_plugin_file}" "${psl_soak}"
-      --frames 200 --warmup 100 --rss-bound 0.03)
+      --frames 250 --warmup 50 --rss-bound 0.02)
     set_tests_properties(psl.pv.pvbatch.soak.np2 PROPERTIES ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=150")
     # at the built-in's settings ours looks like it (lightness mean and spread, saturation) on a
     # slice, a sphere and the OpenFOAM cavity, Blend and Multiply, EnhanceContrast Off and Color

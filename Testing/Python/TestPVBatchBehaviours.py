@@ -175,41 +175,7 @@ checks.append(("SaveScreenshot with TransparentBackground", transparent_ok))
 
 # ---- 6. a time series whose vectors change ----
 Hide(sl, view)
-if root:
-    # written with plain VTK on the root (no proxies: every rank must create the same ones)
-    from vtkmodules.vtkFiltersSources import vtkSphereSource
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-    from vtkmodules.vtkCommonCore import vtkFloatArray
-    src = vtkSphereSource()
-    src.SetThetaResolution(96)
-    src.SetPhiResolution(96)
-    src.SetRadius(30)
-    src.Update()
-    for k in range(3):
-        pd = src.GetOutput().NewInstance()
-        pd.DeepCopy(src.GetOutput())
-        vec = vtkFloatArray()
-        vec.SetName("V")
-        vec.SetNumberOfComponents(3)
-        for i in range(pd.GetNumberOfPoints()):
-            x, y, z = pd.GetPoint(i)
-            vec.InsertNextTuple([(-y, x, 0), (z, 0, -x), (0, -z, y)][k])
-        pd.GetPointData().AddArray(vec)
-        w = vtkXMLPolyDataWriter()
-        w.SetFileName(os.path.join(outdir, "series_%d.vtp" % k))
-        w.SetInputData(pd)
-        w.Write()
-files = [os.path.join(outdir, "series_%d.vtp" % k) for k in range(3)]
-comm = servermanager.vtkProcessModule.GetProcessModule().GetGlobalController()
-comm.Barrier()
-series = XMLPolyDataReader(FileName=files)
-ds = Show(series, view)
-ds.Representation = "Parallel Surface LIC"
-ds.SelectInputVectors = ["POINTS", "V"]
-ds.ColorArrayName = ["POINTS", ""]
-scene = GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
-steps = list(series.TimestepValues)
+series, ds, scene, steps = psl_pv_scene.show_sphere_series(view, outdir, 30)
 step_images = []
 for k, t in enumerate(steps):
     scene.AnimationTime = t

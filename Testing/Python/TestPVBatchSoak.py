@@ -16,8 +16,8 @@ Checks (root), written to OUTDIR/soak.json (with the per-frame series) and OUTDI
   the same state (the frames that show the built-in Surface LIC from frame 120 on, against
   their state's frame of the second period: the built-in's first renders differ from its later
   ones, 96% within 1/255, max 40/255, measured);
-- each rank's resident memory at the last frame within B (default 1%) of its value at frame W
-  (default 50);
+- each rank's resident memory (the median of the last 50 frames) within B (default 1%) of its
+  value after the warm-up (the median of frames W to W + 50; W default 50);
 - each rank's open file descriptors at the end equal to their count at frame W;
 - the GL objects of the root's context (textures, buffers, framebuffers, counted with glIs*
   through the first 20000 names) at the end equal to their count at frame W;
@@ -30,7 +30,6 @@ import json
 import os
 import sys
 import time
-import zlib
 
 import numpy as np
 
@@ -104,41 +103,8 @@ view.UseFXAA = 0
 view.ViewSize = [400, 400]
 sl, disp = psl_pv_scene.build_slice_scene(view)
 disp.ColorArrayName = ["POINTS", "RTData"]
-if root:
-    from vtkmodules.vtkFiltersSources import vtkSphereSource
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-    from vtkmodules.vtkCommonCore import vtkFloatArray
-    src = vtkSphereSource()
-    src.SetThetaResolution(64)
-    src.SetPhiResolution(64)
-    src.SetRadius(18)
-    src.SetCenter(20, 10, 25)
-    src.Update()
-    for k in range(3):
-        pd = src.GetOutput().NewInstance()
-        pd.DeepCopy(src.GetOutput())
-        vec = vtkFloatArray()
-        vec.SetName("V")
-        vec.SetNumberOfComponents(3)
-        for i in range(pd.GetNumberOfPoints()):
-            x, y, z = pd.GetPoint(i)
-            x, y, z = x - 20, y - 10, z - 25
-            vec.InsertNextTuple([(-y, x, 0), (z, 0, -x), (0, -z, y)][k])
-        pd.GetPointData().AddArray(vec)
-        w = vtkXMLPolyDataWriter()
-        w.SetFileName(os.path.join(args.outdir, "series_%d.vtp" % k))
-        w.SetInputData(pd)
-        w.Write()
-comm.Barrier()
-series = XMLPolyDataReader(FileName=[os.path.join(args.outdir, "series_%d.vtp" % k)
-                                     for k in range(3)])
-sdisp = Show(series, view)
-sdisp.Representation = "Parallel Surface LIC"
-sdisp.SelectInputVectors = ["POINTS", "V"]
-sdisp.ColorArrayName = ["POINTS", ""]
-scene = GetAnimationScene()
-scene.UpdateAnimationUsingDataTimeSteps()
-times = list(series.TimestepValues)
+series, sdisp, scene, times = psl_pv_scene.show_sphere_series(
+    view, args.outdir, 18, center=(20.0, 10.0, 25.0), resolution=64)
 REPS = ["Surface", "Parallel Surface LIC", "Surface LIC", "Parallel Surface LIC"]
 SIZES = [[400, 400], [420, 380]]
 state = {"steps": 0, "rep": 1, "sphere": 1, "size": 0, "time": 0}
@@ -187,11 +153,13 @@ for frame in range(args.frames):
         if frame < start:
             pass
         elif frame < start + PERIOD:
-            # (compressed: the first images are kept all the run, apart from the memory measured)
-            first.setdefault(key, (frame, img.shape, zlib.compress(img.astype(np.uint8).tobytes())))
+            # (on disk: images kept in memory would grow the root's resident size being measured)
+            if key not in first:
+                first[key] = (frame, os.path.join(args.outdir, "first_%03d.npy" % frame))
+                np.save(first[key][1], img.astype(np.uint8))
         elif key in first:
-            f0, shape, packed = first[key]
-            ref = np.frombuffer(zlib.decompress(packed), dtype=np.uint8).reshape(shape)
+            f0, path = first[key]
+            ref = np.load(path)
             st = pic.compare(img, ref.astype(np.int32))
             row["within1"] = st.get("within1", 0.0) if st.get("ok_shape") else 0.0
             if row["within1"] < worst["within1"]:
@@ -223,13 +191,20 @@ if root:
                     "%d frames compared; worst %.6f at frame %d (max %s)" % (
                         len(compared), worst["within1"], worst["frame"], worst["max"])))
     table = []
+    window = max(1, min(50, (args.frames - args.warmup) // 3))
     for r, rs in enumerate(ranks_series):
+        # medians over 50-frame windows: the allocator moves the resident size by a percent or
+        # two from frame to frame
         w, last = rs[args.warmup], rs[-1]
-        growth = (last["rss"] - w["rss"]) / max(w["rss"], 1)
-        table.append((r, w["rss"], last["rss"], growth, w["fds"], last["fds"]))
-        results.append(("rank %d: resident memory growth after frame %d under %g%%" % (
-            r, args.warmup, 100 * args.rss_bound), growth < args.rss_bound, "%.1f -> %.1f MiB (%+.3f%%)" % (
-                w["rss"] / 2**20, last["rss"] / 2**20, 100 * growth)))
+        w_rss = float(np.median([row["rss"] for row in rs[args.warmup:args.warmup + window]]))
+        e_rss = float(np.median([row["rss"] for row in rs[-window:]]))
+        growth = (e_rss - w_rss) / max(w_rss, 1)
+        table.append((r, w_rss, e_rss, growth, w["fds"], last["fds"]))
+        results.append((
+            "rank %d: resident memory growth after frame %d under %g%%" % (
+                r, args.warmup, 100 * args.rss_bound), growth < args.rss_bound,
+            "median %.1f -> %.1f MiB (%+.3f%%; %d-frame windows)" % (
+                w_rss / 2**20, e_rss / 2**20, 100 * growth, window)))
         results.append(("rank %d: open file descriptors unchanged" % r, last["fds"] == w["fds"],
                          "%d -> %d" % (w["fds"], last["fds"])))
     results.append(("root: GL objects at the end as after the warm-up",
@@ -237,10 +212,10 @@ if root:
     results.append(("no frame failed", not failures, "; ".join(failures[:3])))
     print("\n%d frames at %d ranks in %.1f s (%.3f s a frame)" % (
         args.frames, ranks, elapsed, elapsed / max(args.frames, 1)))
-    print("rank  RSS@%d (MiB)  RSS@end (MiB)  growth   fds@%d  fds@end" % (
+    print("rank  RSS from %d (MiB)  RSS at end (MiB)  growth   fds@%d  fds@end" % (
         args.warmup, args.warmup))
     for r, a, b, g, fa, fb in table:
-        print("%4d  %12.1f  %13.1f  %+.3f%%  %6d  %7d" % (r, a / 2**20, b / 2**20, 100 * g,
+        print("%4d  %17.1f  %16.1f  %+.3f%%  %6d  %7d" % (r, a / 2**20, b / 2**20, 100 * g,
                                                          fa, fb))
     with open(os.path.join(args.outdir, "soak.json"), "w") as f:
         json.dump({"frames": args.frames, "ranks": ranks, "warmup": args.warmup,

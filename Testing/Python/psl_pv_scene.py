@@ -127,6 +127,57 @@ def build_sphere_scene(view):
     return disp
 
 
+def write_sphere_series(outdir, radius, center=(0.0, 0.0, 0.0), resolution=96):
+    """A 3-step time series of a sphere whose point vectors "V" change (rotations about z, y and
+    x), written by the root with plain VTK (no proxies: every rank must create the same ones) as
+    OUTDIR/series_K.vtp, after which every rank waits at a barrier. Returns the file names. Every
+    rank calls it."""
+    import os
+    from paraview import servermanager
+    pm = servermanager.vtkProcessModule.GetProcessModule()
+    files = [os.path.join(outdir, "series_%d.vtp" % k) for k in range(3)]
+    if pm.GetPartitionId() == 0:
+        from vtkmodules.vtkFiltersSources import vtkSphereSource
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+        from vtkmodules.vtkCommonCore import vtkFloatArray
+        src = vtkSphereSource()
+        src.SetThetaResolution(resolution)
+        src.SetPhiResolution(resolution)
+        src.SetRadius(radius)
+        src.SetCenter(*center)
+        src.Update()
+        for k, path in enumerate(files):
+            pd = src.GetOutput().NewInstance()
+            pd.DeepCopy(src.GetOutput())
+            vec = vtkFloatArray()
+            vec.SetName("V")
+            vec.SetNumberOfComponents(3)
+            for i in range(pd.GetNumberOfPoints()):
+                x, y, z = (a - c for a, c in zip(pd.GetPoint(i), center))
+                vec.InsertNextTuple([(-y, x, 0), (z, 0, -x), (0, -z, y)][k])
+            pd.GetPointData().AddArray(vec)
+            w = vtkXMLPolyDataWriter()
+            w.SetFileName(path)
+            w.SetInputData(pd)
+            w.Write()
+    pm.GetGlobalController().Barrier()
+    return files
+
+
+def show_sphere_series(view, outdir, radius, center=(0.0, 0.0, 0.0), resolution=96):
+    """write_sphere_series() read back and shown in `view` with our representation and its time
+    steps in the animation scene; returns (reader, display, scene, time steps)."""
+    from paraview.simple import GetAnimationScene, Show, XMLPolyDataReader
+    series = XMLPolyDataReader(FileName=write_sphere_series(outdir, radius, center, resolution))
+    disp = Show(series, view)
+    disp.Representation = "Parallel Surface LIC"
+    disp.SelectInputVectors = ["POINTS", "V"]
+    disp.ColorArrayName = ["POINTS", ""]
+    scene = GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    return series, disp, scene, list(series.TimestepValues)
+
+
 def start(plugin, outdir=None):
     """The start of a pvbatch test script: load the plugin, make OUTDIR; returns (root, ranks):
     whether this is rank 0 (with --symmetric every rank runs the script) and the rank count."""
