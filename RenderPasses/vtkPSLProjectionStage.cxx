@@ -401,14 +401,21 @@ bool vtkPSLProjectionStage::Project(
   const int w = r.Width, fh = r.RowEnd - r.RowBegin;
   psl::gl::SavedState saved(st);
   st->PushFramebufferBindings();
+  // (the colours of a two-draw frame are where DrawColors() drew them)
+  const bool whole = r.OneDraw ? this->DrawsAtWholeViewport(r, false) : this->WholeColors;
+  const int y0 = whole ? r.RowBegin : 0;
   this->BindTargets();
+  vtkOpenGLFramebufferObject* fbo = whole ? this->WholeProjectionFBO : this->ProjectionFBO;
+  fbo->Bind();
   st->vtkglViewport(0, 0, w, fh);
   st->vtkglDepthFunc(GL_LESS);
   st->vtkglDepthMask(GL_TRUE);
   // the vectors into attachment 0; each fragment's mask flag (psl_mask.h) into the alpha of the
   // colours (attachment 1, drawn by DrawColors() before), whose RGB is kept: only the vectors and
-  // the depth are cleared
-  this->ProjectionFBO->ActivateDrawBuffers(2);
+  // the depth are cleared (the stripe's rows of the whole targets)
+  fbo->ActivateDrawBuffers(2);
+  st->vtkglScissor(0, y0, w, fh);
+  st->vtkglEnable(GL_SCISSOR_TEST);
   const float zero[4] = { 0, 0, 0, 0 }, far = 1.0f;
   glClearBufferfv(GL_COLOR, 0, zero);
   glClearBufferfv(GL_DEPTH, 0, &far);
@@ -422,20 +429,24 @@ bool vtkPSLProjectionStage::Project(
   }
   int cx = 0, cw = 0;
   r.Columns(cx, cw);
-  st->vtkglScissor(cx, 0, cw, fh); // (after the clears: the other columns stay uncovered)
-  st->vtkglEnable(GL_SCISSOR_TEST);
+  st->vtkglScissor(cx, y0, cw, fh); // (after the clears: the other columns stay uncovered)
   const bool own =
     r.Path == Request::DrawPath::Own || (r.Path == Request::DrawPath::Auto && r.BricksOnly);
   bool ok = true;
   if (!own)
   {
-    this->ProjectByMappers(r, triangles, props);
+    this->ProjectByMappers(r, whole, triangles, props);
   }
   else
   {
     ok = this->ProjectOwn(r, triangles, props, error);
   }
   glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (whole)
+  {
+    this->CopyStripeRows(r);
+  }
+  this->WholeColors = false;
   st->PopFramebufferBindings();
   return ok;
 }
@@ -533,15 +544,17 @@ bool vtkPSLProjectionStage::ProjectOwn(
 }
 
 //------------------------------------------------------------------------------
-void vtkPSLProjectionStage::ProjectByMappers(const Request& r, std::size_t& triangles, int& props)
+void vtkPSLProjectionStage::ProjectByMappers(
+  const Request& r, bool whole, std::size_t& triangles, int& props)
 {
   // the projected rows of the whole viewport's image, as DrawColors() draws them (so a stripe's
-  // pixels are the whole image's); vtkOpenGLPolyDataMapper draws each surface's triangles
+  // pixels are the whole image's): in the whole targets, or (without them) with the viewport
+  // shifted by the stripe's offset; vtkOpenGLPolyDataMapper draws each surface's triangles
   vtkOpenGLState* st = this->Context->GetState();
-  st->vtkglViewport(0, -r.RowBegin, r.Width, r.Height);
+  st->vtkglViewport(0, whole ? 0 : -r.RowBegin, r.Width, r.Height);
   int cx = 0, cw = 0;
   r.Columns(cx, cw);
-  st->vtkglScissor(cx, 0, cw, r.RowEnd - r.RowBegin);
+  st->vtkglScissor(cx, whole ? r.RowBegin : 0, cw, r.RowEnd - r.RowBegin);
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglEnable(GL_DEPTH_TEST);
   st->vtkglDisable(GL_BLEND);
@@ -638,19 +651,25 @@ int vtkPSLProjectionStage::DrawColors(const Request& r, bool keepMask)
   const int fh = r.RowEnd - r.RowBegin;
   psl::gl::SavedState saved(st);
   st->PushFramebufferBindings();
-  this->ColorFBO->Bind();
-  this->ColorFBO->ActivateDrawBuffers(1);
-  st->vtkglDisable(GL_SCISSOR_TEST);
+  // (the projection that follows copies the whole targets' rows into the stripe's)
+  const bool whole = this->DrawsAtWholeViewport(r, keepMask);
+  this->WholeColors = whole;
+  const int y0 = whole ? r.RowBegin : 0;
+  vtkOpenGLFramebufferObject* fbo = whole ? this->WholeColorFBO : this->ColorFBO;
+  fbo->Bind();
+  fbo->ActivateDrawBuffers(1);
+  st->vtkglScissor(0, y0, r.Width, fh);
+  st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglClearColor(0, 0, 0, 0);
   st->vtkglClearDepth(1.0);
   st->vtkglDepthMask(GL_TRUE);
   st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, keepMask ? GL_FALSE : GL_TRUE);
   st->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // the stripe's rows of the full-viewport image; the mappers' own depth test decides visibility
-  st->vtkglViewport(0, -r.RowBegin, r.Width, r.Height);
+  st->vtkglViewport(0, whole ? 0 : -r.RowBegin, r.Width, r.Height);
   int cx = 0, cw = 0;
   r.Columns(cx, cw);
-  st->vtkglScissor(cx, 0, cw, fh);
+  st->vtkglScissor(cx, y0, cw, fh);
   st->vtkglEnable(GL_SCISSOR_TEST);
   st->vtkglEnable(GL_DEPTH_TEST);
   st->vtkglDepthFunc(GL_LEQUAL);
@@ -663,6 +682,68 @@ int vtkPSLProjectionStage::DrawColors(const Request& r, bool keepMask)
   st->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   st->PopFramebufferBindings();
   return drawn;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLProjectionStage::DrawsAtWholeViewport(const Request& r, bool keepMask)
+{
+  const bool own =
+    r.Path == Request::DrawPath::Own || (r.Path == Request::DrawPath::Auto && r.BricksOnly);
+  if (own || keepMask || (r.RowBegin == 0 && r.RowEnd == r.Height))
+  {
+    return false;
+  }
+  const int w = r.Width, h = r.Height;
+  if (this->WholeSize[0] == w && this->WholeSize[1] == h)
+  {
+    return true;
+  }
+  vtkOpenGLRenderWindow* context = this->Context;
+  for (vtkTextureObject* t : { this->WholeVectorTex.GetPointer(), this->WholeColorTex.GetPointer(),
+         this->WholeDepthTex.GetPointer(), this->WholeColorDepthTex.GetPointer() })
+  {
+    psl::gl::SetUpTexture(t, context, false);
+  }
+  bool ok = this->WholeVectorTex->Allocate2D(w, h, 2, VTK_FLOAT);
+  ok = ok && this->WholeColorTex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+  ok = ok && this->WholeDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
+  ok = ok && this->WholeColorDepthTex->AllocateDepth(w, h, vtkTextureObject::Float32);
+  if (ok)
+  {
+    this->WholeProjectionFBO->SetContext(context);
+    this->WholeColorFBO->SetContext(context);
+    vtkOpenGLState* st = context->GetState();
+    st->PushFramebufferBindings();
+    ok = psl::gl::AttachTargets(
+      this->WholeProjectionFBO, { this->WholeVectorTex, this->WholeColorTex }, this->WholeDepthTex);
+    ok = psl::gl::AttachTargets(
+           this->WholeColorFBO, { this->WholeColorTex }, this->WholeColorDepthTex) &&
+         ok;
+    st->PopFramebufferBindings();
+  }
+  this->WholeSize[0] = ok ? w : 0;
+  this->WholeSize[1] = ok ? h : 0;
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkPSLProjectionStage::CopyStripeRows(const Request& r)
+{
+  // the stripe's rows of the whole targets into the stripe's: the vectors, the colours, the depth
+  vtkOpenGLState* st = this->Context->GetState();
+  const int w = r.Width, b = r.RowBegin, e = r.RowEnd, fh = e - b;
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  this->WholeProjectionFBO->Bind(GL_READ_FRAMEBUFFER);
+  this->ProjectionFBO->Bind(GL_DRAW_FRAMEBUFFER);
+  for (unsigned int k = 0; k < 2; ++k)
+  {
+    this->WholeProjectionFBO->ActivateReadBuffer(k);
+    const GLenum target = GL_COLOR_ATTACHMENT0 + k;
+    glDrawBuffers(1, &target);
+    glBlitFramebuffer(0, b, w, e, 0, 0, w, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBlitFramebuffer(0, b, w, e, 0, 0, w, fh, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  this->ProjectionFBO->ActivateDrawBuffers(2);
 }
 
 //------------------------------------------------------------------------------
@@ -747,6 +828,7 @@ void vtkPSLProjectionStage::ReleaseGraphicsResources(vtkWindow* w, bool contextL
 {
   this->Allocated = false;
   this->Size[0] = this->Size[1] = 0;
+  this->WholeSize[0] = this->WholeSize[1] = 0;
   this->VAOProgram = nullptr;
   if (contextLost)
   {
@@ -758,6 +840,13 @@ void vtkPSLProjectionStage::ReleaseGraphicsResources(vtkWindow* w, bool contextL
   this->ColorDepthTex->ReleaseGraphicsResources(w);
   this->ProjectionFBO->ReleaseGraphicsResources(w);
   this->ColorFBO->ReleaseGraphicsResources(w);
+  for (vtkTextureObject* t : { this->WholeVectorTex.GetPointer(), this->WholeColorTex.GetPointer(),
+         this->WholeDepthTex.GetPointer(), this->WholeColorDepthTex.GetPointer() })
+  {
+    t->ReleaseGraphicsResources(w);
+  }
+  this->WholeProjectionFBO->ReleaseGraphicsResources(w);
+  this->WholeColorFBO->ReleaseGraphicsResources(w);
   this->VAO->ReleaseGraphicsResources();
   this->VAOProgram = nullptr;
 }

@@ -174,9 +174,17 @@ private:
   void BindTargets();
   // Each surface drawn by its vector mapper (vtkOpenGLPolyDataMapper with shader replacements),
   // into the bound targets.
-  void ProjectByMappers(const Request& r, std::size_t& triangles, int& props);
+  void ProjectByMappers(const Request& r, bool whole, std::size_t& triangles, int& props);
   // A rank's bricks (any field with DrawPath::Own): the stage's own shader and buffers.
   bool ProjectOwn(const Request& r, std::size_t& triangles, int& props, std::string& error);
+  // A stripe drawn by the mappers is drawn into targets of the whole viewport's size at the
+  // stripe's own rows (scissored), then copied into the stripe's targets: the rasteriser then
+  // sees the window coordinates of the whole image and interpolates the fragments' vectors and
+  // colours bit for bit as for the whole image (with a viewport shifted by the stripe's offset
+  // llvmpipe's attribute set-up rounds differently). False for the whole viewport, the stage's
+  // own draw, or when the targets cannot be allocated.
+  bool DrawsAtWholeViewport(const Request& r, bool keepMask);
+  void CopyStripeRows(const Request& r);
   // The actor whose colours DrawColors() draws: `actor`, or for a translucent one an opaque twin
   // (its mapper, a copy of its property at Opacity 1): the LIC's colours are the opaque ones.
   vtkActor* ColorActor(vtkActor* actor);
@@ -188,6 +196,15 @@ private:
   vtkNew<vtkTextureObject> ColorDepthTex; // the colour pass's own depth
   vtkNew<vtkOpenGLFramebufferObject> ProjectionFBO;
   vtkNew<vtkOpenGLFramebufferObject> ColorFBO;
+  // the whole viewport's targets (DrawsAtWholeViewport()), allocated on first use
+  vtkNew<vtkTextureObject> WholeVectorTex;
+  vtkNew<vtkTextureObject> WholeColorTex;
+  vtkNew<vtkTextureObject> WholeDepthTex;
+  vtkNew<vtkTextureObject> WholeColorDepthTex;
+  vtkNew<vtkOpenGLFramebufferObject> WholeProjectionFBO;
+  vtkNew<vtkOpenGLFramebufferObject> WholeColorFBO;
+  int WholeSize[2] = { 0, 0 };
+  bool WholeColors = false; // this frame's colours were drawn into the whole targets
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   vtkShaderProgram* VAOProgram = nullptr; // the program the VAO's attributes are bound for
   struct OpaqueTwin

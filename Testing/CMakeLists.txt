@@ -378,6 +378,27 @@ if (PSL_PVBATCH)
     # and off, an opaque sphere inside it, a translucent box in front); 3 ranks against 1 no
     # worse than the Surface representation's own
     psl_pv_rank_pair(psl.pv.pvbatch.translucent TestPVBatchTranslucent.py translucent translucent)
+    # the same image on every run and rank count (issue 29): every setting case on the teapot, a
+    # sphere in pieces and the slice, Distributed and Replicated, once at 1 rank and twice at 3
+    # (the second against the first and the 1-rank run): 100% within 1/255
+    set(psl_det "${psl_test_output}/pv_determinism")
+    psl_pv_test(psl.pv.pvbatch.determinism.np1 "${psl_det}_np1/determinism"
+      "${PSL_PVBATCH}" "${psl_pv_dir}/TestPVBatchDeterminism.py" "${psl_plugin_file}"
+      "${psl_det}_np1")
+    psl_pv_test(psl.pv.pvbatch.determinism.np3a "${psl_det}_np3a/determinism"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchDeterminism.py" "${psl_plugin_file}" "${psl_det}_np3a"
+      "${psl_det}_np1")
+    psl_pv_test(psl.pv.pvbatch.determinism.np3b "${psl_det}_np3b/determinism"
+      ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 3 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
+      "${psl_pv_dir}/TestPVBatchDeterminism.py" "${psl_plugin_file}" "${psl_det}_np3b"
+      "${psl_det}_np3a" "${psl_det}_np1")
+    set_tests_properties(psl.pv.pvbatch.determinism.np1 PROPERTIES
+      FIXTURES_SETUP psl_det1 ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=200")
+    set_tests_properties(psl.pv.pvbatch.determinism.np3a PROPERTIES
+      FIXTURES_SETUP psl_det3 FIXTURES_REQUIRED psl_det1 ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=200")
+    set_tests_properties(psl.pv.pvbatch.determinism.np3b PROPERTIES
+      FIXTURES_REQUIRED "psl_det1;psl_det3" ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=200")
     # a long session in short (scripts/soak --paraview runs 500 frames with a 1% memory bound):
     # property changes, representation switches, hide/show, resizes and time steps at 2 ranks,
     # every frame against its state's first render, file descriptors and GL objects unchanged

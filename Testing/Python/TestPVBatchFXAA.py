@@ -14,13 +14,12 @@ teapot with its sphere and the teapot's outline. UseFXAA on. The LIC surface is 
 - with the LIC on, FXAA on and off: both images are written (the docs measure what FXAA does to
   the streaks), and the stage plan says where FXAA ran;
 - with REFERENCE_DIR (a separate 1-rank run), the N-rank images against it. FXAA runs after the
-  stripes are assembled, on the same pixels on any rank count, but it turns a 1/255 difference of
-  its input near its edge threshold into a larger one: the teapot (the same surface on any number
-  of ranks) within the stripes bounds without LIC or without FXAA; the slice, which ParaView cuts
-  differently on 1 and N ranks (its Surface representation differs by 1/255 on about 2% of the
-  pixels), within the pieces bounds; the LIC with FXAA, both scenes: 99.9% within 1/255 and no
-  8-row band above 0.25/255, the largest difference reported (FXAA turns the inputs' 1/255
-  differences into up to 11-20/255 on a few pixels: measured 4-27 of 29267 on the teapot).
+  stripes are assembled, on the same pixels on any rank count: the teapot (the same surface on
+  any number of ranks; the stripes assemble the 1-rank image bit for bit) 100% within 1/255 with
+  and without LIC and FXAA (measured: identical); the slice, which ParaView cuts differently on 1
+  and N ranks (its Surface representation differs by 1/255 on about 2% of the pixels), within the
+  pieces bounds, and the LIC with FXAA there 99.9% within 1/255 and no 8-row band above 0.25/255
+  (FXAA turns its inputs' 1/255 differences into up to 6/255 on a few pixels).
 An Opacity below 1 makes a translucent frame (TestPVBatchTranslucent.py checks its images): the
 stage plan says so, with no warning.
 Writes OUTDIR/fxaa.ok only if every check passes.
@@ -135,16 +134,21 @@ if root:
         for name in ("plain", "lic", "lic_nofxaa", "surface"):
             st = pic.compare(pic.read_png(os.path.join(outdir, name + ".png")),
                              pic.read_png(os.path.join(reference, name + ".png")))
-            strict = scene == "teapot" and name != "lic"
-            if name == "lic":
+            strict = scene == "teapot"
+            if strict:
+                # the same surface on any rank count: the stripes assemble the 1-rank image bit
+                # for bit, so FXAA (after the assembly) gives it too
+                ok = pic.stripes_bounds_ok(st) and st["within1"] >= 1.0
+                kind = "stripes, 100%"
+            elif name == "lic":
                 # FXAA on the streaks: 99.9% within 1/255 and no band above 0.25/255; the few
                 # pixels FXAA amplifies a 1/255 difference at are reported (max), not bounded
                 ok = st.get("ok_shape") and st["covered"] > 0 and st["within1"] >= 0.999 and \
                     st["band"] <= 0.25
                 kind = "99.9%, band"
             else:
-                ok = (pic.stripes_bounds_ok if strict else pic.pieces_bounds_ok)(st)
-                kind = "stripes" if strict else "pieces"
+                ok = pic.pieces_bounds_ok(st)
+                kind = "pieces"
             results.append(("%s: %d ranks against the 1-rank run (%s bounds)" % (
                 name, ranks, kind), ok,
                             "%.6f within 1/255, max %s, band %.3f" % (
