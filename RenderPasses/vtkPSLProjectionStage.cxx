@@ -747,6 +747,19 @@ void vtkPSLProjectionStage::CopyStripeRows(const Request& r)
 }
 
 //------------------------------------------------------------------------------
+void vtkPSLProjectionStage::Forget(vtkActor* actor)
+{
+  if (actor)
+  {
+    this->OpaqueTwins.erase(actor);
+  }
+  else
+  {
+    this->OpaqueTwins.clear();
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkActor* vtkPSLProjectionStage::ColorActor(vtkActor* actor)
 {
   if (actor->GetProperty()->GetOpacity() >= 1.0)

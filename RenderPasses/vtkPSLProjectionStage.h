@@ -160,6 +160,9 @@ public:
   vtkTextureObject* GetDepthTexture() { return this->DepthTex; }
   ///@}
 
+  /// Forget what the stage keeps of an actor (its opaque twin), or of every actor (null).
+  void Forget(vtkActor* actor);
+
   /// Release the GPU resources; with `contextLost` without GL calls.
   void ReleaseGraphicsResources(vtkWindow* w, bool contextLost);
 

@@ -108,6 +108,7 @@ public:
   vtkPSLSurfaceGeometry* GetGeometry() { return this->Geometry; }
   vtkPSLShadeStage* GetShadeStage() { return this->Shade; }
   vtkPSLPixelCountStage* GetCountStage() { return this->Count; }
+  vtkPSLProjectionStage* GetProjectionStage() { return this->Projection; }
   ///@}
 
   /**

@@ -295,6 +295,19 @@ const std::vector<vtkProp*>& vtkPSLTranslucentSurfaces::GetTranslucentSkins() co
 }
 
 //------------------------------------------------------------------------------
+void vtkPSLTranslucentSurfaces::Forget(vtkProp* actor)
+{
+  if (actor)
+  {
+    this->Internals->Skins.erase(static_cast<vtkActor*>(actor));
+  }
+  else
+  {
+    this->Internals->Skins.clear();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPSLTranslucentSurfaces::ReleaseGraphicsResources(vtkWindow* w, bool contextLost)
 {
   vtkInternals& I = *this->Internals;

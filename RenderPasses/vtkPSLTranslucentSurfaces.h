@@ -88,6 +88,9 @@ public:
   /// The translucent skins of this frame (for the delegate's prop list).
   const std::vector<vtkProp*>& GetTranslucentSkins() const;
 
+  /// Forget the skin of an actor (a LIC prop removed from the pass), or of every actor (null).
+  void Forget(vtkProp* actor);
+
   /// Release the GPU resources; with `contextLost` without GL calls.
   void ReleaseGraphicsResources(vtkWindow* w, bool contextLost);
 

@@ -252,6 +252,11 @@ void vtkParallelSurfaceLICPass::RemoveLICProp(vtkProp* prop)
   if (prop && this->Internals->LICProps->IsItemPresent(prop))
   {
     this->Internals->Surfaces->Forget(prop);
+    this->Internals->Translucent->Forget(prop);
+    if (auto* actor = vtkActor::SafeDownCast(prop))
+    {
+      this->Internals->Stripe->GetProjectionStage()->Forget(actor);
+    }
     this->Internals->LICProps->RemoveItem(prop);
     this->Modified();
   }
@@ -261,6 +266,8 @@ void vtkParallelSurfaceLICPass::RemoveLICProp(vtkProp* prop)
 void vtkParallelSurfaceLICPass::RemoveAllLICProps()
 {
   this->Internals->Surfaces->ForgetAll();
+  this->Internals->Translucent->Forget(nullptr);
+  this->Internals->Stripe->GetProjectionStage()->Forget(nullptr);
   this->Internals->LICProps->RemoveAllItems();
   this->Modified();
 }
