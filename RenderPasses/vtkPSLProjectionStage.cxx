@@ -737,9 +737,9 @@ void vtkPSLProjectionStage::CopyStripeRows(const Request& r)
   this->ProjectionFBO->Bind(GL_DRAW_FRAMEBUFFER);
   for (unsigned int k = 0; k < 2; ++k)
   {
+    // (through the framebuffer objects: vtkOpenGLState caches the draw and read buffers)
     this->WholeProjectionFBO->ActivateReadBuffer(k);
-    const GLenum target = GL_COLOR_ATTACHMENT0 + k;
-    glDrawBuffers(1, &target);
+    this->ProjectionFBO->ActivateDrawBuffer(k);
     glBlitFramebuffer(0, b, w, e, 0, 0, w, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBlitFramebuffer(0, b, w, e, 0, 0, w, fh, GL_DEPTH_BUFFER_BIT, GL_NEAREST);

@@ -8,12 +8,18 @@
 # An attempt that runs longer than PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most
 # about 20) is a hang: its processes, their states and kernel wait channels are printed, they are
 # killed, and the command is run again; every hang is reported in the log as "HANG", with the
-# last collectives each rank entered (PSL_TRACE_DIR, written by the compositer).
+# last collectives each rank entered (PSL_TRACE_DIR, written by the compositer). The last line of
+# every test's output counts the retries of each kind, passing or not.
 #   retry_x_race.sh OK COMMAND ARGS...
 OK=$1
 shift
 LIMIT=${PSL_ATTEMPT_TIMEOUT:-60}
 TAG=$(basename "${OK%.ok}")
+# every retry is counted and the counts printed last, so a passing test's log shows them too
+XRACES=0
+HANGS=0
+ASSERTS=0
+trap 'echo "retry_x_race: $XRACES X-display race(s), $HANGS hang(s), $ASSERTS ParaView assertion(s) retried"' EXIT
 for attempt in 1 2 3 4 5 6 7 8; do
   rm -f "$OK"
   LOG=$(mktemp)
@@ -44,6 +50,7 @@ for attempt in 1 2 3 4 5 6 7 8; do
     cat "$LOG"
     rm -rf "$LOG" "$PSL_TRACE_DIR"
     echo "retry_x_race: attempt $attempt hung; running again"
+    HANGS=$((HANGS + 1))
     continue
   fi
   wait "$pid"
@@ -59,6 +66,7 @@ for attempt in 1 2 3 4 5 6 7 8; do
     rm -f "$LOG"
     echo "PV-ASSERT: attempt $attempt: ParaView's vtkPVRenderView::Render assertion (the ranks"
     echo "disagree about distributed rendering); running again"
+    ASSERTS=$((ASSERTS + 1))
     continue
   fi
   if ! grep -q "bad X server connection" "$LOG"; then
@@ -67,6 +75,7 @@ for attempt in 1 2 3 4 5 6 7 8; do
   fi
   rm -f "$LOG"
   echo "retry_x_race: attempt $attempt lost the X display race; running again"
+  XRACES=$((XRACES + 1))
   sleep $((2 + attempt % 3))
 done
 exit 1
