@@ -47,6 +47,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLColorVectors.cxx
     vtkPSLGLUtilities.cxx
     vtkPSLParallelFrame.cxx
+    vtkParallelSurfaceLICPassDelegate.cxx
     vtkPSLStripeCompositerSortLast.cxx
     vtkPSLTiledScreenshot.cxx
     vtkPSLTranslucentSurfaces.cxx
