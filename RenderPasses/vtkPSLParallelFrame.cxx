@@ -367,13 +367,8 @@ void vtkPSLParallelFrame::AgreeOnTranslucentFrame(const vtkRenderState* s2, psl:
   // image (by depth, or in visibility order), so every rank must hold the LIC surfaces under its
   // own pieces, not the root alone.
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  bool translucent = I.Translucent->GetActive();
-  for (int k = 0; k < s2->GetPropArrayCount() && !translucent; ++k)
-  {
-    translucent = s2->GetPropArray()[k]->HasTranslucentPolygonalGeometry() != 0;
-  }
   const bool lic = I.Translucent->GetActive();
-  const bool any = I.Compositer->AnyRank(translucent);
+  const bool any = I.Compositer->AnyRank(lic || vtkPSLTranslucentSurfaces::HasTranslucentProps(s2));
   I.Translucent->SetActive(any);
   if (any && !lic)
   {
@@ -386,15 +381,19 @@ void vtkPSLParallelFrame::AgreeOnTranslucentFrame(const vtkRenderState* s2, psl:
 //------------------------------------------------------------------------------
 void vtkPSLParallelFrame::ShareImage(psl::StagePlan& plan)
 {
-  // Collective (a header from the root on every frame): the root's LIC image to every rank, whose
-  // skins draw its own LIC surfaces from it
+  // Collective in translucent frames (every rank agreed on them): the root's LIC image to every
+  // rank, whose skins draw its own LIC surfaces from it
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
+  if (!I.Translucent->GetActive())
+  {
+    return;
+  }
   const bool root = P->Controller->GetLocalProcessId() == 0;
   std::vector<unsigned char>& rgba = I.Scratch.ImageRGBA;
   std::vector<float>& depth = I.Scratch.ImageDepth;
-  bool share = I.Translucent->GetActive();
+  bool share = true;
   int size[2] = { 0, 0 };
-  if (root && share)
+  if (root)
   {
     I.Translucent->GetImageSize(size);
     I.Translucent->ReadImage(rgba, depth);
@@ -404,12 +403,9 @@ void vtkPSLParallelFrame::ShareImage(psl::StagePlan& plan)
   const bool written =
     shared && (root || I.Translucent->WriteImage(I.Context, size[0], size[1], rgba, depth));
   I.Toc(false, "image");
-  if (I.Translucent->GetActive())
-  {
-    plan.Add("image", written ? psl::StageStatus::Ran : psl::StageStatus::Failed)
-      << (root ? "sent" : "received") << " the LIC image of the translucent frame (" << size[0]
-      << "x" << size[1] << ")";
-  }
+  plan.Add("image", written ? psl::StageStatus::Ran : psl::StageStatus::Failed)
+    << (root ? "sent" : "received") << " the LIC image of the translucent frame (" << size[0] << "x"
+    << size[1] << ")";
 }
 
 //------------------------------------------------------------------------------

@@ -68,7 +68,7 @@ private:
     vtkRenderer* ren, int width, int height, std::string& error, psl::StagePlan& plan);
   // Collective: whether the frame is a translucent one (vtkPSLTranslucentSurfaces), agreed.
   void AgreeOnTranslucentFrame(const vtkRenderState* delegateState, psl::StagePlan& plan);
-  // Collective: the root's LIC image of a translucent frame to every rank (a header always).
+  // Collective in a translucent frame: the root's LIC image to every rank.
   void ShareImage(psl::StagePlan& plan);
   void FinishParallelFrame(vtkRenderer* ren, vtkRenderState* delegateState,
     const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,

@@ -12,6 +12,7 @@
 #include "vtkPSLGLUtilities.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
+#include "vtkRenderState.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
@@ -118,6 +119,19 @@ vtkPSLTranslucentSurfaces::~vtkPSLTranslucentSurfaces() = default;
 bool vtkPSLTranslucentSurfaces::IsTranslucent(vtkActor* actor)
 {
   return actor && actor->GetVisibility() && actor->GetProperty()->GetOpacity() < 1.0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPSLTranslucentSurfaces::HasTranslucentProps(const vtkRenderState* s)
+{
+  for (int k = 0; k < s->GetPropArrayCount(); ++k)
+  {
+    if (s->GetPropArray()[k]->HasTranslucentPolygonalGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------

@@ -34,6 +34,7 @@ class vtkActor;
 class vtkOpenGLRenderWindow;
 class vtkPolyData;
 class vtkProp;
+class vtkRenderState;
 class vtkRenderer;
 class vtkWindow;
 
@@ -46,6 +47,8 @@ public:
 
   /// True when `actor` is visible with an Opacity below 1.
   static bool IsTranslucent(vtkActor* actor);
+  /// True when a prop of the render state has translucent polygonal geometry.
+  static bool HasTranslucentProps(const vtkRenderState* s);
 
   /**
    * Start a frame: `active` when the frame has a translucent LIC surface (the caller decides it

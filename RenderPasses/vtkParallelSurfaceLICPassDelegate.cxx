@@ -79,12 +79,7 @@ vtkRenderPass* vtkParallelSurfaceLICPass::TranslucentPassOf(
   // else inside VTK's order-independent translucency pass, as vtkOpenGLRenderer draws it.
   psl::StagePlan& plan = this->Internals->StagePlan;
   vtkRenderer* ren = s->GetRenderer();
-  bool translucent = false;
-  for (int k = 0; k < s->GetPropArrayCount() && !translucent; ++k)
-  {
-    translucent = s->GetPropArray()[k]->HasTranslucentPolygonalGeometry() != 0;
-  }
-  if (!pass || !translucent)
+  if (!pass || !vtkPSLTranslucentSurfaces::HasTranslucentProps(s))
   {
     plan.Add("translucency", psl::StageStatus::Skipped) << "skipped (no translucent geometry)";
     return pass;
