@@ -1,15 +1,14 @@
 #!/bin/sh
 # Runs a ParaView test command; if it fails only because a process could not open the X display
 # ("bad X server connection": several ranks connecting to one Xvfb at the same moment sometimes
-# lose that race on this machine), runs it again, at most 8 times in all. Any other failure is
-# final, except ParaView's vtkPVRenderView::Render assertion (the ranks disagree about
-# distributed rendering; seen once in a fresh-clone run), which is reported as "PV-ASSERT" and
-# run again. The verdict is the file OK (written by the test script).
-# An attempt that runs longer than PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most
-# about 20) is a hang: its processes, their states and kernel wait channels are printed, they are
-# killed, and the command is run again; every hang is reported in the log as "HANG", with the
-# last collectives each rank entered (PSL_TRACE_DIR, written by the compositer). The last line of
-# every test's output counts the retries of each kind, passing or not.
+# lose that race on this machine), runs it again, at most 8 times in all. That is the only retry.
+# Any other failure is final: ParaView's vtkPVRenderView::Render assertion (the ranks disagree
+# about distributed rendering) is reported as "PV-ASSERT", and an attempt that runs longer than
+# PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most about 20) is a hang, reported as
+# "HANG" with its processes, their states and kernel wait channels and the last collectives each
+# rank entered (PSL_TRACE_DIR, written by the compositer); its processes are killed and the test
+# fails. The verdict is the file OK (written by the test script). The last line of every test's
+# output counts the X-display retries, hangs and assertions.
 #   retry_x_race.sh OK COMMAND ARGS...
 OK=$1
 shift
@@ -19,7 +18,7 @@ TAG=$(basename "${OK%.ok}")
 XRACES=0
 HANGS=0
 ASSERTS=0
-trap 'echo "retry_x_race: $XRACES X-display race(s), $HANGS hang(s), $ASSERTS ParaView assertion(s) retried"' EXIT
+trap 'echo "retry_x_race: $XRACES X-display race(s) retried, $HANGS hang(s), $ASSERTS ParaView assertion(s)"' EXIT
 for attempt in 1 2 3 4 5 6 7 8; do
   rm -f "$OK"
   LOG=$(mktemp)
@@ -49,9 +48,9 @@ for attempt in 1 2 3 4 5 6 7 8; do
     wait "$pid" 2>/dev/null
     cat "$LOG"
     rm -rf "$LOG" "$PSL_TRACE_DIR"
-    echo "retry_x_race: attempt $attempt hung; running again"
+    echo "retry_x_race: attempt $attempt hung: the test fails (a hang is never retried)"
     HANGS=$((HANGS + 1))
-    continue
+    exit 1
   fi
   wait "$pid"
   cat "$LOG"
@@ -65,9 +64,9 @@ for attempt in 1 2 3 4 5 6 7 8; do
   if grep -q "vtkPVRenderView::Render(bool, bool): Assertion" "$LOG"; then
     rm -f "$LOG"
     echo "PV-ASSERT: attempt $attempt: ParaView's vtkPVRenderView::Render assertion (the ranks"
-    echo "disagree about distributed rendering); running again"
+    echo "disagree about distributed rendering): the test fails (not retried)"
     ASSERTS=$((ASSERTS + 1))
-    continue
+    exit 1
   fi
   if ! grep -q "bad X server connection" "$LOG"; then
     rm -f "$LOG"
