@@ -171,7 +171,7 @@ endif ()
 if (PSL_MPIEXEC)
   add_test(NAME psl.hosts.np4
     COMMAND ${CMAKE_COMMAND} -E env PSL_SKIP_BUILD=1 "PSL_BUILD=${CMAKE_BINARY_DIR}"
-            bash "${PROJECT_SOURCE_DIR}/scripts/bench-hosts" "${psl_test_output}/hosts"
+            bash "${PROJECT_SOURCE_DIR}/scripts/bench" hosts "${psl_test_output}/hosts"
             --ranks 4 --frames 12 --check)
   set_tests_properties(psl.hosts.np4 PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif ()

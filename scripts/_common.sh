@@ -1,4 +1,5 @@
-# Shared by scripts/demo, scripts/test and scripts/bench (sourced, not run).
+# Shared by scripts/demo, scripts/test, scripts/soak, scripts/sanitize, scripts/fuzz and the
+# benchmarks (scripts/bench.d/*.sh, run by scripts/bench); sourced, not run.
 # Installs the Debian packages that are missing, configures and builds the project.
 # Quiet on success; on failure prints the log of the step that failed.
 set -euo pipefail

@@ -1,4 +1,4 @@
-# Simulated hosts for scripts/bench-hosts (sourced, not run): one network namespace per MPI
+# Simulated hosts for `scripts/bench hosts` (sourced, not run): one network namespace per MPI
 # rank, each with a veth pair whose other end sits on a bridge in a separate "switch" namespace,
 # so the ranks' addresses (10.77.0.1 ... 10.77.0.N) exist only inside the namespaces this file
 # creates. Each veth end is shaped with tbf to the link rate under test. Open MPI reaches the

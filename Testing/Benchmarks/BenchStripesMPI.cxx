@@ -18,7 +18,7 @@
 // collective, so every rank has finished). Writes one JSON document; Testing/Benchmarks/
 // stripes_report.py turns the documents of several N into the table and the plot.
 // --link-replay: after every frame the ranks send the root that frame's stripe bytes again, timed
-// alone (LinkReplay.h; scripts/bench-hosts, ranks on simulated hosts): "link_s", "link_bytes",
+// alone (LinkReplay.h; scripts/bench hosts, ranks on simulated hosts): "link_s", "link_bytes",
 // and "link_latency_s", the same replay with one byte a sender.
 #include "LinkReplay.h"
 #include "PSLTestScenes.h"

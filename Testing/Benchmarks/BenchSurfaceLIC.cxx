@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Frame-time benchmark of the surface-LIC pass (one process, one configuration), used by
-// scripts/bench together with ParaView's built-in Surface LIC (builtin_surface_lic.py).
+// scripts/bench builtin together with ParaView's built-in Surface LIC (builtin_surface_lic.py).
 //
 //   psl_bench --scene teapot-points --width 800 --height 800 --volume 128 --steps 40
 //             --step-size 0.25 --integrator rk4 --frames 5 --warmup 1 --json out.json

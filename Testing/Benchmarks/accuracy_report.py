@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tables and plots of the error-against-run-time report (scripts/report-accuracy).
+"""Tables and plots of the error-against-run-time report (scripts/bench accuracy).
 
 Usage: accuracy_report.py DIR   (reads DIR/accuracy.json from psl_accuracy_report and
                                  DIR/balance/*.json from psl_bench_stripes; writes

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Bricking benchmark report: DIR/<config>_rep<k>.json (or DIR/<config>.json) from
 psl_bench_stripes, configs replicated_128, bricked_128, bricked_128_k2 (two bricks a rank),
-bricked_512 and bricked_768 (scripts/bench-bricks --with-768; its last frame is not compared with a
+bricked_512 and bricked_768 (scripts/bench bricks --with-768; its last frame is not compared with a
 one-rank render, which would need the whole 5.4 GB field on the root). Modelled frame time per frame = the root's pixel count + max over ranks of its
 stage CPU times (the brick stage included) + the root's assembly + the stripe bytes over 800 MB/s
 + the largest per-rank bytes of brick pieces over 800 MB/s; the mean over frames of a run, the

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Report of scripts/bench-commits: two builds ("base", "new") measured interleaved.
+"""Report of scripts/bench commits: two builds ("base", "new") measured interleaved.
 
 Usage: commits_report.py DIR   (reads DIR/{base,new}/rep*/single.json, DIR/{base,new}/summary.json
                                 from stripes_report.py and DIR/{base,new}/bricks/summary.json from
@@ -7,7 +7,7 @@ Usage: commits_report.py DIR   (reads DIR/{base,new}/rep*/single.json, DIR/{base
                                 DIR/commits.png; prints the JSON and the table)
 
 Per measure: the base's and the new build's value (medians over the repetitions), and new / base.
-- single-rank frame: median frame time of psl_bench (scripts/bench's scene), median over reps;
+- single-rank frame: median frame time of psl_bench (the scene of scripts/bench builtin), median over reps;
 - Table 2.1: the modelled 8-rank speedup (800 MB/s) of each balancing mode, and the modelled
   one-rank frame;
 - bricking: the modelled 8-rank frame of the replicated and bricked 128^3 fields, and their ratio.
@@ -69,7 +69,7 @@ def main():
         ax.barh(names, [r["new_over_base"] for r in rows])
         ax.axvline(1.0, color="k", lw=0.8)
         ax.set_xlabel("new / base (1 = unchanged)")
-        ax.set_title("scripts/bench-commits: new build against base, interleaved")
+        ax.set_title("scripts/bench commits: new build against base, interleaved")
         fig.tight_layout()
         fig.savefig(os.path.join(out, "commits.png"), dpi=100)
     except ImportError:

@@ -12,7 +12,7 @@ StepSize s into s*sqrt(2) pixels on a square viewport (vtkSurfaceLICInterface::A
 sqrt(1/W^2 + 1/H^2) in texture space), so it gets s = ours / sqrt(2) for streaks of equal length.
 The work per frame does not depend on the step size for either implementation.
 
-Usage (scripts/bench runs it): compare_builtin.py --build BUILD --out DIR [--rounds 3] [--frames 5]
+Usage (scripts/bench builtin runs it): compare_builtin.py --build BUILD --out DIR [--rounds 3] [--frames 5]
 """
 import argparse
 import json

@@ -1,4 +1,4 @@
-"""Report of scripts/bench-equal: ours against the built-in at equal settings, one pvbatch rank.
+"""Report of scripts/bench equal: ours against the built-in at equal settings, one pvbatch rank.
 
     equal_report.py OUT
 
@@ -40,7 +40,7 @@ def covered(scene):
 
 # the issue's figures before this round (same settings, same machine, other sessions)
 previous = {"slice": "1.8-2.2x (0.62-0.65 s against 1.11-1.46 s)",
-            "teapot": "2.75x (scripts/bench, the pass alone)"}
+            "teapot": "2.75x (scripts/bench builtin, the pass alone)"}
 targets = {"slice": 2.5, "teapot": 3.0}
 rows = []
 for scene in ("teapot", "slice"):
@@ -58,7 +58,7 @@ for scene in ("teapot", "slice"):
         o2 = med(runs[(scene, "ours-rk2")])
         rows[-1].update({"ours_rk2_ms": 1e3 * o2, "speedup_equal_error": b / o2,
                          "ours_rk2_ms_each": [1e3 * v for v in runs[(scene, "ours-rk2")]]})
-summary = {"benchmark": "scripts/bench-equal", "settings": "RK4, 40 steps of 0.25 px each way, "
+summary = {"benchmark": "scripts/bench equal", "settings": "RK4, 40 steps of 0.25 px each way, "
            "single pass, no contrast, normalised, 800x800, one pvbatch rank, LP_NUM_THREADS=1",
            "rows": rows}
 json.dump(summary, open(os.path.join(out, "summary.json"), "w"), indent=1)

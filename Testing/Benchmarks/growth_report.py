@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Cost growth: the report of scripts/bench-growth.
+"""Cost growth: the report of scripts/bench growth.
 
 Usage: growth_report.py DIR   (reads DIR/rep*/np<N>_<W>x<H>_z<Z>.json; writes DIR/summary.json,
                               DIR/table.md, DIR/growth.png; prints the tables)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Ranks on simulated hosts: the report of scripts/bench-hosts.
+"""Ranks on simulated hosts: the report of scripts/bench hosts.
 
 Usage: hosts_report.py DIR --ranks N [--check]
 Reads DIR/np1.json (one rank, the speedups' baseline), DIR/link<G>/np<N>.json (psl_bench_stripes

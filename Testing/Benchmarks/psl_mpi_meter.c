@@ -1,6 +1,6 @@
 /*
  * psl_mpi_meter: an MPI profiling-interface (PMPI) library for the ParaView scaling benchmark
- * (scripts/bench-pv-ranks). Loaded with LD_PRELOAD into every pvbatch rank, it wraps the MPI
+ * (scripts/bench pv-ranks). Loaded with LD_PRELOAD into every pvbatch rank, it wraps the MPI
  * calls that ParaView, IceT, VTK's MPI controller and the plugin make, and counts per process:
  *
  *  - the calling thread's CPU time spent inside MPI calls (Open MPI polls while it waits, so on

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Report of scripts/bench-paraview: DIR/np<N>_<ours|builtin>.json and DIR/np<N>_<ours|builtin>.png from
+"""Report of scripts/bench paraview: DIR/np<N>_<ours|builtin>.json and DIR/np<N>_<ours|builtin>.png from
 pv_compare_builtin.py at 1 and 2 ranks. Per rank count and representation: the median frame time,
 the speedup of ours over the built-in at the same rank count, and the difference of the start view
 from the same representation's 1-rank image in the same session (the whole surface on one rank)

@@ -1,5 +1,5 @@
 """Ours against ParaView 5.11's built-in "Surface LIC" at equal settings, one pvbatch rank (issue
-16, part 1): scripts/bench-equal.
+16, part 1): scripts/bench equal.
 
     LP_NUM_THREADS=1 pvbatch pv_equal_settings.py PLUGIN OUT --only ours|builtin
         --scene teapot|slice [--frames 8] [--warmup 2] [--integrator RK4] [--tag T]

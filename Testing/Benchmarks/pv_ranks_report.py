@@ -1,4 +1,4 @@
-"""Report of scripts/bench-pv-ranks: ParaView (pvbatch) at 1..N ranks, ours and the built-in.
+"""Report of scripts/bench pv-ranks: ParaView (pvbatch) at 1..N ranks, ours and the built-in.
 
     pv_ranks_report.py OUTDIR [--bandwidth-mbps 800]
 
@@ -177,7 +177,7 @@ for r in rows:
     r["speedup"] = base / r["modelled_ms"] if base else None
 
 summary = {
-    "benchmark": "scripts/bench-pv-ranks",
+    "benchmark": "scripts/bench pv-ranks",
     "scene": scene,
     "bandwidth_MBps": args.bandwidth_mbps,
     "model": "max over ranks of (process CPU in Render() - main thread's CPU inside MPI calls "

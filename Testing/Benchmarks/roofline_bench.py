@@ -1,4 +1,4 @@
-"""The LIC stage against the roofline (issue 16, part 1): scripts/bench-roofline.
+"""The LIC stage against the roofline (issue 16, part 1): scripts/bench roofline.
 
     roofline_bench.py --build BUILD --out OUT [--roofline-src lic_roofline.cxx] [--reps 3]
                       [--frames 5] [--size 800] [--steps 40]
@@ -137,7 +137,7 @@ for (scene, integ), rs in runs["ours"].items():
                  "packed_floor_us_per_px": roof[integ + "_packed"],
                  "ratio_to_packed_floor": us / roof[integ + "_packed"],
                  "within_10_percent": us <= 1.1 * roof[integ]})
-summary = {"benchmark": "scripts/bench-roofline", "size": args.size, "steps_each_way":
+summary = {"benchmark": "scripts/bench roofline", "size": args.size, "steps_each_way":
            args.steps, "step_px": 0.25, "repetitions": args.reps, "roofline_us_per_px": roof,
            "roofline_model": __doc__.split("Ours:")[0].split("renderer. ")[1].strip(),
            "rows": rows}

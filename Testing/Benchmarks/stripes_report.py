@@ -3,7 +3,7 @@
 
 Usage: stripes_report.py DIR [--hosts HOSTS_DIR]
   (reads DIR/rep*/np*.json, or DIR/np*.json; writes DIR/summary.json, DIR/table.md,
-  DIR/speedup.png; prints the table). --hosts: the output of scripts/bench-hosts, whose speedups
+  DIR/speedup.png; prints the table). --hosts: the output of scripts/bench hosts, whose speedups
   with the link measured over a 1 Gbit/s (simulated) network fill the last speedup column.
 
 With several repetitions (rep1, rep2, ...: every rank count run once per repetition, interleaved)
@@ -17,7 +17,7 @@ Modelled frame time of a frame on N ranks (each rank's process CPU time, LP_NUM_
     draw of the surface colours, is recorded since the refactoring of issue 13: older runs lack it)
   + root assembly (decode + composite)
   + bytes sent to the root / link bandwidth (800 MB/s InfiniBand as in the reference). The
-    column for a 1 Gbit/s link is measured, not assumed (scripts/bench-hosts: ranks on simulated
+    column for a 1 Gbit/s link is measured, not assumed (scripts/bench hosts: ranks on simulated
     hosts, each frame's stripe bytes timed over the shaped link).
 One rank: delegate + noise + projection + colors + lic + shade (no compositing). Speedup = mean frame time on one
 rank / mean on N (the reference quotes frames per second over the revolution). Load-balance

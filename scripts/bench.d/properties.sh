@@ -2,9 +2,9 @@
 # What each property costs in the LIC stage (psl_bench_properties: the teapot with point vectors,
 # 800x800, one single-threaded rank; the defaults and one property changed at a time, REPS
 # interleaved repetitions of FRAMES frames). Writes JSON, a table and a plot to
-# out/bench-properties/ (the README's property table quotes it).
-#   scripts/bench-properties [REPS] [FRAMES]     (default 5 repetitions of 5 frames: ~1 min)
-source "$(dirname "$0")/_common.sh"
+# out/bench-properties/ (docs/properties.md quotes it).
+#   scripts/bench properties [REPS] [FRAMES]     (default 5 repetitions of 5 frames: ~1 min)
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=$PSL_ROOT/out/bench-properties

@@ -2,8 +2,8 @@
 # Ours against ParaView 5.11's built-in "Surface LIC", inside pvbatch at 1 and 2 ranks (the
 # ParaView integration issue's comparison): frame times and each one's difference from its own
 # 1-rank image. LP_NUM_THREADS=1: every rank single-threaded. About 2 minutes.
-#   scripts/bench-paraview [OUT] [--frames F] [--rounds R]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench paraview [OUT] [--frames F] [--rounds R]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/bench-paraview}

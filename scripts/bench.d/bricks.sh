@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Bricking benchmark (first measurements for the bricking issue): the rotating teapot on 8 MPI
 # ranks, replicated 128^3 field against bricked 128^3 and 512^3 fields (each rank generates only
-# its own brick). Modelled frame time as in scripts/bench-stripes, plus the bricks' exchange
+# its own brick). Modelled frame time as in scripts/bench stripes, plus the bricks' exchange
 # (the largest per-rank bytes sent over 800 MB/s); per-rank vector-field memory and peak RSS.
 # Configurations: replicated 128^3, bricked 128^3 (one brick a rank), bricked 128^3 with two
 # bricks a rank (more bricks than ranks), bricked 512^3; run interleaved REPS times (default 3),
 # the report gives medians over the repetitions.
 # --with-768: also bricked 768^3 (5.4 GB of field, 680 MB a rank at 8 ranks; its last frame is
 # not checked against one rank, which would need the whole field on the root).
-#   scripts/bench-bricks [OUT] [--frames F] [--ranks N] [--reps R] [--with-768]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench bricks [OUT] [--frames F] [--ranks N] [--reps R] [--with-768]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/bench-bricks}

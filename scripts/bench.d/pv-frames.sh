@@ -5,9 +5,9 @@
 # Replicated; 1 rank and 2 ranks with each balancer; R repetitions, interleaved within one session
 # per setting (the balancers take turns); ParaView's built-in alongside. Single-threaded
 # ranks (LP_NUM_THREADS=1). Writes OUT/summary.json, OUT/table.md and OUT/frames.png.
-#   scripts/bench-pv-frames [OUT] [--frames F] [--reps R] [--integrators "Euler RK2 RK4"]
-#                           [--deliveries "Distributed Replicated"]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench pv-frames [OUT] [--frames F] [--reps R] [--integrators "Euler RK2 RK4"]
+#                          [--deliveries "Distributed Replicated"]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/bench-pv-frames}
@@ -65,7 +65,7 @@ run_all() {
     done
   done
 }
-psl_with_display run_all || psl_fail "bench-pv-frames" "$OUT/last.log"
+psl_with_display run_all || psl_fail "scripts/bench pv-frames" "$OUT/last.log"
 /usr/bin/python3 - "$OUT" <<'PY'
 import json, statistics as S, sys
 import matplotlib

@@ -4,8 +4,8 @@
 # 1-rank run over the covered pixels. Extra Name=Value arguments are set on both LIC
 # representations (Testing/Python/side_by_side.py). Writes out/side-by-side/: the PNGs,
 # side_by_side.png, side_by_side.json and a table.
-#   scripts/side-by-side [Name=Value ...]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench side-by-side [Name=Value ...]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=$PSL_ROOT/out/side-by-side

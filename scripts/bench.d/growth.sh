@@ -5,11 +5,11 @@
 #     1 and 8 ranks;
 #   - 1 to 8 ranks at 800x800 and 1920x1080, modelled on to 64 ranks from the measured per-rank
 #     costs (Testing/Benchmarks/growth_report.py states the model).
-# Modelled frame times as in scripts/bench-stripes (per-rank CPU times, LP_NUM_THREADS=1, bytes
+# Modelled frame times as in scripts/bench stripes (per-rank CPU times, LP_NUM_THREADS=1, bytes
 # over 800 MB/s). Runs interleaved REPS times (default 1); medians. Writes OUT (default
 # out/bench-growth): one JSON per run, summary.json, table.md, growth.png.
-#   scripts/bench-growth [OUT] [--frames F] [--reps R]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench growth [OUT] [--frames F] [--reps R]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/bench-growth}

@@ -7,8 +7,8 @@
 # out/bench-stripes (or the first argument).
 # --base BUILD: a second build's psl_bench_stripes (BUILD/bin) runs too, interleaved with this
 # one in every repetition (OUT/base, reported after this build's table): a before/after.
-#   scripts/bench-stripes [OUT] [--reps N] [--ranks "1 2 ... 8"] [--frames F] [--base BUILD]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench stripes [OUT] [--reps N] [--ranks "1 2 ... 8"] [--frames F] [--base BUILD]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/bench-stripes}

@@ -6,9 +6,9 @@
 # stripe compression's bytes and codec time against raw. Each rank single-threaded
 # (LP_NUM_THREADS=1). About 10 minutes; the balancing runs are repeated --reps times (default 3). Results in out/report-accuracy (or the first argument):
 # accuracy.json and balance/*.json (raw), summary.json, table.md, *.png; prints the tables.
-#   scripts/report-accuracy [OUT] [--ranks N] [--frames F] [--reps R] [--parts accuracy,balance]
+#   scripts/bench accuracy [OUT] [--ranks N] [--frames F] [--reps R] [--parts accuracy,balance]
 # (--parts balance re-runs only the MPI runs and keeps OUT/accuracy.json)
-source "$(dirname "$0")/_common.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/report-accuracy}

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Two builds against each other on this machine, interleaved (a refactoring's "no change of
-# performance" check): the single-rank frame time of the pass on the teapot of scripts/bench
-# (psl_bench, RK4, 40 steps, 800x800, 128^3 tornado), the reference's Table 2.1 at 1 and 8 ranks
+# performance" check): the single-rank frame time of the pass on the teapot of `scripts/bench
+# builtin` (psl_bench, RK4, 40 steps, 800x800, 128^3 tornado), the reference's Table 2.1 at 1 and 8 ranks
 # (psl_bench_stripes: static, time-based and pixel-counting stripes, 36 frames) and the bricking
 # benchmark's replicated and bricked 128^3 fields at 8 ranks. Every repetition runs both builds
 # one after the other, so the machine's drift hits both alike; the report takes medians over the
 # repetitions. Results (JSON, table.md, plot) in out/bench-commits (or --out).
-#   scripts/bench-commits --base BUILD_A --new BUILD_B [--reps N] [--frames F] [--out DIR]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench commits --base BUILD_A --new BUILD_B [--reps N] [--frames F] [--out DIR]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 BASE=""
 NEW="$PSL_BUILD"
 REPS=2

@@ -3,8 +3,8 @@
 # replacements against the stage's own buffers) on point vectors, a vector volume and a rank's
 # bricks, REPS interleaved repetitions a case, single-threaded, 800x800, each case run RUNS
 # times. Writes JSON, a table and a plot to out/bench-projection/ (docs/design.md quotes it).
-#   scripts/bench-projection [RUNS] [REPS]     (default 2 runs of 21 repetitions: ~3 min)
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench projection [RUNS] [REPS]     (default 2 runs of 21 repetitions: ~3 min)
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 RUNS=${1:-2}

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The machine's frame-time noise without ParaView, GL or our code: 2 MPI ranks doing fixed work
-# between barriers, 36 frames a run (the frame benchmark's shape, scripts/bench-pv-frames).
+# between barriers, 36 frames a run (the frame benchmark's shape, scripts/bench pv-frames).
 # Counts the frames above 1.25x their run's median after 3 warm-up frames (issue 12 item 4's
 # bound). Writes JSON, a table and a plot to build/noise/.
-#   scripts/machine-noise [RUNS] [WORK]     (default 30 runs, 40M iterations: ~0.15-0.2 s frames)
+#   scripts/bench noise [RUNS] [WORK]     (default 30 runs, 40M iterations: ~0.15-0.2 s frames)
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 out=$root/build/noise
 mkdir -p "$out"
 mpicc -O2 -o "$out/machine_noise" "$root/Testing/Benchmarks/machine_noise.c"

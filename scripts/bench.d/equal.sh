@@ -5,8 +5,8 @@
 # scenes and representations interleaved in each repetition, medians. Also ours with RK2, the default integrator, whose image error equals RK4's at this step
 # (the comparison at equal image error). About 5 minutes.
 # Writes OUT/summary.json, OUT/table.md and OUT/equal.png (default out/bench-equal).
-#   scripts/bench-equal [OUT] [--reps R] [--frames F]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench equal [OUT] [--reps R] [--frames F]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/bench-equal}

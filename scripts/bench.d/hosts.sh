@@ -14,13 +14,13 @@
 # of wall-clock time, and the CPU-time model does not see it). A rerun keeps the other links' and
 # rank counts' results in OUT. Everything is torn down afterwards, also on failure or Ctrl-C. Needs
 # root (ip netns, tc, real-time priority for the replay).
-#   scripts/bench-hosts [OUT] [--ranks N] [--frames F] [--links "1 10"] [--table-ranks "LIST"]
-#                       [--table-frames F] [--check]
+#   scripts/bench hosts [OUT] [--ranks N] [--frames F] [--links "1 10"] [--table-ranks "LIST"]
+#                      [--table-frames F] [--check]
 # OUT (default out/bench-hosts) gets summary.json, table.md, transfer.png and the runs' logs.
 # --check: exit 1 unless every test passed and every link's measured transfer is within 25% of
 # the model (the ctest entry psl.hosts.np4 runs it so, short).
-source "$(dirname "$0")/_common.sh"
-source "$(dirname "$0")/_hosts.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/../_hosts.sh"
 if [ "${PSL_SKIP_BUILD:-0}" != 1 ]; then
   psl_install
   psl_build

@@ -10,9 +10,9 @@
 # plugin runs too (ours at the top rank count), interleaved with this one: a before/after.
 # Writes OUT/summary.json, OUT/table.md and OUT/pv_ranks.png (default out/bench-pv-ranks).
 # About 15 minutes with the defaults.
-#   scripts/bench-pv-ranks [OUT] [--ranks "1 2 4 8"] [--frames F] [--reps R]
-#                          [--sizes 800x800,1920x1080] [--base PLUGIN.so] [--only ours|builtin]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench pv-ranks [OUT] [--ranks "1 2 4 8"] [--frames F] [--reps R]
+#                         [--sizes 800x800,1920x1080] [--base PLUGIN.so] [--only ours|builtin]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=${1:-$PSL_ROOT/out/bench-pv-ranks}

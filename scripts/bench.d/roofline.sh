@@ -4,8 +4,8 @@
 # microseconds per covered pixel beside ../shared/tools/lic-roofline's floor for the same
 # fetches. Single-threaded llvmpipe under Xvfb, 3 interleaved repetitions, medians; about 3
 # minutes. Writes OUT/summary.json, OUT/table.md and OUT/roofline.png (default out/bench-roofline).
-#   scripts/bench-roofline [OUT] [--reps R] [--frames F] [--roofline-src lic_roofline.cxx]
-source "$(dirname "$0")/_common.sh"
+#   scripts/bench roofline [OUT] [--reps R] [--frames F] [--roofline-src lic_roofline.cxx]
+source "$(dirname "${BASH_SOURCE[0]}")/../_common.sh"
 psl_install
 psl_build
 OUT=$(mkdir -p "${1:-$PSL_ROOT/out/bench-roofline}" && cd "${1:-$PSL_ROOT/out/bench-roofline}" && pwd)
