@@ -1,5 +1,6 @@
-# The ParaView plugin: the VTK modules (sources, the render pass, the "Parallel Surface LIC"
-# representation) plus the server-manager XML that exposes them. Representation.xml is generated
+# The ParaView plugin: the VTK modules (sources and the render pass, built by the top level, and
+# the "Parallel Surface LIC" representation, built here) plus the server-manager XML that exposes
+# them. Representation.xml is generated
 # by make_representation_xml.py.
 paraview_add_plugin(ParallelSurfaceLIC
   VERSION "${PROJECT_VERSION}"
@@ -8,8 +9,6 @@ paraview_add_plugin(ParallelSurfaceLIC
     ParallelSurfaceLIC::RenderPasses
     ParallelSurfaceLIC::Representation
   MODULE_FILES
-    "${PROJECT_SOURCE_DIR}/Filters/vtk.module"
-    "${PROJECT_SOURCE_DIR}/RenderPasses/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
   SERVER_MANAGER_XML
     Sources.xml

@@ -63,7 +63,8 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLTiledScreenshot.h
     vtkPSLTranslucentSurfaces.h
     ${psl_shader_headers})
-vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE psl_core)
+# psl_core is static: linked into the module, not part of its exported interface
+vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE "$<BUILD_INTERFACE:psl_core>")
 # The pass's header holds its settings in a psl::FrameSettings (Core/psl_frame_settings.h, header
 # only for the module's users), so the module's users see that one Core header.
 vtk_module_include(ParallelSurfaceLIC::RenderPasses

@@ -471,6 +471,13 @@ if (PSL_PVBATCH)
       --volume --self-reference)
   endif ()
 endif ()
+# ---- in situ (ParaView Catalyst): a C++ MPI mini-simulation with a Catalyst adaptor, and
+# ParaView's own Python miniapp, both with our representation in a Catalyst script ----
+foreach (psl_insitu IN ITEMS insitu miniapp)
+  if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/InSitu/${psl_insitu}.cmake")
+    include("${CMAKE_CURRENT_SOURCE_DIR}/InSitu/${psl_insitu}.cmake")
+  endif ()
+endforeach ()
 # installing for users: `cmake --install` into a fresh prefix, then pvbatch finds the plugin
 # without LoadPlugin through PV_PLUGIN_PATH and through PV_PLUGIN_CONFIG_FILE
 if (PSL_PVBATCH)
@@ -478,6 +485,22 @@ if (PSL_PVBATCH)
     COMMAND sh "${psl_pv_dir}/install_test.sh" "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}"
             "${PSL_PVBATCH}" "${psl_test_output}/install")
   set_tests_properties(psl.install PROPERTIES TIMEOUT 300)
+endif ()
+# the pass from Python (the parallelsurfacelic package of the build tree) and from a C++ program
+# outside the tree (find_package(ParallelSurfaceLIC) against an installed prefix, which also runs
+# the Python example from that prefix): the C++ image test's "slice" scene against its baseline
+if (PSL_PVPYTHON AND TARGET ParallelSurfaceLIC::Python)
+  add_test(NAME psl.python.example
+    COMMAND ${PSL_X_RETRY} "${PSL_PVPYTHON}" "${psl_pv_dir}/example_lic_pass.py"
+            "${psl_test_output}/python_example.png"
+            --baseline "${psl_baselines}/TestSurfaceLIC_slice.png")
+  set_tests_properties(psl.python.example PROPERTIES TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${psl_python_dir}")
+  add_test(NAME psl.install.package
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Package/package_test.sh" "${CMAKE_COMMAND}"
+            "${CMAKE_BINARY_DIR}" "${PSL_PVPYTHON}" "${psl_test_output}/package"
+            "${psl_baselines}/TestSurfaceLIC_slice.png")
+  set_tests_properties(psl.install.package PROPERTIES TIMEOUT 400)
 endif ()
 if (PSL_MPIEXEC AND PSL_PVSERVER AND PSL_PVPYTHON)
   set(psl_cs "${psl_test_output}/pv_lic_clientserver.png")
@@ -531,7 +554,7 @@ get_property(psl_tests DIRECTORY PROPERTY TESTS)
 foreach (psl_test IN LISTS psl_tests)
   if (psl_test MATCHES "^psl\\.(unit|plugin\\.generated|compositer\\.dummy)$")
     set(psl_label unit)
-  elseif (psl_test MATCHES "^psl\\.(pv|plugin|install)")
+  elseif (psl_test MATCHES "^psl\\.(pv|plugin|install|python)")
     set(psl_label paraview)
   elseif (psl_test MATCHES "^psl\\.(mpi|compositer)\\.")
     set(psl_label mpi)
