@@ -14,8 +14,9 @@ Environment:
   PSL_INSITU_ANIMATE           1: the animated LIC, its phase the simulation time divided by
                                PSL_INSITU_ANIMATION_PERIOD (default 1.0 time units)
   PSL_INSITU_SIZE              the image size, default 400x300
-Each rank prints "psl_insitu_frame RANK STEP TIME WARNING" after each frame (the representation's
-LastWarning of that frame: the extractor renders after catalyst_execute, so it is printed at the
+Each rank prints "psl_insitu_frame RANK STEP TIME PHASE WARNING" after each frame (the animated
+LIC's phase from the stage plan, "-" without it, and the representation's LastWarning of that
+frame: the extractor renders after catalyst_execute, so it is printed at the
 next step's catalyst_execute, and the last at catalyst_finalize; the check reads them).
 """
 import os
@@ -85,15 +86,20 @@ previous = None  # the step of the last frame rendered (by the extractor, after 
 
 
 def report_previous_frame():
-    """Print the last frame's step, time and the representation's LastWarning (every rank's
-    warnings of that frame, gathered by the plugin)."""
+    """Print the last frame's step, time, the animated LIC's phase (from the stage plan; "-"
+    without it) and the representation's LastWarning (every rank's warnings of that frame,
+    gathered by the plugin)."""
     if previous is None:
         return
-    warning = ""
+    warning, phase = "", "-"
     if lic:
         display.UpdatePropertyInformation()
         warning = display.GetPropertyValue("LastWarning").strip().replace("\n", " | ")
-    print("psl_insitu_frame %d %d %.6f %s" % (rank, previous[0], previous[1], warning), flush=True)
+        plan = display.GetPropertyValue("LastStagePlan")
+        if "animated (phase " in plan:
+            phase = plan.split("animated (phase ", 1)[1].split(")", 1)[0]
+    print("psl_insitu_frame %d %d %.6f %s %s" % (rank, previous[0], previous[1], phase, warning),
+          flush=True)
 
 
 def catalyst_execute(info):

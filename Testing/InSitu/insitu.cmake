@@ -61,3 +61,6 @@ set_tests_properties(psl.pv.insitu.empty_ranks PROPERTIES FIXTURES_REQUIRED psl_
 psl_insitu_test(psl.pv.insitu.no_vectors 2 "${psl_insitu_out}/no_vectors" --steps 6
   --no-lic-steps 2 --warned-steps 2 --reference "${psl_insitu_out}/np1" SIM --no-vectors-step 2)
 set_tests_properties(psl.pv.insitu.no_vectors PROPERTIES FIXTURES_REQUIRED psl_insitu_np1)
+# the animated LIC through Catalyst: its phase the simulation time / PSL_INSITU_ANIMATION_PERIOD
+psl_insitu_test(psl.pv.insitu.animated 1 "${psl_insitu_out}/animated" --steps 6 --period 0.5
+  ENV "PSL_INSITU_ANIMATE=1" "PSL_INSITU_ANIMATION_PERIOD=0.5")

@@ -1,7 +1,7 @@
 """The check of an in situ run (Testing/InSitu/insitu.cmake; /usr/bin/python3: numpy and PIL).
 
     psl_insitu_check.py OUT --ranks N --steps S [--reference DIR] [--no-lic-steps K,K|all]
-                        [--warned-steps K,K|all] [--empty-step K]
+                        [--warned-steps K,K|all] [--empty-step K] [--period P]
 
 OUT holds what psl_insitu_run.sh left: the simulation's exit code (sim.rc) and log (sim.log),
 its timings (timings.csv) and the frames (insitu_NNNN.png). Checks, printing the numbers:
@@ -15,6 +15,8 @@ its timings (timings.csv) and the frames (insitu_NNNN.png). Checks, printing the
   the LIC frames'), the others the LIC;
 - --warned-steps: for those frames, rank 0's report of the representation's warning names every
   rank (the plugin gathers each rank's warning), and for the others there is none;
+- --period P (the animated LIC): every frame's phase (rank 0's report from the stage plan) is
+  its time / P modulo 1, and consecutive frames differ (the streaks move);
 - --empty-step K: frame K shows only part of the slice (the empty ranks' slabs are missing:
   between 20% and 80% of the reference frame's covered pixels).
 Writes OUT.ok only if all hold; prints RESULT: PASS or FAIL.
@@ -54,11 +56,13 @@ def contrast(img):
 
 
 def frame_reports(log):
-    """{(rank, step): warning} from the script's lines (the ranks' lines may interleave)."""
+    """{(rank, step): (time, phase, warning)} from the script's lines (the ranks' lines may
+    interleave)."""
     found = {}
-    pattern = r"psl_insitu_frame (\d+) (\d+) (\S+) ?(.*?)(?=psl_insitu_frame|\n|$)"
+    pattern = r"psl_insitu_frame (\d+) (\d+) (\S+) (\S+) ?(.*?)(?=psl_insitu_frame|\n|$)"
     for m in re.finditer(pattern, log):
-        found[(int(m.group(1)), int(m.group(2)))] = m.group(4).strip()
+        found[(int(m.group(1)), int(m.group(2)))] = (float(m.group(3)), m.group(4),
+                                                       m.group(5).strip())
     return found
 
 
@@ -71,6 +75,7 @@ def main():
     p.add_argument("--no-lic-steps")
     p.add_argument("--warned-steps")
     p.add_argument("--empty-step", type=int, default=-1)
+    p.add_argument("--period", type=float, help="the animated LIC's period: check the phases")
     a = p.parse_args()
     out, n = a.out, a.steps
     no_lic = steps_option(a.no_lic_steps, n)
@@ -108,7 +113,16 @@ def main():
                   "contrast %.2f/255 (LIC frames %.2f), %d px" % (c, lic_level, covered(images[k]).sum()))
         else:
             check("frame %d: the LIC" % k, c > 4.0, "contrast %.2f/255" % c)
-        warning = reports.get((0, k), "")
+        time, phase, warning = reports.get((0, k), (0.0, "-", ""))
+        if a.period:
+            want = (time / a.period) % 1.0
+            ok = phase != "-" and abs(float(phase) - want) < 1e-4
+            check("frame %d: the animated LIC's phase is time / period" % k, ok,
+                  "phase %s at time %.6f (want %.6f)" % (phase, time, want))
+            if k > 0:
+                st = np.abs(images[k] - images[k - 1]).max(axis=2)
+                check("frame %d: the streaks moved" % k, st.mean() > 2.0,
+                      "mean change %.2f/255" % st.mean())
         if k in warned:
             named = [r for r in range(a.ranks) if ("rank %d:" % r) in warning or a.ranks == 1]
             check("frame %d: every rank warned" % k, warning and len(named) == a.ranks,
