@@ -35,7 +35,6 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLStripeCompositer
     vtkPSLSurfaceInput
     vtkPSLSurfaceGeometry
-    vtkPSLPassTesting
   PRIVATE_CLASSES
     vtkPSLProjectionStage
     vtkPSLLICStage

@@ -190,7 +190,7 @@ void vtkPSLParallelFrame::PlanParallelStripes(
                  int cw, int ch, std::vector<double>& rows, std::string& method, std::string& err) {
     I.Tic(P->Measure());
     const double w0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
-    bool ok = !P->InjectedFailure("count", err) &&
+    bool ok = !P->Internals->Failed("count", err) &&
               I.Stripe->GetCountStage()->Count(I.Context, ren, I.FrameActors, I.Surfaces,
                 P->UsesVectorVolume(), P->VectorArrayName, cw, ch, rows, err);
     method = I.Stripe->GetCountStage()->GetLastPath();
@@ -235,7 +235,7 @@ bool vtkPSLParallelFrame::RenderStripe(vtkRenderer* ren, const psl::RowRange& ow
   }
   try
   {
-    if (P->InjectedFailure("exception", error))
+    if (P->Internals->Failed("exception", error))
     {
       throw std::runtime_error(error);
     }
@@ -260,7 +260,7 @@ bool vtkPSLParallelFrame::ReadBackStripe(int W, const psl::RowRange& own, const 
   std::vector<float>& depth = I.Scratch.StripeDepth;
   rgba.clear();
   depth.clear();
-  if (rank != 0 && ran && error.empty() && !P->InjectedFailure("readback", error))
+  if (rank != 0 && ran && error.empty() && !P->Internals->Failed("readback", error))
   {
     I.Tic(P->Measure());
     const int rows = own.End - own.Begin;
@@ -340,7 +340,7 @@ void vtkPSLParallelFrame::CompositeStripes(
   try
   {
     std::string injected;
-    if (P->InjectedFailure("composite", injected))
+    if (P->Internals->Failed("composite", injected))
     {
       throw std::runtime_error(injected);
     }

@@ -233,7 +233,7 @@ bool vtkParallelSurfaceLICPass::UsesVectorVolume()
          (this->Settings.BrickedVectorField && !this->Internals->ExtraBricks.empty()) ||
          (this->Settings.BrickedVectorField && this->Controller &&
            this->Controller->GetNumberOfProcesses() > 1 && this->StripeCompositing &&
-           !this->StripeSet);
+           !this->Internals->StripeSet);
 }
 
 //------------------------------------------------------------------------------
@@ -279,23 +279,6 @@ vtkPropCollection* vtkParallelSurfaceLICPass::GetLICProps()
 }
 
 //------------------------------------------------------------------------------
-vtkFloatArray* vtkParallelSurfaceLICPass::GetCapturedVectors()
-{
-  return this->Internals->Stripe->GetCapturedVectors();
-}
-vtkFloatArray* vtkParallelSurfaceLICPass::GetCapturedDepth()
-{
-  return this->Internals->Stripe->GetCapturedDepth();
-}
-vtkFloatArray* vtkParallelSurfaceLICPass::GetCapturedLIC()
-{
-  return this->Internals->Stripe->GetCapturedLIC();
-}
-void vtkParallelSurfaceLICPass::GetCapturedSize(int size[2])
-{
-  size[0] = this->Internals->Stripe->GetCapturedSize()[0];
-  size[1] = this->Internals->Stripe->GetCapturedSize()[1];
-}
 void vtkParallelSurfaceLICPass::GetLastContrastRange(double range[2])
 {
   range[0] = this->Internals->Stripe->GetContrastRange()[0];
@@ -314,28 +297,6 @@ double vtkParallelSurfaceLICPass::GetLastStageTime(const char* stage)
 {
   auto it = this->Internals->Times.find(stage ? stage : "");
   return it == this->Internals->Times.end() ? 0.0 : it->second;
-}
-
-//------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::SetStripe(int ownBegin, int ownEnd, int projBegin, int projEnd)
-{
-  const int v[4] = { ownBegin, ownEnd, projBegin, projEnd };
-  if (!this->StripeSet || !std::equal(v, v + 4, this->StripeRows))
-  {
-    std::copy(v, v + 4, this->StripeRows);
-    this->StripeSet = true;
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::ClearStripe()
-{
-  if (this->StripeSet)
-  {
-    this->StripeSet = false;
-    this->Modified();
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -401,7 +362,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
 
   vtkMultiProcessController* ctrl = this->Controller;
   const int ranks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
-  const bool parallel = ranks > 1 && this->StripeCompositing && !this->StripeSet;
+  const bool parallel = ranks > 1 && this->StripeCompositing && !this->Internals->StripeSet;
   // Both dynamic balancers feed on the ranks' per-stage CPU times, which are only right when each
   // stage ends with the GL work it queued (glFinish): unfinished, an asynchronous stage's work is
   // charged to whichever later stage waits for it (with EnhanceContrast off nothing in the LIC
@@ -418,10 +379,10 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   {
     plan.Add("sort-first", psl::StageStatus::Note)
       << "off ("
-      << (!ctrl              ? "no controller"
-           : ranks <= 1      ? "one rank: no compositing, no MPI traffic"
-           : this->StripeSet ? "stripe set by SetStripe()"
-                             : "StripeCompositing off")
+      << (!ctrl                         ? "no controller"
+           : ranks <= 1                 ? "one rank: no compositing, no MPI traffic"
+           : this->Internals->StripeSet ? "stripe set by SetStripe()"
+                                        : "StripeCompositing off")
       << ")";
     this->RenderSerial(ren, &s2, plan);
   }
@@ -579,10 +540,10 @@ void vtkParallelSurfaceLICPass::RenderSerial(
   int w = 0, h = 0, x0 = 0, y0 = 0;
   this->Internals->Tiles.FrameViewport(ren, w, h, x0, y0);
   psl::RowRange own{ 0, h }, proj{ 0, h };
-  if (this->StripeSet)
+  if (this->Internals->StripeSet)
   {
-    own = { this->StripeRows[0], this->StripeRows[1] };
-    proj = { this->StripeRows[2], this->StripeRows[3] };
+    own = { this->Internals->StripeRows[0], this->Internals->StripeRows[1] };
+    proj = { this->Internals->StripeRows[2], this->Internals->StripeRows[3] };
   }
   std::string error;
   // a frame with a translucent LIC surface shades into the LIC image, not the framebuffer
@@ -594,7 +555,7 @@ void vtkParallelSurfaceLICPass::RenderSerial(
     error.empty() && I.Tiles.CanReuse(key) && I.Stripe->ReshadeTile(I.Tiles.Frame(), plan, error);
   try
   {
-    if (this->InjectedFailure("exception", error))
+    if (this->Internals->Failed("exception", error))
     {
       throw std::runtime_error(error);
     }
@@ -758,7 +719,7 @@ void vtkParallelSurfaceLICPass::BeginTiles(vtkRenderer* ren, psl::StagePlan& pla
 std::vector<double> vtkParallelSurfaceLICPass::WholeImageKey(vtkRenderer* ren)
 {
   vtkInternals& I = *this->Internals;
-  if (this->StripeSet || !I.Tiles.Frame().Tiled)
+  if (this->Internals->StripeSet || !I.Tiles.Frame().Tiled)
   {
     return std::vector<double>(); // (nothing to gather for an untiled frame)
   }
@@ -872,33 +833,6 @@ bool vtkParallelSurfaceLICPass::SleepsWhileWaiting()
 }
 
 //------------------------------------------------------------------------------
-bool vtkParallelSurfaceLICPass::InjectedFailure(const char* stage, std::string& error)
-{
-  if (this->DebugFailStage.empty() || this->DebugFailStage != stage)
-  {
-    return false;
-  }
-  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-  if (this->DebugFailRank >= 0 && this->DebugFailRank != rank)
-  {
-    return false;
-  }
-  if (this->DebugFailStage == "glerror")
-  {
-    // a real OpenGL error (GL_INVALID_ENUM), which the stage's error check must catch
-    glEnable(0x7FFF);
-    return false;
-  }
-  if (this->DebugFailStage == "alloc")
-  {
-    // what a failed allocation of a working buffer throws
-    throw std::bad_alloc();
-  }
-  error = "injected failure in stage '" + this->DebugFailStage + "'";
-  return true;
-}
-
-//------------------------------------------------------------------------------
 bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::RowRange& own,
   const psl::RowRange& proj, psl::FieldMode mode, bool toStripeTarget, psl::StagePlan& plan,
   std::string& error)
@@ -916,9 +850,9 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
   in.VolumeMode = this->UsesVectorVolume();
   in.Measure = this->Measure();
   in.MeasureCoverage = I.ParallelActive && this->Settings.LoadBalancing == TIME_BASED;
-  in.Capture = this->CaptureIntermediates;
-  in.DebugLICOutput = this->DebugLICOutput;
-  in.Fail = [this](const char* stage, std::string& e) { return this->InjectedFailure(stage, e); };
+  in.Capture = I.Capture;
+  in.DebugLICOutput = I.LICOutput;
+  in.Fail = [&I](const char* stage, std::string& e) { return I.Failed(stage, e); };
   in.Reduce = [this](unsigned long long* counts, int n, psl::HaloRows* halo) {
     this->CallReduceHistogram(counts, n, halo);
   };
@@ -948,7 +882,6 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
 #define PSL_PRINT(type, name, value) os << indent << #name ": " << this->Settings.name << "\n";
   PSL_FRAME_SETTINGS(PSL_PRINT)
 #undef PSL_PRINT
-  os << indent << "CaptureIntermediates: " << this->CaptureIntermediates << "\n";
   os << indent << "MeasureStageTimes: " << this->MeasureStageTimes << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "StripeCompositing: " << this->StripeCompositing << "\n";
@@ -961,16 +894,6 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveLIC: " << this->InteractiveLIC << "\n";
   os << indent << "InteractiveBudget: " << this->InteractiveBudget << "\n";
   os << indent << "Extra vector bricks: " << this->Internals->ExtraBricks.size() << "\n";
-  os << indent << "DebugFailStage: " << this->DebugFailStage << " (rank " << this->DebugFailRank
-     << ")\n";
-  os << indent << "DebugLICOutput: " << this->DebugLICOutput << "\n";
-  os << indent << "Stripe: "
-     << (this->StripeSet
-            ? "own rows " + std::to_string(this->StripeRows[0]) + ".." +
-                std::to_string(this->StripeRows[1]) + ", projected " +
-                std::to_string(this->StripeRows[2]) + ".." + std::to_string(this->StripeRows[3])
-            : std::string("whole viewport"))
-     << "\n";
   os << indent << "LastStagePlan:\n" << this->Internals->Plan;
   os << indent << "Stripe renderer:\n";
   this->Internals->Stripe->PrintSelf(os, indent.GetNextIndent());

@@ -239,7 +239,7 @@ public:
   /**
    * Integrator: EULER, RK2 (midpoint) or RK4. Default RK2: at the default 0.25 px steps its
    * image is as close to a converged LIC as RK4's (the LIC's quadrature of the noise, not the
-   * streamline, limits the image) at 0.63x of RK4's LIC-stage time; see scripts/report-accuracy.
+   * streamline, limits the image) at 0.63x of RK4's LIC-stage time; see scripts/bench accuracy.
    */
   vtkPSLSettingClampMacro(Integrator, int, EULER, RK4);
   vtkPSLSettingGetMacro(Integrator, int);
@@ -485,7 +485,7 @@ public:
    * clamped to [1, 64]: the balance efficiency does not depend on it from 2 to 10 (the measured
    * shares are corrected by each rank's measured work), the count's cost falls with it (8 ranks,
    * 800x800: 1.7 ms at 1/2, 0.57 at 1/5, 0.35 at 1/8); beyond 8 a surface a few pixels wide
-   * drops out of the count (scripts/report-accuracy).
+   * drops out of the count (scripts/bench accuracy).
    */
   vtkPSLSettingClampMacro(PixelCountFactor, int, 1, 64);
   vtkPSLSettingGetMacro(PixelCountFactor, int);
@@ -498,7 +498,7 @@ public:
    * clamped to [0.05, 1]: on the rotating teapot (8 ranks) it converges from static stripes faster
    * than 0.5 (efficiency over the first 5 frames 0.81 against 0.74) and balances at least as well
    * afterwards; 1 (no memory) converges fastest but follows every frame's jitter
-   * (scripts/report-accuracy).
+   * (scripts/bench accuracy).
    */
   vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
   vtkGetMacro(TimeBalanceDamping, double);
@@ -734,9 +734,6 @@ protected:
   vtkMultiProcessController* Controller = nullptr;
   bool StripeCompositing = true;
   double TimeBalanceDamping = 0.75;
-  std::string DebugFailStage;
-  int DebugFailRank = -1;
-  int DebugLICOutput = 0;
   int SleepWhileWaiting = -1;
   bool OtherPropsOnEveryRank = false;
   bool InteractiveRender = false;
@@ -749,10 +746,7 @@ protected:
   vtkImageData* VectorVolume = nullptr;
   std::string VectorArrayName;
   std::string VolumeArrayName;
-  bool CaptureIntermediates = false;
   bool MeasureStageTimes = false;
-  bool StripeSet = false;
-  int StripeRows[4] = { 0, 0, 0, 0 };
 
 private:
   vtkParallelSurfaceLICPass(const vtkParallelSurfaceLICPass&) = delete;
@@ -796,7 +790,6 @@ private:
   void DrawPlainSurfaces(
     vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, psl::StagePlan& plan);
   void CallReduceHistogram(unsigned long long* counts, int n, psl::HaloRows* halo);
-  bool InjectedFailure(const char* stage, std::string& error);
   bool SleepsWhileWaiting();
   // What this frame's interactive mode is (UseLICForLOD folded in).
   int EffectiveInteractiveLIC() const;
@@ -808,17 +801,8 @@ private:
   bool UsesVectorVolume();
   bool Measure() const;
 
-  // The testing interface (vtkPSLPassTesting): the intermediates kept in host memory and a stripe
-  // set by hand.
-  vtkFloatArray* GetCapturedVectors();
-  vtkFloatArray* GetCapturedDepth();
-  vtkFloatArray* GetCapturedLIC();
-  void GetCapturedSize(int size[2]);
-  void SetStripe(int ownBegin, int ownEnd, int projBegin, int projEnd);
-  void ClearStripe();
-
   friend class vtkPSLParallelFrame;
-  friend class vtkPSLPassTesting; // the fault injection and debug output of the tests
+  friend class vtkPSLPassTesting; // the tests' interface to the internals (built with the tests)
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 };

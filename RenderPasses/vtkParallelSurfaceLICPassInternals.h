@@ -69,8 +69,20 @@ public:
   // the columns the projection of this rank's part (bricks, pieces) is scissored to; -1: all
   int ProjectColumns[2] = { 0, -1 };
   psl::ProgressiveModel Progressive; // the still and interactive frames' times (InteractiveLIC)
-  // the testing interface's stand-in for the reduction over the ranks (vtkPSLPassTesting)
+  // What the tests set through their interface (vtkPSLPassTesting, built with the tests only):
+  // a stand-in for the reduction over the ranks, a fault in a stage (Fault returns true with the
+  // error when the stage must fail), the LIC stage's debug output, the intermediates kept in host
+  // memory, and a stripe set by hand (own rows, projected rows).
   std::function<void(unsigned long long*, int)> TestReduction;
+  std::function<bool(const char* stage, std::string& error)> Fault;
+  int LICOutput = 0;
+  bool Capture = false;
+  bool StripeSet = false;
+  int StripeRows[4] = { 0, 0, 0, 0 };
+  bool Failed(const char* stage, std::string& error)
+  {
+    return this->Fault && this->Fault(stage, error);
+  }
   // Working buffers of a parallel frame, reused from frame to frame: steady-state frames allocate
   // nothing (fresh multi-megabyte blocks would be page-faulted in again every frame once glibc
   // serves them with mmap, as it does after a process freed blocks above its mmap threshold).

@@ -26,7 +26,7 @@ add_executable(psl_unit_tests
   Cxx/TestPixelBalancer.cxx
   Cxx/TestFrameData.cxx)
 target_include_directories(psl_unit_tests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
-target_link_libraries(psl_unit_tests PRIVATE psl_core Catch2::Catch2 ParallelSurfaceLIC::Filters)
+target_link_libraries(psl_unit_tests PRIVATE psl_core psl_metrics Catch2::Catch2 ParallelSurfaceLIC::Filters)
 add_test(NAME psl.unit COMMAND psl_unit_tests)
 # the representation's XML and its C++ settings list are generated from one table: up to date?
 find_program(PSL_PYTHON3 NAMES python3)
@@ -60,12 +60,15 @@ if (PSL_MPIEXEC)
 endif ()
 
 # ---- GPU tests ----
-add_library(psl_test_scenes STATIC Cxx/PSLTestScenes.cxx)
+# the test scenes and the pass's testing interface (vtkPSLPassTesting: fault injection, captured
+# intermediates, stripes set by hand), which only the tests and benchmarks are built with
+add_library(psl_test_scenes STATIC Cxx/PSLTestScenes.cxx Cxx/vtkPSLPassTesting.cxx)
 target_include_directories(psl_test_scenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx"
   PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(psl_test_scenes
-  PUBLIC ParallelSurfaceLIC::RenderPasses ParallelSurfaceLIC::Filters psl_core
-         ${psl_vtk_test_modules})
+  PUBLIC ParallelSurfaceLIC::RenderPasses ParallelSurfaceLIC::Filters psl_core psl_metrics
+         ${psl_vtk_test_modules}
+  PRIVATE VTK::glew VTK::opengl VTK::ParallelCore)
 vtk_module_autoinit(TARGETS psl_test_scenes MODULES ${psl_vtk_test_modules})
 
 # the GPU tests' processes open the X display; one that loses the connection race with another
@@ -164,7 +167,7 @@ if (PSL_MPIEXEC)
   endforeach ()
 endif ()
 
-# ---- ranks on simulated hosts (scripts/bench-hosts, short): one network namespace per rank,
+# ---- ranks on simulated hosts (scripts/bench hosts, short): one network namespace per rank,
 # links shaped to 1 and 10 Gbit/s, Open MPI over TCP; the seam, fault and bricked tests at 4 ranks
 # across the namespaces and the link replay within 25% of bytes / link rate. Needs root (skipped
 # otherwise); serial, since it times the links and gives the replay real-time priority ----

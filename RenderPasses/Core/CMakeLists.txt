@@ -3,7 +3,6 @@ add_library(psl_core STATIC
   psl_noise.cxx
   psl_mask.cxx
   psl_lic_reference.cxx
-  psl_image_metrics.cxx
   psl_stripes.cxx
   psl_tile_codec.cxx
   psl_coverage.cxx
@@ -31,3 +30,11 @@ target_link_libraries(psl_core PUBLIC "${PSL_LZ4_LIBRARY}")
 # zlib's crc32 for the codec's checksum
 find_package(ZLIB REQUIRED)
 target_link_libraries(psl_core PUBLIC ZLIB::ZLIB)
+
+# Image error metrics of the tests and benchmarks (RMS, PSNR, block motion): not linked into the
+# shipped module.
+add_library(psl_metrics STATIC psl_image_metrics.cxx)
+target_link_libraries(psl_metrics PUBLIC psl_core)
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(psl_metrics PRIVATE -Wall -Wextra)
+endif ()

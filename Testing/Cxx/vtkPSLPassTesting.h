@@ -2,7 +2,7 @@
 /**
  * @class   vtkPSLPassTesting
  * @brief   The testing interface of vtkParallelSurfaceLICPass: fault injection and the LIC
- *          stage's debug output (not part of the pass's API).
+ *          stage's debug output. Built into the tests only (not in the plugin or the package).
  *
  * - InjectFailure(): make rank `rank` (-1: every rank) fail in a stage: "count", "projection",
  *   "lic", "shade", "readback", the root's "composite"; throw from the LIC stages ("exception");
@@ -34,15 +34,13 @@
 #ifndef vtkPSLPassTesting_h
 #define vtkPSLPassTesting_h
 
-#include "PSLRenderPassesModule.h" // for export macro
-
 #include <functional> // for std::function
 #include <string>     // for std::string
 
 class vtkFloatArray;
 class vtkParallelSurfaceLICPass;
 
-class PSLRENDERPASSES_EXPORT vtkPSLPassTesting
+class vtkPSLPassTesting
 {
 public:
   static void InjectFailure(

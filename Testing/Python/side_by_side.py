@@ -1,5 +1,5 @@
 """The same display as "Surface", the built-in "Surface LIC" and "Parallel Surface LIC" (ours),
-for looking at them side by side (scripts/side-by-side runs it at 1 and 3 ranks and composes).
+for looking at them side by side (scripts/bench side-by-side runs it at 1 and 3 ranks and composes).
 
     [mpirun -np N] pvbatch [--symmetric] side_by_side.py PLUGIN OUTDIR [Name=Value ...]
 
