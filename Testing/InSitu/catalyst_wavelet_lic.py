@@ -27,6 +27,7 @@ Environment:
                        surface without LIC, the simulation goes on
   PSL_IMAGE_SIZE       WxH of the PNGs (default 400x300)
   PSL_SURFACE_VIEW     0: no Surface view and no surface_STEP.png (default 1)
+  PSL_NORMALS          1: point normals on the surface (Generate Surface Normals; default 0)
   PSL_LIC_PROPERTIES   more properties of the LIC display, "Name=value;Name=value" (Python
                        literals, e.g. "BufferZoneScale=2.0;NumberOfSteps=20")
 Every rank prints one line per step, "catalyst_wavelet_lic: rank R step S: LastWarning: ...",
@@ -78,6 +79,12 @@ vectors.ResultArrayName = "V"
 # a swirl about the z axis with an up-draft that follows RTData (so it changes with the step)
 vectors.Function = "-coordsY*iHat + coordsX*jHat + (0.05*RTData - 6)*kHat"
 boundary = ExtractSurface(registrationName="boundary", Input=vectors)
+if os.environ.get("PSL_NORMALS", "0") != "0":
+    # point normals on the surface (split at the cube's edges): with them the 3-rank LIC equals
+    # the 1-rank one (0/255 measured); without them (the default, as the tests run) it differs
+    # where the pieces' seam meets the cube's front edge
+    boundary = GenerateSurfaceNormals(registrationName="normals", Input=boundary)
+    boundary.FeatureAngle = 30.0
 
 rtLUT = GetColorTransferFunction("RTData")
 rtLUT.ApplyPreset("Cool to Warm", True)
