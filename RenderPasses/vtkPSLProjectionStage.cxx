@@ -112,6 +112,7 @@ public:
   float MaxMagnitude = 1;
   int MaskOnSurface = 1;
   int MaskByArray = 0;
+  int FlatNormals = 0; // the surface has no point normals
   float MaskThreshold = 0;
   bool VolumeMode = false, Bricked = false;
   const Volume* Vol = nullptr; // the volume of this draw (volume mode)
@@ -128,6 +129,7 @@ public:
     program->SetUniformi("pslMaskOnSurface", this->MaskOnSurface);
     program->SetUniformf("pslMaskThreshold", this->MaskThreshold);
     program->SetUniformi("pslMaskByArray", this->MaskByArray);
+    program->SetUniformi("pslFlatNormals", this->FlatNormals);
     if (this->VolumeMode)
     {
       program->SetUniformMatrix4x4("pslWCVC", this->WCVC);
@@ -509,6 +511,7 @@ bool vtkPSLProjectionStage::ProjectOwn(
     NormalMatrix(mcvc, nmF);
     proj->SetUniformMatrix4x4("MCWC", mcwcF);
     proj->SetUniformMatrix3x3("normalMCVC", nmF);
+    proj->SetUniformi("flatNormals", g.NormalsFromInput ? 0 : 1);
     const int stride = 3 * sizeof(float);
     // (an attribute the shader does not read, as the vectors with a vector volume, is left out)
     for (auto& a : { std::make_pair("vertexMC", g.Points.GetPointer()),
@@ -594,6 +597,7 @@ void vtkPSLProjectionStage::ProjectByMappers(
       r.MaskByArray && g.MaskProblem.empty() && g.VectorInput->GetPointData()->GetArray("pslMask")
         ? 1
         : 0;
+    u->FlatNormals = g.NormalsFromInput ? 0 : 1;
     u->VolumeMode = r.VolumeMode;
     u->Bricked = r.BricksOnly;
     static_cast<vtkPSLVectorMapper*>(drawn->GetMapper())->SetInterpolateMask(u->MaskByArray != 0);

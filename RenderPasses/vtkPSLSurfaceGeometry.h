@@ -89,7 +89,8 @@ public:
     /// why not (missing, or not one component).
     std::string MaskProblem;
     /// Whether "pslNormals" are the surface's own point normals (all finite), the normals the
-    /// actor's mapper reads too; otherwise they are computed from the triangles.
+    /// actor's mapper reads too; otherwise they are computed from the triangles (and the
+    /// projection takes each triangle's own normal instead, as VTK's mappers light it).
     bool NormalsFromInput = false;
 
     Surface();

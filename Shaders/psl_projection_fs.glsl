@@ -3,7 +3,8 @@
 // Projection stage, fragment shader. Per fragment:
 //  1. the 3D vector: the interpolated point vector, or a sample of the 3D vector volume at the
 //     fragment's world position (the hybrid physical/device space method);
-//  2. its projection onto the tangent plane (v - (v.n) n);
+//  2. its projection onto the tangent plane (v - (v.n) n; n: the interpolated point normal, or
+//     the triangle's own where the surface has none, as VTK's mappers light it);
 //  3. its image-space velocity in pixels: the derivative of the window coordinates along v;
 //  4. optional normalisation to unit length; non-finite values become zero.
 // Output (gl_FragData, declared by VTK's shader cache): [0].xy the image-space vector (RG32F).
@@ -21,6 +22,7 @@ uniform vec2 projScale;      // sub-rectangle scale applied in VCDC (1,1 when un
 uniform float maxMagnitude;  // clamp for unnormalised vectors (pixels per unit time)
 uniform int pslMaskOnSurface; // the mask flag (psl::MaskMagnitude, gl_FragData[1].a: 0 masked)
 uniform float pslMaskThreshold;
+uniform int flatNormals; // 1: the surface has no point normals: the triangle's own (as VTK's mapper)
 
 #if PSL_VECTOR_VOLUME
 //PSL::VectorVolume
@@ -35,13 +37,15 @@ bool finite3(vec3 v)
 
 void main()
 {
+  // the triangle's normal from the derivatives of the position (before any discard)
+  vec3 faceN = cross(dFdx(posVC), dFdy(posVC));
 #if PSL_BRICKED
   if (!pslOwned(posWC))
   {
     discard;
   }
 #endif
-  vec3 n = normalVC;
+  vec3 n = flatNormals == 1 ? faceN : normalVC;
   float nl = length(n);
   n = (nl > 0.0 && !isnan(nl) && !isinf(nl)) ? n / nl : vec3(0.0, 0.0, 1.0);
 

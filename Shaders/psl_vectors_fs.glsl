@@ -21,6 +21,7 @@ uniform float pslMaxMagnitude; // clamp of unnormalised vectors (pixels per unit
 uniform int pslMaskOnSurface;  // the mask flag (psl::MaskMagnitude, gl_FragData[1].a: 0 masked)
 uniform float pslMaskThreshold;
 uniform int pslMaskByArray;    // 1: the mask array's value is compared instead
+uniform int pslFlatNormals;    // 1: no point normals: the triangle's own (as VTK's lighting)
 in float pslMaskValue;
 #if PSL_VECTOR_VOLUME
 //PSL::VectorVolume
@@ -34,13 +35,14 @@ bool pslFinite(vec3 v)
 #if PSL_WITH_COLORS
   vec4 pslColor = gl_FragData[0]; // VTK's colour and lighting of this fragment
 #endif
+  vec3 pslFaceN = cross(dFdx(pslPosVC), dFdy(pslPosVC)); // before any discard of this part
 #if PSL_BRICKED
   if (!pslOwned(pslPosWC))
   {
     discard;
   }
 #endif
-  vec3 pslN = pslNormalVC;
+  vec3 pslN = pslFlatNormals == 1 ? pslFaceN : pslNormalVC;
   float pslNl = length(pslN);
   pslN = (pslNl > 0.0 && pslFinite(pslN)) ? pslN / pslNl : vec3(0.0, 0.0, 1.0);
 #if PSL_VECTOR_VOLUME
