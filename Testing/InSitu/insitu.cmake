@@ -51,6 +51,10 @@ set_tests_properties(psl.pv.insitu.np1 PROPERTIES FIXTURES_SETUP psl_insitu_np1)
 psl_insitu_test(psl.pv.insitu.np2 2 "${psl_insitu_out}/np2" --steps 6
   --reference "${psl_insitu_out}/np1")
 set_tests_properties(psl.pv.insitu.np2 PROPERTIES FIXTURES_REQUIRED psl_insitu_np1)
+# (4 ranks on this machine's 2 cores: oversubscribed, slower, the same check)
+psl_insitu_test(psl.pv.insitu.np4 4 "${psl_insitu_out}/np4" --steps 6
+  --reference "${psl_insitu_out}/np1")
+set_tests_properties(psl.pv.insitu.np4 PROPERTIES FIXTURES_REQUIRED psl_insitu_np1)
 # bad input: (a) the script asks for vectors the simulation does not give, (b) step 2 empty on
 # rank 1, (c) step 2 without "velocity" on every rank; each on 2 ranks
 psl_insitu_test(psl.pv.insitu.missing_array 2 "${psl_insitu_out}/missing_array" --steps 6
