@@ -210,8 +210,8 @@ int vtkPSLParallelFrame::ExpectedReductions() const
 {
   // one histogram reduction per stretch: the enhanced LIC's first pass, the LIC, the colour
   return (P->Settings.EnhancedLIC ? 1 : 0) + (psl::StretchesLIC(P->Settings) ? 1 : 0) +
-         (P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_COLOR ||
-           P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::CONTRAST_LIC_AND_COLOR);
+         (P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_COLOR ||
+           P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_BOTH);
 }
 
 //------------------------------------------------------------------------------

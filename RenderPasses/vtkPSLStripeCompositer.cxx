@@ -67,18 +67,6 @@ vtkPSLStripeCompositer::~vtkPSLStripeCompositer() = default;
 
 //------------------------------------------------------------------------------
 
-double vtkPSLStripeCompositer::GetBytesReceivedFrom(int rank) const
-{
-  return rank >= 0 && rank < static_cast<int>(this->BytesReceived.size())
-           ? this->BytesReceived[rank]
-           : 0.0;
-}
-
-double vtkPSLStripeCompositer::GetRawBytesOf(int rank) const
-{
-  return rank >= 0 && rank < static_cast<int>(this->RawBytes.size()) ? this->RawBytes[rank] : 0.0;
-}
-
 //------------------------------------------------------------------------------
 bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, int rowEnd,
   const unsigned char* rgba, const float* depth, psl::RankReport& report)
@@ -646,7 +634,8 @@ void vtkPSLStripeCompositer::FinishFrame(
     profiles[r].assign(rep.Profile.begin(), rep.Profile.end());
     props += rep.LICProps;
     empty += rep.EmptyLICProps;
-    this->RankStats[r]["bytes"] = this->GetBytesReceivedFrom(r);
+    this->RankStats[r]["bytes"] =
+      r < static_cast<int>(this->BytesReceived.size()) ? this->BytesReceived[r] : 0.0;
     // what the stripe would take raw (RGBA8 + float depth of every owned pixel)
     this->RankStats[r]["raw"] = r == 0 ? 0.0 : 8.0 * W * (rep.OwnEnd - rep.OwnBegin);
     if (r > 0 && !rep.Error.empty())

@@ -96,7 +96,7 @@ public:
    * Collective. Send rows [rowBegin, rowEnd) of a width x height image: `rgba` has
    * 4 * width * (rowEnd - rowBegin) bytes and `depth` width * (rowEnd - rowBegin) floats (both may
    * be null for an empty stripe). `report` is delivered to the root as is. Returns false on the
-   * root if any stripe could not be used (see GetErrors()); the image is assembled from the others.
+   * root if any stripe could not be used; the image is assembled from the others.
    */
   bool GatherStripes(int width, int height, int rowBegin, int rowEnd, const unsigned char* rgba,
     const float* depth, psl::RankReport& report);
@@ -270,7 +270,6 @@ public:
   /// Per row: its first and one past its last covered column (0, 0 when it has none).
   const std::vector<int>& GetAssembledRowSpans() const;
   const psl::RankReport& GetReport(int rank) const;
-  const std::string& GetErrors() const { return this->Errors; }
   ///@}
 
   ///@{
@@ -287,8 +286,6 @@ public:
   vtkGetMacro(LastEncodeCPUTime, double);
   vtkGetMacro(LastDecodeTime, double);
   vtkGetMacro(LastDecodeCPUTime, double);
-  double GetBytesReceivedFrom(int rank) const;
-  double GetRawBytesOf(int rank) const;
   ///@}
 
   ///@{

@@ -451,7 +451,7 @@ vtkPSLLICStage::ContrastRequest ContrastRequestOf(const psl::FrameSettings& S)
   c.EnhancedSkipWhy = S.EnhancedLIC
                         ? "the oriented LIC: a second pass would smear its streaks both ways"
                         : "EnhancedLIC off";
-  c.Mode = S.EnhanceContrast;
+  c.Mode = static_cast<int>(psl::ContrastModeFromVTK(S.EnhanceContrast)); // psl::ContrastMode
   c.LowLIC = S.LowLICContrastEnhancementFactor;
   c.HighLIC = S.HighLICContrastEnhancementFactor;
   c.LowColor = S.LowColorContrastEnhancementFactor;

@@ -198,19 +198,6 @@ void vtkParallelSurfaceLICPass::RemoveAllVectorBricks()
 }
 
 //------------------------------------------------------------------------------
-int vtkParallelSurfaceLICPass::GetNumberOfVectorBricks()
-{
-  return static_cast<int>(this->LocalBricks().size());
-}
-
-//------------------------------------------------------------------------------
-vtkImageData* vtkParallelSurfaceLICPass::GetVectorBrick(int index)
-{
-  const std::vector<vtkImageData*> b = this->LocalBricks();
-  return index >= 0 && index < static_cast<int>(b.size()) ? b[index] : nullptr;
-}
-
-//------------------------------------------------------------------------------
 std::vector<vtkImageData*> vtkParallelSurfaceLICPass::LocalBricks()
 {
   std::vector<vtkImageData*> b;

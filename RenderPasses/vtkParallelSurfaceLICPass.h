@@ -7,65 +7,25 @@
  * every other prop to its delegate pass (a vtkRenderStepsPass by default), so it can replace a
  * renderer's default passes: `renderer->SetPass(licPass)`.
  *
- * A LIC frame has three stages, each a GPU pass into float render targets the size of the viewport:
+ * A LIC frame has three stages: the projection rasterises the LIC surfaces once and projects
+ * their vectors (a point array, VectorArrayName, or a vector volume, SetVectorVolume()) into
+ * image space; the LIC integrates a streamline through every covered pixel and convolves a
+ * screen-anchored noise along it (optionally a second, enhanced pass and a contrast stretch); the
+ * shading blends the LIC into the surface colour of the prop's own mapper and writes it with the
+ * projection's depth, so the LIC surfaces depth-composite with the other geometry. The CPU
+ * function psl::ReferenceLIC (psl_lic_reference.h) is the LIC stage's specification.
  *
- * 1. **Projection.** The LIC surfaces are rasterised once. Per fragment the 3D vector is taken from
- *    a point-data vector array of the surface (VectorArrayName) or sampled from a 3D vector volume
- *    (SetVectorVolume(): a vtkImageData with a 3-component point array, uploaded as a 3D texture
- * and sampled at the fragment's world position, the hybrid physical/device-space method). The
- * vector is projected onto the tangent plane and into image space (pixels per unit time),
- * optionally normalised to unit length, and stored with the depth and the lit surface colour
- * (scalar colours through the mapper's lookup table, headlight shading with the actor's property).
- * 2. **LIC.** A single full-screen pass integrates a streamline through every covered pixel,
- *    NumberOfSteps steps of StepSize pixels in each direction (Euler, RK2 or RK4), and convolves a
- *    deterministic, screen-anchored white noise (psl::NoiseByte of the global pixel, so every rank
- *    sees the same value for a pixel) with a box or Hann kernel. Uncovered pixels are rejected by
- * an early depth test and cost almost nothing. Optionally a second "enhanced" pass convolves the
- *    high-pass filtered result of the first, and the result is contrast-stretched to the robust
- *    range of the covered pixels (a histogram, summed over the ranks in a parallel frame by
- *    vtkPSLStripeCompositer::AllReduceHistogram()).
- * 3. **Shading.** The LIC intensity is blended with (or multiplied into) the lit surface colour
- * (drawn by the prop's own mapper), optionally with the colour's HSL lightness stretched, and
- *    written to the renderer's framebuffer together with the projection depth, so the LIC surface
- *    composites with the other geometry through the ordinary depth test.
+ * On several MPI ranks (Controller, by default the global one) every rank renders one horizontal
+ * stripe with buffer zones and the root assembles them (vtkPSLStripeCompositer, which makes every
+ * MPI call); the stripe heights follow LoadBalancing. All ranks must call Render() for the same
+ * frames; every rank reaches every collective on every path, a frame's errors and warnings are
+ * the same on every rank (GetLastError(), GetLastWarning()), and a failed or empty rank's rows
+ * show the LIC surfaces without LIC. GetLastStagePlan() says which stages ran and why.
  *
- * The CPU function psl::ReferenceLIC (RenderPasses/Core/psl_lic_reference.h) is the specification
- * of the LIC stage; tests compare the two using the intermediates that the testing interface
- * (vtkPSLPassTesting::SetCaptureIntermediates()) keeps.
- *
- * Vectors that are NaN, Inf or zero never produce NaN pixels: the projection stage writes zero, and
- * a streamline stops where the field is zero, so the pixel gets the noise average collected so far.
- * A LIC prop whose vector array is missing or not a 3-component point array is reported once and
- * rendered normally by the delegate.
- *
- * **Parallel rendering (sort-first stripes).** With a Controller of more than one process (by
- * default the global controller, as in pvbatch/pvserver) and StripeCompositing on, every rank holds
- * the whole scene and renders one horizontal stripe of the image: the projection with a frustum
- * restricted to the stripe plus its buffer zones (NumberOfSteps * StepSize * vmax *
- * BufferZoneScale rows, only towards neighbour stripes), LIC and shading of its own rows only. The
- * root's camera, viewport and LIC settings are broadcast at the start of each frame. Non-root ranks
- * send the covered pixels of their shaded stripe (RGBA8 + depth, compressed; see
- * vtkPSLStripeCompositer) to the root, which draws them into its framebuffer with the depth test,
- * after drawing the other props of the whole frame itself. The contrast range is reduced over all
- * ranks. Stripe heights follow LoadBalancing: STATIC_STRIPES (equal), TIME_BASED (the last frame's
- * per-rank stage times, damped) or PIXEL_COUNTING (a down-sampled unshaded render of the LIC
- * surfaces gives the covered pixels per row). All ranks reach every collective on every path: a
- * rank that fails (or has an empty stripe) still joins them, and the frame's errors are reported
- * on every rank (GetLastError()); the rows of a failed rank's stripe show the LIC surfaces drawn
- * by their own mappers, without LIC. Problems with the input (missing, cell-data or wrongly sized
- * vectors: the prop is drawn without LIC) are reported on every rank (GetLastWarning()). All
- * ranks must call Render() for the same frames.
- *
- * The frame's parts: vtkPSLStripeRenderer runs the three stages (vtkPSLProjectionStage,
- * vtkPSLLICStage, vtkPSLShadeStage) on a stripe; vtkPSLParallelFrame is the parallel frame, one
- * step per collective of vtkPSLStripeCompositer, which makes every MPI call; vtkPSLSurfaceGeometry
- * and vtkPSLSurfaceInput hold the LIC surfaces. This class makes no MPI call. Fault injection for
- * tests: vtkPSLPassTesting.
- *
- * Limitations: LIC props must use a vtkPolyDataMapper (vtkPolyData or a composite of vtkPolyData:
- * polygons and strips get LIC; lines, vertices and blocks without the vectors are drawn without
- * LIC, as the Surface representation draws them); the vector volume must be axis aligned; LIC
- * surfaces are opaque.
+ * Bad vectors (NaN, Inf, zero) never produce NaN pixels; a LIC prop without usable vectors is
+ * reported once and drawn without LIC. LIC props must use a vtkPolyDataMapper; a vector volume
+ * must be axis aligned. The stages, the parallel frame and their reasons: docs/design.md and
+ * docs/architecture.md.
  */
 #ifndef vtkParallelSurfaceLICPass_h
 #define vtkParallelSurfaceLICPass_h
@@ -238,8 +198,7 @@ public:
   ///@{
   /**
    * Integrator: EULER, RK2 (midpoint) or RK4. Default RK2: at the default 0.25 px steps its
-   * image is as close to a converged LIC as RK4's (the LIC's quadrature of the noise, not the
-   * streamline, limits the image) at 0.63x of RK4's LIC-stage time; see scripts/bench accuracy.
+   * image is as close to a converged LIC as RK4's, in less time (docs/error-report.md).
    */
   vtkPSLSettingClampMacro(Integrator, int, EULER, RK4);
   vtkPSLSettingGetMacro(Integrator, int);
@@ -310,13 +269,14 @@ public:
   vtkBooleanMacro(RobustContrast, bool);
   ///@}
 
-  /// Contrast enhancement modes (ParaView's built-in Surface LIC has the same four).
+  /// Contrast enhancement modes: VTK's names and values (vtkSurfaceLICInterface's), which are
+  /// ParaView's too, so that a value passes through unchanged.
   enum ContrastModes
   {
-    CONTRAST_OFF = 0,          ///< no stretch
-    CONTRAST_LIC = 1,          ///< stretch the LIC intensities (before the colour blend)
-    CONTRAST_COLOR = 2,        ///< stretch the HSL lightness of the final colour
-    CONTRAST_LIC_AND_COLOR = 3 ///< both
+    ENHANCE_CONTRAST_OFF = 0,   ///< no stretch
+    ENHANCE_CONTRAST_LIC = 1,   ///< stretch the LIC intensities (before the colour blend)
+    ENHANCE_CONTRAST_COLOR = 3, ///< stretch the HSL lightness of the final colour
+    ENHANCE_CONTRAST_BOTH = 4   ///< both
   };
 
   ///@{
@@ -327,11 +287,11 @@ public:
    * (1024 bins, summed over the ranks by the compositer, one small collective): from its 0.5%
    * to its 99.5% quantile, so that no single pixel decides it; the Low/High factors then trim a
    * fraction of it as the built-in's do: lo + Low (hi - lo) .. hi - High (hi - lo). Default
-   * CONTRAST_OFF, as the built-in's (true: CONTRAST_LIC, false: CONTRAST_OFF): ParaView's link
-   * carries a built-in script's setting to ours only when it changes the built-in's value, so a
-   * different default would silently differ.
+   * ENHANCE_CONTRAST_OFF, as the built-in's (true: ENHANCE_CONTRAST_LIC, false:
+   * ENHANCE_CONTRAST_OFF): ParaView's link carries a built-in script's setting to ours only when it
+   * changes the built-in's value, so a different default would silently differ.
    */
-  vtkPSLSettingClampMacro(EnhanceContrast, int, CONTRAST_OFF, CONTRAST_LIC_AND_COLOR);
+  vtkPSLSettingClampMacro(EnhanceContrast, int, ENHANCE_CONTRAST_OFF, ENHANCE_CONTRAST_BOTH);
   vtkPSLSettingGetMacro(EnhanceContrast, int);
   vtkBooleanMacro(EnhanceContrast, int);
   ///@}
@@ -482,10 +442,9 @@ public:
   ///@{
   /**
    * Pixel counting renders at 1/PixelCountFactor of the viewport per dimension. Default 8,
-   * clamped to [1, 64]: the balance efficiency does not depend on it from 2 to 10 (the measured
-   * shares are corrected by each rank's measured work), the count's cost falls with it (8 ranks,
-   * 800x800: 1.7 ms at 1/2, 0.57 at 1/5, 0.35 at 1/8); beyond 8 a surface a few pixels wide
-   * drops out of the count (scripts/bench accuracy).
+   * clamped to [1, 64]: the count's cost falls with the factor while the balance hardly depends
+   * on it (the counted shares are corrected by each rank's measured work); much beyond 8 a
+   * surface a few pixels wide drops out of the count (docs/error-report.md).
    */
   vtkPSLSettingClampMacro(PixelCountFactor, int, 1, 64);
   vtkPSLSettingGetMacro(PixelCountFactor, int);
@@ -495,10 +454,9 @@ public:
   /**
    * Time-based balancing learns a per-row cost from the stripes' measured times
    * (psl::TimeBalancer); each frame's measurement is blended in with this weight. Default 0.75,
-   * clamped to [0.05, 1]: on the rotating teapot (8 ranks) it converges from static stripes faster
-   * than 0.5 (efficiency over the first 5 frames 0.81 against 0.74) and balances at least as well
+   * clamped to [0.05, 1]: it converges from static stripes faster than 0.5 and balances as well
    * afterwards; 1 (no memory) converges fastest but follows every frame's jitter
-   * (scripts/bench accuracy).
+   * (docs/error-report.md).
    */
   vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
   vtkGetMacro(TimeBalanceDamping, double);
@@ -688,9 +646,6 @@ public:
    */
   void AddVectorBrick(vtkImageData* brick);
   void RemoveAllVectorBricks();
-  /// This rank's bricks: VectorVolume (when set) first, then the added ones.
-  int GetNumberOfVectorBricks();
-  vtkImageData* GetVectorBrick(int index);
   ///@}
 
   ///@{
@@ -806,5 +761,9 @@ private:
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 };
+
+#undef vtkPSLSettingGetMacro
+#undef vtkPSLSettingSetMacro
+#undef vtkPSLSettingClampMacro
 
 #endif

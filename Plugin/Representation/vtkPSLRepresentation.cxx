@@ -170,9 +170,7 @@ void vtkPSLRepresentation::ConfigurePass()
   // the settings that need a conversion
   pass->SetNormalizeVectors(this->NormalizeVectors != 0);
   pass->SetEnhancedLIC(this->EnhancedLIC != 0);
-  // ParaView's values (0, 1, 3, 4) to the pass's modes (0 .. 3)
-  const int contrast = this->EnhanceContrast;
-  pass->SetEnhanceContrast(contrast >= 3 ? contrast - 1 : (contrast > 0 ? 1 : 0));
+  pass->SetEnhanceContrast(this->EnhanceContrast); // ParaView's values are VTK's, the pass's
   pass->SetNoiseSeed(static_cast<unsigned int>(this->NoiseSeed));
   pass->SetCompressStripes(this->CompressStripes != 0);
   pass->SetStripeCompositing(this->StripeCompositing != 0);

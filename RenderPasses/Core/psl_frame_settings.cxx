@@ -72,12 +72,12 @@ bool FrameSettings::operator==(const FrameSettings& o) const
 
 bool StretchesFirstPass(const FrameSettings& s)
 {
-  return s.RobustContrast || s.EnhanceContrast == 1 || s.EnhanceContrast == 3;
+  return s.RobustContrast || ContrastOnLIC(ContrastModeFromVTK(s.EnhanceContrast));
 }
 
 bool StretchesLIC(const FrameSettings& s)
 {
-  return s.EnhanceContrast == 1 || s.EnhanceContrast == 3 || s.ColorMode == 2;
+  return ContrastOnLIC(ContrastModeFromVTK(s.EnhanceContrast)) || s.ColorMode == 2;
 }
 
 double ContrastTail(const FrameSettings& s)
@@ -96,7 +96,7 @@ std::vector<std::string> IneffectiveSettings(const FrameSettings& s)
   const bool shape = s.NoiseType != d.NoiseType || s.NoiseTextureSize != d.NoiseTextureSize ||
                      s.NoiseGrainSize != d.NoiseGrainSize;
   const bool licStretch = StretchesLIC(s);
-  const bool colorStretch = s.EnhanceContrast == 2 || s.EnhanceContrast == 3;
+  const bool colorStretch = ContrastOnColor(ContrastModeFromVTK(s.EnhanceContrast));
   if (!s.GenerateNoiseTexture && (range || levels || impulse || shape))
   {
     out.emplace_back("the generated noise's controls (NoiseType, NoiseTextureSize, NoiseGrainSize, "

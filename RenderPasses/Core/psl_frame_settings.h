@@ -11,7 +11,8 @@
  * its documented setter. Plugin/make_representation_xml.py --check compares the ParaView
  * property defaults, and the defaults that the pass's header documents, with the defaults here.
  *
- * Enumerations are stored as int: EnhanceContrast 0 is CONTRAST_OFF, LoadBalancing 2
+ * Enumerations are stored as int: EnhanceContrast 0 is ENHANCE_CONTRAST_OFF (VTK's values: 1
+ * LIC, 3 colour, 4 both), LoadBalancing 2
  * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX (2 ANIMATED, 3 ORIENTED), ColorMode 0 BLEND.
  */
 #ifndef psl_frame_settings_h

@@ -391,7 +391,7 @@ TEST_CASE("settings that cannot have an effect are named", "[settings]")
   c.LowColorContrastEnhancementFactor = 0.1; // colour stretch off
   CHECK(psl::IneffectiveSettings(c).size() == 2);
   c.ColorMode = 1;
-  c.EnhanceContrast = 2;
+  c.EnhanceContrast = 3; // ENHANCE_CONTRAST_COLOR
   CHECK(psl::IneffectiveSettings(c).empty());
   c.LICIntensity = 0.5; // multiply ignores it
   CHECK(psl::IneffectiveSettings(c).size() == 1);

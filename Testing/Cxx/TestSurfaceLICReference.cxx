@@ -235,7 +235,7 @@ int CheckContrast(Scene& sc, const std::string& sceneName)
   sc.Pass->SetNoiseType(1); // the defaults (otherwise: "no effect" warnings)
   sc.Pass->SetNoiseTextureSize(128);
   sc.Pass->SetNoiseGrainSize(2);
-  sc.Pass->SetEnhanceContrast(vtkParallelSurfaceLICPass::CONTRAST_LIC);
+  sc.Pass->SetEnhanceContrast(vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_LIC);
   sc.Pass->SetLowLICContrastEnhancementFactor(0.1);
   sc.Pass->SetHighLICContrastEnhancementFactor(0.05);
   sc.Window->Render();
