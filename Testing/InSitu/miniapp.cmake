@@ -5,9 +5,8 @@
 # Included by Testing/CMakeLists.txt (its psl_pv_test(), PSL_* launchers, psl_plugin_file).
 #   .np1       1 rank: a PNG per step, the LIC there (streaks; against the Surface images)
 #   .np3       3 ranks (--symmetric): the same, and each step's PNG within 1/255 of .np1's
-#              (at this commit it fails: 90-108 pixels up to 20-27/255 apart where the pieces'
-#              seam z=-7 meets the cube's front edge, the surface without point normals; with
-#              PSL_NORMALS=1 (Generate Surface Normals) the 3-rank images equal the 1-rank ones)
+#              (the surface has no point normals: the LIC's projection takes each triangle's
+#              own, so a crease on a pieces' seam is the same on any number of ranks)
 #   .badarray  3 ranks, the LIC's vectors a name the data lacks: a warning on every rank, every
 #              step drawn without LIC, the miniapp runs to its last step and exits 0
 # Each run goes through Testing/Python/retry_x_race.sh (only a lost X-display race is rerun; an

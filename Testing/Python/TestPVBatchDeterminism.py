@@ -11,9 +11,9 @@ Lightness. Each case is rendered and saved as OUTDIR/<scene>_<delivery>_<case>.p
 
 With REFERENCE directories (the other runs' OUTDIRs: a separate 1-rank run and a second N-rank
 run), every image against each reference: 100% of the covered pixels within 1/255 (the count of
-pixels that differ at all is reported; measured: none). ParaView 5.11 cuts the Wavelet slice
-differently on 1 and N ranks (its Surface representation differs by 1/255 on about 2% of the
-pixels), so the slice against a run of another rank count is reported, not asserted. Writes
+pixels that differ at all is reported; measured: none), the slice included (its triangles, cut
+from ParaView's pieces, have no point normals: the LIC's projection takes each triangle's own, so
+the seams between the pieces do not show). Writes
 OUTDIR/determinism.json (the statistics of every comparison) and OUTDIR/determinism.ok only if
 every comparison passes.
 """
@@ -100,10 +100,8 @@ if root:
                 cov = (a.max(axis=2) > 0) | (b.max(axis=2) > 0)
                 st["differing"] = int((np.abs(a - b).max(axis=2)[cov] > 0).sum())
             ok = st.get("ok_shape") and st["covered"] > 0 and st["within1"] >= 1.0
-            reported = name.startswith("slice") and ref_ranks != ranks
-            results.append(("%s against %s (%d rank(s))%s" % (
-                name, os.path.basename(ref.rstrip("/")), ref_ranks,
-                ", reported" if reported else ""), ok or reported,
+            results.append(("%s against %s (%d rank(s))" % (
+                name, os.path.basename(ref.rstrip("/")), ref_ranks), ok,
                 "%.6f within 1/255, %s px differ, max %s" % (
                     st.get("within1", 0), st.get("differing"), st.get("max"))))
             numbers.setdefault(ref, {})[name] = st
