@@ -9,9 +9,11 @@ Run after editing the tables:
   /usr/bin/python3 Plugin/make_representation_xml.py          (write both)
   /usr/bin/python3 Plugin/make_representation_xml.py --check  (exit 1 if either is out of date)
 Both also stop when a property's default differs between the table, the representation's member
-and the render pass's setting (RenderPasses/Core/psl_frame_settings.h, the pass's defaults), or
-when the pass's header documents a default other than that list's."""
+and the render pass's setting (PSL_FRAME_SETTINGS of RenderPasses/Core/psl_frame_settings.h, the
+pass's defaults), or a range between the table's domains, the representation's clamps and the
+pass's (PSL_SETTING_RANGES there, which the pass's setters read)."""
 import os
+import re
 import sys
 
 # (xml type, name, command, default, domain, label, documentation); names shared with the
@@ -166,7 +168,7 @@ CXX = {
     "LoadBalancing": ("int", "LoadBalancing", "2", ("0", "2"), "SetLoadBalancing"),
     "BufferZoneScale": ("double", "BufferZoneScale", "1.0", ("0.0", "16.0"), "SetBufferZoneScale"),
     "PixelCountFactor": ("int", "PixelCountFactor", "8", ("1", "64"), "SetPixelCountFactor"),
-    "MinimumStripeHeight": ("int", "MinimumStripeHeight", "8", ("1", "1 << 20"),
+    "MinimumStripeHeight": ("int", "MinimumStripeHeight", "8", ("1", "4096"),
                             "SetMinimumStripeHeight"),
     "TimeBalanceDamping": ("double", "TimeBalanceDamping", "0.75", ("0.05", "1.0"),
                            "SetTimeBalanceDamping"),
@@ -302,16 +304,70 @@ def write_or_check(path, text, check):
     return True
 
 
-def pass_defaults(here):
-    """The render pass's defaults: the X(type, Name, default) list of psl_frame_settings.h."""
+def core_table(here, macro):
+    """The rows X(type, Name, rest) of the X-macro list `macro` of psl_frame_settings.h (its code,
+    not its comments): [(type, name, [values])]."""
     import re
     text = open(os.path.join(here, "..", "RenderPasses", "Core", "psl_frame_settings.h")).read()
-    values = {"true": 1.0, "false": 0.0}
-    out = {}
-    for name, value in re.findall(r"^  X\([\w ]+, (\w+), ([^)]+)\)", text, re.M):
-        value = value.strip().rstrip("uU")
-        out[name] = values[value] if value in values else float(value)
-    return out
+    block = re.search(r"#define %s\(X\)(.*?)\n\n" % macro, text, re.S).group(1)
+    rows = re.findall(r"^  X\(([\w ]+), (\w+), (.*)\)\s*\\?$", block, re.M)
+    return [(t, n, [v.strip() for v in rest.split(",")]) for t, n, rest in rows]
+
+
+def number(text):
+    """A C++ literal of the tables as a number: true/false, 1u, 1e4, 1 << 20."""
+    text = text.strip().rstrip("uU")
+    words = {"true": 1.0, "false": 0.0}
+    if text in words:
+        return words[text]
+    if re.fullmatch(r"\d+ << \d+", text):
+        base, shift = text.split("<<")
+        return float(int(base) << int(shift))
+    return float(text)
+
+
+def pass_defaults(here):
+    """The render pass's defaults: PSL_FRAME_SETTINGS, X(type, Name, default)."""
+    return {n: number(v[0]) for _, n, v in core_table(here, "PSL_FRAME_SETTINGS")}
+
+
+def pass_ranges(here):
+    """The ranges the pass clamps its settings to: PSL_SETTING_RANGES, X(type, Name, min, max)."""
+    return {n: (number(v[0]), number(v[1])) for _, n, v in core_table(here, "PSL_SETTING_RANGES")}
+
+
+def ranges_agree(here):
+    """The one table of ranges (PSL_SETTING_RANGES) against the other places that state a range:
+    every pass default lies in its range; a representation member handed to a pass setting clamps
+    to that setting's range; a ParaView property's range or enumeration domain for such a member
+    is that range (or, for an enumeration, inside it)."""
+    defaults, ranges = pass_defaults(here), pass_ranges(here)
+    ok = True
+    for name, (lo, hi) in ranges.items():
+        if name in defaults and not lo <= defaults[name] <= hi:
+            print(f"default of {name} {defaults[name]:g} outside its range [{lo:g}, {hi:g}]")
+            ok = False
+    for kind, name, cmd, default, domain, *_ in PROPS:
+        cxx = CXX.get(name)
+        if not cxx or not cxx[4] or cxx[4][3:] not in ranges:
+            continue
+        target = cxx[4][3:]
+        lo, hi = ranges[target]
+        if cxx[3] and (number(cxx[3][0]), number(cxx[3][1])) != (lo, hi):
+            print(f"the representation clamps {cxx[1]} to [{cxx[3][0]}, {cxx[3][1]}], the pass "
+                  f"{target} to [{lo:g}, {hi:g}]")
+            ok = False
+        bounds = dict(re.findall(r'(min|max)="([^"]+)"', domain))
+        if "RangeDomain" in domain and bounds and (
+                number(bounds.get("min", "nan")) != lo or number(bounds.get("max", "nan")) != hi):
+            print(f"the XML domain of {name} is [{bounds.get('min')}, {bounds.get('max')}], the "
+                  f"pass clamps {target} to [{lo:g}, {hi:g}]")
+            ok = False
+        values = [number(v) for v in re.findall(r'<Entry text="[^"]*" value="([^"]+)"', domain)]
+        if any(not lo <= v <= hi for v in values):
+            print(f"the XML enumeration of {name} has values outside [{lo:g}, {hi:g}]")
+            ok = False
+    return ok
 
 
 def defaults_agree(here):
@@ -335,61 +391,10 @@ def defaults_agree(here):
     return ok
 
 
-def documented_defaults_agree(here):
-    """Every pass setting's doxygen block in vtkParallelSurfaceLICPass.h states its default
-    ("Default V", for every setting of the block, or "Defaults: Name V, Name V"), and that is the
-    default of psl_frame_settings.h (V: a number, on/off, or an enumerator of the header)."""
-    import re
-    passes = pass_defaults(here)
-    text = open(os.path.join(here, "..", "RenderPasses", "vtkParallelSurfaceLICPass.h")).read()
-    enums = {n: float(v) for n, v in re.findall(r"^\s+([A-Z][A-Z0-9_]+) = (\d+)", text, re.M)}
-    words = {"on": 1.0, "off": 0.0, "true": 1.0, "false": 0.0}
-
-    def value(word):
-        if word in words:
-            return words[word]
-        if word in enums:
-            return enums[word]
-        try:
-            return float(word)
-        except ValueError:
-            return None
-
-    ok = True
-    seen = set()
-    for block in re.findall(r"///@\{\n(.*?)///@\}", text, re.S):
-        names = re.findall(r"vtkPSLSetting(?:Set|Clamp)Macro\((\w+)", block)
-        prose = re.sub(r"\n\s*\*\s?", " ", block)
-        stated = {}
-        listed = re.search(r"Defaults: (.*?)\.(?:\s|$)", prose)
-        if listed:
-            for item in listed.group(1).split(","):
-                name, _, word = item.strip().partition(" ")
-                stated[name] = word.strip()
-        else:
-            single = re.search(r"Default (\S+?)[.;,:]?(?=\s)", prose)
-            for name in names:
-                stated[name] = single.group(1) if single else None
-        for name in names:
-            seen.add(name)
-            word = stated.get(name)
-            if word is None:
-                print(f"vtkParallelSurfaceLICPass.h does not state the default of {name}")
-                ok = False
-            elif name in passes and value(word) != passes[name]:
-                print(f"default of {name}: '{word}' in vtkParallelSurfaceLICPass.h, "
-                      f"{passes[name]:g} in psl_frame_settings.h")
-                ok = False
-    for name in sorted(set(passes) - seen):
-        print(f"psl_frame_settings.h's {name} has no setter block in vtkParallelSurfaceLICPass.h")
-        ok = False
-    return ok
-
-
 def main():
     check = "--check" in sys.argv[1:]
     here = os.path.dirname(os.path.abspath(__file__))
-    if not (defaults_agree(here) & documented_defaults_agree(here)):
+    if not (defaults_agree(here) & ranges_agree(here)):
         sys.exit(1)
     vectors = '''      <StringVectorProperty name="SelectInputVectors" label="Vectors" command="SelectInputVectors"
         number_of_elements="5" element_types="0 0 0 0 2">

@@ -35,8 +35,9 @@
 
 #include "psl_frame_settings.h" // for psl::FrameSettings
 
-// Set/Get of a setting kept in Settings (psl_frame_settings.h, where its default is): what
-// vtkSetMacro, vtkSetClampMacro and vtkGetMacro do for a member, on this->Settings.<name>.
+// Set/Get of a setting kept in Settings (psl_frame_settings.h, where its default and its range
+// are): what vtkSetMacro, vtkSetClampMacro and vtkGetMacro do for a member, on
+// this->Settings.<name>.
 #define vtkPSLSettingGetMacro(name, type)                                                          \
   virtual type Get##name()                                                                         \
   {                                                                                                \
@@ -51,10 +52,12 @@
       this->Modified();                                                                            \
     }                                                                                              \
   }
-#define vtkPSLSettingClampMacro(name, type, lo, hi)                                                \
+#define vtkPSLSettingClampMacro(name, type)                                                        \
   virtual void Set##name(type _arg)                                                                \
   {                                                                                                \
-    const type _v = _arg < (lo) ? (lo) : (_arg > (hi) ? (hi) : _arg);                              \
+    const type _v = _arg < psl::range::name##Min                                                   \
+                      ? psl::range::name##Min                                                      \
+                      : (_arg > psl::range::name##Max ? psl::range::name##Max : _arg);             \
     if (this->Settings.name != _v)                                                                 \
     {                                                                                              \
       this->Settings.name = _v;                                                                    \
@@ -63,11 +66,11 @@
   }                                                                                                \
   virtual type Get##name##MinValue()                                                               \
   {                                                                                                \
-    return (lo);                                                                                   \
+    return psl::range::name##Min;                                                                  \
   }                                                                                                \
   virtual type Get##name##MaxValue()                                                               \
   {                                                                                                \
-    return (hi);                                                                                   \
+    return psl::range::name##Max;                                                                  \
   }
 
 #include <iosfwd>  // for std::ostream
@@ -182,7 +185,7 @@ public:
   /**
    * Integration steps in each direction, clamped to [0, 1000]. Default 40.
    */
-  vtkPSLSettingClampMacro(NumberOfSteps, int, 0, 1000);
+  vtkPSLSettingClampMacro(NumberOfSteps, int);
   vtkPSLSettingGetMacro(NumberOfSteps, int);
   ///@}
 
@@ -200,7 +203,7 @@ public:
    * Integrator: EULER, RK2 (midpoint) or RK4. Default RK2: at the default 0.25 px steps its
    * image is as close to a converged LIC as RK4's, in less time (docs/error-report.md).
    */
-  vtkPSLSettingClampMacro(Integrator, int, EULER, RK4);
+  vtkPSLSettingClampMacro(Integrator, int);
   vtkPSLSettingGetMacro(Integrator, int);
   ///@}
 
@@ -221,7 +224,7 @@ public:
    * half the LIC stage's steps), and the enhanced LIC's second pass is not run (it would smear
    * the streaks both ways; the stage plan says so).
    */
-  vtkPSLSettingClampMacro(Kernel, int, BOX, ORIENTED);
+  vtkPSLSettingClampMacro(Kernel, int);
   vtkPSLSettingGetMacro(Kernel, int);
   ///@}
 
@@ -291,20 +294,20 @@ public:
    * ENHANCE_CONTRAST_OFF): ParaView's link carries a built-in script's setting to ours only when it
    * changes the built-in's value, so a different default would silently differ.
    */
-  vtkPSLSettingClampMacro(EnhanceContrast, int, ENHANCE_CONTRAST_OFF, ENHANCE_CONTRAST_BOTH);
+  vtkPSLSettingClampMacro(EnhanceContrast, int);
   vtkPSLSettingGetMacro(EnhanceContrast, int);
   vtkBooleanMacro(EnhanceContrast, int);
   ///@}
 
   ///@{
   /// The Low/High factors of the LIC and of the colour stretch, each in [0, 1]. Default 0.
-  vtkPSLSettingClampMacro(LowLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingClampMacro(LowLICContrastEnhancementFactor, double);
   vtkPSLSettingGetMacro(LowLICContrastEnhancementFactor, double);
-  vtkPSLSettingClampMacro(HighLICContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingClampMacro(HighLICContrastEnhancementFactor, double);
   vtkPSLSettingGetMacro(HighLICContrastEnhancementFactor, double);
-  vtkPSLSettingClampMacro(LowColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingClampMacro(LowColorContrastEnhancementFactor, double);
   vtkPSLSettingGetMacro(LowColorContrastEnhancementFactor, double);
-  vtkPSLSettingClampMacro(HighColorContrastEnhancementFactor, double, 0.0, 1.0);
+  vtkPSLSettingClampMacro(HighColorContrastEnhancementFactor, double);
   vtkPSLSettingGetMacro(HighColorContrastEnhancementFactor, double);
   ///@}
 
@@ -318,11 +321,11 @@ public:
    * the colour map stays readable under the streaks. MapModeBias is clamped to [-1, 1] (ParaView
    * offers -0.25 .. 0.25). Defaults: ColorMode BLEND, LICIntensity 0.8, MapModeBias 0.
    */
-  vtkPSLSettingClampMacro(ColorMode, int, BLEND, LIGHTNESS);
+  vtkPSLSettingClampMacro(ColorMode, int);
   vtkPSLSettingGetMacro(ColorMode, int);
-  vtkPSLSettingClampMacro(LICIntensity, double, 0.0, 1.0);
+  vtkPSLSettingClampMacro(LICIntensity, double);
   vtkPSLSettingGetMacro(LICIntensity, double);
-  vtkPSLSettingClampMacro(MapModeBias, double, -1.0, 1.0);
+  vtkPSLSettingClampMacro(MapModeBias, double);
   vtkPSLSettingGetMacro(MapModeBias, double);
   ///@}
 
@@ -417,7 +420,7 @@ public:
    * How stripe heights are chosen: STATIC_STRIPES, TIME_BASED or PIXEL_COUNTING. Default
    * PIXEL_COUNTING.
    */
-  vtkPSLSettingClampMacro(LoadBalancing, int, STATIC_STRIPES, PIXEL_COUNTING);
+  vtkPSLSettingClampMacro(LoadBalancing, int);
   vtkPSLSettingGetMacro(LoadBalancing, int);
   ///@}
 
@@ -426,16 +429,16 @@ public:
    * Scale of the buffer-zone height: 1 is the exact reach of the streamlines, 0 switches the zones
    * off and shows the seams of the reference's Figure 2.2. Clamped to [0, 16]. Default 1.
    */
-  vtkPSLSettingClampMacro(BufferZoneScale, double, 0.0, 16.0);
+  vtkPSLSettingClampMacro(BufferZoneScale, double);
   vtkPSLSettingGetMacro(BufferZoneScale, double);
   ///@}
 
   ///@{
   /**
-   * Smallest height of a non-empty stripe, in rows (when the image has enough rows for every rank).
-   * Default 8.
+   * Smallest height of a non-empty stripe, in rows (when the image has enough rows for every rank),
+   * clamped to [1, 4096]. Default 8.
    */
-  vtkPSLSettingClampMacro(MinimumStripeHeight, int, 1, 1 << 20);
+  vtkPSLSettingClampMacro(MinimumStripeHeight, int);
   vtkPSLSettingGetMacro(MinimumStripeHeight, int);
   ///@}
 
@@ -446,7 +449,7 @@ public:
    * on it (the counted shares are corrected by each rank's measured work); much beyond 8 a
    * surface a few pixels wide drops out of the count (docs/error-report.md).
    */
-  vtkPSLSettingClampMacro(PixelCountFactor, int, 1, 64);
+  vtkPSLSettingClampMacro(PixelCountFactor, int);
   vtkPSLSettingGetMacro(PixelCountFactor, int);
   ///@}
 
@@ -458,7 +461,8 @@ public:
    * afterwards; 1 (no memory) converges fastest but follows every frame's jitter
    * (docs/error-report.md).
    */
-  vtkSetClampMacro(TimeBalanceDamping, double, 0.05, 1.0);
+  vtkSetClampMacro(TimeBalanceDamping, double, psl::range::TimeBalanceDampingMin,
+    psl::range::TimeBalanceDampingMax);
   vtkGetMacro(TimeBalanceDamping, double);
   ///@}
 
@@ -574,7 +578,7 @@ public:
    * so are a rank's bricks (their projection does not carry the array). Defaults: Masking 0,
    * MaskArrayName empty.
    */
-  vtkPSLSettingClampMacro(Masking, int, 0, 1);
+  vtkPSLSettingClampMacro(Masking, int);
   vtkPSLSettingGetMacro(Masking, int);
   vtkSetStdStringFromCharMacro(MaskArrayName);
   vtkGetCharFromStdStringMacro(MaskArrayName);
@@ -616,9 +620,11 @@ public:
    * PROGRESSIVE, still frames time their stages (one glFinish a stage) for the model. Defaults:
    * INTERACTIVE_PLAIN, InteractiveBudget 0.3 (clamped to [0.05, 1]).
    */
-  vtkSetClampMacro(InteractiveLIC, int, INTERACTIVE_STILL, INTERACTIVE_PROGRESSIVE);
+  vtkSetClampMacro(
+    InteractiveLIC, int, psl::range::InteractiveLICMin, psl::range::InteractiveLICMax);
   vtkGetMacro(InteractiveLIC, int);
-  vtkSetClampMacro(InteractiveBudget, double, 0.05, 1.0);
+  vtkSetClampMacro(
+    InteractiveBudget, double, psl::range::InteractiveBudgetMin, psl::range::InteractiveBudgetMax);
   vtkGetMacro(InteractiveBudget, double);
   ///@}
 
@@ -656,7 +662,8 @@ public:
    * own cores), -1 (the default) chooses 1 when the host runs more ranks than it has cores
    * (Open MPI's OMPI_COMM_WORLD_LOCAL_SIZE or MPICH's MPI_LOCALNRANKS against the core count).
    */
-  vtkSetClampMacro(SleepWhileWaiting, int, -1, 1);
+  vtkSetClampMacro(
+    SleepWhileWaiting, int, psl::range::SleepWhileWaitingMin, psl::range::SleepWhileWaitingMax);
   vtkGetMacro(SleepWhileWaiting, int);
   ///@}
 

@@ -22,7 +22,7 @@
   X(int, LoadBalancing, 2, 0, 2) \
   X(double, BufferZoneScale, 1.0, 0.0, 16.0) \
   X(int, PixelCountFactor, 8, 1, 64) \
-  X(int, MinimumStripeHeight, 8, 1, 1 << 20) \
+  X(int, MinimumStripeHeight, 8, 1, 4096) \
   X(double, TimeBalanceDamping, 0.75, 0.05, 1.0)
 
 // X(type, member, default): any value

@@ -9,11 +9,12 @@
  * (Write / Read) in the frame's first broadcast. Adding a setting here adds it to the struct,
  * the pass's storage and PrintSelf, the broadcast and the comparison; the pass's header declares
  * its documented setter. Plugin/make_representation_xml.py --check compares the ParaView
- * property defaults, and the defaults that the pass's header documents, with the defaults here.
+ * properties' and the representation's defaults with the defaults here (and their ranges with
+ * PSL_SETTING_RANGES below).
  *
  * Enumerations are stored as int: EnhanceContrast 0 is ENHANCE_CONTRAST_OFF (VTK's values: 1
- * LIC, 3 colour, 4 both), LoadBalancing 2
- * PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX (2 ANIMATED, 3 ORIENTED), ColorMode 0 BLEND.
+ * LIC, 3 colour, 4 both), LoadBalancing 2 PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX
+ * (2 ANIMATED, 3 ORIENTED), ColorMode 0 BLEND.
  */
 #ifndef psl_frame_settings_h
 #define psl_frame_settings_h
@@ -64,7 +65,48 @@
   X(int, Masking, 0)                                                                               \
   X(bool, RobustContrast, false)
 
+/**
+ * PSL_SETTING_RANGES(X) expands X(type, Name, min, max) once per setting that the render pass
+ * clamps on Set<Name> (the frame settings above and the pass's own TimeBalanceDamping,
+ * InteractiveLIC, InteractiveBudget and SleepWhileWaiting): one table of the ranges, which the
+ * pass's setters and Get<Name>MinValue / MaxValue read (psl::range) and
+ * Plugin/make_representation_xml.py --check compares with the ParaView properties' domains and
+ * the representation's clamps. Enumerations give their values' range (Integrator 0..2 EULER..RK4,
+ * Kernel 0..3 BOX..ORIENTED, EnhanceContrast 0..4 VTK's OFF..BOTH, ColorMode 0..2, LoadBalancing
+ * 0..2, InteractiveLIC 0..2).
+ */
+#define PSL_SETTING_RANGES(X)                                                                      \
+  X(int, NumberOfSteps, 0, 1000)                                                                   \
+  X(int, Integrator, 0, 2)                                                                         \
+  X(int, Kernel, 0, 3)                                                                             \
+  X(int, EnhanceContrast, 0, 4)                                                                    \
+  X(double, LowLICContrastEnhancementFactor, 0.0, 1.0)                                             \
+  X(double, HighLICContrastEnhancementFactor, 0.0, 1.0)                                            \
+  X(double, LowColorContrastEnhancementFactor, 0.0, 1.0)                                           \
+  X(double, HighColorContrastEnhancementFactor, 0.0, 1.0)                                          \
+  X(int, ColorMode, 0, 2)                                                                          \
+  X(double, LICIntensity, 0.0, 1.0)                                                                \
+  X(double, MapModeBias, -1.0, 1.0)                                                                \
+  X(int, LoadBalancing, 0, 2)                                                                      \
+  X(double, BufferZoneScale, 0.0, 16.0)                                                            \
+  X(int, MinimumStripeHeight, 1, 4096)                                                             \
+  X(int, PixelCountFactor, 1, 64)                                                                  \
+  X(int, Masking, 0, 1)                                                                            \
+  X(double, TimeBalanceDamping, 0.05, 1.0)                                                         \
+  X(int, InteractiveLIC, 0, 2)                                                                     \
+  X(double, InteractiveBudget, 0.05, 1.0)                                                          \
+  X(int, SleepWhileWaiting, -1, 1)
+
 namespace psl {
+
+/// The ranges of PSL_SETTING_RANGES: range::<Name>Min and range::<Name>Max.
+namespace range {
+#define PSL_SETTING_RANGE_CONSTANTS(type, name, lo, hi)                                            \
+  constexpr type name##Min = lo;                                                                   \
+  constexpr type name##Max = hi;
+PSL_SETTING_RANGES(PSL_SETTING_RANGE_CONSTANTS)
+#undef PSL_SETTING_RANGE_CONSTANTS
+} // namespace range
 
 struct LICMargins;
 
