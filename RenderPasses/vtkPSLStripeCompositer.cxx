@@ -824,18 +824,7 @@ double vtkPSLStripeCompositer::GetRankValue(int rank, const std::string& key) co
 //------------------------------------------------------------------------------
 void vtkPSLStripeCompositer::Trace(const char* what)
 {
-  static const char* dir = std::getenv("PSL_TRACE_DIR");
-  if (!dir || !*dir)
-  {
-    return;
-  }
-  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-  const std::string path = std::string(dir) + "/rank" + std::to_string(rank) + ".log";
-  if (std::FILE* f = std::fopen(path.c_str(), "a"))
-  {
-    std::fprintf(f, "%.6f frame %lld: %s\n", psl::WallSeconds(), this->FrameCount, what);
-    std::fclose(f);
-  }
+  vtkVLogF(CollectiveLogVerbosity, "frame %lld: %s", this->FrameCount, what);
 }
 
 //------------------------------------------------------------------------------

@@ -57,6 +57,7 @@
 
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkCompositer.h"
+#include "vtkLogger.h" // for vtkLogger::Verbosity
 
 #include <cstdint>    // for std::uint8_t
 #include <functional> // for std::function
@@ -244,11 +245,12 @@ public:
   double GetRankValue(int rank, const std::string& key) const;
 
   /**
-   * Append a line (wall time, this rank's frame count, `what`) to PSL_TRACE_DIR/rank<r>.log when
-   * the environment variable PSL_TRACE_DIR names a folder; nothing otherwise. Every collective of
-   * a frame traces its entry, so that a hung run shows where each rank waits.
+   * The vtkLogger verbosity at which every collective of a frame logs its entry ("frame N:
+   * GatherStripes", ...), so that a hung run shows where each rank waits: 5, below ParaView's
+   * categories (TRACE). For example, in every process,
+   * `vtkLogger::LogToFile(path, vtkLogger::APPEND, vtkLogger::VERBOSITY_5)`.
    */
-  void Trace(const char* what);
+  static constexpr vtkLogger::Verbosity CollectiveLogVerbosity = vtkLogger::VERBOSITY_5;
 
   /// Root: the number of ranks whose statistics the last FinishFrame() holds.
   int GetNumberOfRankStats() const { return static_cast<int>(this->RankStats.size()); }
@@ -320,6 +322,8 @@ protected:
 
 private:
   vtkPSLStripeCompositer(const vtkPSLStripeCompositer&) = delete;
+  // log the entry of a collective (CollectiveLogVerbosity)
+  void Trace(const char* what);
   void operator=(const vtkPSLStripeCompositer&) = delete;
 
   bool Place(int rank, const std::uint8_t* data, std::size_t size);

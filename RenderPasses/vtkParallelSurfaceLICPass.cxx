@@ -12,6 +12,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkLogger.h"
 #include "vtkMapper.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -327,7 +328,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   }
 
   I.Compositer->SetController(this->Controller);
-  I.Compositer->Trace("Render begin");
+  vtkVLogF(vtkPSLStripeCompositer::CollectiveLogVerbosity, "Render begin");
   // an interactive frame in PROGRESSIVE mode: a cheaper LIC (the root's settings reach the others)
   const int interactiveMode = this->EffectiveInteractiveLIC();
   const bool progressive = this->InteractiveRender && interactiveMode == INTERACTIVE_PROGRESSIVE;
@@ -380,7 +381,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   this->Internals->Tiles.UseTileCamera(ren, true);
   this->ReportWarnings();
   I.Plan = plan.Text();
-  I.Compositer->Trace("Render end");
+  vtkVLogF(vtkPSLStripeCompositer::CollectiveLogVerbosity, "Render end");
 }
 
 //------------------------------------------------------------------------------

@@ -187,6 +187,13 @@ def start(plugin, outdir=None):
         os.makedirs(outdir, exist_ok=True)
     LoadPlugin(plugin, remote=False)
     pm = servermanager.vtkProcessModule.GetProcessModule()
+    trace = os.environ.get("PSL_TRACE_DIR")
+    if trace:
+        # the collectives each rank enters (vtkPSLStripeCompositer::CollectiveLogVerbosity, 5),
+        # for the harness's report of a hang (retry_x_race.sh)
+        from vtkmodules.vtkCommonCore import vtkLogger
+        vtkLogger.LogToFile(os.path.join(trace, "rank%d.log" % pm.GetPartitionId()),
+                            vtkLogger.APPEND, vtkLogger.VERBOSITY_5)
     return pm.GetPartitionId() == 0, pm.GetNumberOfLocalPartitions()
 
 

@@ -6,7 +6,8 @@
 # about distributed rendering) is reported as "PV-ASSERT", and an attempt that runs longer than
 # PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most about 20) is a hang, reported as
 # "HANG" with its processes, their states and kernel wait channels and the last collectives each
-# rank entered (PSL_TRACE_DIR, written by the compositer); its processes are killed and the test
+# rank entered (PSL_TRACE_DIR: psl_pv_scene.start() logs the compositer's collectives there through
+# vtkLogger); its processes are killed and the test
 # fails. The verdict is the file OK (written by the test script). The last line of every test's
 # output counts the X-display retries, hangs and assertions.
 #   retry_x_race.sh OK COMMAND ARGS...
@@ -22,7 +23,7 @@ trap 'echo "retry_x_race: $XRACES X-display race(s) retried, $HANGS hang(s), $AS
 for attempt in 1 2 3 4 5 6 7 8; do
   rm -f "$OK"
   LOG=$(mktemp)
-  # each rank's trace of the compositer's collectives (vtkPSLStripeCompositer::Trace)
+  # each rank's log of the compositer's collectives (vtkLogger, set up by psl_pv_scene.start())
   PSL_TRACE_DIR=$(mktemp -d)
   export PSL_TRACE_DIR
   setsid "$@" >"$LOG" 2>&1 &
@@ -40,7 +41,7 @@ for attempt in 1 2 3 4 5 6 7 8; do
       echo "   state $(awk '{print $3}' /proc/$p/stat 2>/dev/null), waiting in $(cat /proc/$p/wchan 2>/dev/null)"
     done
     for f in "$PSL_TRACE_DIR"/rank*.log; do
-      [ -f "$f" ] && echo "== $(basename "$f" .log), last collectives: $(tail -n 3 "$f" | tr '\n' ';')"
+      [ -f "$f" ] && echo "== $(basename "$f" .log), last collectives: $(grep -E '\| (frame|Render)' "$f" | tail -n 3 | tr '\n' ';')"
     done
     /bin/kill -TERM -- "-$pid" 2>/dev/null
     sleep 2
