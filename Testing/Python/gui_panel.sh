@@ -46,11 +46,14 @@ win=$(xdotool search --onlyvisible --name "ParaView 5" | head -n 1)
 if [ -n "$win" ]; then
   xdotool windowmove "$win" 0 0 windowsize "$win" 1920 1080
   sleep 2
-  # collapse the source's own properties, scroll the panel down to the display's groups
-  xdotool mousemove 20 620 click 1
+  # the panel's search box: "LIC" (our groups' properties), then collapse the source's own
+  # properties (the slice's plane widget, which the search does not hide): the display's groups
+  # come to the top of the panel (positions in ParaView 5.11's window at 1920x1080)
+  xdotool mousemove 97 568 click 1
+  sleep 0.5
+  xdotool type --delay 80 "LIC"
   sleep 1
-  xdotool mousemove 100 850
-  for _ in 1 2 3 4 5 6 7; do xdotool click 5; sleep 0.2; done
+  xdotool mousemove 15 600 click 1
   sleep 2
   xwd -root -silent >"$OUT/screen.xwd"
 fi
