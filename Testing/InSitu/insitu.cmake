@@ -16,7 +16,8 @@ add_executable(psl_insitu_sim
   "${psl_insitu_dir}/psl_insitu_sim.cxx"
   "${psl_insitu_dir}/psl_insitu_adaptor.cxx")
 target_link_libraries(psl_insitu_sim PRIVATE
-  ParaView::Catalyst ParaView::PythonCatalyst VTK::ParallelMPI VTK::CommonDataModel MPI::MPI_C)
+  ParaView::Catalyst ParaView::PythonCatalyst ParaView::RemotingCore VTK::ParallelMPI
+  VTK::CommonDataModel MPI::MPI_C)
 set_target_properties(psl_insitu_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 if (NOT PSL_MPIEXEC OR NOT EXISTS "/usr/bin/python3")
@@ -27,7 +28,9 @@ endif ()
 # OUT.ok, written by the check only if it holds.
 set(psl_insitu_script "${psl_insitu_dir}/catalyst_sim_lic.py")
 set(psl_insitu_check /usr/bin/python3 "${psl_insitu_dir}/psl_insitu_check.py")
-set(psl_insitu_run --grid 64 8 32 --steps 6 --substeps 4 --script "${psl_insitu_script}")
+# (--disable-xdisplay-test: see Testing/Python/stagger.sh)
+set(psl_insitu_run --grid 64 8 32 --steps 6 --substeps 4 --script "${psl_insitu_script}"
+  --disable-xdisplay-test)
 set(psl_insitu_env "PSL_PLUGIN=${psl_plugin_file}" "LP_NUM_THREADS=2")
 # psl_insitu_test(NAME NP OUTDIR CHECK-ARGS... [SIM sim args...] [ENV VAR=VALUE...])
 function (psl_insitu_test name np out)

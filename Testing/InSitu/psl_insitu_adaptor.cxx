@@ -1,6 +1,7 @@
 // The Catalyst adaptor of the in situ mini-simulation: see psl_insitu_adaptor.h.
 #include "psl_insitu_adaptor.h"
 
+#include <vtkCLIOptions.h>
 #include <vtkCPDataDescription.h>
 #include <vtkCPInputDataDescription.h>
 #include <vtkCPProcessor.h>
@@ -10,6 +11,8 @@
 #include <vtkMPI.h> // vtkMPICommunicatorOpaqueComm
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkProcessModule.h>
+#include <vtkRemotingCoreConfiguration.h>
 #include <vtkSmartPointer.h>
 
 #include <cstdio>
@@ -27,6 +30,26 @@ vtkSmartPointer<vtkDoubleArray> WrapArray(
   array->SetNumberOfComponents(components);
   array->SetArray(data, n * components, /*save*/ 1);
   return array;
+}
+
+// ParaView's --disable-xdisplay-test, given after Catalyst started ParaView (vtkCPProcessor
+// parses no command line of ours) and before the script's first view asks for the capabilities
+bool SkipXDisplayTest()
+{
+  vtkNew<vtkCLIOptions> cli;
+  cli->SetAllowExtras(true);
+  if (!vtkRemotingCoreConfiguration::GetInstance()->PopulateOptions(
+        cli, vtkProcessModule::PROCESS_BATCH))
+  {
+    return false;
+  }
+  char name[] = "psl_insitu_sim";
+  char flag[] = "--disable-xdisplay-test";
+  char* args[] = { name, flag, nullptr };
+  int argc = 2;
+  char** argv = args;
+  return cli->Parse(argc, argv) &&
+         vtkRemotingCoreConfiguration::GetInstance()->GetDisableXDisplayTests();
 }
 
 vtkSmartPointer<vtkImageData> MakeGrid(const PslInSituPiece& piece)
@@ -68,7 +91,7 @@ PslInSituAdaptor::~PslInSituAdaptor()
   this->Finalize();
 }
 
-bool PslInSituAdaptor::Initialize(MPI_Comm comm, const std::string& script)
+bool PslInSituAdaptor::Initialize(MPI_Comm comm, const std::string& script, bool skipXDisplayTest)
 {
   this->Finalize();
   this->State = new Internals;
@@ -82,6 +105,10 @@ bool PslInSituAdaptor::Initialize(MPI_Comm comm, const std::string& script)
   {
     vtkMPICommunicatorOpaqueComm opaque(&comm);
     this->State->Processor->Initialize(opaque);
+  }
+  if (skipXDisplayTest && !SkipXDisplayTest())
+  {
+    std::fprintf(stderr, "psl_insitu: could not switch ParaView's X display test off\n");
   }
   vtkNew<vtkCPPythonScriptV2Pipeline> pipeline;
   if (!pipeline->Initialize(script.c_str()))

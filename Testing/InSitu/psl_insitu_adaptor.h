@@ -33,7 +33,11 @@ public:
 
   // Starts Catalyst on `comm` with the v2 script `script`; false (and a message on stderr) when
   // the script cannot be loaded: the simulation then runs on without in situ output.
-  bool Initialize(MPI_Comm comm, const std::string& script);
+  // `skipXDisplayTest`: ParaView's --disable-xdisplay-test. Under one Xvfb, a rank whose X
+  // display test loses the connection race turns remote rendering off for itself alone, and the
+  // first render's data delivery then deadlocks (docs/reliability.md); without the test every
+  // rank reports the same, and a lost connection fails where the render window opens.
+  bool Initialize(MPI_Comm comm, const std::string& script, bool skipXDisplayTest = false);
   // Hands the piece to Catalyst for step `step` at `time`; false when Catalyst reported a
   // failure (the caller goes on). Every rank must call it, with an empty piece if need be.
   bool CoProcess(const PslInSituPiece& piece, double time, int step);

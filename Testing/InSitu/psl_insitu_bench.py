@@ -33,7 +33,7 @@ def run(a, ranks, rep, work):
                PSL_PLUGIN=a.plugin, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     sim = [a.sim, "--grid"] + [str(v) for v in a.grid] + [
         "--steps", str(a.steps), "--substeps", str(a.substeps), "--output", out,
-        "--script", os.path.join(HERE, "catalyst_sim_lic.py")]
+        "--script", os.path.join(HERE, "catalyst_sim_lic.py"), "--disable-xdisplay-test"]
     if ranks > 1:
         sim = ["mpiexec", "--oversubscribe", "-x", "DISPLAY", "-x", "LP_NUM_THREADS", "-x",
                "PSL_INSITU_REPRESENTATION", "-x", "PSL_PLUGIN", "-np", str(ranks), "sh",

@@ -11,6 +11,7 @@
 //
 // --no-vectors-step K: step K's piece has no "velocity" on any rank (bad input for the script);
 // --empty-step K: step K's piece is empty on the ranks of --empty-ranks (default 1).
+// --disable-xdisplay-test: ParaView's option of that name (psl_insitu_adaptor.h says why).
 // Rank 0 writes DIR/timings.csv: per step the solver's and Catalyst's time (MPI_Wtime, the
 // maximum over the ranks), and prints a summary. The exit code is 0 unless MPI itself fails.
 #include "psl_insitu_adaptor.h"
@@ -38,6 +39,7 @@ struct Options
   int NoVectorsStep = -1;
   int EmptyStep = -1;
   std::set<int> EmptyRanks = { 1 };
+  bool SkipXDisplayTest = false;
 };
 
 bool ParseOptions(int argc, char** argv, Options& o)
@@ -59,6 +61,8 @@ bool ParseOptions(int argc, char** argv, Options& o)
       o.Script = argv[++a];
     else if (arg == "--no-vectors-step" && more)
       o.NoVectorsStep = std::atoi(argv[++a]);
+    else if (arg == "--disable-xdisplay-test")
+      o.SkipXDisplayTest = true;
     else if (arg == "--empty-step" && more)
       o.EmptyStep = std::atoi(argv[++a]);
     else if (arg == "--empty-ranks" && more)
@@ -269,7 +273,7 @@ int main(int argc, char** argv)
       std::fprintf(stderr,
         "usage: psl_insitu_sim --script S.py --output DIR [--steps N] [--grid NX "
         "NY NZ (NZ >= ranks)] [--substeps S] [--no-vectors-step K] [--empty-step "
-        "K] [--empty-ranks R,R]\n");
+        "K] [--empty-ranks R,R] [--disable-xdisplay-test]\n");
     MPI_Finalize();
     return 2;
   }
@@ -281,7 +285,7 @@ int main(int argc, char** argv)
   // the script's output folder (catalyst_sim_lic.py reads it)
   setenv("PSL_INSITU_OUTPUT", o.Output.c_str(), 1);
   if (!o.Script.empty())
-    adaptor.Initialize(MPI_COMM_WORLD, o.Script);
+    adaptor.Initialize(MPI_COMM_WORLD, o.Script, o.SkipXDisplayTest);
   std::vector<double> solve, catalyst;
   for (int step = 0; step < o.Steps; ++step)
   {
