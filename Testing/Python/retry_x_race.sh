@@ -61,7 +61,8 @@ for attempt in 1 2 3 4 5 6 7 8; do
     exit 0
   fi
   # ParaView's own disagreement between the ranks about distributed rendering, before our pass
-  # draws (the same family as the rare delivery hang): reported as PV-ASSERT and run again
+  # draws (one rank's X display test lost its connection: docs/reliability.md): reported as
+  # PV-ASSERT, and the test fails (never retried)
   if grep -q "vtkPVRenderView::Render(bool, bool): Assertion" "$LOG"; then
     rm -f "$LOG"
     echo "PV-ASSERT: attempt $attempt: ParaView's vtkPVRenderView::Render assertion (the ranks"
