@@ -20,14 +20,14 @@ target_link_libraries(psl_insitu_sim PRIVATE
   VTK::CommonDataModel MPI::MPI_C)
 set_target_properties(psl_insitu_sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
-if (NOT PSL_MPIEXEC OR NOT EXISTS "/usr/bin/python3")
+if (NOT PSL_MPIEXEC OR NOT PSL_PVPYTHON)
   return ()
 endif ()
-# A small run: 64 x 8 x 32 points, 6 steps of 400 x 300 images; the checks (numpy and PIL) run
-# with /usr/bin/python3. Every run gets its own output folder; each test's verdict is
-# OUT.ok, written by the check only if it holds.
+# A small run: 64 x 8 x 32 points, 6 steps of 400 x 300 images; the checks run with pvpython
+# (numpy and Testing/Python/psl_image_compare.py). Every run gets its own output folder; each
+# test's verdict is OUT.ok, written by the check only if it holds.
 set(psl_insitu_script "${psl_insitu_dir}/catalyst_sim_lic.py")
-set(psl_insitu_check /usr/bin/python3 "${psl_insitu_dir}/psl_insitu_check.py")
+set(psl_insitu_check "${PSL_PVPYTHON}" "${psl_insitu_dir}/psl_insitu_check.py")
 # (--disable-xdisplay-test: see Testing/Python/stagger.sh)
 set(psl_insitu_run --grid 64 8 32 --steps 6 --substeps 4 --script "${psl_insitu_script}"
   --disable-xdisplay-test)

@@ -1,4 +1,4 @@
-"""The check of an in situ run (Testing/InSitu/insitu.cmake; /usr/bin/python3: numpy and PIL).
+"""The check of an in situ run (Testing/InSitu/insitu.cmake; pvpython: numpy and the tests' psl_image_compare).
 
     psl_insitu_check.py OUT --ranks N --steps S [--reference DIR] [--no-lic-steps K,K|all]
                         [--warned-steps K,K|all] [--empty-step K] [--period P]
@@ -28,7 +28,9 @@ import re
 import sys
 
 import numpy as np
-from PIL import Image
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "Python"))
+import psl_image_compare as pic  # noqa: E402
 
 
 def steps_option(text, steps):
@@ -39,20 +41,8 @@ def steps_option(text, steps):
     return {int(v) for v in text.split(",")}
 
 
-def read(path):
-    return np.asarray(Image.open(path).convert("RGB"), dtype=np.int32)
-
-
 def covered(img):
     return img.max(axis=2) > 0
-
-
-def contrast(img):
-    """Mean |difference| (1/255) of horizontally adjacent covered pixels' grey values."""
-    g = img.mean(axis=2)
-    c = covered(img)
-    inner = c[:, 1:] & c[:, :-1]
-    return float(np.abs(g[:, 1:] - g[:, :-1])[inner].mean()) if inner.any() else 0.0
 
 
 def frame_reports(log):
@@ -102,11 +92,11 @@ def main():
     check("every rank reported every frame", not absent, "absent (rank, step): %s" % absent[:8])
     if missing:
         return finish(out, results)
-    images = [read(q) for q in paths]
-    lic_contrast = [contrast(images[k]) for k in range(n) if k not in no_lic]
+    images = [pic.read_png(q) for q in paths]
+    lic_contrast = [pic.neighbour_contrast(images[k]) for k in range(n) if k not in no_lic]
     lic_level = float(np.median(lic_contrast)) if lic_contrast else 0.0
     for k in range(n):
-        c = contrast(images[k])
+        c = pic.neighbour_contrast(images[k])
         if k in no_lic:
             limit = lic_level / 3 if lic_contrast else 2.0
             check("frame %d: a plain surface (no LIC)" % k, covered(images[k]).sum() > 1000 and c < limit,
@@ -140,7 +130,7 @@ def compare_reference(a, images, no_lic, check):
         if not os.path.exists(ref_path):
             check("frame %d against the 1-rank run's" % k, False, "no %s" % ref_path)
             continue
-        ref = read(ref_path)
+        ref = pic.read_png(ref_path)
         if ref.shape != img.shape:
             check("frame %d against the 1-rank run's" % k, False, "sizes differ")
             continue
