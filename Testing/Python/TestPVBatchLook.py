@@ -9,8 +9,10 @@ rendered as "Surface", as the built-in "Surface LIC" and as ours with the same p
 EnhanceContrast Off and Color Only. Per image, over the pixels the Surface image covers: the
 CIELAB lightness mean and standard deviation, and the mean HSV saturation relative to the
 Surface image's. Checks, per case: ours within 15% of the built-in's lightness mean and
-deviation, and its relative saturation within 0.1 of the built-in's (one case, KNOWN_GAPS, is
-outside and only reported). Also measured and written:
+deviation, and its relative saturation within 0.1 of the built-in's. One case, KNOWN_GAPS, is
+outside with the default noise and only reported: the built-in's stored noise texture gives its
+LIC a longer bright tail, which widens its min-max colour stretch; that case is checked again
+with GenerateNoiseTexture on (the same noise for both). Also measured and written:
 ours with RobustContrast (the crisper look, not checked), and the effect of MinNoiseValue 0.4 /
 MaxNoiseValue 0.6 with GenerateNoiseTexture on (ours must change in the built-in's direction,
 by an effect within 2x of the built-in's). Writes OUTDIR/look.json, OUTDIR/look.png (side by
@@ -97,6 +99,14 @@ for scene_name, build in (("slice", slice_scene), ("sphere", sphere_scene), ("fo
             disp.RobustContrast = 1
             paths["crisp"] = psl_pv_scene.screenshot(view, outdir, tag + "_crisp")
             disp.RobustContrast = 0
+            if tag in KNOWN_GAPS:
+                # the same noise for both (the generated one): the gap is the built-in's stored
+                # default noise texture, whose LIC has a longer bright tail (docs/drop-in.md)
+                disp.GenerateNoiseTexture = 1
+                for who, rep in (("builtin_gen", "Surface LIC"), ("ours_gen", "Parallel Surface LIC")):
+                    set_mode(disp, rep, color_mode, contrast)
+                    paths[who] = psl_pv_scene.screenshot(view, outdir, tag + "_" + who)
+                disp.GenerateNoiseTexture = 0
             table[tag] = paths
             if scene_name == "sphere" and contrast == "Off":
                 figure.append((tag, surface, paths))
@@ -141,6 +151,15 @@ if root:
                                 o["L_mean"], b["L_mean"], o["L_sd"], b["L_sd"], o["saturation"],
                                 b["saturation"], m["crisp"]["L_mean"], m["crisp"]["L_sd"],
                                 m["crisp"]["saturation"])))
+            if known:
+                b, o = m["builtin_gen"], m["ours_gen"]
+                ok = (abs(o["L_mean"] - b["L_mean"]) <= 0.15 * b["L_mean"] and
+                      abs(o["L_sd"] - b["L_sd"]) <= 0.15 * b["L_sd"] and
+                      abs(o["saturation"] - b["saturation"]) <= 0.1)
+                results.append(("%s, both with GenerateNoiseTexture: ours like the built-in" % tag,
+                                ok, "L* mean %.1f / %.1f, sd %.1f / %.1f, saturation %.2f / %.2f" % (
+                                    o["L_mean"], b["L_mean"], o["L_sd"], b["L_sd"],
+                                    o["saturation"], b["saturation"])))
         noise = noises[scene_name]
         effect = {}
         for who, (a, b) in noise.items():
