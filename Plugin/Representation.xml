@@ -177,7 +177,7 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Generated noise: the value of the grains without an impulse. Default 0.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="NoiseGeneratorSeed" label="Noise Generator Seed" command="SetNoiseSeed"
+      <IntVectorProperty name="NoiseGeneratorSeed" label="Noise Generator Seed" command="SetNoiseGeneratorSeed"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />
         <Documentation>Seed of the white noise that the LIC convolves. Default 1.</Documentation>

@@ -88,7 +88,7 @@ PROPS = [
      "Impulse Noise Probability", "Generated noise: the probability that a grain takes a value (otherwise the background value): below 1, sparse impulse noise. Default 1."),
     ("Double", "ImpulseNoiseBackgroundValue", "SetImpulseNoiseBackgroundValue", "0", '<DoubleRangeDomain name="range" min="0" max="1" />',
      "Impulse Noise Background Value", "Generated noise: the value of the grains without an impulse. Default 0."),
-    ("Int", "NoiseGeneratorSeed", "SetNoiseSeed", "1", '<IntRangeDomain name="range" min="0" />',
+    ("Int", "NoiseGeneratorSeed", "SetNoiseGeneratorSeed", "1", '<IntRangeDomain name="range" min="0" />',
      "Noise Generator Seed", "Seed of the white noise that the LIC convolves. Default 1."),
     ("Int", "MaskOnSurface", "SetMaskOnSurface", "1", '<BooleanDomain name="bool" />',
      "Mask On Surface", "Masking, as the built-in's: compare the threshold with the magnitude of the vector's part along the surface in the screen plane (on) or of the vector itself (off). Default on."),
@@ -164,7 +164,7 @@ CXX = {
     "NumberOfNoiseLevels": ("int", "NumberOfNoiseLevels", "1024", None, "SetNumberOfNoiseLevels"),
     "ImpulseNoiseProbability": ("double", "ImpulseNoiseProbability", "1.0", None, "SetImpulseNoiseProbability"),
     "ImpulseNoiseBackgroundValue": ("double", "ImpulseNoiseBackgroundValue", "0.0", None, "SetImpulseNoiseBackgroundValue"),
-    "NoiseGeneratorSeed": ("int", "NoiseSeed", "1", None, None),
+    "NoiseGeneratorSeed": ("int", "NoiseGeneratorSeed", "1", None, "SetNoiseGeneratorSeed"),
     "LoadBalancing": ("int", "LoadBalancing", "2", ("0", "2"), "SetLoadBalancing"),
     "BufferZoneScale": ("double", "BufferZoneScale", "1.0", ("0.0", "16.0"), "SetBufferZoneScale"),
     "PixelCountFactor": ("int", "PixelCountFactor", "8", ("1", "64"), "SetPixelCountFactor"),
@@ -273,7 +273,9 @@ def settings_header():
         t, m, d, clamp, setter = cx
         (clamped if clamp else plain).append(row(t, m, d, clamp))
         if setter:
-            forwarded.append("  X(%s, %s)" % (m, setter))
+            # the parallel frame's settings are the pass's vtkPSLParallelSettings'
+            owner = "GetParallelSettings()->" if setter[3:] in PARALLEL else ""
+            forwarded.append("  X(%s, %s%s)" % (m, owner, setter))
     def macro(name, rows, doc):
         body = " \\\n".join(rows)
         return "// %s\n#define %s(X) \\\n%s\n" % (doc, name, body)
@@ -326,14 +328,22 @@ def number(text):
     return float(text)
 
 
+# The settings of vtkPSLParallelSettings (the pass's GetParallelSettings()) rather than the pass's.
+PARALLEL = {"LoadBalancing", "BufferZoneScale", "PixelCountFactor", "MinimumStripeHeight",
+            "TimeBalanceDamping"}
+
+
 def pass_defaults(here):
-    """The render pass's defaults: PSL_FRAME_SETTINGS, X(type, Name, default)."""
-    return {n: number(v[0]) for _, n, v in core_table(here, "PSL_FRAME_SETTINGS")}
+    """The render pass's defaults: PSL_LIC_SETTINGS and PSL_PARALLEL_FRAME_SETTINGS (the
+    parallel settings object's), X(type, Name, default)."""
+    rows = core_table(here, "PSL_LIC_SETTINGS") + core_table(here, "PSL_PARALLEL_FRAME_SETTINGS")
+    return {n: number(v[0]) for _, n, v in rows}
 
 
 def pass_ranges(here):
     """The ranges the pass clamps its settings to: PSL_SETTING_RANGES, X(type, Name, min, max)."""
-    return {n: (number(v[0]), number(v[1])) for _, n, v in core_table(here, "PSL_SETTING_RANGES")}
+    rows = core_table(here, "PSL_SETTING_RANGES") + core_table(here, "PSL_LOCAL_SETTING_RANGES")
+    return {n: (number(v[0]), number(v[1])) for _, n, v in rows}
 
 
 def ranges_agree(here):

@@ -32,6 +32,8 @@ endforeach ()
 vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
   CLASSES
     vtkParallelSurfaceLICPass
+    vtkPSLFrameReport
+    vtkPSLParallelSettings
     vtkPSLStripeCompositer
     vtkPSLSurfaceInput
     vtkPSLSurfaceGeometry
@@ -51,8 +53,6 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLTiledScreenshot.cxx
     vtkPSLTranslucentSurfaces.cxx
     ${psl_shader_sources}
-  HEADERS
-    Core/psl_frame_settings.h
   PRIVATE_HEADERS
     vtkPSLColorVectors.h
     vtkPSLGLUtilities.h
@@ -64,7 +64,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     ${psl_shader_headers})
 # psl_core is static: linked into the module, not part of its exported interface
 vtk_module_link(ParallelSurfaceLIC::RenderPasses PRIVATE "$<BUILD_INTERFACE:psl_core>")
-# The pass's header holds its settings in a psl::FrameSettings (Core/psl_frame_settings.h, header
-# only for the module's users), so the module's users see that one Core header.
+# The Core headers are the module's own (no public header includes one); the tests, benchmarks and
+# the plugin in this tree read them through the build interface.
 vtk_module_include(ParallelSurfaceLIC::RenderPasses
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

@@ -35,10 +35,10 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
   // Every rank calls the compositer's collectives below in the same order, whatever fails.
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer* C = I.Compositer;
-  const int rank = P->Controller->GetLocalProcessId();
+  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
   vtkRenderer* ren = s->GetRenderer();
   std::string error; // this rank's failure, if any
-  C->SetController(P->Controller);
+  C->SetController(P->Internals->Parallel->GetController());
   C->SetSleepWhileWaiting(P->SleepsWhileWaiting());
   I.ParallelActive = true;
 
@@ -50,13 +50,13 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
   const psl::RowRange own = C->GetOwnRows(), proj = C->GetProjectedRows();
 
   // ---- 3. the root draws the other props of the whole frame (or every rank its own) ----
-  if (rank == 0 || P->OtherPropsOnEveryRank)
+  if (rank == 0 || P->Internals->Parallel->GetOtherPropsOnEveryRank())
   {
     I.Tic(P->Measure());
     P->RenderDelegate(s2, true);
     I.Toc(P->Measure(), "delegate");
     plan.Add("delegate", psl::StageStatus::Ran)
-      << (P->OtherPropsOnEveryRank
+      << (P->Internals->Parallel->GetOtherPropsOnEveryRank()
              ? "ran (this rank's other props; an image compositor merges the ranks)"
              : "ran (root: the other props of the whole frame)");
   }
@@ -69,7 +69,7 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
   // ---- 3b. sort-last: project this rank's bricks or pieces, exchange, depth-composite ----
   bool bricked = false;
   bool errorEverywhere = false; // a failure in the exchange leaves pieces missing in any stripe
-  if (P->Settings.BrickedVectorField || P->Settings.DistributedSurfaces)
+  if (P->Internals->Settings.BrickedVectorField || P->Internals->Settings.DistributedSurfaces)
   {
     const bool before = error.empty();
     bricked = this->ExchangeBrickPieces(ren, W, H, error, plan);
@@ -136,7 +136,7 @@ void vtkPSLParallelFrame::BeginParallelFrame(
   vtkRenderer* ren, int& W, int& H, std::string& error, psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  const int rank = P->Controller->GetLocalProcessId();
+  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
   int w = 0, h = 0, x0 = 0, y0 = 0;
   P->Internals->Tiles.FrameViewport(ren, w, h, x0, y0);
   W = w;
@@ -146,7 +146,7 @@ void vtkPSLParallelFrame::BeginParallelFrame(
   bool differed = false;
   I.Tic(false);
   I.Compositer->BeginFrame(
-    ren->GetActiveCamera(), W, H, settings, P->Settings.LoadBalancing, differed);
+    ren->GetActiveCamera(), W, H, settings, P->Internals->Settings.LoadBalancing, differed);
   I.Toc(false, "sync");
   if (differed)
   {
@@ -162,8 +162,9 @@ void vtkPSLParallelFrame::BeginParallelFrame(
             " differs from the root's " + std::to_string(W) + "x" + std::to_string(H);
   }
   plan.Add("sort-first", psl::StageStatus::Note)
-    << "on (rank " << rank << " of " << P->Controller->GetNumberOfProcesses() << ", " << W << "x"
-    << H << ")";
+    << "on (rank " << rank << " of "
+    << P->Internals->Parallel->GetController()->GetNumberOfProcesses() << ", " << W << "x" << H
+    << ")";
 }
 
 //------------------------------------------------------------------------------
@@ -172,15 +173,15 @@ void vtkPSLParallelFrame::PlanParallelStripes(
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer::StripeRequest r;
-  r.Balancing = P->Settings.LoadBalancing;
-  r.Distributed = P->Settings.DistributedSurfaces;
+  r.Balancing = P->Internals->Settings.LoadBalancing;
+  r.Distributed = P->Internals->Settings.DistributedSurfaces;
   r.Width = W;
   r.Height = H;
-  r.MinimumHeight = P->Settings.MinimumStripeHeight;
-  r.PixelCountFactor = P->Settings.PixelCountFactor;
-  r.TimeBalanceDamping = P->TimeBalanceDamping;
+  r.MinimumHeight = P->Internals->Settings.MinimumStripeHeight;
+  r.PixelCountFactor = P->Internals->Settings.PixelCountFactor;
+  r.TimeBalanceDamping = P->Internals->Parallel->GetTimeBalanceDamping();
   // the enhanced LIC's first pass takes its halo rows from the neighbours (PlanHalo)
-  const psl::LICMargins margins = psl::MarginsOf(P->Settings, true);
+  const psl::LICMargins margins = psl::MarginsOf(P->Internals->Settings, true);
   r.ZoneRows = margins.Zone;
   r.HaloRows = margins.Halo;
   // the pixel count (root, or every rank with distributed surfaces) is the "count" stage; the
@@ -209,9 +210,12 @@ void vtkPSLParallelFrame::PlanParallelStripes(
 int vtkPSLParallelFrame::ExpectedReductions() const
 {
   // one histogram reduction per stretch: the enhanced LIC's first pass, the LIC, the colour
-  return (P->Settings.EnhancedLIC ? 1 : 0) + (psl::StretchesLIC(P->Settings) ? 1 : 0) +
-         (P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_COLOR ||
-           P->Settings.EnhanceContrast == vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_BOTH);
+  return (P->Internals->Settings.EnhancedLIC ? 1 : 0) +
+         (psl::StretchesLIC(P->Internals->Settings) ? 1 : 0) +
+         (P->Internals->Settings.EnhanceContrast ==
+             vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_COLOR ||
+           P->Internals->Settings.EnhanceContrast ==
+             vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_BOTH);
 }
 
 //------------------------------------------------------------------------------
@@ -239,7 +243,7 @@ bool vtkPSLParallelFrame::RenderStripe(vtkRenderer* ren, const psl::RowRange& ow
     {
       throw std::runtime_error(error);
     }
-    const bool root = P->Controller->GetLocalProcessId() == 0;
+    const bool root = P->Internals->Parallel->GetController()->GetLocalProcessId() == 0;
     return P->RenderLICStages(ren, own, proj,
       bricked ? psl::FieldMode::FromField : psl::FieldMode::Project, !root, plan, error);
   }
@@ -255,7 +259,7 @@ bool vtkPSLParallelFrame::ReadBackStripe(int W, const psl::RowRange& own, const 
   bool ran, std::string& error, psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  const int rank = P->Controller->GetLocalProcessId();
+  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
   std::vector<unsigned char>& rgba = I.Scratch.StripeRGBA;
   std::vector<float>& depth = I.Scratch.StripeDepth;
   rgba.clear();
@@ -290,21 +294,21 @@ psl::RankReport vtkPSLParallelFrame::MakeReport(const psl::RowRange& own, const 
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   psl::RankReport rep;
-  rep.Rank = P->Controller->GetLocalProcessId();
+  rep.Rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
   rep.OwnBegin = own.Begin;
   rep.OwnEnd = own.End;
   rep.ProjBegin = proj.Begin;
   rep.ProjEnd = proj.End;
   rep.CpuTimes = I.CpuTimes;
   rep.WallTimes = I.Times;
-  if (P->Settings.LoadBalancing == vtkParallelSurfaceLICPass::TIME_BASED && ran &&
+  if (P->Internals->Settings.LoadBalancing == vtkPSLParallelSettings::TIME_BASED && ran &&
       static_cast<int>(I.Stripe->GetRowCoverage().size()) == own.End - own.Begin &&
       !I.Stripe->GetRowCoverage().empty() && I.Stripe->GetRowCoverage()[0] >= 0)
   {
     rep.Profile = I.Stripe->GetRowCoverage();
   }
   // memory: the vector field this rank holds (3D textures and host arrays) and its peak RSS
-  for (vtkImageData* v : (P->Settings.BrickedVectorField
+  for (vtkImageData* v : (P->Internals->Settings.BrickedVectorField
                             ? P->LocalBricks()
                             : std::vector<vtkImageData*>(P->VectorVolume ? 1 : 0, P->VectorVolume)))
   {
@@ -388,7 +392,7 @@ void vtkPSLParallelFrame::ShareImage(psl::StagePlan& plan)
   {
     return;
   }
-  const bool root = P->Controller->GetLocalProcessId() == 0;
+  const bool root = P->Internals->Parallel->GetController()->GetLocalProcessId() == 0;
   std::vector<unsigned char>& rgba = I.Scratch.ImageRGBA;
   std::vector<float>& depth = I.Scratch.ImageDepth;
   bool share = true;
@@ -414,7 +418,8 @@ void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* 
   psl::StagePlan& plan)
 {
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  const bool draws = P->Controller->GetLocalProcessId() == 0 || P->OtherPropsOnEveryRank;
+  const bool draws = P->Internals->Parallel->GetController()->GetLocalProcessId() == 0 ||
+                     P->Internals->Parallel->GetOtherPropsOnEveryRank();
   I.Warning = warnings;
   I.Error = status;
   while (!I.Error.empty() && I.Error.back() == '\n')
@@ -461,11 +466,11 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   // Every rank reaches every collective below, whatever fails locally.
   vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer* C = I.Compositer;
-  const int rank = P->Controller->GetLocalProcessId();
+  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
   // Distributed surfaces: each rank projects its own pieces of the LIC surfaces, all of them
   // (with the whole vector volume, or point vectors), and the pieces are composited as below.
-  const bool distributed = P->Settings.DistributedSurfaces;
-  if (distributed && P->Settings.BrickedVectorField && rank == 0)
+  const bool distributed = P->Internals->Settings.DistributedSurfaces;
+  if (distributed && P->Internals->Settings.BrickedVectorField && rank == 0)
   {
     vtkWarningWithObjectMacro(P,
       "BrickedVectorField is ignored with DistributedSurfaces (a rank's surface "

@@ -254,6 +254,7 @@ public:
 
   /// Root: the number of ranks whose statistics the last FinishFrame() holds.
   int GetNumberOfRankStats() const { return static_cast<int>(this->RankStats.size()); }
+  const std::vector<std::map<std::string, double>>& GetRankStats() const { return this->RankStats; }
 
   ///@{
   /**

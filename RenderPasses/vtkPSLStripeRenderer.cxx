@@ -112,9 +112,11 @@ bool vtkPSLStripeRenderer::Render(const psl::RowRange& ownRows, const psl::RowRa
   const bool droplets = S.Kernel == 3 && !S.GenerateNoiseTexture;
   std::string unused;
   const psl::NoiseParams noise =
-    droplets ? psl::SanitizeNoise(psl::DropletNoise(S.NoiseSeed), w, h, unused)
+    droplets ? psl::SanitizeNoise(
+                 psl::DropletNoise(static_cast<unsigned int>(S.NoiseGeneratorSeed)), w, h, unused)
              : this->NoiseOf(w, h, warnings);
-  this->LIC->UpdateNoise(w, h, S.NoiseSeed, S.GenerateNoiseTexture || droplets ? &noise : nullptr);
+  this->LIC->UpdateNoise(w, h, static_cast<unsigned int>(S.NoiseGeneratorSeed),
+    S.GenerateNoiseTexture || droplets ? &noise : nullptr);
   this->Toc("noise");
   if (!this->ProjectionStage(proj, mode, plan, error))
   {
@@ -382,7 +384,7 @@ psl::NoiseParams vtkPSLStripeRenderer::NoiseOf(int w, int h, std::string& warnin
   p.Levels = S.NumberOfNoiseLevels;
   p.ImpulseProbability = S.ImpulseNoiseProbability;
   p.ImpulseBackground = S.ImpulseNoiseBackgroundValue;
-  p.Seed = S.NoiseSeed;
+  p.Seed = static_cast<unsigned int>(S.NoiseGeneratorSeed);
   std::string changed;
   p = psl::SanitizeNoise(p, w, h, changed);
   if (S.GenerateNoiseTexture && warnings.find(changed) == std::string::npos)

@@ -26,8 +26,10 @@
 #include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkPSLFrameReport.h"
 #include "vtkPSLGLUtilities.h"
 #include "vtkPSLParallelFrame.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPSLPixelCountStage.h"
 #include "vtkPSLShadeStage.h"
 #include "vtkPSLStripeCompositer.h"
@@ -88,9 +90,7 @@ vtkStandardNewMacro(vtkParallelSurfaceLICPass);
 //------------------------------------------------------------------------------
 vtkParallelSurfaceLICPass::vtkParallelSurfaceLICPass()
   : Internals(new vtkInternals)
-{
-  this->SetController(vtkMultiProcessController::GetGlobalController());
-}
+{}
 
 //------------------------------------------------------------------------------
 vtkParallelSurfaceLICPass::~vtkParallelSurfaceLICPass()
@@ -102,65 +102,64 @@ vtkParallelSurfaceLICPass::~vtkParallelSurfaceLICPass()
   }
   this->SetDelegatePass(nullptr);
   this->SetVectorVolume(nullptr);
-  this->SetController(nullptr);
+}
+
+// The LIC settings' accessors, from the table (psl_frame_settings.h): clamped to their range.
+#define PSL_PASS_ACCESSORS(type, name, value)                                                      \
+  PSL_SETTING_ACCESSORS(vtkParallelSurfaceLICPass, this->Internals->Settings, type, name)
+PSL_LIC_SETTINGS(PSL_PASS_ACCESSORS)
+#undef PSL_PASS_ACCESSORS
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::SetMaskColor(double r, double g, double b)
+{
+  this->SetMaskColorRed(r);
+  this->SetMaskColorGreen(g);
+  this->SetMaskColorBlue(b);
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::SetController(vtkMultiProcessController* controller)
+void vtkParallelSurfaceLICPass::SetInteractiveLIC(int mode)
 {
-  vtkSetObjectBodyMacro(Controller, vtkMultiProcessController, controller);
-}
-
-//------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::SetCompressStripes(bool compress)
-{
-  if (this->Internals->Compositer->GetCompressStripes() != compress)
+  mode = std::min(std::max(mode, psl::range::InteractiveLICMin), psl::range::InteractiveLICMax);
+  if (this->InteractiveLIC != mode)
   {
-    this->Internals->Compositer->SetCompressStripes(compress);
+    this->InteractiveLIC = mode;
     this->Modified();
   }
 }
-bool vtkParallelSurfaceLICPass::GetCompressStripes()
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::SetInteractiveBudget(double budget)
 {
-  return this->Internals->Compositer->GetCompressStripes();
-}
-vtkPSLStripeCompositer* vtkParallelSurfaceLICPass::GetCompositer()
-{
-  return this->Internals->Compositer;
+  budget =
+    std::min(std::max(budget, psl::range::InteractiveBudgetMin), psl::range::InteractiveBudgetMax);
+  if (this->InteractiveBudget != budget)
+  {
+    this->InteractiveBudget = budget;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::GetLastStripeBoundaries(vtkIntArray* out)
+vtkPSLParallelSettings* vtkParallelSurfaceLICPass::GetParallelSettings()
 {
-  if (!out)
-  {
-    return;
-  }
-  out->SetNumberOfComponents(1);
-  const std::vector<int>& b = this->Internals->Compositer->GetBoundaries();
-  out->SetNumberOfTuples(static_cast<vtkIdType>(b.size()));
-  for (std::size_t i = 0; i < b.size(); ++i)
-  {
-    out->SetValue(static_cast<vtkIdType>(i), b[i]);
-  }
+  return this->Internals->Parallel;
 }
-const char* vtkParallelSurfaceLICPass::GetLastError()
+
+//------------------------------------------------------------------------------
+vtkPSLFrameReport* vtkParallelSurfaceLICPass::GetLastFrame()
 {
-  return this->Internals->Error.c_str();
+  return this->Internals->Report;
 }
-int vtkParallelSurfaceLICPass::GetLastNumberOfRanks()
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkParallelSurfaceLICPass::GetMTime()
 {
-  return this->Internals->Compositer->GetNumberOfRankStats();
+  return std::max(this->Superclass::GetMTime(), this->Internals->Parallel->GetMTime());
 }
-double vtkParallelSurfaceLICPass::GetLastRankValue(int rank, const char* key)
-{
-  return key ? this->Internals->Compositer->GetRankValue(rank, key) : 0.0;
-}
-double vtkParallelSurfaceLICPass::GetLastStageCPUTime(const char* stage)
-{
-  auto it = this->Internals->CpuTimes.find(stage ? stage : "");
-  return it == this->Internals->CpuTimes.end() ? 0.0 : it->second;
-}
+
+//------------------------------------------------------------------------------
 bool vtkParallelSurfaceLICPass::Measure() const
 {
   return this->Internals->MeasureFrame;
@@ -179,26 +178,6 @@ void vtkParallelSurfaceLICPass::SetVectorVolume(vtkImageData* volume)
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::AddVectorBrick(vtkImageData* brick)
-{
-  if (brick)
-  {
-    this->Internals->ExtraBricks.emplace_back(brick);
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::RemoveAllVectorBricks()
-{
-  if (!this->Internals->ExtraBricks.empty())
-  {
-    this->Internals->ExtraBricks.clear();
-    this->Modified();
-  }
-}
-
-//------------------------------------------------------------------------------
 std::vector<vtkImageData*> vtkParallelSurfaceLICPass::LocalBricks()
 {
   std::vector<vtkImageData*> b;
@@ -206,9 +185,10 @@ std::vector<vtkImageData*> vtkParallelSurfaceLICPass::LocalBricks()
   {
     b.push_back(this->VectorVolume);
   }
-  for (const auto& e : this->Internals->ExtraBricks)
+  vtkPSLParallelSettings* p = this->Internals->Parallel;
+  for (int i = 0; i < p->GetNumberOfVectorBricks(); ++i)
   {
-    b.push_back(e);
+    b.push_back(p->GetVectorBrick(i));
   }
   return b;
 }
@@ -217,10 +197,11 @@ std::vector<vtkImageData*> vtkParallelSurfaceLICPass::LocalBricks()
 bool vtkParallelSurfaceLICPass::UsesVectorVolume()
 {
   // a bricked rank may hold no brick itself: its stripe's field comes from the others
-  return this->VectorVolume != nullptr ||
-         (this->Settings.BrickedVectorField && !this->Internals->ExtraBricks.empty()) ||
-         (this->Settings.BrickedVectorField && this->Controller &&
-           this->Controller->GetNumberOfProcesses() > 1 && this->StripeCompositing &&
+  vtkPSLParallelSettings* p = this->Internals->Parallel;
+  vtkMultiProcessController* ctrl = p->GetController();
+  const bool bricked = this->Internals->Settings.BrickedVectorField;
+  return this->VectorVolume != nullptr || (bricked && p->GetNumberOfVectorBricks() > 0) ||
+         (bricked && ctrl && ctrl->GetNumberOfProcesses() > 1 && p->GetStripeCompositing() &&
            !this->Internals->StripeSet);
 }
 
@@ -267,29 +248,6 @@ vtkPropCollection* vtkParallelSurfaceLICPass::GetLICProps()
 }
 
 //------------------------------------------------------------------------------
-void vtkParallelSurfaceLICPass::GetLastContrastRange(double range[2])
-{
-  range[0] = this->Internals->Stripe->GetContrastRange()[0];
-  range[1] = this->Internals->Stripe->GetContrastRange()[1];
-}
-const char* vtkParallelSurfaceLICPass::GetLastStageStatus(const char* stage)
-{
-  const psl::StageEntry* e = stage ? this->Internals->StagePlan.Find(stage) : nullptr;
-  return e ? psl::ToString(e->Status) : nullptr;
-}
-const char* vtkParallelSurfaceLICPass::GetLastStagePlan()
-{
-  return this->Internals->Plan.c_str();
-}
-double vtkParallelSurfaceLICPass::GetLastStageTime(const char* stage)
-{
-  auto it = this->Internals->Times.find(stage ? stage : "");
-  return it == this->Internals->Times.end() ? 0.0 : it->second;
-}
-
-//------------------------------------------------------------------------------
-
-//------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Internals->Release(w);
@@ -327,12 +285,16 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
     this->SetDelegatePass(steps);
   }
 
-  I.Compositer->SetController(this->Controller);
+  // the frame's settings: the parallel ones (shared: the root's reach the others) join the LIC's
+  vtkPSLParallelSettings* par = I.Parallel;
+  I.Settings = this->CurrentSettings();
+  I.Compositer->SetController(par->GetController());
+  I.Compositer->SetCompressStripes(par->GetCompressStripes());
   vtkVLogF(vtkPSLStripeCompositer::CollectiveLogVerbosity, "Render begin");
   // an interactive frame in PROGRESSIVE mode: a cheaper LIC (the root's settings reach the others)
   const int interactiveMode = this->EffectiveInteractiveLIC();
   const bool progressive = this->InteractiveRender && interactiveMode == INTERACTIVE_PROGRESSIVE;
-  const psl::FrameSettings still = this->Settings;
+  const psl::FrameSettings still = this->Internals->Settings;
   const double frameStart = psl::WallSeconds();
   if (progressive)
   {
@@ -348,17 +310,19 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   s2.SetFrameBuffer(s->GetFrameBuffer());
   s2.SetRequiredKeys(s->GetRequiredKeys());
 
-  vtkMultiProcessController* ctrl = this->Controller;
+  vtkMultiProcessController* ctrl = par->GetController();
   const int ranks = ctrl ? ctrl->GetNumberOfProcesses() : 1;
-  const bool parallel = ranks > 1 && this->StripeCompositing && !this->Internals->StripeSet;
+  const bool parallel = ranks > 1 && par->GetStripeCompositing() && !this->Internals->StripeSet;
   // Both dynamic balancers feed on the ranks' per-stage CPU times, which are only right when each
   // stage ends with the GL work it queued (glFinish): unfinished, an asynchronous stage's work is
   // charged to whichever later stage waits for it (with EnhanceContrast off nothing in the LIC
   // stage waits, so the LIC was charged to the next frame's projection, a "fixed" cost, and the
   // pixel-counting controller handed one rank the whole image every other frame).
-  I.MeasureFrame = this->MeasureStageTimes || interactiveMode == INTERACTIVE_PROGRESSIVE ||
-                   (parallel && (this->Settings.LoadBalancing == TIME_BASED ||
-                                  this->Settings.LoadBalancing == PIXEL_COUNTING));
+  I.MeasureFrame =
+    this->MeasureStageTimes || interactiveMode == INTERACTIVE_PROGRESSIVE ||
+    (parallel &&
+      (this->Internals->Settings.LoadBalancing == vtkPSLParallelSettings::TIME_BASED ||
+        this->Internals->Settings.LoadBalancing == vtkPSLParallelSettings::PIXEL_COUNTING));
   if (parallel)
   {
     vtkPSLParallelFrame(this).Render(s, &s2, plan);
@@ -381,6 +345,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
   this->Internals->Tiles.UseTileCamera(ren, true);
   this->ReportWarnings();
   I.Plan = plan.Text();
+  this->ReportFrame();
   vtkVLogF(vtkPSLStripeCompositer::CollectiveLogVerbosity, "Render end");
 }
 
@@ -395,7 +360,8 @@ void vtkParallelSurfaceLICPass::SplitProps(
   const bool volumeMode = this->UsesVectorVolume();
   I.Surfaces->GetInput()->SetVectorRequirement(!volumeMode, this->VectorArrayName);
   // the mask array, copied with each surface (its geometry is rebuilt when it changes)
-  I.Surfaces->SetMaskArray(this->Settings.Masking == 1 ? this->MaskArrayName : std::string());
+  I.Surfaces->SetMaskArray(
+    this->Internals->Settings.Masking == 1 ? this->MaskArrayName : std::string());
   // an interactive frame without LIC (UseLICForLOD off): the LIC props are plain surfaces
   const bool plain =
     this->InteractiveRender && this->EffectiveInteractiveLIC() == INTERACTIVE_PLAIN;
@@ -491,7 +457,7 @@ void vtkParallelSurfaceLICPass::CheckMaskArray(vtkActor* actor)
 {
   // masking by array: a LIC surface without a one-component point array of that name is masked
   // by its vectors (the projection's uniform follows the surface's geometry), with a warning
-  if (this->Settings.Masking != 1)
+  if (this->Internals->Settings.Masking != 1)
   {
     return;
   }
@@ -642,9 +608,66 @@ void vtkParallelSurfaceLICPass::ReportWarnings()
   I.LastWarning = I.Warning;
 }
 
-const char* vtkParallelSurfaceLICPass::GetLastWarning()
+//------------------------------------------------------------------------------
+namespace {
+// One rank's statistics from the compositer's named values (psl::RankReport::Values() and the
+// root's "bytes", "raw", "work", "cpu.<stage>", "wall.<stage>").
+vtkPSLRankStatistics RankStatisticsOf(const std::map<std::string, double>& values)
 {
-  return this->Internals->Warning.c_str();
+  vtkPSLRankStatistics r;
+  auto value = [&values](const char* key) {
+    auto it = values.find(key);
+    return it == values.end() ? 0.0 : it->second;
+  };
+  r.OwnRows[0] = static_cast<int>(value("own.begin"));
+  r.OwnRows[1] = static_cast<int>(value("own.end"));
+  r.ProjectedRows[0] = static_cast<int>(value("proj.begin"));
+  r.ProjectedRows[1] = static_cast<int>(value("proj.end"));
+  for (const auto& kv : values)
+  {
+    if (kv.first.compare(0, 4, "cpu.") == 0)
+    {
+      r.StageCPUSeconds[kv.first.substr(4)] = kv.second;
+    }
+    else if (kv.first.compare(0, 5, "wall.") == 0)
+    {
+      r.StageSeconds[kv.first.substr(5)] = kv.second;
+    }
+  }
+  r.WorkSeconds = value("work");
+  r.BytesReceived = value("bytes");
+  r.RawBytes = value("raw");
+  r.BrickBytes = value("brick.bytes");
+  r.VolumeTextureBytes = value("volume.texture.bytes");
+  r.VolumeHostBytes = value("volume.host.bytes");
+  r.PeakRSSBytes = value("rss.peak.bytes");
+  return r;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkParallelSurfaceLICPass::ReportFrame()
+{
+  vtkInternals& I = *this->Internals;
+  vtkPSLFrameRecord r;
+  r.StagePlan = I.Plan;
+  for (const psl::StageEntry& e : I.StagePlan.Entries())
+  {
+    r.StageStatus[e.Stage] = psl::ToString(e.Status); // (a stage's last entry)
+  }
+  r.StageSeconds = I.Times;
+  r.StageCPUSeconds = I.CpuTimes;
+  r.Error = I.Error;
+  r.Warning = I.Warning;
+  r.ContrastRange[0] = I.Stripe->GetContrastRange()[0];
+  r.ContrastRange[1] = I.Stripe->GetContrastRange()[1];
+  r.StripeBoundaries = I.Compositer->GetBoundaries();
+  r.BytesSent = I.Compositer->GetLastBytesSent();
+  for (const auto& values : I.Compositer->GetRankStats())
+  {
+    r.Ranks.push_back(RankStatisticsOf(values));
+  }
+  I.Report->SetRecord(r);
 }
 
 //------------------------------------------------------------------------------
@@ -727,14 +750,19 @@ std::vector<double> vtkParallelSurfaceLICPass::WholeImageKey(vtkRenderer* ren)
 //------------------------------------------------------------------------------
 psl::FrameSettings vtkParallelSurfaceLICPass::CurrentSettings() const
 {
-  return this->Settings;
+  psl::FrameSettings s = this->Internals->Settings;
+  vtkPSLParallelSettings* p = this->Internals->Parallel;
+#define PSL_PARALLEL_COPY(type, name, value) s.name = p->Get##name();
+  PSL_PARALLEL_FRAME_SETTINGS(PSL_PARALLEL_COPY)
+#undef PSL_PARALLEL_COPY
+  return s;
 }
 
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::ApplySettings(const psl::FrameSettings& f)
 {
   // (not the setters: no Modified() inside a frame)
-  this->Settings = f;
+  this->Internals->Settings = f;
 }
 
 //------------------------------------------------------------------------------
@@ -766,17 +794,17 @@ int vtkParallelSurfaceLICPass::EffectiveInteractiveLIC() const
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::BeginProgressiveFrame(psl::StagePlan& plan)
 {
-  const psl::ProgressiveQuality q =
-    psl::ChooseProgressive(this->Settings, this->Internals->Progressive, this->InteractiveBudget);
+  const psl::ProgressiveQuality q = psl::ChooseProgressive(
+    this->Internals->Settings, this->Internals->Progressive, this->InteractiveBudget);
   plan.Add("interactive", psl::StageStatus::Note)
-    << "progressive LIC: " << q.Steps << " of " << this->Settings.NumberOfSteps << " steps of "
-    << q.StepSize << " (the streaks keep their length)"
-    << (psl::EnhancedLICRuns(this->Settings) ? ", in both enhanced passes" : "")
+    << "progressive LIC: " << q.Steps << " of " << this->Internals->Settings.NumberOfSteps
+    << " steps of " << q.StepSize << " (the streaks keep their length)"
+    << (psl::EnhancedLICRuns(this->Internals->Settings) ? ", in both enhanced passes" : "")
     << ", no anti-aliasing, for a budget of " << this->InteractiveBudget
     << " of the last still frame"
     << (q.Predicted > 0 ? " (predicted " + std::to_string(q.Predicted) + ")" : std::string())
     << "; " << q.Why;
-  this->Settings = psl::ProgressiveSettings(this->Settings, q);
+  this->Internals->Settings = psl::ProgressiveSettings(this->Internals->Settings, q);
 }
 
 //------------------------------------------------------------------------------
@@ -789,7 +817,7 @@ void vtkParallelSurfaceLICPass::EndProgressiveFrame(
   if (progressive)
   {
     psl::MeasuredProgressive(I.Progressive, frame, this->InteractiveBudget);
-    this->Settings = still; // (not the setters: no Modified() inside a frame)
+    this->Internals->Settings = still; // (not the setters: no Modified() inside a frame)
   }
   else
   {
@@ -800,9 +828,10 @@ void vtkParallelSurfaceLICPass::EndProgressiveFrame(
 //------------------------------------------------------------------------------
 bool vtkParallelSurfaceLICPass::SleepsWhileWaiting()
 {
-  if (this->SleepWhileWaiting >= 0)
+  const int sleep = this->Internals->Parallel->GetSleepWhileWaiting();
+  if (sleep >= 0)
   {
-    return this->SleepWhileWaiting > 0;
+    return sleep > 0;
   }
   // automatic: on when this host runs more ranks than it has cores (an oversubscribed pvserver),
   // where MPI's busy waiting would take the cores from the ranks that still work
@@ -837,7 +866,8 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
   in.Bricks = this->LocalBricks();
   in.VolumeMode = this->UsesVectorVolume();
   in.Measure = this->Measure();
-  in.MeasureCoverage = I.ParallelActive && this->Settings.LoadBalancing == TIME_BASED;
+  in.MeasureCoverage = I.ParallelActive && this->Internals->Settings.LoadBalancing ==
+                                             vtkPSLParallelSettings::TIME_BASED;
   in.Capture = I.Capture;
   in.DebugLICOutput = I.LICOutput;
   in.Fail = [&I](const char* stage, std::string& e) { return I.Failed(stage, e); };
@@ -867,21 +897,17 @@ void vtkParallelSurfaceLICPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VectorVolume: " << this->VectorVolume << "\n";
   os << indent << "VolumeArrayName: " << this->VolumeArrayName << "\n";
   // the settings every rank of a frame shares (psl_frame_settings.h)
-#define PSL_PRINT(type, name, value) os << indent << #name ": " << this->Settings.name << "\n";
+#define PSL_PRINT(type, name, value)                                                               \
+  os << indent << #name ": " << this->Internals->Settings.name << "\n";
   PSL_FRAME_SETTINGS(PSL_PRINT)
 #undef PSL_PRINT
   os << indent << "MeasureStageTimes: " << this->MeasureStageTimes << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
-  os << indent << "StripeCompositing: " << this->StripeCompositing << "\n";
-  os << indent << "TimeBalanceDamping: " << this->TimeBalanceDamping << "\n";
-  os << indent << "CompressStripes: " << this->GetCompressStripes() << "\n";
-  os << indent << "SleepWhileWaiting: " << this->SleepWhileWaiting << "\n";
-  os << indent << "OtherPropsOnEveryRank: " << this->OtherPropsOnEveryRank << "\n";
   os << indent << "InteractiveRender: " << this->InteractiveRender << "\n";
   os << indent << "UseLICForLOD: " << this->UseLICForLOD << "\n";
   os << indent << "InteractiveLIC: " << this->InteractiveLIC << "\n";
   os << indent << "InteractiveBudget: " << this->InteractiveBudget << "\n";
-  os << indent << "Extra vector bricks: " << this->Internals->ExtraBricks.size() << "\n";
+  os << indent << "ParallelSettings:\n";
+  this->Internals->Parallel->PrintSelf(os, indent.GetNextIndent());
   os << indent << "LastStagePlan:\n" << this->Internals->Plan;
   os << indent << "Stripe renderer:\n";
   this->Internals->Stripe->PrintSelf(os, indent.GetNextIndent());

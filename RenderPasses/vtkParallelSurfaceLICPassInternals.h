@@ -15,6 +15,8 @@
 #include "vtkOpenGLFXAAFilter.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOrderIndependentTranslucentPass.h"
+#include "vtkPSLFrameReport.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPSLStripeCompositer.h"
 #include "vtkPSLStripeRenderer.h"
 #include "vtkPSLSurfaceGeometry.h"
@@ -26,6 +28,7 @@
 #include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
+#include "psl_frame_settings.h"
 #include "psl_progressive.h"
 #include "psl_stage_plan.h"
 
@@ -37,6 +40,9 @@
 class vtkParallelSurfaceLICPass::vtkInternals
 {
 public:
+  psl::FrameSettings Settings;             // the LIC settings (the shared ones: the root's)
+  vtkNew<vtkPSLParallelSettings> Parallel; // GetParallelSettings()
+  vtkNew<vtkPSLFrameReport> Report;        // GetLastFrame()
   vtkNew<vtkPropCollection> LICProps;
   vtkNew<vtkPSLStripeRenderer> Stripe; // the three stages, on the whole viewport or a stripe
   vtkPSLSurfaceGeometry* Surfaces = Stripe->GetGeometry();          // the LIC surfaces and volumes
@@ -45,7 +51,6 @@ public:
   vtkPolyData* SurfaceOf(vtkActor* actor) { return this->Surfaces->GetInput()->SurfaceOf(actor); }
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context; // weak: the window may go first
-  std::vector<vtkSmartPointer<vtkImageData>> ExtraBricks;
 
   psl::StagePlan StagePlan;      // the last frame's stages, structured
   std::string Plan;              // ... and as text

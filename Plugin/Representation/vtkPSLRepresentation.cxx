@@ -7,12 +7,15 @@
 #include "vtkLogger.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPSLFrameReport.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPVLODActor.h"
 #include "vtkPVRenderView.h"
 #include "vtkParallelSurfaceLICPass.h"
 #include "vtkRenderer.h"
 
 #include <functional>
+#include <map>
 #include <sstream>
 
 vtkStandardNewMacro(vtkPSLRepresentation);
@@ -171,19 +174,19 @@ void vtkPSLRepresentation::ConfigurePass()
   pass->SetNormalizeVectors(this->NormalizeVectors != 0);
   pass->SetEnhancedLIC(this->EnhancedLIC != 0);
   pass->SetEnhanceContrast(this->EnhanceContrast); // ParaView's values are VTK's, the pass's
-  pass->SetNoiseSeed(static_cast<unsigned int>(this->NoiseSeed));
-  pass->SetCompressStripes(this->CompressStripes != 0);
-  pass->SetStripeCompositing(this->StripeCompositing != 0);
-  pass->SetDistributedSurfaces(this->Delivery == DISTRIBUTED);
+  vtkPSLParallelSettings* parallel = pass->GetParallelSettings();
+  parallel->SetCompressStripes(this->CompressStripes != 0);
+  parallel->SetStripeCompositing(this->StripeCompositing != 0);
+  parallel->SetDistributedSurfaces(this->Delivery == DISTRIBUTED);
   pass->SetMeasureStageTimes(this->LogFrames != 0);
   pass->SetUseLICForLOD(this->UseLICForLOD != 0);
   pass->SetMaskColor(this->MaskColor[0], this->MaskColor[1], this->MaskColor[2]);
   pass->SetInteractiveRender(this->InteractiveRender);
   this->ConfigureAnimation(pass);
-  if (this->LogFrames && pass->GetLastNumberOfRanks() > 0)
+  if (this->LogFrames && pass->GetLastFrame()->GetNumberOfRanks() > 0)
   {
     vtkLog(INFO, "Parallel Surface LIC, last frame: " << this->GetLastFrameSummary() << "\n"
-                                                      << pass->GetLastStagePlan());
+                                                      << pass->GetLastFrame()->GetStagePlan());
   }
 }
 
@@ -208,7 +211,7 @@ void vtkPSLRepresentation::ConfigureAnimation(vtkParallelSurfaceLICPass* pass)
 const char* vtkPSLRepresentation::GetLastStagePlan()
 {
   vtkParallelSurfaceLICPass* pass = this->GetPass();
-  this->PlanCopy = pass ? pass->GetLastStagePlan() : "";
+  this->PlanCopy = pass ? pass->GetLastFrame()->GetStagePlan() : "";
   return this->PlanCopy.c_str();
 }
 
@@ -216,7 +219,7 @@ const char* vtkPSLRepresentation::GetLastStagePlan()
 const char* vtkPSLRepresentation::GetLastWarning()
 {
   vtkParallelSurfaceLICPass* pass = this->GetPass();
-  this->WarningCopy = pass ? pass->GetLastWarning() : "";
+  this->WarningCopy = pass ? pass->GetLastFrame()->GetWarning() : "";
   return this->WarningCopy.c_str();
 }
 
@@ -226,16 +229,19 @@ const char* vtkPSLRepresentation::GetLastFrameSummary()
   std::ostringstream os;
   os.precision(3);
   vtkParallelSurfaceLICPass* pass = this->GetPass();
-  const int n = pass ? pass->GetLastNumberOfRanks() : 0;
+  const vtkPSLFrameRecord empty;
+  const vtkPSLFrameRecord& frame = pass ? pass->GetLastFrame()->GetRecord() : empty;
+  const int n = static_cast<int>(frame.Ranks.size());
   // each rank's CPU time per stage; with LogFrames on the stages are bracketed by glFinish, so
   // each one's CPU time is its own
-  auto stages = [&os](const std::function<double(const std::string&)>& cpu) {
+  auto stages = [&os](const std::map<std::string, double>& cpu) {
     const char* sep = " ";
     for (const char* stage : { "count", "delegate", "noise", "brick", "brick.project", "brick.pack",
            "brick.composite", "projection", "colors", "lic", "shade", "readback", "encode",
            "decode", "composite", "sync" })
     {
-      const double ms = 1e3 * cpu(stage);
+      auto it = cpu.find(stage);
+      const double ms = it == cpu.end() ? 0.0 : 1e3 * it->second;
       if (ms > 0)
       {
         os << sep << stage << " " << ms;
@@ -248,24 +254,23 @@ const char* vtkPSLRepresentation::GetLastFrameSummary()
     os << n << " rank(s); work (ms) per rank:";
     for (int r = 0; r < n; ++r)
     {
-      os << " " << 1e3 * pass->GetLastRankValue(r, "work");
+      os << " " << 1e3 * frame.Ranks[r].WorkSeconds;
     }
     os << "; stage CPU (ms):";
     for (int r = 0; r < n; ++r)
     {
       os << (r ? ";" : "") << " rank " << r;
-      stages([&](const std::string& s) { return pass->GetLastRankValue(r, ("cpu." + s).c_str()); });
+      stages(frame.Ranks[r].StageCPUSeconds);
     }
-    const char* err = pass->GetLastError();
-    if (err && *err)
+    if (!frame.Error.empty())
     {
-      os << "; error: " << err;
+      os << "; error: " << frame.Error;
     }
   }
-  else if (pass && pass->GetLastStageCPUTime("lic") > 0)
+  else if (frame.StageCPUSeconds.count("lic") && frame.StageCPUSeconds.at("lic") > 0)
   {
     os << "1 rank (no compositing); stage CPU (ms): rank 0";
-    stages([&](const std::string& s) { return pass->GetLastStageCPUTime(s.c_str()); });
+    stages(frame.StageCPUSeconds);
   }
   this->SummaryCopy = os.str();
   return this->SummaryCopy.c_str();

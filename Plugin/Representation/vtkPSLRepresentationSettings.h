@@ -47,7 +47,7 @@
   X(int, NumberOfNoiseLevels, 1024) \
   X(double, ImpulseNoiseProbability, 1.0) \
   X(double, ImpulseNoiseBackgroundValue, 0.0) \
-  X(int, NoiseSeed, 1) \
+  X(int, NoiseGeneratorSeed, 1) \
   X(int, MaskOnSurface, 1) \
   X(double, MaskThreshold, 0.0) \
   X(double, MaskIntensity, 0.0) \
@@ -81,17 +81,18 @@
   X(NumberOfNoiseLevels, SetNumberOfNoiseLevels) \
   X(ImpulseNoiseProbability, SetImpulseNoiseProbability) \
   X(ImpulseNoiseBackgroundValue, SetImpulseNoiseBackgroundValue) \
+  X(NoiseGeneratorSeed, SetNoiseGeneratorSeed) \
   X(MaskOnSurface, SetMaskOnSurface) \
   X(MaskThreshold, SetMaskThreshold) \
   X(MaskIntensity, SetMaskIntensity) \
   X(Masking, SetMasking) \
   X(InteractiveLIC, SetInteractiveLIC) \
   X(InteractiveLICBudget, SetInteractiveBudget) \
-  X(LoadBalancing, SetLoadBalancing) \
-  X(BufferZoneScale, SetBufferZoneScale) \
-  X(PixelCountFactor, SetPixelCountFactor) \
-  X(MinimumStripeHeight, SetMinimumStripeHeight) \
-  X(TimeBalanceDamping, SetTimeBalanceDamping)
+  X(LoadBalancing, GetParallelSettings()->SetLoadBalancing) \
+  X(BufferZoneScale, GetParallelSettings()->SetBufferZoneScale) \
+  X(PixelCountFactor, GetParallelSettings()->SetPixelCountFactor) \
+  X(MinimumStripeHeight, GetParallelSettings()->SetMinimumStripeHeight) \
+  X(TimeBalanceDamping, GetParallelSettings()->SetTimeBalanceDamping)
 // clang-format on
 
 #endif

@@ -6,6 +6,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPVRenderView.h"
 #include "vtkPVSynchronizedRenderer.h"
 #include "vtkParallelSurfaceLICPass.h"
@@ -97,7 +98,7 @@ vtkParallelSurfaceLICPass* vtkPSLViewPass::Acquire(vtkPVRenderView* rv, vtkActor
     vtkNew<vtkRenderStepsPass> steps;
     vp.Pass->SetDelegatePass(steps);
     // ParaView: each rank draws its own other representations, IceT merges the ranks' images
-    vp.Pass->OtherPropsOnEveryRankOn();
+    vp.Pass->GetParallelSettings()->OtherPropsOnEveryRankOn();
     sync->SetRenderPass(vp.Pass);
     vp.Bounds->PickableOff();
     rv->GetRenderer()->AddActor(vp.Bounds);

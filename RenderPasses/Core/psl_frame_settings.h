@@ -22,19 +22,13 @@
 #include <string>
 #include <vector>
 
-#define PSL_FRAME_SETTINGS(X)                                                                      \
+#define PSL_LIC_SETTINGS(X)                                                                        \
   X(int, NumberOfSteps, 40)                                                                        \
   X(double, StepSize, 0.25)                                                                        \
   X(bool, EnhancedLIC, true)                                                                       \
   X(int, EnhanceContrast, 0)                                                                       \
-  X(int, LoadBalancing, 2)                                                                         \
-  X(double, BufferZoneScale, 1.0)                                                                  \
-  X(int, MinimumStripeHeight, 8)                                                                   \
-  X(int, PixelCountFactor, 8)                                                                      \
   X(bool, NormalizeVectors, true)                                                                  \
   X(double, MaxVectorMagnitude, 1e4)                                                               \
-  X(bool, BrickedVectorField, false)                                                               \
-  X(bool, DistributedSurfaces, false)                                                              \
   X(double, LowLICContrastEnhancementFactor, 0.0)                                                  \
   X(double, HighLICContrastEnhancementFactor, 0.0)                                                 \
   X(double, LowColorContrastEnhancementFactor, 0.0)                                                \
@@ -46,7 +40,7 @@
   X(double, LICIntensity, 0.8)                                                                     \
   X(double, MapModeBias, 0.0)                                                                      \
   X(int, AntiAlias, 0)                                                                             \
-  X(unsigned int, NoiseSeed, 1u)                                                                   \
+  X(int, NoiseGeneratorSeed, 1)                                                                    \
   X(bool, GenerateNoiseTexture, false)                                                             \
   X(int, NoiseType, 1)                                                                             \
   X(int, NoiseTextureSize, 128)                                                                    \
@@ -65,11 +59,23 @@
   X(int, Masking, 0)                                                                               \
   X(bool, RobustContrast, false)
 
+/// The parallel frame's shared settings (vtkPSLParallelSettings::Set<Name>).
+#define PSL_PARALLEL_FRAME_SETTINGS(X)                                                             \
+  X(int, LoadBalancing, 2)                                                                         \
+  X(double, BufferZoneScale, 1.0)                                                                  \
+  X(int, MinimumStripeHeight, 8)                                                                   \
+  X(int, PixelCountFactor, 8)                                                                      \
+  X(bool, BrickedVectorField, false)                                                               \
+  X(bool, DistributedSurfaces, false)
+
+/// Every shared setting: the LIC's and the parallel frame's.
+#define PSL_FRAME_SETTINGS(X) PSL_LIC_SETTINGS(X) PSL_PARALLEL_FRAME_SETTINGS(X)
+
 /**
- * PSL_SETTING_RANGES(X) expands X(type, Name, min, max) once per setting that the render pass
- * clamps on Set<Name> (the frame settings above and the pass's own TimeBalanceDamping,
- * InteractiveLIC, InteractiveBudget and SleepWhileWaiting): one table of the ranges, which the
- * pass's setters and Get<Name>MinValue / MaxValue read (psl::range) and
+ * PSL_SETTING_RANGES(X) expands X(type, Name, min, max) once per shared setting that the render
+ * pass or vtkPSLParallelSettings clamps on Set<Name> (PSL_LOCAL_SETTING_RANGES: the ranges of
+ * their settings that are not shared): one table of the ranges, which the setters read
+ * (psl::setting::Clamp, psl::range) and
  * Plugin/make_representation_xml.py --check compares with the ParaView properties' domains and
  * the representation's clamps. Enumerations give their values' range (Integrator 0..2 EULER..RK4,
  * Kernel 0..3 BOX..ORIENTED, EnhanceContrast 0..4 VTK's OFF..BOTH, ColorMode 0..2, LoadBalancing
@@ -91,7 +97,11 @@
   X(double, BufferZoneScale, 0.0, 16.0)                                                            \
   X(int, MinimumStripeHeight, 1, 4096)                                                             \
   X(int, PixelCountFactor, 1, 64)                                                                  \
-  X(int, Masking, 0, 1)                                                                            \
+  X(int, Masking, 0, 1)
+
+/// The ranges of the settings that are not shared with the other ranks (the pass's and
+/// vtkPSLParallelSettings' own).
+#define PSL_LOCAL_SETTING_RANGES(X)                                                                \
   X(double, TimeBalanceDamping, 0.05, 1.0)                                                         \
   X(int, InteractiveLIC, 0, 2)                                                                     \
   X(double, InteractiveBudget, 0.05, 1.0)                                                          \
@@ -105,8 +115,53 @@ namespace range {
   constexpr type name##Min = lo;                                                                   \
   constexpr type name##Max = hi;
 PSL_SETTING_RANGES(PSL_SETTING_RANGE_CONSTANTS)
+PSL_LOCAL_SETTING_RANGES(PSL_SETTING_RANGE_CONSTANTS)
 #undef PSL_SETTING_RANGE_CONSTANTS
 } // namespace range
+
+/**
+ * A tag per shared setting (setting::<Name>) and Clamp(setting::<Name>(), v): `v` clamped to the
+ * setting's range in PSL_SETTING_RANGES, or `v` itself for a setting without one. The setters that
+ * PSL_LIC_SETTINGS and PSL_PARALLEL_FRAME_SETTINGS generate call it.
+ */
+namespace setting {
+#define PSL_SETTING_TAG(type, name, value)                                                         \
+  struct name                                                                                      \
+  {                                                                                                \
+  };
+PSL_FRAME_SETTINGS(PSL_SETTING_TAG)
+#undef PSL_SETTING_TAG
+template<class Tag, class T>
+T Clamp(Tag, T v)
+{
+  return v;
+}
+#define PSL_SETTING_CLAMP(type, name, lo, hi)                                                      \
+  inline type Clamp(name, type v)                                                                  \
+  {                                                                                                \
+    return v < range::name##Min ? range::name##Min                                                 \
+                                : (v > range::name##Max ? range::name##Max : v);                   \
+  }
+PSL_SETTING_RANGES(PSL_SETTING_CLAMP)
+#undef PSL_SETTING_CLAMP
+} // namespace setting
+
+/// The definitions of cls::Set<name> (clamped by setting::Clamp, Modified() on a change) and
+/// cls::Get<name> for a setting kept in `store.name`: the accessors the tables generate.
+#define PSL_SETTING_ACCESSORS(cls, store, type, name)                                              \
+  void cls::Set##name(type v)                                                                      \
+  {                                                                                                \
+    v = psl::setting::Clamp(psl::setting::name(), v);                                              \
+    if (store.name != v)                                                                           \
+    {                                                                                              \
+      store.name = v;                                                                              \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  type cls::Get##name()                                                                            \
+  {                                                                                                \
+    return store.name;                                                                             \
+  }
 
 struct LICMargins;
 

@@ -5,7 +5,7 @@
  *
  * Every rank sends one report with its stripe to the root (vtkPSLStripeCompositer::
  * GatherStripes()). The root reads the stage times for load balancing and for the per-rank
- * statistics (vtkParallelSurfaceLICPass::GetLastRankValue()), the errors for the frame's status
+ * statistics (vtkPSLFrameReport's vtkPSLRankStatistics), the errors for the frame's status
  * and the warnings for the user.
  *
  * Wire format (little-endian): "PSLR", a format version (u32), then the fields in declaration

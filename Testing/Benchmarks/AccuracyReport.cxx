@@ -29,6 +29,8 @@
 // modes: the animated, oriented and progressive (interactive) LIC against the still frame (the
 //   pass's defaults) and their LIC stage's time (ModesPart).
 #include "PSLTestScenes.h"
+#include "vtkPSLFrameReport.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPSLPassTesting.h"
 
 #include "psl_flowfields.h"
@@ -83,7 +85,7 @@ double TimedRender(Scene& sc, int reps)
   for (int r = 0; r < reps; ++r)
   {
     sc.Window->Render();
-    t.push_back(sc.Pass->GetLastStageTime("lic"));
+    t.push_back(sc.Pass->GetLastFrame()->GetStageTime("lic"));
   }
   return Median(t);
 }
@@ -417,7 +419,7 @@ std::vector<float> RenderStripes(
       {
         reduction->StartFrame(r);
         sc.Window->Render();
-        t.push_back(sc.Pass->GetLastStageTime("projection"));
+        t.push_back(sc.Pass->GetLastFrame()->GetStageTime("projection"));
       }
       projTime += Median(t);
       int w2, h2;
@@ -446,7 +448,7 @@ void DecompositionScene(std::ostream& js, const char* name, bool enhanced, int r
   sc.Window->Render();
   int w, h;
   const std::vector<float> full = ReadRGB(sc.Window, w, h);
-  const double projFull = sc.Pass->GetLastStageTime("projection");
+  const double projFull = sc.Pass->GetLastFrame()->GetStageTime("projection");
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h);
   vtkFloatArray* depth = vtkPSLPassTesting::GetCapturedDepth(sc.Pass);
   for (std::size_t k = 0; k < mask.size(); ++k)
@@ -462,7 +464,7 @@ void DecompositionScene(std::ostream& js, const char* name, bool enhanced, int r
   {
     // the pass's zone for the whole LIC pipeline (both enhanced passes), rounded up to
     // llvmpipe's 2-row blocks as the compositer does; the pass's margins follow the scale too
-    sc.Pass->SetBufferZoneScale(scale);
+    sc.Pass->GetParallelSettings()->SetBufferZoneScale(scale);
     const int zone = psl::AlignUp(psl::LICPipelineMargins(sc.Pass->GetNumberOfSteps(),
                                     sc.Pass->GetStepSize(), 1.0, scale, enhanced, 0)
                                     .Zone,
@@ -508,7 +510,7 @@ ModeFrame RenderMode(
   for (int k = 0; k < reps; ++k)
   {
     sc.Window->Render();
-    t.push_back(p->GetLastStageTime("lic"));
+    t.push_back(p->GetLastFrame()->GetStageTime("lic"));
   }
   f.LICSeconds = Median(t);
   int w, h;

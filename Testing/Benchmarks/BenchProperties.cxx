@@ -9,6 +9,9 @@
 #include "PSLTestScenes.h"
 
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLFrameReport.h"
+
+#include "psl_frame_settings.h"
 
 #include <algorithm>
 #include <chrono>
@@ -114,7 +117,7 @@ int main(int argc, char* argv[])
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (k >= 2)
         {
-          l.push_back(sc.Pass->GetLastStageTime("lic"));
+          l.push_back(sc.Pass->GetLastFrame()->GetStageTime("lic"));
           f.push_back(t);
         }
       }

@@ -31,6 +31,8 @@
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
+#include "vtkPSLFrameReport.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPSLPassTesting.h"
 #include "vtkPSLStripeCompositer.h"
 #include "vtkSmartPointer.h"
@@ -63,10 +65,10 @@ void LoadLocalBricks(vtkParallelSurfaceLICPass* pass, int n, int rank, int field
     }
     else
     {
-      pass->AddVectorBrick(brick);
+      pass->GetParallelSettings()->AddVectorBrick(brick);
     }
   }
-  pass->BrickedVectorFieldOn();
+  pass->GetParallelSettings()->BrickedVectorFieldOn();
 }
 
 // What the command line asks for.
@@ -101,12 +103,12 @@ std::string CompareWithOneRank(Scene& sc, const LastFrame& lf, const Options& o,
       wholeField = MakeTornado(o.FieldN);
     }
     pass->SetVectorVolume(wholeField);
-    pass->BrickedVectorFieldOff();
+    pass->GetParallelSettings()->BrickedVectorFieldOff();
   }
   double saved[3];
   sc.Actor->GetOrientation(saved);
   sc.Actor->SetOrientation(lf.Orientation[0], lf.Orientation[1], lf.Orientation[2]);
-  pass->StripeCompositingOff();
+  pass->GetParallelSettings()->StripeCompositingOff();
   vtkPSLPassTesting::SetCaptureIntermediates(pass, true);
   sc.Window->Render();
   int w1, h1;
@@ -128,16 +130,16 @@ std::string CompareWithOneRank(Scene& sc, const LastFrame& lf, const Options& o,
       << ", \"fraction_within_1\": " << st.FractionWithin << ", \"max\": " << st.Max * 255
       << ", \"worst_band_mean\": " << st.WorstBandMean * 255 << "}";
   vtkPSLPassTesting::SetCaptureIntermediates(pass, false);
-  pass->StripeCompositingOn();
+  pass->GetParallelSettings()->StripeCompositingOn();
   sc.Actor->SetOrientation(saved);
   if (o.Bricked)
   {
     pass->SetVectorVolume(brick);
-    pass->BrickedVectorFieldOn();
+    pass->GetParallelSettings()->BrickedVectorFieldOn();
   }
   std::cerr << "np " << n << " " << lf.Mode << ": last frame against one rank: " << st.ToString()
             << "\nlast plan:\n"
-            << pass->GetLastStagePlan();
+            << pass->GetLastFrame()->GetStagePlan();
   return out.str();
 }
 
@@ -156,7 +158,7 @@ void ReplayFrame(vtkMPIController* ctrl, vtkParallelSurfaceLICPass* pass, FrameR
   std::vector<double> bytes(n, 0.0), one(n, 0.0);
   for (int r = 1; ctrl->GetLocalProcessId() == 0 && r < n; ++r)
   {
-    bytes[r] = pass->GetLastRankValue(r, "bytes");
+    bytes[r] = RankOf(pass, r).BytesReceived;
     one[r] = bytes[r] > 0 ? 1.0 : 0.0;
   }
   rec.Link = ReplayLink(ctrl, bytes);
@@ -174,7 +176,7 @@ void WriteFrame(
        << ", \"link_latency_s\": " << rec.Latency.Seconds;
   }
   vtkNew<vtkIntArray> b;
-  pass->GetLastStripeBoundaries(b);
+  pass->GetLastFrame()->GetStripeBoundaries(b);
   js << ", \"boundaries\": [";
   for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
   {
@@ -187,21 +189,21 @@ void WriteFrame(
     bool first = true;
     for (const char* st : Stages)
     {
-      double v = n > 1 ? pass->GetLastRankValue(r, (std::string("cpu.") + st).c_str())
-                       : pass->GetLastStageCPUTime(st);
+      double v = n > 1 ? StageOf(RankOf(pass, r).StageCPUSeconds, st)
+                       : pass->GetLastFrame()->GetStageCPUTime(st);
       js << (first ? "" : ", ") << "\"" << st << "\": " << v;
       first = false;
     }
-    const double licWall =
-      n > 1 ? pass->GetLastRankValue(r, "wall.lic") : pass->GetLastStageTime("lic");
+    const double licWall = n > 1 ? StageOf(RankOf(pass, r).StageSeconds, "lic")
+                                 : pass->GetLastFrame()->GetStageTime("lic");
     js << ", \"lic_wall\": " << licWall;
-    for (const char* key :
-      { "brick.bytes", "volume.texture.bytes", "volume.host.bytes", "rss.peak.bytes" })
-    {
-      js << ", \"" << key << "\": " << (n > 1 ? pass->GetLastRankValue(r, key) : 0.0);
-    }
-    js << ", \"bytes\": " << (n > 1 ? pass->GetLastRankValue(r, "bytes") : 0.0)
-       << ", \"raw\": " << (n > 1 ? pass->GetLastRankValue(r, "raw") : 0.0) << "}";
+    const vtkPSLRankStatistics& st = RankOf(pass, r);
+    js << ", \"brick.bytes\": " << st.BrickBytes
+       << ", \"volume.texture.bytes\": " << st.VolumeTextureBytes
+       << ", \"volume.host.bytes\": " << st.VolumeHostBytes
+       << ", \"rss.peak.bytes\": " << st.PeakRSSBytes;
+    js << ", \"bytes\": " << (n > 1 ? RankOf(pass, r).BytesReceived : 0.0)
+       << ", \"raw\": " << (n > 1 ? RankOf(pass, r).RawBytes : 0.0) << "}";
   }
   js << "]}";
 }
@@ -212,9 +214,10 @@ void RunMode(
 {
   vtkParallelSurfaceLICPass* pass = sc.Pass;
   const int n = ctrl->GetNumberOfProcesses();
-  pass->SetLoadBalancing(mode == "static" ? vtkParallelSurfaceLICPass::STATIC_STRIPES
-                         : mode == "time" ? vtkParallelSurfaceLICPass::TIME_BASED
-                                          : vtkParallelSurfaceLICPass::PIXEL_COUNTING);
+  pass->GetParallelSettings()->SetLoadBalancing(
+    mode == "static" ? vtkPSLParallelSettings::STATIC_STRIPES
+    : mode == "time" ? vtkPSLParallelSettings::TIME_BASED
+                     : vtkPSLParallelSettings::PIXEL_COUNTING);
   sc.Actor->SetOrientation(0, 0, 0);
   for (int k = 0; k < o.Warmup; ++k)
   {
@@ -273,16 +276,18 @@ Options ReadOptions(int argc, char* argv[], SceneOptions& opt)
 void ConfigurePass(vtkParallelSurfaceLICPass* pass, int argc, char* argv[])
 {
   pass->MeasureStageTimesOn();
-  pass->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
+  pass->GetParallelSettings()->SetCompressStripes(Arg(argc, argv, "--compress", "1") != "0");
   // RK4, the integrator of the reference and of the recorded tables (the pass's default is RK2)
   pass->SetIntegrator(vtkParallelSurfaceLICPass::RK4);
   // --enhanced 0 and --zone-scale S: diagnostics of the stripes' overheads (single-pass LIC;
   // buffer zones S times their needed height: 0 gives seams)
   pass->SetEnhancedLIC(Arg(argc, argv, "--enhanced", "1") != "0");
-  pass->SetBufferZoneScale(std::stod(Arg(argc, argv, "--zone-scale", "1")));
+  pass->GetParallelSettings()->SetBufferZoneScale(std::stod(Arg(argc, argv, "--zone-scale", "1")));
   // (0.5 and 5: the settings of the recorded tables; the pass's defaults are now 0.75 and 8)
-  pass->SetTimeBalanceDamping(std::stod(Arg(argc, argv, "--time-rate", "0.5")));
-  pass->SetPixelCountFactor(std::stoi(Arg(argc, argv, "--count-factor", "5")));
+  pass->GetParallelSettings()->SetTimeBalanceDamping(
+    std::stod(Arg(argc, argv, "--time-rate", "0.5")));
+  pass->GetParallelSettings()->SetPixelCountFactor(
+    std::stoi(Arg(argc, argv, "--count-factor", "5")));
 }
 
 // Every mode of o.Modes in turn, each with its last frame compared with a one-rank render; the

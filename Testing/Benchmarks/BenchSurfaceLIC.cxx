@@ -17,6 +17,7 @@
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLFrameReport.h"
 #include "vtkPSLPassTesting.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -89,7 +90,7 @@ std::size_t MeasureStages(Scene& sc, int n, std::map<std::string, std::vector<do
     sc.Window->Render();
     for (const char* st : Stages)
     {
-      times[st].push_back(sc.Pass->GetLastStageTime(st));
+      times[st].push_back(sc.Pass->GetLastFrame()->GetStageTime(st));
     }
   }
   std::size_t covered = 0;

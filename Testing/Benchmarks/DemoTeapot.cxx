@@ -8,6 +8,7 @@
 
 #include "vtkCamera.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPSLFrameReport.h"
 
 #include <chrono>
 #include <cstdio>
@@ -48,12 +49,13 @@ int main(int argc, char* argv[])
     std::snprintf(name, sizeof(name), "/teapot_%02d.png", k);
     SavePNG(sc.Window, out + name);
     std::snprintf(line, sizeof(line), "%-5d %-8.1f %10.1f %10.1f %10.1f %10.1f %10.1f\n", k,
-      k * step, ms, 1e3 * sc.Pass->GetLastStageTime("delegate"),
-      1e3 * sc.Pass->GetLastStageTime("projection"), 1e3 * sc.Pass->GetLastStageTime("lic"),
-      1e3 * sc.Pass->GetLastStageTime("shade"));
+      k * step, ms, 1e3 * sc.Pass->GetLastFrame()->GetStageTime("delegate"),
+      1e3 * sc.Pass->GetLastFrame()->GetStageTime("projection"),
+      1e3 * sc.Pass->GetLastFrame()->GetStageTime("lic"),
+      1e3 * sc.Pass->GetLastFrame()->GetStageTime("shade"));
     std::cout << line;
     table << line;
   }
-  std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastStagePlan();
+  std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastFrame()->GetStagePlan();
   return 0;
 }

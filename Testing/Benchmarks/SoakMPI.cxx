@@ -12,6 +12,7 @@
 #include "PSLTestScenes.h"
 
 #include "vtkMPIController.h"
+#include "vtkPSLFrameReport.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -74,12 +75,13 @@ int main(int argc, char* argv[])
           firstError = "OpenGL error " + std::to_string(e) + " after frame " + std::to_string(f);
         }
       }
-      if (std::string(sc.Pass->GetLastError()).size())
+      if (std::string(sc.Pass->GetLastFrame()->GetError()).size())
       {
         ++frameErrors;
         if (firstError.empty())
         {
-          firstError = std::string("frame ") + std::to_string(f) + ": " + sc.Pass->GetLastError();
+          firstError =
+            std::string("frame ") + std::to_string(f) + ": " + sc.Pass->GetLastFrame()->GetError();
         }
       }
       rss.push_back(ResidentMB());

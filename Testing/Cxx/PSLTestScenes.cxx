@@ -320,7 +320,7 @@ psl::VectorImage CapturedField(Scene& sc)
 std::vector<float> ScreenNoise(Scene& sc, int w, int h)
 {
   std::vector<std::uint8_t> bytes;
-  psl::FillNoise(bytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
+  psl::FillNoise(bytes, 0, 0, w, h, static_cast<unsigned int>(sc.Pass->GetNoiseGeneratorSeed()));
   return psl::NoiseToFloat(bytes);
 }
 
@@ -407,5 +407,20 @@ bool HasFlag(int argc, char* argv[], const std::string& name)
     }
   }
   return false;
+}
+
+//------------------------------------------------------------------------------
+const vtkPSLRankStatistics& RankOf(vtkParallelSurfaceLICPass* pass, int r)
+{
+  static const vtkPSLRankStatistics none;
+  const std::vector<vtkPSLRankStatistics>& ranks = pass->GetLastFrame()->GetRecord().Ranks;
+  return r >= 0 && r < static_cast<int>(ranks.size()) ? ranks[r] : none;
+}
+
+//------------------------------------------------------------------------------
+double StageOf(const std::map<std::string, double>& seconds, const std::string& stage)
+{
+  auto it = seconds.find(stage);
+  return it == seconds.end() ? 0.0 : it->second;
 }
 }

@@ -18,6 +18,7 @@
 
 #include "vtkActor.h"
 #include "vtkImageData.h"
+#include "vtkPSLFrameReport.h"
 #include "vtkParallelSurfaceLICPass.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
@@ -26,6 +27,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -118,6 +120,10 @@ double CompareWithBaseline(vtkRenderWindow* win, const std::string& baseline);
 /// Simple argument lookup: value after `--name`, or `def`.
 std::string Arg(int argc, char* argv[], const std::string& name, const std::string& def = "");
 bool HasFlag(int argc, char* argv[], const std::string& name);
+/// Rank r's statistics of the pass's last frame (zeros when it had fewer ranks).
+const vtkPSLRankStatistics& RankOf(vtkParallelSurfaceLICPass* pass, int r);
+/// A stage's seconds in one of the statistics' maps (0 when the stage did not run).
+double StageOf(const std::map<std::string, double>& seconds, const std::string& stage);
 }
 
 #endif

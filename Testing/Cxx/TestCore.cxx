@@ -696,7 +696,7 @@ TEST_CASE("progressive LIC: the steps that fit the budget, streak length kept", 
   REQUIRE(s.NumberOfSteps == 9);
   REQUIRE(s.EnhancedLIC); // (both passes, fewer steps: what the error report measured pays)
   REQUIRE(s.AntiAlias == 0);
-  REQUIRE(s.NoiseSeed == still.NoiseSeed);
+  REQUIRE(s.NoiseGeneratorSeed == still.NoiseGeneratorSeed);
   // the still frame's anti-aliasing is dropped: its cost is left to the steps
   FrameSettings smooth = still;
   smooth.AntiAlias = 4;

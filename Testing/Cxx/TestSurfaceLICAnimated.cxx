@@ -15,6 +15,7 @@
 //    measures).
 //   TestSurfaceLICAnimated --scene teapot|slice
 #include "PSLTestScenes.h"
+#include "vtkPSLFrameReport.h"
 #include "vtkPSLPassTesting.h"
 
 #include "psl_image_metrics.h"
@@ -278,6 +279,6 @@ int main(int argc, char* argv[])
       std::to_string(shiftRatio) + " for a speed ratio " + std::to_string(speedRatio),
     u.Blocks >= 50 && speedRatio >= 1.5 && shiftRatio >= 0.7 * speedRatio &&
       shiftRatio <= 1.3 * speedRatio);
-  std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastStagePlan();
+  std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastFrame()->GetStagePlan();
   return failures == 0 ? 0 : 1;
 }

@@ -9,6 +9,7 @@
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkPSLFrameReport.h"
 #include "vtkPSLPassTesting.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
@@ -76,12 +77,13 @@ void BadArrays(const SceneOptions& opt, vtkCallbackCommand* cb)
     Check(LastMessage.find("no point array 'NoSuchArray'") != std::string::npos,
       "missing array is reported: " + LastMessage);
     Check(SurfacePixels(sc) > 1000, "missing array: the surface is still drawn");
-    Check(std::string(sc.Pass->GetLastStagePlan()).find("projection: skipped") != std::string::npos,
+    Check(std::string(sc.Pass->GetLastFrame()->GetStagePlan()).find("projection: skipped") !=
+            std::string::npos,
       "missing array: projection skipped in the stage plan");
-    const char* status = sc.Pass->GetLastStageStatus("projection");
+    const char* status = sc.Pass->GetLastFrame()->GetStageStatus("projection");
     Check(status && std::string(status) == "skipped" &&
-            std::string(sc.Pass->GetLastStageStatus("shade")) == "skipped" &&
-            !sc.Pass->GetLastStageStatus("no such stage"),
+            std::string(sc.Pass->GetLastFrame()->GetStageStatus("shade")) == "skipped" &&
+            !sc.Pass->GetLastFrame()->GetStageStatus("no such stage"),
       "missing array: the structured plan has projection and shade skipped");
 
     vtkNew<vtkDoubleArray> two;

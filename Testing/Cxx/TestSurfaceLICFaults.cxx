@@ -18,6 +18,8 @@
 //    "every LIC surface is empty" on every rank and a background image. A clean frame follows.
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
+#include "vtkPSLFrameReport.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPSLPassTesting.h"
 
 #include "psl_clock.h"
@@ -136,7 +138,7 @@ void RenderReference(Context& c)
   {
     return;
   }
-  c.Pass->StripeCompositingOff();
+  c.Pass->GetParallelSettings()->StripeCompositingOff();
   vtkPSLPassTesting::SetCaptureIntermediates(c.Pass, true);
   c.Sc.Window->Render();
   c.Ref = ReadRGB(c.Sc.Window, c.W, c.H);
@@ -147,7 +149,7 @@ void RenderReference(Context& c)
     c.Mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
   }
   vtkPSLPassTesting::SetCaptureIntermediates(c.Pass, false);
-  c.Pass->StripeCompositingOn();
+  c.Pass->GetParallelSettings()->StripeCompositingOn();
 }
 
 struct Fault
@@ -161,7 +163,7 @@ struct Fault
 bool FailedRowsPlain(Context& c, const Fault& f, int bad, std::string& detail)
 {
   vtkNew<vtkIntArray> b;
-  c.Pass->GetLastStripeBoundaries(b);
+  c.Pass->GetLastFrame()->GetStripeBoundaries(b);
   int rb = 0, re = c.H;
   // (a failed composite loses every stripe: the whole image falls back)
   if (Ranks > 1 && b->GetNumberOfTuples() == Ranks + 1 && std::strcmp(f.Stage, "composite") != 0)
@@ -172,11 +174,12 @@ bool FailedRowsPlain(Context& c, const Fault& f, int bad, std::string& detail)
   int w2, h2;
   const std::vector<float> img = ReadRGB(c.Sc.Window, w2, h2);
   const double frac = SurfaceFraction(img, c.Mask, c.W, rb, re);
-  const char* fallback = c.Pass->GetLastStageStatus("fallback");
+  const char* fallback = c.Pass->GetLastFrame()->GetStageStatus("fallback");
   detail = "rows " + std::to_string(rb) + ".." + std::to_string(re) + ": " +
            std::to_string(100 * frac) + "% of the surface drawn";
   return frac >= 0.95 &&
-         std::string(c.Pass->GetLastStagePlan()).find("fallback:") != std::string::npos &&
+         std::string(c.Pass->GetLastFrame()->GetStagePlan()).find("fallback:") !=
+           std::string::npos &&
          fallback && std::string(fallback) == "ran";
 }
 
@@ -189,13 +192,13 @@ void StageFault(Context& c, const Fault& f)
   }
   vtkParallelSurfaceLICPass* pass = c.Pass;
   const int bad = f.RootOnly ? 0 : Ranks - 1;
-  pass->SetLoadBalancing(f.RootOnly ? vtkParallelSurfaceLICPass::PIXEL_COUNTING
-                                    : vtkParallelSurfaceLICPass::STATIC_STRIPES);
+  pass->GetParallelSettings()->SetLoadBalancing(
+    f.RootOnly ? vtkPSLParallelSettings::PIXEL_COUNTING : vtkPSLParallelSettings::STATIC_STRIPES);
   vtkPSLPassTesting::InjectFailure(pass, f.Stage, bad);
   const double t0 = psl::WallSeconds();
   c.Sc.Window->Render();
   const double seconds = psl::WallSeconds() - t0;
-  const std::string err = pass->GetLastError();
+  const std::string err = pass->GetLastFrame()->GetError();
   const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";
   const bool named = !err.empty() && err.find(tag) != std::string::npos;
   Verdict(named && seconds < 30.0, std::string("failure '") + f.Stage + "' on rank " +
@@ -221,21 +224,23 @@ void StageFaults(Context& c)
     StageFault(c, f);
   }
   c.Sc.Window->Render();
-  Verdict(std::strlen(c.Pass->GetLastError()) == 0, "the frame after the failures is clean");
+  Verdict(
+    std::strlen(c.Pass->GetLastFrame()->GetError()) == 0, "the frame after the failures is clean");
 }
 
 // Distributed surfaces (each rank a piece): a clean frame equals the one-rank image.
 void DistributedPieces(Context& c)
 {
   vtkParallelSurfaceLICPass* pass = c.Pass;
-  pass->SetLoadBalancing(vtkParallelSurfaceLICPass::PIXEL_COUNTING);
-  pass->DistributedSurfacesOn();
-  pass->OtherPropsOnEveryRankOn();
+  pass->GetParallelSettings()->SetLoadBalancing(vtkPSLParallelSettings::PIXEL_COUNTING);
+  pass->GetParallelSettings()->DistributedSurfacesOn();
+  pass->GetParallelSettings()->OtherPropsOnEveryRankOn();
   c.Piece = Piece(c.Whole, Rank, Ranks);
   c.Mapper->SetInputData(c.Piece);
   c.Sc.Window->Render();
   c.Sc.Window->Render(); // (pixel counting's shares settle)
-  bool ok = std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0;
+  bool ok = std::strlen(pass->GetLastFrame()->GetError()) == 0 &&
+            std::strlen(pass->GetLastFrame()->GetWarning()) == 0;
   std::string detail;
   if (Rank == 0)
   {
@@ -258,8 +263,8 @@ void DistributedProjectionFault(Context& c)
   vtkPSLPassTesting::InjectFailure(pass, "projection", bad);
   c.Sc.Window->Render();
   vtkPSLPassTesting::InjectFailure(pass, "");
-  const std::string err = pass->GetLastError();
-  const std::string plan = pass->GetLastStagePlan();
+  const std::string err = pass->GetLastFrame()->GetError();
+  const std::string plan = pass->GetLastFrame()->GetStagePlan();
   const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(bad) + ":";
   int w2, h2;
   const std::size_t drawn = SurfacePixels(ReadRGB(c.Sc.Window, w2, h2));
@@ -271,7 +276,8 @@ void DistributedProjectionFault(Context& c)
                 ": every rank reports it and draws its piece without LIC over the whole image (" +
                 std::to_string(drawn) + " pixels here)");
   c.Sc.Window->Render();
-  Verdict(std::strlen(pass->GetLastError()) == 0, "the next distributed frame is clean");
+  Verdict(
+    std::strlen(pass->GetLastFrame()->GetError()) == 0, "the next distributed frame is clean");
 }
 
 struct BadVectorCase
@@ -319,11 +325,11 @@ void BadVectors(Context& c)
     c.Mapper->SetInputData(
       Rank == badRank ? PieceWithBadVectors(c.Whole, bd) : Piece(c.Whole, Rank, Ranks));
     c.Sc.Window->Render();
-    const std::string warn = c.Pass->GetLastWarning();
+    const std::string warn = c.Pass->GetLastFrame()->GetWarning();
     const std::string tag = Ranks == 1 ? "" : "rank " + std::to_string(badRank) + ":";
     const bool reported = warn.find(tag) != std::string::npos &&
                           warn.find(bd.Expect) != std::string::npos &&
-                          std::strlen(c.Pass->GetLastError()) == 0;
+                          std::strlen(c.Pass->GetLastFrame()->GetError()) == 0;
     bool drawn = true;
     if (Rank == badRank)
     {
@@ -347,7 +353,8 @@ void EmptyPieces(Context& c)
   c.Sc.Window->Render();
   if (Ranks > 1)
   {
-    bool ok = std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0;
+    bool ok = std::strlen(pass->GetLastFrame()->GetError()) == 0 &&
+              std::strlen(pass->GetLastFrame()->GetWarning()) == 0;
     if (Rank == 0)
     {
       int w2, h2;
@@ -357,8 +364,8 @@ void EmptyPieces(Context& c)
   }
   c.Mapper->SetInputData(empty);
   c.Sc.Window->Render();
-  const std::string warn = pass->GetLastWarning();
-  bool ok = std::strlen(pass->GetLastError()) == 0 &&
+  const std::string warn = pass->GetLastFrame()->GetWarning();
+  bool ok = std::strlen(pass->GetLastFrame()->GetError()) == 0 &&
             warn.find("every LIC surface is empty") != std::string::npos;
   if (Rank == 0)
   {
@@ -369,7 +376,8 @@ void EmptyPieces(Context& c)
                 warn.substr(0, warn.find('\n')) + "\")");
   c.Mapper->SetInputData(c.Piece);
   c.Sc.Window->Render();
-  Verdict(std::strlen(pass->GetLastError()) == 0 && std::strlen(pass->GetLastWarning()) == 0,
+  Verdict(std::strlen(pass->GetLastFrame()->GetError()) == 0 &&
+            std::strlen(pass->GetLastFrame()->GetWarning()) == 0,
     "a clean frame afterwards");
 }
 }
@@ -388,7 +396,7 @@ int main(int argc, char* argv[])
     opt.Height = 220;
     Scene sc;
     MakeScene("teapot-points", opt, sc);
-    sc.Pass->SetMinimumStripeHeight(1);
+    sc.Pass->GetParallelSettings()->SetMinimumStripeHeight(1);
     Context c{ sc, sc.Pass, vtkPolyDataMapper::SafeDownCast(sc.Actor->GetMapper()), sc.Surface,
       nullptr };
     RenderReference(c);

@@ -3,6 +3,7 @@
 // the image with a baseline PNG through VTK's vtkImageDifference (thresholded error <= 10, VTK's
 // default regression threshold). `--update-baseline` writes the baseline instead.
 #include "PSLTestScenes.h"
+#include "vtkPSLFrameReport.h"
 
 #include <cmath>
 #include <iostream>
@@ -27,7 +28,7 @@ int main(int argc, char* argv[])
   }
   sc.Window->Render();
   SavePNG(sc.Window, output);
-  std::cout << "wrote " << output << "\nstage plan:\n" << sc.Pass->GetLastStagePlan();
+  std::cout << "wrote " << output << "\nstage plan:\n" << sc.Pass->GetLastFrame()->GetStagePlan();
   if (HasFlag(argc, argv, "--update-baseline"))
   {
     return SavePNG(sc.Window, baseline) ? 0 : 1;

@@ -25,6 +25,8 @@
 // every step. With --kernel 2 --phase P the animated kernel at phase P (taken modulo 1).
 // The exit code is the same on every rank.
 #include "PSLTestScenes.h"
+#include "vtkPSLFrameReport.h"
+#include "vtkPSLParallelSettings.h"
 #include "vtkPSLPassTesting.h"
 
 #include "psl_bricks.h"
@@ -35,6 +37,8 @@
 #include "vtkIntArray.h"
 #include "vtkMPIController.h"
 #include "vtkPSLStripeCompositer.h"
+
+#include "psl_frame_settings.h"
 
 #include <cmath>
 #include <cstring>
@@ -60,13 +64,13 @@ vtkSmartPointer<vtkImageData> Brick;
 Reference RenderReference(Scene& sc)
 {
   Reference ref;
-  const bool bricked = sc.Pass->GetBrickedVectorField();
+  const bool bricked = sc.Pass->GetParallelSettings()->GetBrickedVectorField();
   if (bricked)
   {
     sc.Pass->SetVectorVolume(WholeVolume);
-    sc.Pass->BrickedVectorFieldOff();
+    sc.Pass->GetParallelSettings()->BrickedVectorFieldOff();
   }
-  sc.Pass->StripeCompositingOff();
+  sc.Pass->GetParallelSettings()->StripeCompositingOff();
   vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, true);
   sc.Window->Render();
   ref.Image = ReadRGB(sc.Window, ref.W, ref.H);
@@ -79,13 +83,13 @@ Reference RenderReference(Scene& sc)
       ref.Mask[k] = depth->GetValue(static_cast<vtkIdType>(k)) < 1.0f ? 1 : 0;
     }
   }
-  sc.Pass->GetLastContrastRange(ref.Range);
+  sc.Pass->GetLastFrame()->GetContrastRange(ref.Range);
   vtkPSLPassTesting::SetCaptureIntermediates(sc.Pass, false);
-  sc.Pass->StripeCompositingOn();
+  sc.Pass->GetParallelSettings()->StripeCompositingOn();
   if (bricked)
   {
     sc.Pass->SetVectorVolume(Brick);
-    sc.Pass->BrickedVectorFieldOn();
+    sc.Pass->GetParallelSettings()->BrickedVectorFieldOn();
   }
   return ref;
 }
@@ -93,7 +97,7 @@ Reference RenderReference(Scene& sc)
 std::string Boundaries(vtkParallelSurfaceLICPass* pass)
 {
   vtkNew<vtkIntArray> b;
-  pass->GetLastStripeBoundaries(b);
+  pass->GetLastFrame()->GetStripeBoundaries(b);
   std::ostringstream os;
   for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
   {
@@ -168,7 +172,7 @@ private:
 bool MPITest::Configure(int argc, char* argv[])
 {
   vtkParallelSurfaceLICPass* pass = this->Pass;
-  pass->SetMinimumStripeHeight(1);
+  pass->GetParallelSettings()->SetMinimumStripeHeight(1);
   this->IsBricked = HasFlag(argc, argv, "--bricked");
   this->Enhanced = HasFlag(argc, argv, "--enhanced");
   pass->SetEnhancedLIC(this->Enhanced);
@@ -203,7 +207,7 @@ bool MPITest::Configure(int argc, char* argv[])
   Brick = psltest::ExtractBrick(this->Sc.Volume, mine);
   WholeVolume = this->Sc.Volume;
   pass->SetVectorVolume(Brick);
-  pass->BrickedVectorFieldOn();
+  pass->GetParallelSettings()->BrickedVectorFieldOn();
   std::cout << "rank " << this->Rank << " brick " << mine.Lo[0] << ".." << mine.Hi[0] << " x "
             << mine.Lo[1] << ".." << mine.Hi[1] << " x " << mine.Lo[2] << ".." << mine.Hi[2] << " ("
             << mine.Count() << " of " << whole.Count() << " samples)" << std::endl;
@@ -253,13 +257,13 @@ void MPITest::Check(const Reference& ref, const std::string& what, bool expectSe
     }
   }
   double bytes = 0, raw = 0;
-  for (int r = 1; r < pass->GetLastNumberOfRanks(); ++r)
+  for (int r = 1; r < pass->GetLastFrame()->GetNumberOfRanks(); ++r)
   {
-    bytes += pass->GetLastRankValue(r, "bytes");
-    raw += pass->GetLastRankValue(r, "raw");
+    bytes += RankOf(pass, r).BytesReceived;
+    raw += RankOf(pass, r).RawBytes;
   }
   double range[2];
-  pass->GetLastContrastRange(range);
+  pass->GetLastFrame()->GetContrastRange(range);
   std::ostringstream line;
   line << this->Label() << " " << what << ": " << st.ToString() << " contrast [" << range[0] << ", "
        << range[1] << "] vs one rank [" << ref.Range[0] << ", " << ref.Range[1] << "] stripes ["
@@ -267,7 +271,7 @@ void MPITest::Check(const Reference& ref, const std::string& what, bool expectSe
   this->Report(ok, line.str());
   if (!ok)
   {
-    std::cout << pass->GetLastStagePlan();
+    std::cout << pass->GetLastFrame()->GetStagePlan();
   }
 }
 
@@ -286,8 +290,8 @@ void MPITest::Cameras()
     const Reference ref = this->RootReference();
     for (int mode = 0; mode < 3; ++mode)
     {
-      pass->SetLoadBalancing(mode);
-      const int frames = mode == vtkParallelSurfaceLICPass::TIME_BASED ? 4 : 1;
+      pass->GetParallelSettings()->SetLoadBalancing(mode);
+      const int frames = mode == vtkPSLParallelSettings::TIME_BASED ? 4 : 1;
       for (int f = 0; f < frames; ++f)
       {
         this->Sc.Window->Render();
@@ -302,14 +306,14 @@ void MPITest::Cameras()
     }
     if (this->N > 1)
     {
-      pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
-      pass->SetBufferZoneScale(0.0);
+      pass->GetParallelSettings()->SetLoadBalancing(vtkPSLParallelSettings::STATIC_STRIPES);
+      pass->GetParallelSettings()->SetBufferZoneScale(0.0);
       this->Sc.Window->Render();
       this->Check(ref,
         "azimuth " + std::to_string(static_cast<int>(az)) +
           " static, buffer zones OFF (seam expected)",
         true);
-      pass->SetBufferZoneScale(1.0);
+      pass->GetParallelSettings()->SetBufferZoneScale(1.0);
     }
   }
   if (this->Rank == 0 && this->N > 1)
@@ -332,7 +336,7 @@ void MPITest::SettingsOfTheRoot()
   }
   vtkParallelSurfaceLICPass* pass = this->Pass;
   const Reference ref = this->RootReference();
-  pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
+  pass->GetParallelSettings()->SetLoadBalancing(vtkPSLParallelSettings::STATIC_STRIPES);
   const int steps = pass->GetNumberOfSteps();
   const double stepSize = pass->GetStepSize();
   const int integrator = pass->GetIntegrator();
@@ -361,13 +365,13 @@ void MPITest::EmptyStripes()
     return;
   }
   const Reference ref = this->RootReference();
-  this->Pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
-  this->Pass->SetMinimumStripeHeight(this->Opt.Height / 2 + 1);
+  this->Pass->GetParallelSettings()->SetLoadBalancing(vtkPSLParallelSettings::STATIC_STRIPES);
+  this->Pass->GetParallelSettings()->SetMinimumStripeHeight(this->Opt.Height / 2 + 1);
   this->Sc.Window->Render();
   this->Check(ref,
     "minimum stripe height " + std::to_string(this->Opt.Height / 2 + 1) + " (empty stripes)",
     false);
-  this->Pass->SetMinimumStripeHeight(1);
+  this->Pass->GetParallelSettings()->SetMinimumStripeHeight(1);
 }
 
 //------------------------------------------------------------------------------
@@ -382,25 +386,25 @@ void MPITest::Traffic()
   const Reference ref = this->RootReference();
   // static stripes: every rank has rows to send (a balancer may leave a rank whose brick alone
   // costs more than the mean without rows, as under the sanitizers' slow-down)
-  pass->SetLoadBalancing(vtkParallelSurfaceLICPass::STATIC_STRIPES);
+  pass->GetParallelSettings()->SetLoadBalancing(vtkPSLParallelSettings::STATIC_STRIPES);
   this->Sc.Window->Render();
   if (this->Rank == 0)
   {
     double bytes = 0, raw = 0;
     for (int r = 1; r < this->N; ++r)
     {
-      bytes += pass->GetLastRankValue(r, "bytes");
-      raw += pass->GetLastRankValue(r, "raw");
+      bytes += RankOf(pass, r).BytesReceived;
+      raw += RankOf(pass, r).RawBytes;
     }
     std::ostringstream line;
     line << "compressed stripes: " << bytes << " bytes sent vs " << raw << " raw ("
          << (bytes > 0 ? raw / bytes : 0) << "x)";
     this->Report(bytes > 0 && bytes < raw, line.str());
   }
-  pass->CompressStripesOff();
+  pass->GetParallelSettings()->CompressStripesOff();
   this->Sc.Window->Render();
   this->Check(ref, "uncompressed stripes", false);
-  pass->CompressStripesOn();
+  pass->GetParallelSettings()->CompressStripesOn();
 }
 
 //------------------------------------------------------------------------------
@@ -419,7 +423,7 @@ void MPITest::TinyViewports()
     const Reference ref = this->RootReference();
     for (int mode = 0; mode < 3; ++mode)
     {
-      this->Pass->SetLoadBalancing(mode);
+      this->Pass->GetParallelSettings()->SetLoadBalancing(mode);
       this->Sc.Window->Render();
       this->Check(ref, "96x" + std::to_string(rows) + " viewport " + ModeName[mode], false);
     }
@@ -437,9 +441,9 @@ void MPITest::OneRank()
     return;
   }
   this->Sc.Window->Render();
-  const std::string plan = this->Pass->GetLastStagePlan();
+  const std::string plan = this->Pass->GetLastFrame()->GetStagePlan();
   this->Report(plan.find("sort-first: off (one rank") != std::string::npos &&
-                 this->Pass->GetCompositer()->GetLastBytesSent() == 0,
+                 this->Pass->GetLastFrame()->GetRecord().BytesSent == 0,
     "one rank: " + plan.substr(0, plan.find('\n')));
 }
 
@@ -456,11 +460,11 @@ void MPITest::InjectedFailures()
     // than the mean without rows)
     const bool count = std::strcmp(stage, "count") == 0;
     const int bad = count ? 0 : this->N - 1;
-    pass->SetLoadBalancing(count ? vtkParallelSurfaceLICPass::PIXEL_COUNTING
-                                 : vtkParallelSurfaceLICPass::STATIC_STRIPES);
+    pass->GetParallelSettings()->SetLoadBalancing(
+      count ? vtkPSLParallelSettings::PIXEL_COUNTING : vtkPSLParallelSettings::STATIC_STRIPES);
     vtkPSLPassTesting::InjectFailure(pass, stage, bad);
     this->Sc.Window->Render();
-    const std::string err = pass->GetLastError();
+    const std::string err = pass->GetLastFrame()->GetError();
     const bool local = this->N == 1 || err.find("rank " + std::to_string(bad)) != std::string::npos;
     const bool everywhere = this->OnEveryRank(local);
     if (this->Rank == 0)
@@ -474,7 +478,7 @@ void MPITest::InjectedFailures()
     vtkPSLPassTesting::InjectFailure(pass, "");
   }
   this->Sc.Window->Render();
-  const bool clean = std::strlen(pass->GetLastError()) == 0;
+  const bool clean = std::strlen(pass->GetLastFrame()->GetError()) == 0;
   if (this->Rank == 0)
   {
     this->Report(clean, std::string("frame after the failures: ") + (clean ? "no error" : "error"));
@@ -521,10 +525,10 @@ void MPITest::MoreBricksThanRanks()
   }
   Brick = held.empty() ? nullptr : held[0];
   pass->SetVectorVolume(Brick);
-  pass->RemoveAllVectorBricks();
+  pass->GetParallelSettings()->RemoveAllVectorBricks();
   for (std::size_t k = 1; k < held.size(); ++k)
   {
-    pass->AddVectorBrick(held[k]);
+    pass->GetParallelSettings()->AddVectorBrick(held[k]);
   }
   for (double az : { 30.0, 60.0 })
   {
@@ -532,9 +536,9 @@ void MPITest::MoreBricksThanRanks()
     this->Sc.Renderer->ResetCameraClippingRange();
     const Reference ref = this->RootReference();
     for (int mode :
-      { vtkParallelSurfaceLICPass::STATIC_STRIPES, vtkParallelSurfaceLICPass::PIXEL_COUNTING })
+      { vtkPSLParallelSettings::STATIC_STRIPES, vtkPSLParallelSettings::PIXEL_COUNTING })
     {
-      pass->SetLoadBalancing(mode);
+      pass->GetParallelSettings()->SetLoadBalancing(mode);
       this->Sc.Window->Render();
       this->Check(ref,
         std::to_string(pieces) + " bricks on " + std::to_string(this->N) + " ranks (rank " +
@@ -543,7 +547,7 @@ void MPITest::MoreBricksThanRanks()
         false);
     }
   }
-  const std::string plan = pass->GetLastStagePlan();
+  const std::string plan = pass->GetLastFrame()->GetStagePlan();
   const bool ran = plan.find("bricking: ran (" + std::to_string(held.size()) + " of " +
                              std::to_string(pieces) + " brick(s)") != std::string::npos;
   const bool everywhere = this->OnEveryRank(ran);
@@ -601,10 +605,10 @@ void MPITest::MismatchedBricks()
       b->GetSpacing(sp);
       b->SetSpacing(sp[0] * 1.5, sp[1], sp[2]);
     }
-    pass->RemoveAllVectorBricks();
+    pass->GetParallelSettings()->RemoveAllVectorBricks();
     pass->SetVectorVolume(b);
     this->Sc.Window->Render();
-    const std::string err = pass->GetLastError();
+    const std::string err = pass->GetLastFrame()->GetError();
     const bool everywhere = this->OnEveryRank(err.find(bad.Expect) != std::string::npos);
     if (rank == 0)
     {
@@ -619,8 +623,9 @@ void MPITest::MismatchedBricks()
       {
         drawn += std::fabs(img[3 * k] - 0.1f) + std::fabs(img[3 * k + 2] - 0.15f) > 0.02f;
       }
-      this->Report(drawn > 1000 &&
-                     std::string(pass->GetLastStagePlan()).find("fallback:") != std::string::npos,
+      this->Report(
+        drawn > 1000 &&
+          std::string(pass->GetLastFrame()->GetStagePlan()).find("fallback:") != std::string::npos,
         std::string("mismatched bricks (") + bad.What + "): the surface drawn without LIC (" +
           std::to_string(drawn) + " pixels)");
     }
@@ -628,7 +633,7 @@ void MPITest::MismatchedBricks()
   Brick = psltest::ExtractBrick(WholeVolume, mineSplit[rank]);
   pass->SetVectorVolume(Brick);
   this->Sc.Window->Render();
-  const bool clean = this->OnEveryRank(std::strlen(pass->GetLastError()) == 0);
+  const bool clean = this->OnEveryRank(std::strlen(pass->GetLastFrame()->GetError()) == 0);
   if (rank == 0)
   {
     this->Report(clean, std::string("valid bricks again: ") + (clean ? "no error" : "error"));

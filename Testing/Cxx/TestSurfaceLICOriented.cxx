@@ -11,6 +11,7 @@
 //    stage plan says both.
 //   TestSurfaceLICOriented --scene teapot|slice [--png PREFIX]
 #include "PSLTestScenes.h"
+#include "vtkPSLFrameReport.h"
 #include "vtkPSLPassTesting.h"
 
 #include "psl_image_metrics.h"
@@ -136,7 +137,7 @@ int main(int argc, char* argv[])
   double asym[4];
   sc.Pass->SetKernel(vtkParallelSurfaceLICPass::ORIENTED);
   const std::vector<float> oriented = Frame(sc, asym[0]);
-  const std::string plan = sc.Pass->GetLastStagePlan();
+  const std::string plan = sc.Pass->GetLastFrame()->GetStagePlan();
   if (!png.empty())
   {
     SavePNG(sc.Window, png + "_oriented.png");

@@ -14,6 +14,7 @@
 #include "psl_noise.h"
 
 #include "vtkFloatArray.h"
+#include "vtkPSLFrameReport.h"
 #include "vtkPSLPassTesting.h"
 
 #include <cmath>
@@ -35,7 +36,7 @@ int CheckInteractive(psltest::Scene& sc, const std::string& sceneName)
     sc.Pass->InteractiveRenderOn();
     sc.Window->Render();
     const std::vector<float> interactive = psltest::ReadRGB(sc.Window, w, h);
-    const std::string plan = sc.Pass->GetLastStagePlan();
+    const std::string plan = sc.Pass->GetLastFrame()->GetStagePlan();
     sc.Pass->UseLICForLODOn();
     sc.Window->Render();
     const std::vector<float> withLIC = psltest::ReadRGB(sc.Window, w, h);
@@ -125,7 +126,7 @@ psl::NoiseParams SetNoise(Scene& sc, const Case& c)
       np.ImpulseBackground = 0.3;
     }
   }
-  np.Seed = sc.Pass->GetNoiseSeed();
+  np.Seed = static_cast<unsigned int>(sc.Pass->GetNoiseGeneratorSeed());
   sc.Pass->SetGenerateNoiseTexture(c.NoiseType >= 0);
   sc.Pass->SetNoiseType(np.Type);
   sc.Pass->SetNoiseTextureSize(np.TextureSize);
@@ -147,13 +148,16 @@ std::vector<float> ReferenceNoise(
   {
     std::string changed;
     const psl::NoiseParams used =
-      c.NoiseType >= 0 ? np : psl::DropletNoise(sc.Pass->GetNoiseSeed());
+      c.NoiseType >= 0
+        ? np
+        : psl::DropletNoise(static_cast<unsigned int>(sc.Pass->GetNoiseGeneratorSeed()));
     psl::FillGeneratedNoise(noise, 0, 0, w, h, psl::SanitizeNoise(used, w, h, changed));
   }
   else
   {
     std::vector<std::uint8_t> noiseBytes;
-    psl::FillNoise(noiseBytes, 0, 0, w, h, sc.Pass->GetNoiseSeed());
+    psl::FillNoise(
+      noiseBytes, 0, 0, w, h, static_cast<unsigned int>(sc.Pass->GetNoiseGeneratorSeed()));
     noise = psl::NoiseToFloat(noiseBytes);
   }
   return noise;
@@ -251,7 +255,7 @@ int CheckContrast(Scene& sc, const std::string& sceneName)
   const psl::ContrastBounds b =
     psl::StretchCovered(values, 0.1, 0.05, nullptr, psl::ContrastTail(f));
   double range[2];
-  sc.Pass->GetLastContrastRange(range);
+  sc.Pass->GetLastFrame()->GetContrastRange(range);
   const bool pass = b.Valid && std::abs(range[0] - b.Lo) <= 1.0 / 255 &&
                     std::abs(range[1] - b.Hi) <= 1.0 / 255 && b.Hi - b.Lo > 0.1;
   std::cout << sceneName << " contrast (factors 0.1, 0.05): GPU bounds " << range[0] << " .. "
@@ -282,6 +286,6 @@ int main(int argc, char* argv[])
   }
   failures += CheckContrast(sc, sceneName);
   failures += CheckInteractive(sc, sceneName);
-  std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastStagePlan();
+  std::cout << "stage plan of the last frame:\n" << sc.Pass->GetLastFrame()->GetStagePlan();
   return failures == 0 ? 0 : 1;
 }

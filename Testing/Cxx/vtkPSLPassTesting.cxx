@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPSLPassTesting.h"
 
+#include "vtkPSLParallelSettings.h"
 #include "vtkParallelSurfaceLICPass.h"
 #include "vtkParallelSurfaceLICPassInternals.h"
 
@@ -20,7 +21,7 @@ void vtkPSLPassTesting::InjectFailure(
     pass->Internals->Fault = nullptr;
     return;
   }
-  vtkMultiProcessController* controller = pass->GetController();
+  vtkMultiProcessController* controller = pass->GetParallelSettings()->GetController();
   pass->Internals->Fault = [stage, rank, controller](const char* at, std::string& error) {
     const int self = controller ? controller->GetLocalProcessId() : 0;
     if (stage != at || (rank >= 0 && rank != self))

@@ -8,8 +8,8 @@
  *   "lic", "shade", "readback", the root's "composite"; throw from the LIC stages ("exception");
  *   raise a real OpenGL error that the stages' error check must catch ("glerror"); or throw
  *   std::bad_alloc as a failed allocation would ("alloc"). An empty stage clears it. A failed
- *   frame completes on every rank with the error in GetLastError(); the rows of the failed ranks
- *   show the LIC surfaces drawn without LIC.
+ *   frame completes on every rank with the error in GetLastFrame()->GetError(); the rows of the
+ * failed ranks show the LIC surfaces drawn without LIC.
  * - SetLICOutput(): what the LIC stage writes into its target (GetCapturedLIC()): 0 (the default)
  *   the LIC; 1 or 2 the x or y displacement in pixels of each pixel's forward streamline after
  *   NumberOfSteps steps (or where it stopped), so that the GPU integrator's end points can be

@@ -21,6 +21,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <vtkPSLFlowSource.h> // include/ParallelSurfaceLIC, from the imported targets
+#include <vtkPSLFrameReport.h>
 #include <vtkParallelSurfaceLICPass.h>
 
 #include <iostream>
@@ -91,7 +92,7 @@ int main(int argc, char* argv[])
   camera->SetViewAngle(30);
   renderer->ResetCameraClippingRange();
   window->Render();
-  std::cout << "stage plan:\n" << lic->GetLastStagePlan();
+  std::cout << "stage plan:\n" << lic->GetLastFrame()->GetStagePlan();
 
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
@@ -102,7 +103,7 @@ int main(int argc, char* argv[])
   writer->SetFileName(argv[1]);
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
-  if (std::string(lic->GetLastStageStatus("lic")) != "ran")
+  if (std::string(lic->GetLastFrame()->GetStageStatus("lic")) != "ran")
   {
     std::cerr << "FAIL: the LIC stage did not run\n";
     return 1;

@@ -121,8 +121,8 @@ def main():
     writer.SetInputData(image)
     writer.Write()
     print("wrote", args.output)
-    print("stage plan:\n" + lic.GetLastStagePlan())
-    if lic.GetLastStageStatus("lic") != "ran":
+    print("stage plan:\n" + lic.GetLastFrame().GetStagePlan())
+    if lic.GetLastFrame().GetStageStatus("lic") != "ran":
         print("FAIL: the LIC stage did not run")
         return 1
     if not args.baseline:
