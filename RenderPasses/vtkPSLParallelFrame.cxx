@@ -25,21 +25,21 @@
 #include <sys/resource.h>
 
 //------------------------------------------------------------------------------
-vtkPSLParallelFrame::vtkPSLParallelFrame(vtkParallelSurfaceLICPass* pass)
-  : P(pass)
+vtkPSLParallelFrame::vtkPSLParallelFrame(vtkPSLFrameSteps& steps, vtkPSLPassState& state)
+  : P(steps)
+  , I(state)
 {}
 
 //------------------------------------------------------------------------------
 void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, psl::StagePlan& plan)
 {
   // Every rank calls the compositer's collectives below in the same order, whatever fails.
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer* C = I.Compositer;
-  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
+  const int rank = I.Parallel->GetController()->GetLocalProcessId();
   vtkRenderer* ren = s->GetRenderer();
   std::string error; // this rank's failure, if any
-  C->SetController(P->Internals->Parallel->GetController());
-  C->SetSleepWhileWaiting(P->SleepsWhileWaiting());
+  C->SetController(I.Parallel->GetController());
+  C->SetSleepWhileWaiting(P.SleepsWhileWaiting());
   I.ParallelActive = true;
 
   // ---- 1. the root's camera, viewport and settings drive the frame; 2. the stripes ----
@@ -50,13 +50,13 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
   const psl::RowRange own = C->GetOwnRows(), proj = C->GetProjectedRows();
 
   // ---- 3. the root draws the other props of the whole frame (or every rank its own) ----
-  if (rank == 0 || P->Internals->Parallel->GetOtherPropsOnEveryRank())
+  if (rank == 0 || I.Parallel->GetOtherPropsOnEveryRank())
   {
-    I.Tic(P->Measure());
-    P->RenderDelegate(s2, true);
-    I.Toc(P->Measure(), "delegate");
+    I.Tic(I.MeasureFrame);
+    P.RenderDelegate(s2, true);
+    I.Toc(I.MeasureFrame, "delegate");
     plan.Add("delegate", psl::StageStatus::Ran)
-      << (P->Internals->Parallel->GetOtherPropsOnEveryRank()
+      << (I.Parallel->GetOtherPropsOnEveryRank()
              ? "ran (this rank's other props; an image compositor merges the ranks)"
              : "ran (root: the other props of the whole frame)");
   }
@@ -69,7 +69,7 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
   // ---- 3b. sort-last: project this rank's bricks or pieces, exchange, depth-composite ----
   bool bricked = false;
   bool errorEverywhere = false; // a failure in the exchange leaves pieces missing in any stripe
-  if (P->Internals->Settings.BrickedVectorField || P->Internals->Settings.DistributedSurfaces)
+  if (I.Settings.BrickedVectorField || I.Settings.DistributedSurfaces)
   {
     const bool before = error.empty();
     bricked = this->ExchangeBrickPieces(ren, W, H, error, plan);
@@ -135,26 +135,25 @@ void vtkPSLParallelFrame::Render(const vtkRenderState* s, vtkRenderState* s2, ps
 void vtkPSLParallelFrame::BeginParallelFrame(
   vtkRenderer* ren, int& W, int& H, std::string& error, psl::StagePlan& plan)
 {
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
+  const int rank = I.Parallel->GetController()->GetLocalProcessId();
   int w = 0, h = 0, x0 = 0, y0 = 0;
-  P->Internals->Tiles.FrameViewport(ren, w, h, x0, y0);
+  I.Tiles.FrameViewport(ren, w, h, x0, y0);
   W = w;
   H = h;
   std::vector<double> settings(psl::FrameSettings::Count, 0.0);
-  P->CurrentSettings().Write(settings.data());
+  I.Settings.Write(settings.data());
   bool differed = false;
   I.Tic(false);
   I.Compositer->BeginFrame(
-    ren->GetActiveCamera(), W, H, settings, P->Internals->Settings.LoadBalancing, differed);
+    ren->GetActiveCamera(), W, H, settings, I.Settings.LoadBalancing, differed);
   I.Toc(false, "sync");
   if (differed)
   {
     vtkWarningWithObjectMacro(
-      P, "Rank " << rank << ": LIC settings differ from the root's; using the root's.");
+      P.Self(), "Rank " << rank << ": LIC settings differ from the root's; using the root's.");
     psl::FrameSettings root;
     root.Read(settings.data());
-    P->ApplySettings(root);
+    I.Settings = root; // (not the setters: no Modified() inside a frame)
   }
   if (rank != 0 && (W != w || H != h))
   {
@@ -162,26 +161,24 @@ void vtkPSLParallelFrame::BeginParallelFrame(
             " differs from the root's " + std::to_string(W) + "x" + std::to_string(H);
   }
   plan.Add("sort-first", psl::StageStatus::Note)
-    << "on (rank " << rank << " of "
-    << P->Internals->Parallel->GetController()->GetNumberOfProcesses() << ", " << W << "x" << H
-    << ")";
+    << "on (rank " << rank << " of " << I.Parallel->GetController()->GetNumberOfProcesses() << ", "
+    << W << "x" << H << ")";
 }
 
 //------------------------------------------------------------------------------
 void vtkPSLParallelFrame::PlanParallelStripes(
   vtkRenderer* ren, int W, int H, std::string& error, psl::StagePlan& plan)
 {
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer::StripeRequest r;
-  r.Balancing = P->Internals->Settings.LoadBalancing;
-  r.Distributed = P->Internals->Settings.DistributedSurfaces;
+  r.Balancing = I.Settings.LoadBalancing;
+  r.Distributed = I.Settings.DistributedSurfaces;
   r.Width = W;
   r.Height = H;
-  r.MinimumHeight = P->Internals->Settings.MinimumStripeHeight;
-  r.PixelCountFactor = P->Internals->Settings.PixelCountFactor;
-  r.TimeBalanceDamping = P->Internals->Parallel->GetTimeBalanceDamping();
+  r.MinimumHeight = I.Settings.MinimumStripeHeight;
+  r.PixelCountFactor = I.Settings.PixelCountFactor;
+  r.TimeBalanceDamping = I.Parallel->GetTimeBalanceDamping();
   // the enhanced LIC's first pass takes its halo rows from the neighbours (PlanHalo)
-  const psl::LICMargins margins = psl::MarginsOf(P->Internals->Settings, true);
+  const psl::LICMargins margins = psl::MarginsOf(I.Settings, true);
   r.ZoneRows = margins.Zone;
   r.HaloRows = margins.Halo;
   // the pixel count (root, or every rank with distributed surfaces) is the "count" stage; the
@@ -189,13 +186,13 @@ void vtkPSLParallelFrame::PlanParallelStripes(
   double countWall = 0, countCpu = 0;
   auto count = [&](
                  int cw, int ch, std::vector<double>& rows, std::string& method, std::string& err) {
-    I.Tic(P->Measure());
+    I.Tic(I.MeasureFrame);
     const double w0 = psl::WallSeconds(), c0 = psl::CpuSeconds();
-    bool ok = !P->Internals->Failed("count", err) &&
+    bool ok = !I.Failed("count", err) &&
               I.Stripe->GetCountStage()->Count(I.Context, ren, I.FrameActors, I.Surfaces,
-                P->UsesVectorVolume(), P->VectorArrayName, cw, ch, rows, err);
+                P.UsesVectorVolume(), P.GetVectorArrayName(), cw, ch, rows, err);
     method = I.Stripe->GetCountStage()->GetLastPath();
-    I.Toc(P->Measure(), "count");
+    I.Toc(I.MeasureFrame, "count");
     countWall += psl::WallSeconds() - w0;
     countCpu += psl::CpuSeconds() - c0;
     return ok;
@@ -210,12 +207,9 @@ void vtkPSLParallelFrame::PlanParallelStripes(
 int vtkPSLParallelFrame::ExpectedReductions() const
 {
   // one histogram reduction per stretch: the enhanced LIC's first pass, the LIC, the colour
-  return (P->Internals->Settings.EnhancedLIC ? 1 : 0) +
-         (psl::StretchesLIC(P->Internals->Settings) ? 1 : 0) +
-         (P->Internals->Settings.EnhanceContrast ==
-             vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_COLOR ||
-           P->Internals->Settings.EnhanceContrast ==
-             vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_BOTH);
+  return (I.Settings.EnhancedLIC ? 1 : 0) + (psl::StretchesLIC(I.Settings) ? 1 : 0) +
+         (I.Settings.EnhanceContrast == vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_COLOR ||
+           I.Settings.EnhanceContrast == vtkParallelSurfaceLICPass::ENHANCE_CONTRAST_BOTH);
 }
 
 //------------------------------------------------------------------------------
@@ -239,12 +233,12 @@ bool vtkPSLParallelFrame::RenderStripe(vtkRenderer* ren, const psl::RowRange& ow
   }
   try
   {
-    if (P->Internals->Failed("exception", error))
+    if (I.Failed("exception", error))
     {
       throw std::runtime_error(error);
     }
-    const bool root = P->Internals->Parallel->GetController()->GetLocalProcessId() == 0;
-    return P->RenderLICStages(ren, own, proj,
+    const bool root = I.Parallel->GetController()->GetLocalProcessId() == 0;
+    return P.RenderLICStages(ren, own, proj,
       bricked ? psl::FieldMode::FromField : psl::FieldMode::Project, !root, plan, error);
   }
   catch (const std::exception& e)
@@ -258,21 +252,20 @@ bool vtkPSLParallelFrame::RenderStripe(vtkRenderer* ren, const psl::RowRange& ow
 bool vtkPSLParallelFrame::ReadBackStripe(int W, const psl::RowRange& own, const psl::RowRange& proj,
   bool ran, std::string& error, psl::StagePlan& plan)
 {
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
+  const int rank = I.Parallel->GetController()->GetLocalProcessId();
   std::vector<unsigned char>& rgba = I.Scratch.StripeRGBA;
   std::vector<float>& depth = I.Scratch.StripeDepth;
   rgba.clear();
   depth.clear();
-  if (rank != 0 && ran && error.empty() && !P->Internals->Failed("readback", error))
+  if (rank != 0 && ran && error.empty() && !I.Failed("readback", error))
   {
-    I.Tic(P->Measure());
+    I.Tic(I.MeasureFrame);
     const int rows = own.End - own.Begin;
     rgba.resize(static_cast<std::size_t>(4) * W * rows);
     depth.resize(static_cast<std::size_t>(W) * rows);
     I.Stripe->GetShadeStage()->ReadStripe(
       W, own.Begin - proj.Begin, rows, rgba.data(), depth.data());
-    I.Toc(P->Measure(), "readback");
+    I.Toc(I.MeasureFrame, "readback");
     plan.Add("readback", psl::StageStatus::Ran) << "ran (" << W << "x" << rows << " RGBA8 + depth)";
   }
   else if (rank == 0)
@@ -292,25 +285,25 @@ bool vtkPSLParallelFrame::ReadBackStripe(int W, const psl::RowRange& own, const 
 psl::RankReport vtkPSLParallelFrame::MakeReport(const psl::RowRange& own, const psl::RowRange& proj,
   bool ran, bool bricked, const std::string& error, bool errorEverywhere)
 {
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   psl::RankReport rep;
-  rep.Rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
+  rep.Rank = I.Parallel->GetController()->GetLocalProcessId();
   rep.OwnBegin = own.Begin;
   rep.OwnEnd = own.End;
   rep.ProjBegin = proj.Begin;
   rep.ProjEnd = proj.End;
   rep.CpuTimes = I.CpuTimes;
   rep.WallTimes = I.Times;
-  if (P->Internals->Settings.LoadBalancing == vtkPSLParallelSettings::TIME_BASED && ran &&
+  if (I.Settings.LoadBalancing == vtkPSLParallelSettings::TIME_BASED && ran &&
       static_cast<int>(I.Stripe->GetRowCoverage().size()) == own.End - own.Begin &&
       !I.Stripe->GetRowCoverage().empty() && I.Stripe->GetRowCoverage()[0] >= 0)
   {
     rep.Profile = I.Stripe->GetRowCoverage();
   }
   // memory: the vector field this rank holds (3D textures and host arrays) and its peak RSS
-  for (vtkImageData* v : (P->Internals->Settings.BrickedVectorField
-                            ? P->LocalBricks()
-                            : std::vector<vtkImageData*>(P->VectorVolume ? 1 : 0, P->VectorVolume)))
+  for (vtkImageData* v :
+    (I.Settings.BrickedVectorField
+        ? P.LocalBricks()
+        : std::vector<vtkImageData*>(P.GetVectorVolume() ? 1 : 0, P.GetVectorVolume())))
   {
     int dims[3];
     v->GetDimensions(dims);
@@ -338,18 +331,17 @@ psl::RankReport vtkPSLParallelFrame::MakeReport(const psl::RowRange& own, const 
 void vtkPSLParallelFrame::CompositeStripes(
   vtkRenderer* ren, int W, int H, std::string& error, psl::StagePlan& plan)
 {
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  I.Tic(P->Measure());
+  I.Tic(I.MeasureFrame);
   bool drawn = false;
   try
   {
     std::string injected;
-    if (P->Internals->Failed("composite", injected))
+    if (I.Failed("composite", injected))
     {
       throw std::runtime_error(injected);
     }
     int vw = 0, vh = 0, origin[2] = { 0, 0 };
-    P->Internals->Tiles.FrameViewport(ren, vw, vh, origin[0], origin[1]);
+    I.Tiles.FrameViewport(ren, vw, vh, origin[0], origin[1]);
     drawn =
       vw == W && vh == H && I.Stripe->GetShadeStage()->DrawAssembled(I.Compositer, origin, W, H);
   }
@@ -357,7 +349,7 @@ void vtkPSLParallelFrame::CompositeStripes(
   {
     error = e.what();
   }
-  I.Toc(P->Measure(), "composite");
+  I.Toc(I.MeasureFrame, "composite");
   plan.Add("composite", drawn ? psl::StageStatus::Ran : psl::StageStatus::Skipped)
     << (drawn ? "ran" : "skipped (no covered pixel from other ranks)") << " (rows "
     << I.Compositer->GetAssembledRowBegin() << ".." << I.Compositer->GetAssembledRowEnd() << ")";
@@ -370,7 +362,6 @@ void vtkPSLParallelFrame::AgreeOnTranslucentFrame(const vtkRenderState* s2, psl:
   // translucent geometry: ParaView composites the ranks' translucent pieces with each rank's
   // image (by depth, or in visibility order), so every rank must hold the LIC surfaces under its
   // own pieces, not the root alone.
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   const bool lic = I.Translucent->GetActive();
   const bool any = I.Compositer->AnyRank(lic || vtkPSLTranslucentSurfaces::HasTranslucentProps(s2));
   I.Translucent->SetActive(any);
@@ -387,12 +378,11 @@ void vtkPSLParallelFrame::ShareImage(psl::StagePlan& plan)
 {
   // Collective in translucent frames (every rank agreed on them): the root's LIC image to every
   // rank, whose skins draw its own LIC surfaces from it
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   if (!I.Translucent->GetActive())
   {
     return;
   }
-  const bool root = P->Internals->Parallel->GetController()->GetLocalProcessId() == 0;
+  const bool root = I.Parallel->GetController()->GetLocalProcessId() == 0;
   std::vector<unsigned char>& rgba = I.Scratch.ImageRGBA;
   std::vector<float>& depth = I.Scratch.ImageDepth;
   bool share = true;
@@ -417,9 +407,8 @@ void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* 
   const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
   psl::StagePlan& plan)
 {
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
-  const bool draws = P->Internals->Parallel->GetController()->GetLocalProcessId() == 0 ||
-                     P->Internals->Parallel->GetOtherPropsOnEveryRank();
+  const bool draws =
+    I.Parallel->GetController()->GetLocalProcessId() == 0 || I.Parallel->GetOtherPropsOnEveryRank();
   I.Warning = warnings;
   I.Error = status;
   while (!I.Error.empty() && I.Error.back() == '\n')
@@ -439,20 +428,21 @@ void vtkPSLParallelFrame::FinishParallelFrame(vtkRenderer* ren, vtkRenderState* 
       }
       if (!I.Translucent->GetActive())
       {
-        P->DrawPlainSurfaces(ren, rows, plan);
+        P.DrawPlainSurfaces(ren, rows, plan);
       }
     }
     plan.Add("frame", psl::StageStatus::Failed) << "failed on some rank(s): " << I.Error;
     if (I.Error != I.LastReportedError)
     {
-      vtkErrorWithObjectMacro(P, "Parallel surface LIC frame failed (reported on every rank):\n"
-                                   << I.Error);
+      vtkErrorWithObjectMacro(
+        P.Self(), "Parallel surface LIC frame failed (reported on every rank):\n"
+                    << I.Error);
     }
   }
   if (draws)
   {
-    P->DrawSkins(ren, I.Error.empty(), plan);
-    P->RenderDelegate(s2, false);
+    P.DrawSkins(ren, I.Error.empty(), plan);
+    P.RenderDelegate(s2, false);
   }
   I.Translucent->Finish();
   I.LastReportedError = I.Error;
@@ -464,21 +454,20 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
   vtkRenderer* ren, int W, int H, std::string& error, psl::StagePlan& plan)
 {
   // Every rank reaches every collective below, whatever fails locally.
-  vtkParallelSurfaceLICPass::vtkInternals& I = *P->Internals;
   vtkPSLStripeCompositer* C = I.Compositer;
-  const int rank = P->Internals->Parallel->GetController()->GetLocalProcessId();
+  const int rank = I.Parallel->GetController()->GetLocalProcessId();
   // Distributed surfaces: each rank projects its own pieces of the LIC surfaces, all of them
   // (with the whole vector volume, or point vectors), and the pieces are composited as below.
-  const bool distributed = P->Internals->Settings.DistributedSurfaces;
-  if (distributed && P->Internals->Settings.BrickedVectorField && rank == 0)
+  const bool distributed = I.Settings.DistributedSurfaces;
+  if (distributed && I.Settings.BrickedVectorField && rank == 0)
   {
-    vtkWarningWithObjectMacro(P,
+    vtkWarningWithObjectMacro(P.Self(),
       "BrickedVectorField is ignored with DistributedSurfaces (a rank's surface "
       "pieces need not lie inside one brick); every rank uses its whole VectorVolume.");
   }
   // (1) every rank's bricks to everyone; all validate the same list
   const std::vector<vtkImageData*> mine =
-    distributed ? std::vector<vtkImageData*>() : P->LocalBricks();
+    distributed ? std::vector<vtkImageData*>() : P.LocalBricks();
   std::vector<psl::BrickGrid> grids;
   std::size_t firstMine = 0;
   C->ShareBricks(vtkPSLSurfaceGeometry::DescribeBricks(mine), grids, firstMine);
@@ -496,7 +485,7 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
     error = error.empty() ? verr : error;
     if (rank == 0)
     {
-      vtkErrorWithObjectMacro(P, << verr);
+      vtkErrorWithObjectMacro(P.Self(), << verr);
     }
     plan.Add("bricking", psl::StageStatus::Failed) << "failed (" << verr << ")";
     return true;
@@ -509,10 +498,10 @@ bool vtkPSLParallelFrame::ExchangeBrickPieces(
     vtkNew<vtkMatrix4x4> wcdc;
     psl::gl::WorldToDevice(ren, wcdc);
     reach = I.Surfaces->RowsReached(I.FrameActors, wcdc->GetData(), H,
-      distributed ? 0 : mine.size(), P->UsesVectorVolume(), P->VectorArrayName, W, &columns);
+      distributed ? 0 : mine.size(), P.UsesVectorVolume(), P.GetVectorArrayName(), W, &columns);
   }
   // the whole exchange is the "brick" stage (the stages run inside it are not counted again)
-  if (P->Measure())
+  if (I.MeasureFrame)
   {
     glFinish();
   }
@@ -572,8 +561,7 @@ bool vtkPSLParallelFrame::ProjectPart(
   bool projected = false;
   try
   {
-    projected =
-      P->RenderLICStages(ren, reach, reach, psl::FieldMode::ProjectOnly, false, sub, perr);
+    projected = P.RenderLICStages(ren, reach, reach, psl::FieldMode::ProjectOnly, false, sub, perr);
   }
   catch (const std::exception& ex)
   {

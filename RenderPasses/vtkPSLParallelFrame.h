@@ -20,8 +20,8 @@
  * 9. FinishParallelFrame(): the frame's status on every rank, the fallback where it failed,
  *    the LIC surfaces' skins (translucent frames), the translucent geometry and overlays.
  *
- * It holds no state of its own: a frame's state is the pass's (vtkParallelSurfaceLICPass::
- * vtkInternals); GL work goes through the pass's stages, MPI through the compositer.
+ * It holds no state of its own: a frame's state is the pass's (vtkPSLPassState); the steps that
+ * draw are the pass's (vtkPSLFrameSteps); MPI goes through the compositer.
  */
 #ifndef vtkPSLParallelFrame_h
 #define vtkPSLParallelFrame_h
@@ -30,19 +30,51 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
-class vtkParallelSurfaceLICPass;
+#include <utility> // for std::pair
+
+class vtkImageData;
+class vtkObject;
+class vtkPSLPassState;
 class vtkRenderState;
 class vtkRenderer;
 namespace psl {
 class StagePlan;
 struct RankReport;
 struct RowRange;
+enum class FieldMode;
 }
+
+/// What a parallel frame asks of its pass: the steps that draw, and what the pass's inputs are.
+class vtkPSLFrameSteps
+{
+public:
+  virtual ~vtkPSLFrameSteps() = default;
+  /// The three stages on rows `own` (projected over `proj`); false with `error` on a failure.
+  virtual bool RenderLICStages(vtkRenderer* ren, const psl::RowRange& own,
+    const psl::RowRange& proj, psl::FieldMode mode, bool toStripeTarget, psl::StagePlan& plan,
+    std::string& error) = 0;
+  /// The delegate's steps under the LIC surfaces (underLIC) or over them.
+  virtual void RenderDelegate(const vtkRenderState* s, bool underLIC) = 0;
+  /// The LIC surfaces' skins of a translucent frame, with or without the LIC.
+  virtual void DrawSkins(vtkRenderer* ren, bool withLIC, psl::StagePlan& plan) = 0;
+  /// The LIC surfaces without LIC on the given row ranges (a failed rank's stripe).
+  virtual void DrawPlainSurfaces(
+    vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, psl::StagePlan& plan) = 0;
+  /// Whether the vectors come from a vector volume, this rank's bricks, and the inputs' names.
+  virtual bool UsesVectorVolume() = 0;
+  virtual std::vector<vtkImageData*> LocalBricks() = 0;
+  virtual vtkImageData* GetVectorVolume() = 0;
+  virtual const std::string& GetVectorArrayName() = 0;
+  /// Whether a rank naps between checks while it waits for the others.
+  virtual bool SleepsWhileWaiting() = 0;
+  /// The pass, for the frame's messages (vtkErrorWithObjectMacro).
+  virtual vtkObject* Self() = 0;
+};
 
 class vtkPSLParallelFrame
 {
 public:
-  explicit vtkPSLParallelFrame(vtkParallelSurfaceLICPass* pass);
+  vtkPSLParallelFrame(vtkPSLFrameSteps& steps, vtkPSLPassState& state);
 
   /// The frame: `s` the renderer's state, `delegateState` the props the delegate draws.
   void Render(const vtkRenderState* s, vtkRenderState* delegateState, psl::StagePlan& plan);
@@ -74,7 +106,8 @@ private:
     const std::string& status, const std::string& warnings, const std::vector<int>& failedRows,
     psl::StagePlan& plan);
 
-  vtkParallelSurfaceLICPass* P;
+  vtkPSLFrameSteps& P;
+  vtkPSLPassState& I;
 };
 
 #endif

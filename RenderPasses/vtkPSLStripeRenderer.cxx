@@ -52,7 +52,7 @@ void vtkPSLStripeRenderer::Toc(const char* stage)
 //------------------------------------------------------------------------------
 bool vtkPSLStripeRenderer::Failed(const char* stage, std::string& error)
 {
-  return this->Inputs.Fail && this->Inputs.Fail(stage, error);
+  return this->Inputs.Owner->Fail(stage, error);
 }
 
 //------------------------------------------------------------------------------
@@ -224,7 +224,7 @@ void vtkPSLStripeRenderer::ColorStage(const vtkPSLProjectionStage::Request& r, b
     plan.Add("colors", psl::StageStatus::Skipped) << "skipped (the stripe's owner draws them)";
     return;
   }
-  this->Inputs.Lights();
+  this->Inputs.Owner->Lights();
   const int coloured = this->Projection->DrawColors(r, keepMask);
   this->Toc("colors");
   plan.Add("colors", psl::StageStatus::Ran)
@@ -297,7 +297,7 @@ bool vtkPSLStripeRenderer::ProjectionStage(
   this->Toc("projection");
   if (r.OneDraw)
   {
-    this->Inputs.Lights();
+    this->Inputs.Owner->Lights();
     plan.Add("colors", psl::StageStatus::Ran)
       << "ran (in the vectors' draw: " << in.Actors.size()
       << " prop(s) coloured by mappers that mirror their own)";
@@ -478,7 +478,9 @@ bool vtkPSLStripeRenderer::LICStage(int w, int h, const psl::RowRange& own,
   this->MaskArrayWarnings(warnings);
   vtkPSLLICStage::ContrastRequest c = ContrastRequestOf(S);
   c.MeasureCoverage = in.MeasureCoverage;
-  c.Reduce = in.Reduce;
+  c.Reduce = [&in](unsigned long long* counts, int n, psl::HaloRows* halo) {
+    in.Owner->Reduce(counts, n, halo);
+  };
   c.Colors = [&]() {
     this->Projection->ReadColors(w, own.Begin - proj.Begin, own.End - own.Begin, this->OwnColors);
     return this->OwnColors.data();

@@ -34,10 +34,9 @@
 #include "psl_noise.h"          // for psl::NoiseParams
 #include "psl_tiles.h"          // for psl::TileFrame
 
-#include <functional> // for std::function
-#include <iosfwd>     // for std::ostream
-#include <string>     // for std::string
-#include <vector>     // for std::vector
+#include <iosfwd> // for std::ostream
+#include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkActor;
 class vtkFloatArray;
@@ -64,6 +63,20 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// What the stages read of a frame (the pass sets it before each frame).
+  /// What the stages ask of the pass that owns them during a frame.
+  class Hooks
+  {
+  public:
+    virtual ~Hooks() = default;
+    /// Fault injection: true (with the error) to fail the named stage.
+    virtual bool Fail(const char* stage, std::string& error) = 0;
+    /// Sums histogram counts over the ranks (a collective in parallel frames; the first of a
+    /// frame also exchanges the enhanced LIC's halo, vtkPSLStripeCompositer::AllReduceHistogram).
+    virtual void Reduce(unsigned long long* counts, int n, psl::HaloRows* halo) = 0;
+    /// Sets up the renderer's lights for the mappers (the colour pass).
+    virtual void Lights() = 0;
+  };
+
   struct FrameInputs
   {
     vtkRenderer* Renderer = nullptr;
@@ -79,17 +92,12 @@ public:
     bool MeasureCoverage = false;         ///< measure covered pixels per row (time based)
     bool Capture = false;                 ///< keep the intermediate results
     int DebugLICOutput = 0;               ///< the LIC shader's debug output
-    /// Fault injection: true (with the error) to fail the named stage.
-    std::function<bool(const char* stage, std::string& error)> Fail;
-    /// Sums histogram counts over the ranks (a collective in parallel frames; the first of a
-    /// frame also exchanges the enhanced LIC's halo, vtkPSLStripeCompositer::AllReduceHistogram).
-    std::function<void(unsigned long long* counts, int n, psl::HaloRows* halo)> Reduce;
+    /// What the stages ask of their owner during the frame (required).
+    Hooks* Owner = nullptr;
     /// The enhanced LIC's first pass takes its halo rows from the neighbours (parallel frames).
     bool HaloExchange = false;
     /// The columns the projection is scissored to ([begin, end); end -1: the whole width).
     int ColumnBegin = 0, ColumnEnd = -1;
-    /// Sets up the renderer's lights for the mappers (the colour pass).
-    std::function<void()> Lights;
     /// A tile of a larger image: the stages render the whole image (psl_tiles.h).
     psl::TileFrame Tile;
   };

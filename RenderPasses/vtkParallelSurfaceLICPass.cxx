@@ -85,11 +85,66 @@
 #include "vtkParallelSurfaceLICPassInternals.h"
 
 //------------------------------------------------------------------------------
+// The pass's side of a frame: the steps its parallel frame asks for (vtkPSLFrameSteps) and the
+// stages' hooks (fault injection, the reduction over the ranks, the lights).
+class vtkParallelSurfaceLICPass::vtkFrameSteps final
+  : public vtkPSLFrameSteps
+  , public vtkPSLStripeRenderer::Hooks
+{
+public:
+  explicit vtkFrameSteps(vtkParallelSurfaceLICPass* pass)
+    : Pass(pass)
+  {}
+  bool RenderLICStages(vtkRenderer* ren, const psl::RowRange& own, const psl::RowRange& proj,
+    psl::FieldMode mode, bool toStripeTarget, psl::StagePlan& plan, std::string& error) override
+  {
+    return this->Pass->RenderLICStages(ren, own, proj, mode, toStripeTarget, plan, error);
+  }
+  void RenderDelegate(const vtkRenderState* s, bool underLIC) override
+  {
+    this->Pass->RenderDelegate(s, underLIC);
+  }
+  void DrawSkins(vtkRenderer* ren, bool withLIC, psl::StagePlan& plan) override
+  {
+    this->Pass->DrawSkins(ren, withLIC, plan);
+  }
+  void DrawPlainSurfaces(
+    vtkRenderer* ren, const std::vector<std::pair<int, int>>& rows, psl::StagePlan& plan) override
+  {
+    this->Pass->DrawPlainSurfaces(ren, rows, plan);
+  }
+  bool UsesVectorVolume() override { return this->Pass->UsesVectorVolume(); }
+  std::vector<vtkImageData*> LocalBricks() override { return this->Pass->LocalBricks(); }
+  vtkImageData* GetVectorVolume() override { return this->Pass->VectorVolume; }
+  const std::string& GetVectorArrayName() override { return this->Pass->VectorArrayName; }
+  bool SleepsWhileWaiting() override { return this->Pass->SleepsWhileWaiting(); }
+  vtkObject* Self() override { return this->Pass; }
+  bool Fail(const char* stage, std::string& error) override
+  {
+    return this->Pass->Internals->Failed(stage, error);
+  }
+  void Reduce(unsigned long long* counts, int n, psl::HaloRows* halo) override
+  {
+    this->Pass->CallReduceHistogram(counts, n, halo);
+  }
+  void Lights() override
+  {
+    vtkRenderer* ren = this->Pass->Internals->Stripe->GetInputs().Renderer;
+    this->Pass->UpdateLightGeometry(ren);
+    this->Pass->UpdateLights(ren);
+  }
+
+private:
+  vtkParallelSurfaceLICPass* Pass;
+};
+
+//------------------------------------------------------------------------------
 vtkStandardNewMacro(vtkParallelSurfaceLICPass);
 
 //------------------------------------------------------------------------------
 vtkParallelSurfaceLICPass::vtkParallelSurfaceLICPass()
   : Internals(new vtkInternals)
+  , Steps(new vtkFrameSteps(this))
 {}
 
 //------------------------------------------------------------------------------
@@ -325,7 +380,7 @@ void vtkParallelSurfaceLICPass::Render(const vtkRenderState* s)
         this->Internals->Settings.LoadBalancing == vtkPSLParallelSettings::PIXEL_COUNTING));
   if (parallel)
   {
-    vtkPSLParallelFrame(this).Render(s, &s2, plan);
+    vtkPSLParallelFrame(*this->Steps, *this->Internals).Render(s, &s2, plan);
   }
   else
   {
@@ -870,18 +925,11 @@ bool vtkParallelSurfaceLICPass::RenderLICStages(vtkRenderer* ren, const psl::Row
                                              vtkPSLParallelSettings::TIME_BASED;
   in.Capture = I.Capture;
   in.DebugLICOutput = I.LICOutput;
-  in.Fail = [&I](const char* stage, std::string& e) { return I.Failed(stage, e); };
-  in.Reduce = [this](unsigned long long* counts, int n, psl::HaloRows* halo) {
-    this->CallReduceHistogram(counts, n, halo);
-  };
+  in.Owner = this->Steps.get();
   in.HaloExchange = I.ParallelActive;
   in.ColumnBegin = I.ProjectColumns[0];
   in.ColumnEnd = I.ProjectColumns[1];
   in.Tile = I.Tiles.Frame();
-  in.Lights = [this, ren]() {
-    this->UpdateLightGeometry(ren);
-    this->UpdateLights(ren);
-  };
   const bool ok = I.Stripe->Render(own, proj, mode, toStripeTarget, plan, error, I.FrameWarnings);
   this->NumberOfRenderedProps += I.Stripe->GetLastPropsDrawn();
   return ok;

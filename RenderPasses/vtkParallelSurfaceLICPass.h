@@ -363,10 +363,11 @@ private:
   bool UsesVectorVolume();
   bool Measure() const;
 
-  friend class vtkPSLParallelFrame;
   friend class vtkPSLPassTesting; // the tests' interface to the internals (built with the tests)
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
+  class vtkFrameSteps; // what the parallel frame and the stages ask of the pass
+  std::unique_ptr<vtkFrameSteps> Steps;
 };
 
 #endif

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   vtkParallelSurfaceLICPassInternals.h
- * @brief  The state of a vtkParallelSurfaceLICPass across frames (private to the module: the
- *         pass and its parallel frame, vtkPSLParallelFrame, share it).
+ * @brief  The state of a vtkParallelSurfaceLICPass across frames (private to the module):
+ *         vtkPSLPassState, which the pass's one-rank frame and its parallel frame
+ *         (vtkPSLParallelFrame) share, and the pass's Internals, which is that state.
  */
 #ifndef vtkParallelSurfaceLICPassInternals_h
 #define vtkParallelSurfaceLICPassInternals_h
@@ -37,7 +38,7 @@
 #include <string>
 #include <vector>
 
-class vtkParallelSurfaceLICPass::vtkInternals
+class vtkPSLPassState
 {
 public:
   psl::FrameSettings Settings;             // the LIC settings (the shared ones: the root's)
@@ -132,6 +133,10 @@ public:
     }
     this->Context = nullptr;
   }
+};
+
+class vtkParallelSurfaceLICPass::vtkInternals : public vtkPSLPassState
+{
 };
 
 #endif
