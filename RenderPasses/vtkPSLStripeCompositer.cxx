@@ -620,13 +620,23 @@ void vtkPSLStripeCompositer::FinishFrame(
     failedRows.insert(failedRows.end(), { F.Own.Begin, F.Own.End });
     allRowsFailed = allRowsFailed || root.ErrorEverywhere;
   }
-  this->RankStats.assign(n, std::map<std::string, double>());
+  this->RankStats.assign(n, vtkPSLRankStatistics());
   std::vector<std::vector<double>> profiles(n);
   double props = 0, empty = 0;
   for (int r = 0; r < n; ++r)
   {
     const psl::RankReport& rep = F.Reports[r];
-    this->RankStats[r] = rep.Values();
+    vtkPSLRankStatistics& st = this->RankStats[r];
+    st.OwnRows[0] = rep.OwnBegin;
+    st.OwnRows[1] = rep.OwnEnd;
+    st.ProjectedRows[0] = rep.ProjBegin;
+    st.ProjectedRows[1] = rep.ProjEnd;
+    st.StageSeconds = rep.WallTimes;
+    st.StageCPUSeconds = rep.CpuTimes;
+    st.BrickBytes = rep.BrickBytes;
+    st.VolumeTextureBytes = rep.VolumeTextureBytes;
+    st.VolumeHostBytes = rep.VolumeHostBytes;
+    st.PeakRSSBytes = rep.PeakRSSBytes;
     for (const std::string& wline : rep.Warnings)
     {
       warnings += "rank " + std::to_string(r) + ": " + wline + "\n";
@@ -634,10 +644,10 @@ void vtkPSLStripeCompositer::FinishFrame(
     profiles[r].assign(rep.Profile.begin(), rep.Profile.end());
     props += rep.LICProps;
     empty += rep.EmptyLICProps;
-    this->RankStats[r]["bytes"] =
+    st.BytesReceived =
       r < static_cast<int>(this->BytesReceived.size()) ? this->BytesReceived[r] : 0.0;
     // what the stripe would take raw (RGBA8 + float depth of every owned pixel)
-    this->RankStats[r]["raw"] = r == 0 ? 0.0 : 8.0 * W * (rep.OwnEnd - rep.OwnBegin);
+    st.RawBytes = r == 0 ? 0.0 : 8.0 * W * (rep.OwnEnd - rep.OwnBegin);
     if (r > 0 && !rep.Error.empty())
     {
       status += "rank " + std::to_string(r) + ": " + rep.Error + "\n";
@@ -654,16 +664,17 @@ void vtkPSLStripeCompositer::FinishFrame(
   }
   if (n > 0)
   {
+    vtkPSLRankStatistics& st = this->RankStats[0];
     for (const auto& kv : root.CpuTimes)
     {
-      this->RankStats[0]["cpu." + kv.first] = kv.second;
+      st.StageCPUSeconds[kv.first] = kv.second;
     }
     for (const auto& kv : root.WallTimes)
     {
-      this->RankStats[0]["wall." + kv.first] = kv.second;
+      st.StageSeconds[kv.first] = kv.second;
     }
-    this->RankStats[0]["cpu.decode"] = this->LastDecodeCPUTime;
-    this->RankStats[0]["wall.decode"] = this->LastDecodeTime;
+    st.StageCPUSeconds["decode"] = this->LastDecodeCPUTime;
+    st.StageSeconds["decode"] = this->LastDecodeTime;
   }
   if (!root.Gathered)
   {
@@ -680,7 +691,7 @@ void vtkPSLStripeCompositer::FinishFrame(
 //------------------------------------------------------------------------------
 void vtkPSLStripeCompositer::UpdateBalancers(const std::vector<std::vector<double>>& measured)
 {
-  // the balancer's own cost: "cpu.balance" / "wall.balance" of the root
+  // the balancer's own cost: the root's stage "balance"
   const double wall0 = psl::WallSeconds(), cpu0 = psl::CpuSeconds();
   FrameState& F = *this->Frame;
   const StripeRequest& req = F.Request;
@@ -691,18 +702,18 @@ void vtkPSLStripeCompositer::UpdateBalancers(const std::vector<std::vector<doubl
   {
     // a rank's own work before the gather (the root's includes the other props), so that
     // time-based balancing equalises the critical path up to the assembly
-    auto& st = this->RankStats[r];
+    std::map<std::string, double>& cpu = this->RankStats[r].StageCPUSeconds;
     for (const char* stage : { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
            "shade", "readback", "encode" })
     {
-      times[r] += st[std::string("cpu.") + stage];
+      times[r] += cpu[stage];
     }
-    st["work"] = times[r];
+    this->RankStats[r].WorkSeconds = times[r];
     // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
     // root's pixel count and other props; both balancing modes hand these rows elsewhere
-    fixed[r] = st["cpu.brick.project"] + st["cpu.brick.pack"] +
-               (r == 0 ? st["cpu.count"] + st["cpu.delegate"] : 0.0);
-    lic += st["cpu.lic"];
+    fixed[r] =
+      cpu["brick.project"] + cpu["brick.pack"] + (r == 0 ? cpu["count"] + cpu["delegate"] : 0.0);
+    lic += cpu["lic"];
   }
   if (req.Balancing == PIXEL_COUNTING && n > 1)
   {
@@ -727,8 +738,8 @@ void vtkPSLStripeCompositer::UpdateBalancers(const std::vector<std::vector<doubl
   }
   if (n > 0)
   {
-    this->RankStats[0]["cpu.balance"] = psl::CpuSeconds() - cpu0;
-    this->RankStats[0]["wall.balance"] = psl::WallSeconds() - wall0;
+    this->RankStats[0].StageCPUSeconds["balance"] = psl::CpuSeconds() - cpu0;
+    this->RankStats[0].StageSeconds["balance"] = psl::WallSeconds() - wall0;
   }
 }
 
@@ -808,17 +819,6 @@ bool vtkPSLStripeCompositer::BroadcastImage(
   ctrl->Broadcast(rgba.data(), static_cast<vtkIdType>(rgba.size()), 0);
   ctrl->Broadcast(depth.data(), static_cast<vtkIdType>(depth.size()), 0);
   return true;
-}
-
-//------------------------------------------------------------------------------
-double vtkPSLStripeCompositer::GetRankValue(int rank, const std::string& key) const
-{
-  if (rank < 0 || rank >= static_cast<int>(this->RankStats.size()))
-  {
-    return 0.0;
-  }
-  auto it = this->RankStats[rank].find(key);
-  return it == this->RankStats[rank].end() ? 0.0 : it->second;
 }
 
 //------------------------------------------------------------------------------

@@ -57,7 +57,8 @@
 
 #include "PSLRenderPassesModule.h" // for export macro
 #include "vtkCompositer.h"
-#include "vtkLogger.h" // for vtkLogger::Verbosity
+#include "vtkLogger.h"         // for vtkLogger::Verbosity
+#include "vtkPSLFrameReport.h" // for vtkPSLRankStatistics
 
 #include <cstdint>    // for std::uint8_t
 #include <functional> // for std::function
@@ -216,7 +217,7 @@ public:
 
   /**
    * Root, after GatherStripes(). Reads every rank's report into the per-rank statistics
-   * (GetRankValue()), makes the frame's status (one line per failed rank), the warnings (one line
+   * (GetRankStats()), makes the frame's status (one line per failed rank), the warnings (one line
    * per warning, with its rank) and the failed rows (pairs of begin, end; the whole image where a
    * failure reaches every stripe), and updates the balancers for the next frame.
    */
@@ -240,10 +241,6 @@ public:
   /// Collective. True on every rank when `flag` is true on any rank.
   bool AnyRank(bool flag);
 
-  /// Root: a value of a rank's last report (see psl::RankReport::Values(), plus "bytes", "raw"
-  /// and "work"), 0 if unknown.
-  double GetRankValue(int rank, const std::string& key) const;
-
   /**
    * The vtkLogger verbosity at which every collective of a frame logs its entry ("frame N:
    * GatherStripes", ...), so that a hung run shows where each rank waits: 5, below ParaView's
@@ -252,9 +249,8 @@ public:
    */
   static constexpr vtkLogger::Verbosity CollectiveLogVerbosity = vtkLogger::VERBOSITY_5;
 
-  /// Root: the number of ranks whose statistics the last FinishFrame() holds.
-  int GetNumberOfRankStats() const { return static_cast<int>(this->RankStats.size()); }
-  const std::vector<std::map<std::string, double>>& GetRankStats() const { return this->RankStats; }
+  /// Root: every rank's statistics of the last FinishFrame() (empty on the other ranks).
+  const std::vector<vtkPSLRankStatistics>& GetRankStats() const { return this->RankStats; }
 
   ///@{
   /**
@@ -342,7 +338,7 @@ private:
   int Width = 0;
   int ReductionsDone = 0;
   long long FrameCount = 0;
-  std::vector<std::map<std::string, double>> RankStats; // root: the last frame, per rank
+  std::vector<vtkPSLRankStatistics> RankStats; // root: the last frame, per rank
   std::vector<double> BytesReceived;
   std::vector<double> RawBytes;
   std::string Errors;

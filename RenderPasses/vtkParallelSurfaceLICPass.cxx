@@ -664,42 +664,6 @@ void vtkParallelSurfaceLICPass::ReportWarnings()
 }
 
 //------------------------------------------------------------------------------
-namespace {
-// One rank's statistics from the compositer's named values (psl::RankReport::Values() and the
-// root's "bytes", "raw", "work", "cpu.<stage>", "wall.<stage>").
-vtkPSLRankStatistics RankStatisticsOf(const std::map<std::string, double>& values)
-{
-  vtkPSLRankStatistics r;
-  auto value = [&values](const char* key) {
-    auto it = values.find(key);
-    return it == values.end() ? 0.0 : it->second;
-  };
-  r.OwnRows[0] = static_cast<int>(value("own.begin"));
-  r.OwnRows[1] = static_cast<int>(value("own.end"));
-  r.ProjectedRows[0] = static_cast<int>(value("proj.begin"));
-  r.ProjectedRows[1] = static_cast<int>(value("proj.end"));
-  for (const auto& kv : values)
-  {
-    if (kv.first.compare(0, 4, "cpu.") == 0)
-    {
-      r.StageCPUSeconds[kv.first.substr(4)] = kv.second;
-    }
-    else if (kv.first.compare(0, 5, "wall.") == 0)
-    {
-      r.StageSeconds[kv.first.substr(5)] = kv.second;
-    }
-  }
-  r.WorkSeconds = value("work");
-  r.BytesReceived = value("bytes");
-  r.RawBytes = value("raw");
-  r.BrickBytes = value("brick.bytes");
-  r.VolumeTextureBytes = value("volume.texture.bytes");
-  r.VolumeHostBytes = value("volume.host.bytes");
-  r.PeakRSSBytes = value("rss.peak.bytes");
-  return r;
-}
-}
-
 //------------------------------------------------------------------------------
 void vtkParallelSurfaceLICPass::ReportFrame()
 {
@@ -718,10 +682,7 @@ void vtkParallelSurfaceLICPass::ReportFrame()
   r.ContrastRange[1] = I.Stripe->GetContrastRange()[1];
   r.StripeBoundaries = I.Compositer->GetBoundaries();
   r.BytesSent = I.Compositer->GetLastBytesSent();
-  for (const auto& values : I.Compositer->GetRankStats())
-  {
-    r.Ranks.push_back(RankStatisticsOf(values));
-  }
+  r.Ranks = I.Compositer->GetRankStats();
   I.Report->SetRecord(r);
 }
 

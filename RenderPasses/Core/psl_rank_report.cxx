@@ -201,29 +201,4 @@ bool RankReport::Deserialize(
   return true;
 }
 
-std::map<std::string, double> RankReport::Values() const
-{
-  std::map<std::string, double> v;
-  v["rank"] = this->Rank;
-  v["own.begin"] = this->OwnBegin;
-  v["own.end"] = this->OwnEnd;
-  v["proj.begin"] = this->ProjBegin;
-  v["proj.end"] = this->ProjEnd;
-  for (const auto& kv : this->CpuTimes)
-  {
-    v["cpu." + kv.first] = kv.second;
-  }
-  for (const auto& kv : this->WallTimes)
-  {
-    v["wall." + kv.first] = kv.second;
-  }
-  v["brick.bytes"] = this->BrickBytes;
-  v["volume.texture.bytes"] = this->VolumeTextureBytes;
-  v["volume.host.bytes"] = this->VolumeHostBytes;
-  v["rss.peak.bytes"] = this->PeakRSSBytes;
-  v["error.everywhere"] = this->ErrorEverywhere ? 1.0 : 0.0;
-  v["lic.props"] = this->LICProps;
-  v["lic.empty"] = this->EmptyLICProps;
-  return v;
-}
 }

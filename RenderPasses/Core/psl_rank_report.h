@@ -49,13 +49,6 @@ struct RankReport
   /// Read a report; false (with `error`) for a truncated, corrupted or unknown-version buffer.
   static bool Deserialize(
     const std::uint8_t* data, std::size_t size, RankReport& out, std::string& error);
-
-  /**
-   * The numbers as named values: "rank", "own.begin", "own.end", "proj.begin", "proj.end",
-   * "cpu.<stage>", "wall.<stage>", "brick.bytes", "volume.texture.bytes", "volume.host.bytes",
-   * "rss.peak.bytes", "error.everywhere", "lic.props", "lic.empty".
-   */
-  std::map<std::string, double> Values() const;
 };
 }
 

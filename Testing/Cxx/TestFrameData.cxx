@@ -89,20 +89,6 @@ TEST_CASE("rank report: every truncation and a corrupted count are rejected")
   CHECK_FALSE(RankReport::Deserialize(nullptr, 0, b, error));
 }
 
-TEST_CASE("rank report: named values")
-{
-  const auto v = Sample().Values();
-  CHECK(v.at("rank") == 3);
-  CHECK(v.at("own.begin") == 100);
-  CHECK(v.at("proj.end") == 196);
-  CHECK(v.at("cpu.lic") == 0.125);
-  CHECK(v.at("wall.lic") == 0.25);
-  CHECK(v.at("brick.bytes") == 12345);
-  CHECK(v.at("error.everywhere") == 1);
-  CHECK(v.at("lic.props") == 2);
-  CHECK(v.at("lic.empty") == 1);
-}
-
 TEST_CASE("LIC coverage: per-row counts and the covered box")
 {
   const int w = 5;
