@@ -39,11 +39,6 @@ namespace {
 // neighbours (about 5% of the LIC stage of a 40-row stripe otherwise, measured).
 constexpr int BlockRows = 2;
 
-// Pixel counting's weight of one pixel of a row against one covered pixel: projecting, shading,
-// reading back and encoding a background pixel costs about 0.25% of the LIC of a covered one
-// (llvmpipe, 800x800: ~4 ns against ~1.6 us).
-constexpr double PixelCountRowCost = 0.0025;
-
 // The frame header's slots (BeginFrame()).
 enum HeaderSlot
 {
@@ -355,13 +350,13 @@ void vtkPSLStripeCompositer::BeginFrame(vtkCamera* cam, int& width, int& height,
     header[H_CAM + 12] = cam->GetParallelProjection();
     header[H_CAM + 13] = cam->GetParallelScale();
     std::copy(settings.begin(), settings.end(), header.begin() + H_SETTINGS);
-    const bool haveNext = balancing == TIME_BASED &&
-                          static_cast<int>(F.NextBoundaries.size()) == n + 1 &&
-                          F.NextBoundaries.back() == height;
+    const std::vector<int>& next = F.Balancing.TimePlan();
+    const bool haveNext =
+      balancing == TIME_BASED && F.Balancing.HasTimePlan(n) && next.back() == height;
     header[H_HAVE_NEXT] = haveNext;
     for (int r = 0; haveNext && r <= n; ++r)
     {
-      header[hBoundaries + r] = F.NextBoundaries[r];
+      header[hBoundaries + r] = next[r];
     }
   }
   this->ReductionsDone = 0;
@@ -371,14 +366,15 @@ void vtkPSLStripeCompositer::BeginFrame(vtkCamera* cam, int& width, int& height,
   height = static_cast<int>(header[H_H]);
   settingsDiffered = false;
   // the root's plan for this frame (time based), used by PlanStripes()
-  F.NextBoundaries.clear();
+  std::vector<int> next;
   if (header[H_HAVE_NEXT] != 0)
   {
     for (int r = 0; r <= n; ++r)
     {
-      F.NextBoundaries.push_back(static_cast<int>(header[hBoundaries + r]));
+      next.push_back(static_cast<int>(header[hBoundaries + r]));
     }
   }
+  F.Balancing.SetTimePlan(next);
   if (rank == 0)
   {
     return;
@@ -410,9 +406,9 @@ void vtkPSLStripeCompositer::PlanStripes(
   {
     b = this->PixelCountBoundaries(r, count, error, plan);
   }
-  else if (r.Balancing == TIME_BASED && static_cast<int>(F.NextBoundaries.size()) == n + 1)
+  else if (r.Balancing == TIME_BASED && F.Balancing.HasTimePlan(n))
   {
-    b = F.NextBoundaries;
+    b = F.Balancing.TimePlan();
     plan.Add("balance", psl::StageStatus::Note)
       << "time based (damping " << r.TimeBalanceDamping << ", from the last frame's stage times)";
   }
@@ -480,28 +476,13 @@ std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
     {
       total += v;
     }
-    // cost model of a row: its covered pixels (LIC) plus a small cost per pixel of width for the
-    // rows a stripe projects, shades and reads back regardless of coverage
-    std::vector<double> weights = psl::UpsampleRows(rows, r.Height); // low-res pixels per row
-    const double toFull = static_cast<double>(r.Width) / cw;         // ... as full-res pixels
-    const double perRow = total > 0 ? PixelCountRowCost * r.Width : 0.0;
-    double fullTotal = 0;
-    for (double& v : weights)
-    {
-      v = v * toFull + perRow;
-      fullTotal += v;
-    }
-    // each rank's share: an equal part of the whole work (counted pixels plus the last frame's
-    // fixed costs in pixels) less its own fixed cost, corrected by the integral controller
-    const std::vector<double> shares = F.PixelBalancer.Shares(fullTotal, n);
     const std::vector<int> bi =
-      psl::BoundariesFromRowWeights(weights, shares, std::max(1, r.MinimumHeight));
-    F.TotalEstimatedPixels = fullTotal;
+      F.Balancing.PixelCountPlan(rows, cw, r.Width, r.Height, n, r.MinimumHeight);
     std::copy(bi.begin(), bi.end(), bb.begin());
     plan.Add("balance", psl::StageStatus::Note)
       << "pixel counting (" << (r.Distributed ? "every rank its pieces, summed" : "root") << ": "
       << cw << "x" << ch << " unshaded " << method << " render, 1/" << f << " per dimension, "
-      << total << " covered; measured correction up to " << F.PixelBalancer.LargestCorrection()
+      << total << " covered; measured correction up to " << F.Balancing.LargestCorrection()
       << " px a rank)";
   }
   else if (!r.Distributed)
@@ -696,45 +677,17 @@ void vtkPSLStripeCompositer::UpdateBalancers(const std::vector<std::vector<doubl
   FrameState& F = *this->Frame;
   const StripeRequest& req = F.Request;
   const int n = static_cast<int>(this->RankStats.size());
-  std::vector<double> times(n, 0.0), fixed(n, 0.0);
-  double lic = 0;
+  std::vector<std::map<std::string, double>*> cpu(n);
   for (int r = 0; r < n; ++r)
   {
-    // a rank's own work before the gather (the root's includes the other props), so that
-    // time-based balancing equalises the critical path up to the assembly
-    std::map<std::string, double>& cpu = this->RankStats[r].StageCPUSeconds;
-    for (const char* stage : { "count", "delegate", "noise", "brick", "projection", "colors", "lic",
-           "shade", "readback", "encode" })
-    {
-      times[r] += cpu[stage];
-    }
-    this->RankStats[r].WorkSeconds = times[r];
-    // what a rank pays wherever its stripe is: its bricks' projection and pieces (bricked), the
-    // root's pixel count and other props; both balancing modes hand these rows elsewhere
-    fixed[r] =
-      cpu["brick.project"] + cpu["brick.pack"] + (r == 0 ? cpu["count"] + cpu["delegate"] : 0.0);
-    lic += cpu["lic"];
+    cpu[r] = &this->RankStats[r].StageCPUSeconds;
   }
-  if (req.Balancing == PIXEL_COUNTING && n > 1)
+  const std::vector<double> work =
+    F.Balancing.Update(req.Balancing == PIXEL_COUNTING, req.Balancing == TIME_BASED,
+      this->Boundaries, cpu, measured, req.Width, req.TimeBalanceDamping, req.MinimumHeight);
+  for (int r = 0; r < n; ++r)
   {
-    // the LIC work the count predicted against what each rank measured (psl_pixel_balancer.h)
-    F.PixelBalancer.Update(times, fixed, lic, F.TotalEstimatedPixels);
-  }
-  F.NextBoundaries.clear();
-  if (req.Balancing == TIME_BASED)
-  {
-    // each stripe's time spread over its rows by its measured covered pixels (plus the small
-    // per-row cost of a background row), so that the learned cost has the image's resolution
-    std::vector<std::vector<double>> profiles = measured;
-    for (auto& prof : profiles)
-    {
-      for (double& v : prof)
-      {
-        v += PixelCountRowCost * req.Width;
-      }
-    }
-    F.NextBoundaries = F.TimeBalance.UpdateWithFixedCosts(this->Boundaries, times, profiles, fixed,
-      req.TimeBalanceDamping, std::max(1, req.MinimumHeight));
+    this->RankStats[r].WorkSeconds = work[r];
   }
   if (n > 0)
   {

@@ -11,8 +11,8 @@
 #include "vtkMPICommunicator.h"
 #include "vtkPSLStripeCompositer.h"
 
-#include "psl_pixel_balancer.h"
 #include "psl_rank_report.h"
+#include "psl_stripe_balancing.h"
 #include "psl_stripe_image.h"
 #include "psl_stripes.h"
 #include "psl_tile_codec.h"
@@ -46,11 +46,8 @@ struct vtkPSLStripeCompositer::FrameState
 {
   psl::RowRange Own, Proj;
   std::vector<psl::RankReport> Reports;
-  std::vector<int> NextBoundaries;       // root: the time-based plan for the next frame
-  psl::TimeBalancer TimeBalance;         // root: learned per-row cost (time-based balancing)
-  psl::PixelCountBalancer PixelBalancer; // root: pixel counting's shares and controller
-  double TotalEstimatedPixels = 0;       // root: the weights of the whole image
-  StripeRequest Request;                 // the last PlanStripes()'s
+  psl::StripeBalancing Balancing; // root: the balancers (time based, pixel counting)
+  StripeRequest Request;          // the last PlanStripes()'s
   std::vector<std::vector<std::uint8_t>> PiecesOut, PiecesIn;
   std::vector<float> PieceDepth, PiecePayload, Payload, Depth;
   std::vector<int> From;

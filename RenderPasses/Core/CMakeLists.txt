@@ -13,6 +13,7 @@ add_library(psl_core STATIC
   psl_field.cxx
   psl_rank_report.cxx
   psl_stripe_image.cxx
+  psl_stripe_balancing.cxx
   psl_stage_plan.cxx
   psl_progressive.cxx
   psl_shared_varyings.cxx

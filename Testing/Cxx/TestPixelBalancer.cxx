@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of pixel counting's balancer: shares, fixed costs, the integral controller's
-// convergence, zero sum and bound, and bad measurements.
+// convergence, zero sum and bound, and bad measurements; the stripe balancing that uses it.
 #include <catch2/catch.hpp>
 
 #include "psl_pixel_balancer.h"
+#include "psl_stripe_balancing.h"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <string>
 #include <vector>
 
 using namespace psl;
@@ -103,4 +106,44 @@ TEST_CASE("pixel balancer: bad measurements are ignored", "[pixelbalancer]")
   const std::vector<double> s = b.Shares(1000, 4);
   CHECK(s.size() == 4);
   CHECK(b.LargestCorrection() == 0.0);
+}
+
+TEST_CASE("stripe balancing: pixel counting splits the covered rows evenly", "[stripebalancing]")
+{
+  // 100 rows, coverage only in rows 60..99 of a count as wide as the image: 2 ranks share the
+  // covered rows (plus the small per-row cost), so the boundary lies inside them
+  StripeBalancing b;
+  std::vector<double> rows(100, 0.0);
+  for (int y = 60; y < 100; ++y)
+  {
+    rows[y] = 100.0;
+  }
+  const std::vector<int> plan = b.PixelCountPlan(rows, 100, 100, 100, 2, 1);
+  REQUIRE(plan.size() == 3);
+  CHECK(plan.front() == 0);
+  CHECK(plan.back() == 100);
+  CHECK(plan[1] > 70);
+  CHECK(plan[1] < 84);
+  CHECK_FALSE(b.HasTimePlan(2));
+}
+
+TEST_CASE("stripe balancing: time based moves rows from the slower rank", "[stripebalancing]")
+{
+  // two equal stripes; rank 1's LIC took three times rank 0's on the same coverage: the next
+  // plan gives rank 1 fewer rows; each rank's work is the sum of its stages
+  StripeBalancing b;
+  std::map<std::string, double> c0 = { { "lic", 1.0 }, { "shade", 0.1 } };
+  std::map<std::string, double> c1 = { { "lic", 3.0 }, { "shade", 0.1 } };
+  const std::vector<std::vector<double>> profiles(2, std::vector<double>(50, 100.0));
+  const std::vector<double> work =
+    b.Update(false, true, { 0, 50, 100 }, { &c0, &c1 }, profiles, 100, 1.0, 1);
+  REQUIRE(work.size() == 2);
+  CHECK(work[0] == Approx(1.1));
+  CHECK(work[1] == Approx(3.1));
+  REQUIRE(b.HasTimePlan(2));
+  CHECK(b.TimePlan()[1] > 50);
+  CHECK_FALSE(b.HasTimePlan(3));
+  // a pixel-counting frame leaves no time plan behind
+  b.Update(true, false, { 0, 50, 100 }, { &c0, &c1 }, profiles, 100, 1.0, 1);
+  CHECK_FALSE(b.HasTimePlan(2));
 }
