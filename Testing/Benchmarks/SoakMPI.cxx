@@ -38,6 +38,45 @@ double ResidentMB()
   }
   return resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
+
+// What the soak's frames left: resident memory after each frame, the frames that reported an
+// error, the OpenGL errors, and the first of either.
+struct FrameLog
+{
+  std::vector<double> RSS;
+  int FrameErrors = 0, GLErrors = 0;
+  std::string FirstError;
+};
+
+FrameLog RunFrames(Scene& sc, int frames, double degrees)
+{
+  FrameLog log;
+  for (int f = 0; f < frames; ++f)
+  {
+    sc.Actor->RotateZ(degrees);
+    sc.Window->Render();
+    sc.Window->WaitForCompletion();
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+    {
+      ++log.GLErrors;
+      if (log.FirstError.empty())
+      {
+        log.FirstError = "OpenGL error " + std::to_string(e) + " after frame " + std::to_string(f);
+      }
+    }
+    const std::string error = sc.Pass->GetLastFrame()->GetError();
+    if (!error.empty())
+    {
+      ++log.FrameErrors;
+      if (log.FirstError.empty())
+      {
+        log.FirstError = "frame " + std::to_string(f) + ": " + error;
+      }
+    }
+    log.RSS.push_back(ResidentMB());
+  }
+  return log;
+}
 }
 
 int main(int argc, char* argv[])
@@ -59,33 +98,10 @@ int main(int argc, char* argv[])
     const std::string jsonPath = Arg(argc, argv, "--json", "");
     Scene sc;
     MakeScene("teapot", opt, sc);
-    std::vector<double> rss;
-    int frameErrors = 0, glErrors = 0;
-    std::string firstError;
-    for (int f = 0; f < frames; ++f)
-    {
-      sc.Actor->RotateZ(degrees);
-      sc.Window->Render();
-      sc.Window->WaitForCompletion();
-      for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
-      {
-        ++glErrors;
-        if (firstError.empty())
-        {
-          firstError = "OpenGL error " + std::to_string(e) + " after frame " + std::to_string(f);
-        }
-      }
-      if (std::string(sc.Pass->GetLastFrame()->GetError()).size())
-      {
-        ++frameErrors;
-        if (firstError.empty())
-        {
-          firstError =
-            std::string("frame ") + std::to_string(f) + ": " + sc.Pass->GetLastFrame()->GetError();
-        }
-      }
-      rss.push_back(ResidentMB());
-    }
+    const FrameLog log = RunFrames(sc, frames, degrees);
+    const std::vector<double>& rss = log.RSS;
+    const int frameErrors = log.FrameErrors, glErrors = log.GLErrors;
+    const std::string& firstError = log.FirstError;
     const double base = rss[warmup];
     const double last = rss.back();
     const double peak = *std::max_element(rss.begin() + warmup, rss.end());
