@@ -402,14 +402,15 @@ if (PSL_PVBATCH)
       FIXTURES_SETUP psl_det3 FIXTURES_REQUIRED psl_det1 ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=200")
     set_tests_properties(psl.pv.pvbatch.determinism.np3b PROPERTIES
       FIXTURES_REQUIRED "psl_det1;psl_det3" ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=200")
-    # a long session in short (scripts/soak --paraview runs 500 frames with a 1% memory bound):
-    # property changes, representation switches, hide/show, resizes and time steps at 2 ranks,
-    # every frame against its state's first render, file descriptors and GL objects unchanged
+    # a long session in short (scripts/soak --paraview runs 500 frames): property changes,
+    # representation switches, hide/show, resizes and time steps at 2 ranks; every frame against
+    # its state's first render, malloc's live bytes within 1% and the resident size within 5%
+    # (two whole periods of the actions), file descriptors and GL objects unchanged
     set(psl_soak "${psl_test_output}/pv_soak_np2")
     psl_pv_test(psl.pv.pvbatch.soak.np2 "${psl_soak}/soak"
       ${PSL_MPIEXEC_LAUNCH} ${MPIEXEC_NUMPROC_FLAG} 2 ${PSL_STAGGER} "${PSL_PVBATCH}" --symmetric
       "${psl_pv_dir}/TestPVBatchSoak.py" "${psl_plugin_file}" "${psl_soak}"
-      --frames 250 --warmup 50 --rss-bound 0.02)
+      --frames 250 --warmup 50)
     set_tests_properties(psl.pv.pvbatch.soak.np2 PROPERTIES ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=150")
     # at the built-in's settings ours looks like it (lightness mean and spread, saturation) on a
     # slice, a sphere and the OpenFOAM cavity, Blend and Multiply, EnhanceContrast Off and Color
