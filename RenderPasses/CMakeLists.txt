@@ -42,6 +42,7 @@ vtk_module_add_module(ParallelSurfaceLIC::RenderPasses
     vtkPSLLICStage
     vtkPSLShadeStage
     vtkPSLPixelCountStage
+    vtkPSLRankTransport
     vtkPSLStripeRenderer
     vtkPSLVectorMapper
   SOURCES

@@ -4,8 +4,6 @@
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
-#include "vtkMPICommunicator.h"
-#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -21,17 +19,8 @@
 #include "psl_tile_codec.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <ostream>
-#include <thread>
-
-//==============================================================================
-// The parallel frame
-//==============================================================================
-using psl_compositer::WaitAllSleeping;
 
 namespace {
 // Rows of the blocks a rasteriser shades together (llvmpipe: 4x4 stamps, run as 4x2 halves).
@@ -57,18 +46,24 @@ vtkStandardNewMacro(vtkPSLStripeCompositer);
 vtkPSLStripeCompositer::vtkPSLStripeCompositer()
   : Scratch(new ScratchBuffers)
   , Frame(new FrameState)
+  , Transport(new vtkPSLRankTransport)
 {}
 vtkPSLStripeCompositer::~vtkPSLStripeCompositer() = default;
 
 //------------------------------------------------------------------------------
+vtkPSLRankTransport& vtkPSLStripeCompositer::Ranks()
+{
+  this->Transport->Use(this->Controller, this->SleepWhileWaiting);
+  return *this->Transport;
+}
 
 //------------------------------------------------------------------------------
 bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, int rowEnd,
   const unsigned char* rgba, const float* depth, psl::RankReport& report)
 {
-  vtkMultiProcessController* ctrl = this->Controller;
-  const int n = ctrl ? ctrl->GetNumberOfProcesses() : 1;
-  const int rank = ctrl ? ctrl->GetLocalProcessId() : 0;
+  vtkPSLRankTransport& net = this->Ranks();
+  const int n = net.GetSize();
+  const int rank = net.GetRank();
   width = std::max(width, 0);
   height = std::max(height, 0);
   rowBegin = std::min(std::max(rowBegin, 0), height);
@@ -90,7 +85,7 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
   {
     sb.Image.Begin(width, height);
   }
-  if (n <= 1 || !ctrl)
+  if (n <= 1)
   {
     // one process: place the local stripe, nothing travels
     this->Frame->Reports[0] = report;
@@ -120,22 +115,8 @@ bool vtkPSLStripeCompositer::GatherStripes(int width, int height, int rowBegin, 
   }
   this->Trace("GatherStripes");
   // the gather (collective on every path)
-  vtkIdType mySize = static_cast<vtkIdType>(sb.Message.size());
-  std::vector<vtkIdType> sizes(rank == 0 ? n : 1, 0), offsets(rank == 0 ? n : 1, 0);
-  ctrl->Gather(&mySize, sizes.data(), 1, 0);
-  if (rank == 0)
-  {
-    vtkIdType total = 0;
-    for (int r = 0; r < n; ++r)
-    {
-      offsets[r] = total;
-      total += sizes[r];
-    }
-    sb.Gathered.resize(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
-  }
-  std::uint8_t dummy = 0;
-  ctrl->GatherV(sb.Message.empty() ? &dummy : sb.Message.data(),
-    rank == 0 ? sb.Gathered.data() : nullptr, mySize, sizes.data(), offsets.data(), 0);
+  std::vector<vtkIdType> sizes, offsets;
+  net.GatherToRoot(sb.Message, sb.Gathered, sizes, offsets);
   if (rank != 0)
   {
     return true;
@@ -221,8 +202,8 @@ void vtkPSLStripeCompositer::CompositeBuffer(
   vtkDataArray* pBuf, vtkFloatArray* zBuf, vtkDataArray*, vtkFloatArray*)
 {
   auto* rgba = vtkUnsignedCharArray::SafeDownCast(pBuf);
-  const int n = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
-  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+  const int n = this->Ranks().GetSize();
+  const int rank = this->Ranks().GetRank();
   const bool valid = rgba && zBuf && rgba->GetNumberOfComponents() == 4 &&
                      static_cast<int>(this->Boundaries.size()) == n + 1 &&
                      this->Boundaries.back() > 0 &&
@@ -284,56 +265,14 @@ const psl::RankReport& vtkPSLStripeCompositer::GetReport(int rank) const
 }
 
 //------------------------------------------------------------------------------
-void vtkPSLStripeCompositer::WaitForAllRanks()
-{
-  // A barrier made of non-blocking messages and short sleeps, entered just before a collective:
-  // ranks that arrive early sleep instead of spinning in MPI, and the collective then finds
-  // everyone there.
-  auto* comm = this->Controller
-                 ? vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator())
-                 : nullptr;
-  if (!comm || !this->SleepWhileWaiting)
-  {
-    return;
-  }
-  const int n = this->Controller->GetNumberOfProcesses();
-  const int rank = this->Controller->GetLocalProcessId();
-  const int tagIn = 0x50534c31, tagOut = 0x50534c32; // "PSL1", "PSL2"
-  int token = 1;
-  std::vector<int> in(n, 0);
-  if (rank == 0)
-  {
-    std::vector<vtkMPICommunicator::Request> reqs(n - 1);
-    for (int r = 1; r < n; ++r)
-    {
-      comm->NoBlockReceive(&in[r], 1, r, tagIn, reqs[r - 1]);
-    }
-    WaitAllSleeping(reqs);
-    std::vector<vtkMPICommunicator::Request> out(n - 1);
-    for (int r = 1; r < n; ++r)
-    {
-      comm->NoBlockSend(&token, 1, r, tagOut, out[r - 1]);
-    }
-    WaitAllSleeping(out);
-  }
-  else
-  {
-    std::vector<vtkMPICommunicator::Request> reqs(2);
-    comm->NoBlockSend(&token, 1, 0, tagIn, reqs[0]);
-    comm->NoBlockReceive(&in[0], 1, 0, tagOut, reqs[1]);
-    WaitAllSleeping(reqs);
-  }
-}
-
-//------------------------------------------------------------------------------
 void vtkPSLStripeCompositer::BeginFrame(vtkCamera* cam, int& width, int& height,
   std::vector<double>& settings, int balancing, bool& settingsDiffered)
 {
   ++this->FrameCount;
   this->Trace("BeginFrame");
-  vtkMultiProcessController* ctrl = this->Controller;
-  const int n = ctrl->GetNumberOfProcesses();
-  const int rank = ctrl->GetLocalProcessId();
+  vtkPSLRankTransport& net = this->Ranks();
+  const int n = net.GetSize();
+  const int rank = net.GetRank();
   const int nSettings = static_cast<int>(settings.size());
   const int hBoundaries = H_SETTINGS + nSettings;
   std::vector<double> header(hBoundaries + n + 1, 0.0);
@@ -360,8 +299,8 @@ void vtkPSLStripeCompositer::BeginFrame(vtkCamera* cam, int& width, int& height,
     }
   }
   this->ReductionsDone = 0;
-  this->WaitForAllRanks();
-  ctrl->Broadcast(header.data(), static_cast<vtkIdType>(header.size()), 0);
+  net.WaitForAll();
+  net.Broadcast(header.data(), static_cast<vtkIdType>(header.size()));
   width = static_cast<int>(header[H_W]);
   height = static_cast<int>(header[H_H]);
   settingsDiffered = false;
@@ -396,8 +335,8 @@ void vtkPSLStripeCompositer::PlanStripes(
   const StripeRequest& r, const CountFunction& count, std::string& error, psl::StagePlan& plan)
 {
   FrameState& F = *this->Frame;
-  const int n = this->Controller->GetNumberOfProcesses();
-  const int rank = this->Controller->GetLocalProcessId();
+  const int n = this->Ranks().GetSize();
+  const int rank = this->Ranks().GetRank();
   const int minH = std::max(1, r.MinimumHeight);
   F.Request = r;
   this->Width = r.Width;
@@ -449,10 +388,10 @@ std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
   // Replicated surfaces: the root alone renders the down-sampled count and broadcasts the
   // boundaries (the other ranks skip the count). Distributed surfaces: every rank counts its own
   // pieces and the root sums the counts (a reduction every rank joins, failed or not).
-  vtkMultiProcessController* ctrl = this->Controller;
+  vtkPSLRankTransport& net = this->Ranks();
   FrameState& F = *this->Frame;
-  const int n = ctrl->GetNumberOfProcesses();
-  const int rank = ctrl->GetLocalProcessId();
+  const int n = net.GetSize();
+  const int rank = net.GetRank();
   const int f = std::max(1, r.PixelCountFactor);
   const int cw = std::max(1, (r.Width + f - 1) / f);
   const int ch = std::max(1, (r.Height + f - 1) / f);
@@ -465,8 +404,8 @@ std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
   if (r.Distributed)
   {
     std::vector<double> sum(ch, 0.0);
-    this->WaitForAllRanks();
-    ctrl->Reduce(rows.data(), sum.data(), ch, vtkCommunicator::SUM_OP, 0);
+    net.WaitForAll();
+    net.SumToRoot(rows.data(), sum.data(), ch);
     rows.swap(sum);
   }
   if (rank == 0)
@@ -490,8 +429,8 @@ std::vector<int> vtkPSLStripeCompositer::PixelCountBoundaries(
     plan.Add("count", psl::StageStatus::Skipped)
       << "skipped (the root counts; every rank holds the whole scene)";
   }
-  this->WaitForAllRanks();
-  ctrl->Broadcast(bb.data(), n + 1, 0);
+  net.WaitForAll();
+  net.Broadcast(bb.data(), n + 1);
   if (rank != 0)
   {
     plan.Add("balance", psl::StageStatus::Note) << "pixel counting (boundaries from the root)";
@@ -505,13 +444,14 @@ void vtkPSLStripeCompositer::AllReduceHistogram(
 {
   this->Trace("AllReduceHistogram");
   const bool first = this->ReductionsDone++ == 0;
-  if (!this->Controller || this->Controller->GetNumberOfProcesses() <= 1)
+  vtkPSLRankTransport& net = this->Ranks();
+  if (net.GetSize() <= 1)
   {
     return;
   }
   std::vector<unsigned long long> in(counts, counts + n);
-  this->WaitForAllRanks();
-  this->Controller->AllReduce(in.data(), counts, n, vtkCommunicator::SUM_OP);
+  net.WaitForAll();
+  net.SumToAll(in.data(), counts, n);
   if (first)
   {
     this->ExchangeHalo(halo);
@@ -528,7 +468,6 @@ void vtkPSLStripeCompositer::ExchangeHalo(psl::HaloRows* halo)
     return;
   }
   this->Trace("ExchangeHalo");
-  auto* comm = vtkMPICommunicator::SafeDownCast(this->Controller->GetCommunicator());
   const int w = this->Frame->Request.Width;
   const int ownBegin = this->Frame->Own.Begin;
   const int tag = 0x50534c48; // "PSLH"
@@ -537,16 +476,15 @@ void vtkPSLStripeCompositer::ExchangeHalo(psl::HaloRows* halo)
   h.Received = plan.Receives;
   h.Data.assign(plan.Receives.size(), std::vector<float>());
   std::vector<std::vector<float>> uncovered(h.Own ? 0 : plan.Sends.size());
-  std::vector<vtkMPICommunicator::Request> reqs(plan.Sends.size() + plan.Receives.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; comm && i < plan.Receives.size(); ++i)
+  std::vector<vtkPSLRankTransport::Receive> receives;
+  std::vector<vtkPSLRankTransport::Send> sends;
+  for (std::size_t i = 0; i < plan.Receives.size(); ++i)
   {
     const psl::RowTransfer& t = plan.Receives[i];
     h.Data[i].resize(static_cast<std::size_t>(t.Rows.Size()) * w);
-    comm->NoBlockReceive(
-      h.Data[i].data(), static_cast<int>(h.Data[i].size()), t.Peer, tag, reqs[k++]);
+    receives.push_back({ t.Peer, h.Data[i].data(), h.Data[i].size() * sizeof(float) });
   }
-  for (std::size_t i = 0; comm && i < plan.Sends.size(); ++i)
+  for (std::size_t i = 0; i < plan.Sends.size(); ++i)
   {
     const psl::RowTransfer& t = plan.Sends[i];
     const int len = t.Rows.Size() * w;
@@ -560,10 +498,9 @@ void vtkPSLStripeCompositer::ExchangeHalo(psl::HaloRows* halo)
       uncovered[i].assign(static_cast<std::size_t>(len), -1.0f);
       data = uncovered[i].data();
     }
-    comm->NoBlockSend(data, len, t.Peer, tag, reqs[k++]);
+    sends.push_back({ t.Peer, data, static_cast<std::size_t>(len) * sizeof(float) });
   }
-  reqs.resize(k);
-  WaitAllSleeping(reqs);
+  this->Ranks().Exchange(receives, sends, tag);
 }
 
 //------------------------------------------------------------------------------
@@ -701,8 +638,8 @@ void vtkPSLStripeCompositer::BroadcastStatus(
   std::string& status, std::string& warnings, std::vector<int>& failedRows)
 {
   this->Trace("BroadcastStatus");
-  vtkMultiProcessController* ctrl = this->Controller;
-  const int rank = ctrl->GetLocalProcessId();
+  vtkPSLRankTransport& net = this->Ranks();
+  const int rank = net.GetRank();
   const std::size_t cap = std::size_t(1) << 20;
   auto cut = [cap](std::string& s) {
     if (s.size() > cap)
@@ -720,8 +657,8 @@ void vtkPSLStripeCompositer::BroadcastStatus(
   // the lengths first, then the texts and the rows whole
   vtkIdType lens[3] = { static_cast<vtkIdType>(status.size()),
     static_cast<vtkIdType>(warnings.size()), static_cast<vtkIdType>(failedRows.size()) };
-  this->WaitForAllRanks();
-  ctrl->Broadcast(lens, 3, 0);
+  net.WaitForAll();
+  net.Broadcast(lens, 3);
   std::vector<char> text(static_cast<std::size_t>(lens[0] + lens[1]) + 1, 0);
   if (rank == 0)
   {
@@ -731,11 +668,11 @@ void vtkPSLStripeCompositer::BroadcastStatus(
   failedRows.resize(static_cast<std::size_t>(lens[2]));
   if (lens[0] + lens[1] > 0)
   {
-    ctrl->Broadcast(text.data(), lens[0] + lens[1], 0);
+    net.Broadcast(text.data(), lens[0] + lens[1]);
   }
   if (lens[2] > 0)
   {
-    ctrl->Broadcast(failedRows.data(), lens[2], 0);
+    net.Broadcast(failedRows.data(), lens[2]);
   }
   status.assign(text.data(), static_cast<std::size_t>(lens[0]));
   warnings.assign(text.data() + lens[0], static_cast<std::size_t>(lens[1]));
@@ -745,20 +682,18 @@ void vtkPSLStripeCompositer::BroadcastStatus(
 //------------------------------------------------------------------------------
 bool vtkPSLStripeCompositer::AnyRank(bool flag)
 {
-  int in = flag ? 1 : 0, out = 0;
-  this->Controller->AllReduce(&in, &out, 1, vtkCommunicator::MAX_OP);
-  return out != 0;
+  return this->Ranks().AnyRank(flag);
 }
 
 //------------------------------------------------------------------------------
 bool vtkPSLStripeCompositer::BroadcastImage(
   bool& share, int& w, int& h, std::vector<unsigned char>& rgba, std::vector<float>& depth)
 {
-  vtkMultiProcessController* ctrl = this->Controller;
-  const bool root = ctrl->GetLocalProcessId() == 0;
+  vtkPSLRankTransport& net = this->Ranks();
+  const bool root = net.GetRank() == 0;
   const std::size_t n = static_cast<std::size_t>(std::max(w, 0)) * std::max(h, 0);
   int header[3] = { share && (!root || (rgba.size() == 4 * n && depth.size() == n)) ? 1 : 0, w, h };
-  ctrl->Broadcast(header, 3, 0);
+  net.Broadcast(header, 3);
   share = header[0] != 0;
   w = header[1];
   h = header[2];
@@ -769,8 +704,8 @@ bool vtkPSLStripeCompositer::BroadcastImage(
   const std::size_t count = static_cast<std::size_t>(w) * h;
   rgba.resize(4 * count);
   depth.resize(count);
-  ctrl->Broadcast(rgba.data(), static_cast<vtkIdType>(rgba.size()), 0);
-  ctrl->Broadcast(depth.data(), static_cast<vtkIdType>(depth.size()), 0);
+  net.Broadcast(rgba.data(), static_cast<vtkIdType>(rgba.size()));
+  net.Broadcast(depth.data(), static_cast<vtkIdType>(depth.size()));
   return true;
 }
 

@@ -4,9 +4,12 @@
  * @brief   The parallel frame of surface LIC: sort-first stripes with buffer zones, sort-last
  *          compositing of projected-field pieces, and dynamic stripe load balancing.
  *
- * Every MPI call of a parallel surface-LIC frame goes through this class (the render pass makes
- * none), so that "every rank reaches every collective, on every path" can be read here. A frame,
- * in the order the pass calls it (all collective unless marked root):
+ * Every collective of a parallel surface-LIC frame is a call of this class (the render pass makes
+ * none), so that "every rank reaches every collective, on every path" can be read here; the MPI
+ * calls themselves are its transport's (vtkPSLRankTransport, module-private), the stripe encoding
+ * and assembly are core classes (psl_tile_codec.h, psl_stripe_image.h) and the balancing
+ * decisions psl::StripeBalancing's. A frame, in the order the pass calls it (all collective
+ * unless marked root):
  *
  * 1. BeginFrame(): the root's viewport, camera and settings to every rank.
  * 2. PlanStripes(): the stripe boundaries (static, time based from the last frame's stage times,
@@ -69,6 +72,7 @@
 #include <vector>     // for std::vector
 
 class vtkCamera;
+class vtkPSLRankTransport;
 namespace psl {
 class StagePlan;
 struct BrickGrid;
@@ -324,7 +328,8 @@ private:
   void operator=(const vtkPSLStripeCompositer&) = delete;
 
   bool Place(int rank, const std::uint8_t* data, std::size_t size);
-  void WaitForAllRanks();
+  // the transport, on the current controller and waiting mode
+  vtkPSLRankTransport& Ranks();
   void ExchangeHalo(psl::HaloRows* halo);
   std::vector<int> PixelCountBoundaries(
     const StripeRequest& r, const CountFunction& count, std::string& error, psl::StagePlan& plan);
@@ -348,6 +353,7 @@ private:
   // the frame's plan, reports and balancers
   struct FrameState;
   std::unique_ptr<FrameState> Frame;
+  std::unique_ptr<vtkPSLRankTransport> Transport;
 };
 
 #endif

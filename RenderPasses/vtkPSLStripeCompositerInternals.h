@@ -8,7 +8,7 @@
 #ifndef vtkPSLStripeCompositerInternals_h
 #define vtkPSLStripeCompositerInternals_h
 
-#include "vtkMPICommunicator.h"
+#include "vtkPSLRankTransport.h"
 #include "vtkPSLStripeCompositer.h"
 
 #include "psl_rank_report.h"
@@ -17,30 +17,8 @@
 #include "psl_stripes.h"
 #include "psl_tile_codec.h"
 
-#include <chrono>
 #include <cstdint>
-#include <thread>
 #include <vector>
-
-namespace psl_compositer {
-/// Complete non-blocking requests, napping between checks instead of spinning.
-inline void WaitAllSleeping(std::vector<vtkMPICommunicator::Request>& reqs)
-{
-  for (;;)
-  {
-    bool all = true;
-    for (auto& r : reqs)
-    {
-      all = r.Test() && all;
-    }
-    if (all)
-    {
-      return;
-    }
-    std::this_thread::sleep_for(std::chrono::microseconds(50));
-  }
-}
-}
 
 struct vtkPSLStripeCompositer::FrameState
 {

@@ -4,9 +4,6 @@
 #include "vtkPSLStripeCompositer.h"
 #include "vtkPSLStripeCompositerInternals.h"
 
-#include "vtkMPICommunicator.h"
-#include "vtkMultiProcessController.h"
-
 #include "psl_bricks.h"
 #include "psl_clock.h"
 #include "psl_field.h"
@@ -15,30 +12,18 @@
 #include <algorithm>
 #include <cstring>
 
-using psl_compositer::WaitAllSleeping;
-
 //------------------------------------------------------------------------------
 void vtkPSLStripeCompositer::ShareBricks(
   const std::vector<double>& mine, std::vector<psl::BrickGrid>& grids, std::size_t& firstMine)
 {
   this->Trace("ShareBricks");
-  vtkMultiProcessController* ctrl = this->Controller;
-  const int n = ctrl->GetNumberOfProcesses();
-  const int rank = ctrl->GetLocalProcessId();
+  vtkPSLRankTransport& net = this->Ranks();
+  const int n = net.GetSize();
+  const int rank = net.GetRank();
   const int per = 12;
-  vtkIdType myLen = static_cast<vtkIdType>(mine.size());
-  std::vector<vtkIdType> lens(n, 0), offs(n, 0);
-  ctrl->AllGather(&myLen, lens.data(), 1);
-  vtkIdType total = 0;
-  for (int r = 0; r < n; ++r)
-  {
-    offs[r] = total;
-    total += lens[r];
-  }
-  std::vector<double> all(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
-  double dummy = 0;
-  ctrl->AllGatherV(mine.empty() ? &dummy : const_cast<double*>(mine.data()), all.data(), myLen,
-    lens.data(), offs.data());
+  std::vector<vtkIdType> lens, offs;
+  std::vector<double> all;
+  net.AllGatherVariable(mine, all, lens, offs);
   grids.clear();
   firstMine = 0;
   for (int r = 0; r < n; ++r)
@@ -71,7 +56,7 @@ void vtkPSLStripeCompositer::PackPieces(
   // one piece for every stripe the projection reaches: its projected rows, covered pixels only
   FrameState& F = *this->Frame;
   ScratchBuffers& sb = *this->Scratch;
-  const int n = this->Controller->GetNumberOfProcesses();
+  const int n = this->Ranks().GetSize();
   F.PiecesOut.resize(n);
   for (int t = 0; t < n; ++t)
   {
@@ -112,11 +97,10 @@ int vtkPSLStripeCompositer::ExchangeField(
   psl::ProjectedField& field, const psl::RowRange& reach, bool projected, int W, std::string& error)
 {
   this->Trace("ExchangeField");
-  vtkMultiProcessController* ctrl = this->Controller;
-  auto* comm = vtkMPICommunicator::SafeDownCast(ctrl->GetCommunicator());
+  vtkPSLRankTransport& net = this->Ranks();
   FrameState& F = *this->Frame;
-  const int n = ctrl->GetNumberOfProcesses();
-  const int rank = ctrl->GetLocalProcessId();
+  const int n = net.GetSize();
+  const int rank = net.GetRank();
   const double pack0 = psl::CpuSeconds();
   // (cleared, not reallocated: the pieces keep their capacity from frame to frame)
   F.PiecesOut.resize(n);
@@ -136,38 +120,34 @@ int vtkPSLStripeCompositer::ExchangeField(
   {
     sizes[t] = static_cast<vtkIdType>(F.PiecesOut[t].size());
   }
-  ctrl->AllGather(sizes.data(), matrix.data(), n);
+  net.AllGather(sizes.data(), matrix.data(), n);
   F.PiecesIn.resize(n);
   for (auto& i : F.PiecesIn)
   {
     i.clear();
   }
-  std::vector<vtkMPICommunicator::Request> reqs;
-  reqs.reserve(2 * n);
+  std::vector<vtkPSLRankTransport::Receive> receives;
+  std::vector<vtkPSLRankTransport::Send> sends;
   const int tag = 0x50534c50; // "PSLP"
   double bytesSent = 0;
-  for (int s = 0; s < n && comm; ++s)
+  for (int s = 0; s < n; ++s)
   {
     const vtkIdType len = matrix[static_cast<std::size_t>(s) * n + rank];
     if (s != rank && len > 0)
     {
       F.PiecesIn[s].resize(static_cast<std::size_t>(len));
-      reqs.emplace_back();
-      comm->NoBlockReceive(
-        reinterpret_cast<char*>(F.PiecesIn[s].data()), static_cast<int>(len), s, tag, reqs.back());
+      receives.push_back({ s, F.PiecesIn[s].data(), F.PiecesIn[s].size() });
     }
   }
-  for (int t = 0; t < n && comm; ++t)
+  for (int t = 0; t < n; ++t)
   {
     if (t != rank && !F.PiecesOut[t].empty())
     {
-      reqs.emplace_back();
-      comm->NoBlockSend(reinterpret_cast<const char*>(F.PiecesOut[t].data()),
-        static_cast<int>(F.PiecesOut[t].size()), t, tag, reqs.back());
+      sends.push_back({ t, F.PiecesOut[t].data(), F.PiecesOut[t].size() });
       bytesSent += static_cast<double>(F.PiecesOut[t].size());
     }
   }
-  WaitAllSleeping(reqs);
+  net.Exchange(receives, sends, tag);
   this->LastWaitTime = psl::WallSeconds() - waitWall0;
   this->LastWaitCPUTime = psl::CpuSeconds() - waitCpu0;
   F.PiecesIn[rank].swap(F.PiecesOut[rank]);
