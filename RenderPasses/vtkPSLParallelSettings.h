@@ -8,8 +8,9 @@
  * zones and the root assembles them (vtkPSLStripeCompositer, whose calls are every collective of
  * a frame); the stripe heights follow LoadBalancing. The shared settings (LoadBalancing,
  * BufferZoneScale, MinimumStripeHeight, PixelCountFactor, BrickedVectorField,
- * DistributedSurfaces) are the root's on every rank; the others are each rank's own. docs/design.md explains the stripes, the
- * balancers and the sort-last exchange; docs/error-report.md the defaults.
+ * DistributedSurfaces) are the root's on every rank; the others are each rank's own.
+ * docs/design.md explains the stripes, the balancers and the sort-last exchange;
+ * docs/error-report.md the defaults.
  */
 #ifndef vtkPSLParallelSettings_h
 #define vtkPSLParallelSettings_h
