@@ -1,20 +1,124 @@
 #!/usr/bin/python3
-"""Writes, from the one property table below:
+"""The plugin's settings in one file: the render pass's settings (CORE: list, type, name,
+default, range, doc) and the ParaView properties (PROPS: type, name, default, domain, label,
+doc; their representation side in CXX). It writes:
+- RenderPasses/Core/psl_settings_table.h: the X-macro lists from which the render pass and
+  vtkPSLParallelSettings generate their accessors (clamped to the ranges) and initial values, and
+  psl::FrameSettings its fields and serialisation (psl_frame_settings.h);
+- docs/pass-api.md's settings table (between its markers);
 - Plugin/Representation.xml: the "Parallel Surface LIC" representation proxy and its extensions
   of ParaView's geometry, unstructured-grid, uniform-grid and structured-grid representations (one
   template, so the four stay identical);
 - Plugin/Representation/vtkPSLRepresentationSettings.h: the X-macro list from which
   vtkPSLRepresentation declares its members, setters and getters and hands them to the pass.
 Run after editing the tables:
-  /usr/bin/python3 Plugin/make_representation_xml.py          (write both)
-  /usr/bin/python3 Plugin/make_representation_xml.py --check  (exit 1 if either is out of date)
-Both also stop when a property's default differs between the table, the representation's member
-and the render pass's setting (PSL_FRAME_SETTINGS of RenderPasses/Core/psl_frame_settings.h, the
-pass's defaults), or a range between the table's domains, the representation's clamps and the
-pass's (PSL_SETTING_RANGES there, which the pass's setters read)."""
+  /usr/bin/python3 Plugin/make_representation_xml.py          (write all four)
+  /usr/bin/python3 Plugin/make_representation_xml.py --check  (exit 1 if one is out of date)
+Both also stop when a property's default differs between PROPS, the representation's member
+(CXX) and the pass's setting (CORE), or a range between PROPS' domains, the representation's
+clamps and CORE's."""
 import os
 import re
 import sys
+
+# The render pass's settings: (list, C++ type, Name, default, (min, max) or None, doc). The lists:
+# "lic", the LIC's settings of vtkParallelSurfaceLICPass (Set<Name>) that every rank of a frame
+# shares; "parallel", the parallel frame's shared settings (vtkPSLParallelSettings::Set<Name>);
+# "pass" and "parallel-own", the two classes' settings that each rank keeps for itself. A setting
+# with a range is clamped to it on Set<Name>. Enumerations are stored as int with VTK's values
+# where VTK has the setting. The docs are one line each (docs/pass-api.md's generated table); the
+# classes' headers and docs/pass-api.md say more.
+CORE = [
+    ("lic", "int", "NumberOfSteps", "40", ("0", "1000"),
+     "integration steps in each direction along a streamline"),
+    ("lic", "double", "StepSize", "0.25", None,
+     "integration step in pixels (not positive and finite: 0.25, with a warning)"),
+    ("lic", "bool", "EnhancedLIC", "true", None,
+     "a second pass of half the steps over the high-pass filtered first one"),
+    ("lic", "int", "EnhanceContrast", "0", ("0", "4"),
+     "ContrastModes, VTK's: ENHANCE_CONTRAST_OFF 0, _LIC 1, _COLOR 3, _BOTH 4"),
+    ("lic", "bool", "NormalizeVectors", "true", None,
+     "integrate the unit image-space direction (off: the velocity, clamped)"),
+    ("lic", "double", "MaxVectorMagnitude", "1e4", None,
+     "clamp of the projected velocity with NormalizeVectors off"),
+    ("lic", "double", "LowLICContrastEnhancementFactor", "0.0", ("0.0", "1.0"),
+     "share of the LIC's range trimmed from its bottom before the stretch"),
+    ("lic", "double", "HighLICContrastEnhancementFactor", "0.0", ("0.0", "1.0"),
+     "share of the LIC's range trimmed from its top before the stretch"),
+    ("lic", "double", "LowColorContrastEnhancementFactor", "0.0", ("0.0", "1.0"),
+     "share of the lightness's range trimmed from its bottom before the colour stretch"),
+    ("lic", "double", "HighColorContrastEnhancementFactor", "0.0", ("0.0", "1.0"),
+     "share of the lightness's range trimmed from its top before the colour stretch"),
+    ("lic", "int", "Integrator", "1", ("0", "2"), "IntegratorType: EULER 0, RK2 1, RK4 2"),
+    ("lic", "int", "Kernel", "0", ("0", "3"), "KernelType: BOX 0, HANN 1, ANIMATED 2, ORIENTED 3"),
+    ("lic", "double", "AnimationPhase", "0.0", None,
+     "the ANIMATED kernel's phase, taken modulo 1"),
+    ("lic", "int", "ColorMode", "0", ("0", "2"), "ColorModeType: BLEND 0, MULTIPLY 1, LIGHTNESS 2"),
+    ("lic", "double", "LICIntensity", "0.8", ("0.0", "1.0"),
+     "weight of the LIC against the surface colour (BLEND, LIGHTNESS)"),
+    ("lic", "double", "MapModeBias", "0.0", ("-1.0", "1.0"),
+     "MULTIPLY: added to the LIC before it scales the colour"),
+    ("lic", "int", "AntiAlias", "0", None,
+     "smoothing passes over the LIC (more than 16: 16, with a warning)"),
+    ("lic", "int", "NoiseGeneratorSeed", "1", None, "seed of the screen-anchored white noise"),
+    ("lic", "bool", "GenerateNoiseTexture", "false", None,
+     "the built-in's generated noise (the settings below) instead of the white noise"),
+    ("lic", "int", "NoiseType", "1", None, "generated noise: 0 uniform, 1 Gaussian, 2 Perlin"),
+    ("lic", "int", "NoiseTextureSize", "128", None,
+     "generated noise: the pattern's period in pixels (2..4096 at render time)"),
+    ("lic", "int", "NoiseGrainSize", "2", None, "generated noise: pixels per grain"),
+    ("lic", "double", "MinNoiseValue", "0.0", None, "generated noise: the lowest value"),
+    ("lic", "double", "MaxNoiseValue", "0.8", None, "generated noise: the highest value"),
+    ("lic", "int", "NumberOfNoiseLevels", "1024", None,
+     "generated noise: the values between the lowest and the highest"),
+    ("lic", "double", "ImpulseNoiseProbability", "1.0", None,
+     "generated noise: the probability that a grain takes a value"),
+    ("lic", "double", "ImpulseNoiseBackgroundValue", "0.0", None,
+     "generated noise: the value of the grains without one"),
+    ("lic", "bool", "MaskOnSurface", "true", None,
+     "mask by the vector's screen part along the surface (off: the vector)"),
+    ("lic", "double", "MaskThreshold", "0.0", None,
+     "pixels whose compared value is at most this get no LIC"),
+    ("lic", "double", "MaskColorRed", "0.5", None, "the mask colour's red"),
+    ("lic", "double", "MaskColorGreen", "0.5", None, "the mask colour's green"),
+    ("lic", "double", "MaskColorBlue", "0.5", None, "the mask colour's blue"),
+    ("lic", "double", "MaskIntensity", "0.0", None, "weight of the mask colour on masked pixels"),
+    ("lic", "int", "Masking", "0", ("0", "1"),
+     "what MaskThreshold is compared with: 0 the vectors, 1 the array MaskArrayName"),
+    ("lic", "bool", "RobustContrast", "false", None,
+     "ours: the first pass always stretched, every stretch over the 0.5%..99.5% range"),
+    ("pass", "bool", "InteractiveRender", "false", None,
+     "this frame is an interactive (LOD) one (the caller's, alike on every rank)"),
+    ("pass", "bool", "UseLICForLOD", "false", None,
+     "the built-in's control: on turns INTERACTIVE_PLAIN into the still LIC"),
+    ("pass", "int", "InteractiveLIC", "1", ("0", "2"),
+     "InteractiveLICMode: INTERACTIVE_STILL 0, _PLAIN 1, _PROGRESSIVE 2"),
+    ("pass", "double", "InteractiveBudget", "0.3", ("0.05", "1.0"),
+     "PROGRESSIVE: the interactive frame's time as a share of the last still frame's"),
+    ("pass", "bool", "MeasureStageTimes", "false", None,
+     "every stage ends with glFinish(), so that its time is its own work"),
+    ("parallel", "int", "LoadBalancing", "2", ("0", "2"),
+     "LoadBalancingType: STATIC_STRIPES 0, TIME_BASED 1, PIXEL_COUNTING 2"),
+    ("parallel", "double", "BufferZoneScale", "1.0", ("0.0", "16.0"),
+     "scale of the rows each rank projects beyond its stripe (0 shows the seams)"),
+    ("parallel", "int", "MinimumStripeHeight", "8", ("1", "4096"), "smallest stripe, in rows"),
+    ("parallel", "int", "PixelCountFactor", "8", ("1", "64"),
+     "pixel counting renders the coverage at 1/factor per dimension"),
+    ("parallel", "bool", "BrickedVectorField", "false", None,
+     "each rank holds a brick of the vector volume (sort-last exchange of the field)"),
+    ("parallel", "bool", "DistributedSurfaces", "false", None,
+     "each rank holds its own pieces of the surfaces (sort-last exchange of the field)"),
+    ("parallel-own", "bool", "StripeCompositing", "true", None,
+     "off: every rank renders the whole view of what it holds (no stripes)"),
+    ("parallel-own", "double", "TimeBalanceDamping", "0.75", ("0.05", "1.0"),
+     "time-based balancing: weight of the last frame in the learned per-row cost"),
+    ("parallel-own", "bool", "CompressStripes", "true", None,
+     "send only covered pixels, LZ4-compressed and checksummed"),
+    ("parallel-own", "int", "SleepWhileWaiting", "-1", ("-1", "1"),
+     "nap instead of spinning before collectives: 1 on, 0 off, -1 on oversubscribed hosts"),
+    ("parallel-own", "bool", "OtherPropsOnEveryRank", "false", None,
+     "the other props are drawn on every rank (not only the root)"),
+]
 
 # (xml type, name, command, default, domain, label, documentation); names shared with the
 # built-in Surface LIC representation are linked to its properties (same value, same Python name).
@@ -306,16 +410,6 @@ def write_or_check(path, text, check):
     return True
 
 
-def core_table(here, macro):
-    """The rows X(type, Name, rest) of the X-macro list `macro` of psl_frame_settings.h (its code,
-    not its comments): [(type, name, [values])]."""
-    import re
-    text = open(os.path.join(here, "..", "RenderPasses", "Core", "psl_frame_settings.h")).read()
-    block = re.search(r"#define %s\(X\)(.*?)\n\n" % macro, text, re.S).group(1)
-    rows = re.findall(r"^  X\(([\w ]+), (\w+), (.*)\)\s*\\?$", block, re.M)
-    return [(t, n, [v.strip() for v in rest.split(",")]) for t, n, rest in rows]
-
-
 def number(text):
     """A C++ literal of the tables as a number: true/false, 1u, 1e4, 1 << 20."""
     text = text.strip().rstrip("uU")
@@ -329,25 +423,75 @@ def number(text):
 
 
 # The settings of vtkPSLParallelSettings (the pass's GetParallelSettings()) rather than the pass's.
-PARALLEL = {"LoadBalancing", "BufferZoneScale", "PixelCountFactor", "MinimumStripeHeight",
-            "TimeBalanceDamping"}
+PARALLEL = {n for lst, _, n, _, _, _ in CORE if lst.startswith("parallel")}
 
 
 def pass_defaults(here):
-    """The render pass's defaults: PSL_LIC_SETTINGS and PSL_PARALLEL_FRAME_SETTINGS (the
-    parallel settings object's), X(type, Name, default)."""
-    rows = core_table(here, "PSL_LIC_SETTINGS") + core_table(here, "PSL_PARALLEL_FRAME_SETTINGS")
-    return {n: number(v[0]) for _, n, v in rows}
+    """The render pass's (and its parallel settings') defaults, from CORE."""
+    return {n: number(d) for _, _, n, d, _, _ in CORE}
 
 
 def pass_ranges(here):
-    """The ranges the pass clamps its settings to: PSL_SETTING_RANGES, X(type, Name, min, max)."""
-    rows = core_table(here, "PSL_SETTING_RANGES") + core_table(here, "PSL_LOCAL_SETTING_RANGES")
-    return {n: (number(v[0]), number(v[1])) for _, n, v in rows}
+    """The ranges the pass and its parallel settings clamp their settings to, from CORE."""
+    return {n: (number(r[0]), number(r[1])) for _, _, n, _, r, _ in CORE if r}
+
+
+def core_header():
+    """RenderPasses/Core/psl_settings_table.h: CORE as the X-macro lists of the C++ side."""
+    def macro(name, rows, doc):
+        return "/// %s\n#define %s(X) \\\n%s\n" % (doc, name, " \\\n".join(rows))
+    lists = {lst: ["  X(%s, %s, %s)" % (t, n, d) for l, t, n, d, _, _ in CORE if l == lst]
+             for lst in ("lic", "parallel", "pass", "parallel-own")}
+    shared = ("lic", "parallel")
+    ranges = {key: ["  X(%s, %s, %s, %s)" % (t, n, r[0], r[1]) for l, t, n, _, r, _ in CORE
+                    if r and (l in shared) == (key == "shared")] for key in ("shared", "own")}
+    parts = [
+        ("PSL_LIC_SETTINGS", lists["lic"],
+         "X(type, Name, default): the LIC's settings (vtkParallelSurfaceLICPass), shared"),
+        ("PSL_PARALLEL_FRAME_SETTINGS", lists["parallel"],
+         "X(type, Name, default): the parallel frame's (vtkPSLParallelSettings), shared"),
+        ("PSL_PASS_OWN_SETTINGS", lists["pass"],
+         "X(type, Name, default): vtkParallelSurfaceLICPass's own (not shared)"),
+        ("PSL_PARALLEL_OWN_SETTINGS", lists["parallel-own"],
+         "X(type, Name, default): vtkPSLParallelSettings' own (not shared)"),
+        ("PSL_SETTING_RANGES", ranges["shared"],
+         "X(type, Name, min, max): the ranges of the shared settings (clamped on Set)"),
+        ("PSL_LOCAL_SETTING_RANGES", ranges["own"],
+         "X(type, Name, min, max): the ranges of the classes' own settings"),
+    ]
+    return ("// SPDX-License-Identifier: BSD-3-Clause\n"
+            "// Generated by Plugin/make_representation_xml.py from its settings table (CORE):\n"
+            "// edit that, not this. Read by psl_frame_settings.h.\n"
+            "#ifndef psl_settings_table_h\n#define psl_settings_table_h\n\n"
+            "// clang-format off\n"
+            + "\n".join(macro(*p) for p in parts)
+            + "// clang-format on\n\n#endif\n")
+
+
+def settings_doc():
+    """The table of docs/pass-api.md (between its two markers): CORE with its docs."""
+    owner = {"lic": "pass", "pass": "pass (own)", "parallel": "parallel settings",
+             "parallel-own": "parallel settings (own)"}
+    rows = ["| setting | of | type | default | range | what it does |", "|---|---|---|---|---|---|"]
+    for lst, t, n, d, r, doc in CORE:
+        rng = "%s .. %s" % r if r else ""
+        rows.append("| `%s` | %s | %s | %s | %s | %s |" % (n, owner[lst], t, d, rng, doc))
+    return "\n".join(rows) + "\n"
+
+
+DOC_BEGIN = "<!-- the settings table: generated by Plugin/make_representation_xml.py (CORE) -->\n"
+DOC_END = "<!-- end of the generated table -->\n"
+
+
+def with_settings_doc(path):
+    """docs/pass-api.md with the generated table between its markers."""
+    text = open(path).read()
+    a, b = text.index(DOC_BEGIN) + len(DOC_BEGIN), text.index(DOC_END)
+    return text[:a] + settings_doc() + text[b:]
 
 
 def ranges_agree(here):
-    """The one table of ranges (PSL_SETTING_RANGES) against the other places that state a range:
+    """CORE's ranges against the other places that state a range:
     every pass default lies in its range; a representation member handed to a pass setting clamps
     to that setting's range; a ParaView property's range or enumeration domain for such a member
     is that range (or, for an enumeration, inside it)."""
@@ -382,7 +526,7 @@ def ranges_agree(here):
 
 def defaults_agree(here):
     """Each property's default is the same in the XML table, in the representation's member and
-    in the pass (psl_frame_settings.h) where the representation hands it to a pass setting."""
+    in the pass (CORE) where the representation hands it to a pass setting."""
     passes = pass_defaults(here)
     ok = True
     for kind, name, cmd, default, *_ in PROPS:
@@ -462,6 +606,10 @@ def main():
     xml += "  </ProxyGroup>\n</ServerManagerConfiguration>\n"
     here = os.path.dirname(os.path.abspath(__file__))
     ok = write_or_check(os.path.join(here, "Representation.xml"), xml, check)
+    ok = write_or_check(os.path.join(here, "..", "RenderPasses", "Core", "psl_settings_table.h"),
+                        core_header(), check) and ok
+    doc = os.path.join(here, "..", "docs", "pass-api.md")
+    ok = write_or_check(doc, with_settings_doc(doc), check) and ok
     ok = write_or_check(os.path.join(here, "Representation", "vtkPSLRepresentationSettings.h"),
                         settings_header(), check) and ok
     sys.exit(0 if ok else 1)

@@ -24,6 +24,10 @@ vtkStandardNewMacro(vtkPSLParallelSettings);
 vtkPSLParallelSettings::vtkPSLParallelSettings()
   : Internals(new vtkInternals)
 {
+  // the own settings' defaults, from the table (psl_settings_table.h)
+#define PSL_OWN_DEFAULT(type, name, value) this->name = value;
+  PSL_PARALLEL_OWN_SETTINGS(PSL_OWN_DEFAULT)
+#undef PSL_OWN_DEFAULT
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 

@@ -157,11 +157,12 @@ protected:
   ~vtkPSLParallelSettings() override;
 
   vtkMultiProcessController* Controller = nullptr;
-  bool StripeCompositing = true;
-  double TimeBalanceDamping = 0.75;
-  bool CompressStripes = true;
-  int SleepWhileWaiting = -1;
-  bool OtherPropsOnEveryRank = false;
+  // (their defaults: the settings table, docs/pass-api.md)
+  bool StripeCompositing;
+  double TimeBalanceDamping;
+  bool CompressStripes;
+  int SleepWhileWaiting;
+  bool OtherPropsOnEveryRank;
 
 private:
   vtkPSLParallelSettings(const vtkPSLParallelSettings&) = delete;

@@ -145,7 +145,12 @@ vtkStandardNewMacro(vtkParallelSurfaceLICPass);
 vtkParallelSurfaceLICPass::vtkParallelSurfaceLICPass()
   : Internals(new vtkInternals)
   , Steps(new vtkFrameSteps(this))
-{}
+{
+  // the pass's own settings' defaults, from the table (psl_settings_table.h)
+#define PSL_OWN_DEFAULT(type, name, value) this->name = value;
+  PSL_PASS_OWN_SETTINGS(PSL_OWN_DEFAULT)
+#undef PSL_OWN_DEFAULT
+}
 
 //------------------------------------------------------------------------------
 vtkParallelSurfaceLICPass::~vtkParallelSurfaceLICPass()

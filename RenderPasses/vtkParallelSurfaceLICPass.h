@@ -318,11 +318,12 @@ protected:
   vtkParallelSurfaceLICPass();
   ~vtkParallelSurfaceLICPass() override;
 
-  bool InteractiveRender = false;
-  bool UseLICForLOD = false;
-  int InteractiveLIC = INTERACTIVE_PLAIN;
-  double InteractiveBudget = 0.3;
-  bool MeasureStageTimes = false;
+  // (their defaults: the settings table, docs/pass-api.md)
+  bool InteractiveRender;
+  bool UseLICForLOD;
+  int InteractiveLIC;
+  double InteractiveBudget;
+  bool MeasureStageTimes;
   vtkRenderPass* DelegatePass = nullptr;
   vtkImageData* VectorVolume = nullptr;
   std::string VectorArrayName;

@@ -2,114 +2,35 @@
 /**
  * The LIC settings that every rank of a parallel frame must share: one list, one serialisation.
  *
- * PSL_FRAME_SETTINGS(X) expands X(type, Name, default) once per setting. The names are the render
- * pass's property names (vtkParallelSurfaceLICPass::Set<Name>): the pass keeps its values in one
- * FrameSettings (its setters and getters read and write it), so the defaults here are the pass's
- * defaults, and the root's settings travel to the other ranks as FrameSettings::Count doubles
- * (Write / Read) in the frame's first broadcast. Adding a setting here adds it to the struct,
- * the pass's storage and PrintSelf, the broadcast and the comparison; the pass's header declares
- * its documented setter. Plugin/make_representation_xml.py --check compares the ParaView
- * properties' and the representation's defaults with the defaults here (and their ranges with
- * PSL_SETTING_RANGES below).
+ * The lists come from the plugin's one settings table (Plugin/make_representation_xml.py, CORE),
+ * written to psl_settings_table.h: PSL_LIC_SETTINGS(X) and PSL_PARALLEL_FRAME_SETTINGS(X) expand
+ * X(type, Name, default) once per shared setting, PSL_SETTING_RANGES(X) and
+ * PSL_LOCAL_SETTING_RANGES(X) X(type, Name, min, max) once per clamped setting. The names are the
+ * render pass's and vtkPSLParallelSettings' property names (Set<Name>): they keep their values in
+ * one FrameSettings (their generated setters clamp with setting::Clamp and read and write it), so
+ * the defaults there are theirs, and the root's settings travel to the other ranks as
+ * FrameSettings::Count doubles (Write / Read) in the frame's first broadcast. Adding a setting to
+ * the table adds it to the struct, the classes' storage and PrintSelf, the broadcast and the
+ * comparison; the class's header declares its documented setter. The same table's ParaView
+ * properties are checked against it (defaults and ranges).
  *
- * Enumerations are stored as int: EnhanceContrast 0 is ENHANCE_CONTRAST_OFF (VTK's values: 1
- * LIC, 3 colour, 4 both), LoadBalancing 2 PIXEL_COUNTING, Integrator 1 RK2, Kernel 0 BOX
- * (2 ANIMATED, 3 ORIENTED), ColorMode 0 BLEND.
+ * Enumerations are stored as int, with VTK's values where VTK has the setting (the table lists
+ * them).
  */
 #ifndef psl_frame_settings_h
 #define psl_frame_settings_h
 
+#include "psl_settings_table.h" // the lists, generated
+
 #include <string>
 #include <vector>
-
-#define PSL_LIC_SETTINGS(X)                                                                        \
-  X(int, NumberOfSteps, 40)                                                                        \
-  X(double, StepSize, 0.25)                                                                        \
-  X(bool, EnhancedLIC, true)                                                                       \
-  X(int, EnhanceContrast, 0)                                                                       \
-  X(bool, NormalizeVectors, true)                                                                  \
-  X(double, MaxVectorMagnitude, 1e4)                                                               \
-  X(double, LowLICContrastEnhancementFactor, 0.0)                                                  \
-  X(double, HighLICContrastEnhancementFactor, 0.0)                                                 \
-  X(double, LowColorContrastEnhancementFactor, 0.0)                                                \
-  X(double, HighColorContrastEnhancementFactor, 0.0)                                               \
-  X(int, Integrator, 1)                                                                            \
-  X(int, Kernel, 0)                                                                                \
-  X(double, AnimationPhase, 0.0)                                                                   \
-  X(int, ColorMode, 0)                                                                             \
-  X(double, LICIntensity, 0.8)                                                                     \
-  X(double, MapModeBias, 0.0)                                                                      \
-  X(int, AntiAlias, 0)                                                                             \
-  X(int, NoiseGeneratorSeed, 1)                                                                    \
-  X(bool, GenerateNoiseTexture, false)                                                             \
-  X(int, NoiseType, 1)                                                                             \
-  X(int, NoiseTextureSize, 128)                                                                    \
-  X(int, NoiseGrainSize, 2)                                                                        \
-  X(double, MinNoiseValue, 0.0)                                                                    \
-  X(double, MaxNoiseValue, 0.8)                                                                    \
-  X(int, NumberOfNoiseLevels, 1024)                                                                \
-  X(double, ImpulseNoiseProbability, 1.0)                                                          \
-  X(double, ImpulseNoiseBackgroundValue, 0.0)                                                      \
-  X(bool, MaskOnSurface, true)                                                                     \
-  X(double, MaskThreshold, 0.0)                                                                    \
-  X(double, MaskColorRed, 0.5)                                                                     \
-  X(double, MaskColorGreen, 0.5)                                                                   \
-  X(double, MaskColorBlue, 0.5)                                                                    \
-  X(double, MaskIntensity, 0.0)                                                                    \
-  X(int, Masking, 0)                                                                               \
-  X(bool, RobustContrast, false)
-
-/// The parallel frame's shared settings (vtkPSLParallelSettings::Set<Name>).
-#define PSL_PARALLEL_FRAME_SETTINGS(X)                                                             \
-  X(int, LoadBalancing, 2)                                                                         \
-  X(double, BufferZoneScale, 1.0)                                                                  \
-  X(int, MinimumStripeHeight, 8)                                                                   \
-  X(int, PixelCountFactor, 8)                                                                      \
-  X(bool, BrickedVectorField, false)                                                               \
-  X(bool, DistributedSurfaces, false)
 
 /// Every shared setting: the LIC's and the parallel frame's.
 #define PSL_FRAME_SETTINGS(X) PSL_LIC_SETTINGS(X) PSL_PARALLEL_FRAME_SETTINGS(X)
 
-/**
- * PSL_SETTING_RANGES(X) expands X(type, Name, min, max) once per shared setting that the render
- * pass or vtkPSLParallelSettings clamps on Set<Name> (PSL_LOCAL_SETTING_RANGES: the ranges of
- * their settings that are not shared): one table of the ranges, which the setters read
- * (psl::setting::Clamp, psl::range) and
- * Plugin/make_representation_xml.py --check compares with the ParaView properties' domains and
- * the representation's clamps. Enumerations give their values' range (Integrator 0..2 EULER..RK4,
- * Kernel 0..3 BOX..ORIENTED, EnhanceContrast 0..4 VTK's OFF..BOTH, ColorMode 0..2, LoadBalancing
- * 0..2, InteractiveLIC 0..2).
- */
-#define PSL_SETTING_RANGES(X)                                                                      \
-  X(int, NumberOfSteps, 0, 1000)                                                                   \
-  X(int, Integrator, 0, 2)                                                                         \
-  X(int, Kernel, 0, 3)                                                                             \
-  X(int, EnhanceContrast, 0, 4)                                                                    \
-  X(double, LowLICContrastEnhancementFactor, 0.0, 1.0)                                             \
-  X(double, HighLICContrastEnhancementFactor, 0.0, 1.0)                                            \
-  X(double, LowColorContrastEnhancementFactor, 0.0, 1.0)                                           \
-  X(double, HighColorContrastEnhancementFactor, 0.0, 1.0)                                          \
-  X(int, ColorMode, 0, 2)                                                                          \
-  X(double, LICIntensity, 0.0, 1.0)                                                                \
-  X(double, MapModeBias, -1.0, 1.0)                                                                \
-  X(int, LoadBalancing, 0, 2)                                                                      \
-  X(double, BufferZoneScale, 0.0, 16.0)                                                            \
-  X(int, MinimumStripeHeight, 1, 4096)                                                             \
-  X(int, PixelCountFactor, 1, 64)                                                                  \
-  X(int, Masking, 0, 1)
-
-/// The ranges of the settings that are not shared with the other ranks (the pass's and
-/// vtkPSLParallelSettings' own).
-#define PSL_LOCAL_SETTING_RANGES(X)                                                                \
-  X(double, TimeBalanceDamping, 0.05, 1.0)                                                         \
-  X(int, InteractiveLIC, 0, 2)                                                                     \
-  X(double, InteractiveBudget, 0.05, 1.0)                                                          \
-  X(int, SleepWhileWaiting, -1, 1)
-
 namespace psl {
 
-/// The ranges of PSL_SETTING_RANGES: range::<Name>Min and range::<Name>Max.
+/// The ranges of PSL_SETTING_RANGES and PSL_LOCAL_SETTING_RANGES: range::<Name>Min and Max.
 namespace range {
 #define PSL_SETTING_RANGE_CONSTANTS(type, name, lo, hi)                                            \
   constexpr type name##Min = lo;                                                                   \
