@@ -107,14 +107,11 @@ public:
   bool GatherStripes(int width, int height, int rowBegin, int rowEnd, const unsigned char* rgba,
     const float* depth, psl::RankReport& report);
 
-  ///@{
   /**
    * Sleep between checks while waiting for the other ranks before a collective (instead of MPI's
    * busy wait). Set per frame by the pass. Default off.
    */
   vtkSetMacro(SleepWhileWaiting, bool);
-  vtkGetMacro(SleepWhileWaiting, bool);
-  ///@}
 
   /// Stripe load balancing (the values of vtkParallelSurfaceLICPass::LoadBalancing).
   enum Balancing
@@ -280,15 +277,13 @@ public:
    * Traffic of the last GatherStripes(): bytes this rank sent (message size, 0 on the root and
    * with one process), the bytes its stripe would take raw (8 per pixel), the time spent encoding
    * (this rank; wall and process CPU time; also appended to the report as cpu.encode and
-   * wall.encode) and decoding and placing (root), in seconds. On the root, per rank: bytes received
-   * from that rank.
+   * wall.encode), in seconds. The root's decoding time is in its statistics (GetRankStats(),
+   * stage "decode").
    */
   vtkGetMacro(LastBytesSent, double);
   vtkGetMacro(LastRawBytes, double);
   vtkGetMacro(LastEncodeTime, double);
   vtkGetMacro(LastEncodeCPUTime, double);
-  vtkGetMacro(LastDecodeTime, double);
-  vtkGetMacro(LastDecodeCPUTime, double);
   ///@}
 
   ///@{
