@@ -426,12 +426,12 @@ def number(text):
 PARALLEL = {n for lst, _, n, _, _, _ in CORE if lst.startswith("parallel")}
 
 
-def pass_defaults(here):
+def pass_defaults():
     """The render pass's (and its parallel settings') defaults, from CORE."""
     return {n: number(d) for _, _, n, d, _, _ in CORE}
 
 
-def pass_ranges(here):
+def pass_ranges():
     """The ranges the pass and its parallel settings clamp their settings to, from CORE."""
     return {n: (number(r[0]), number(r[1])) for _, _, n, _, r, _ in CORE if r}
 
@@ -490,12 +490,12 @@ def with_settings_doc(path):
     return text[:a] + settings_doc() + text[b:]
 
 
-def ranges_agree(here):
+def ranges_agree():
     """CORE's ranges against the other places that state a range:
     every pass default lies in its range; a representation member handed to a pass setting clamps
     to that setting's range; a ParaView property's range or enumeration domain for such a member
     is that range (or, for an enumeration, inside it)."""
-    defaults, ranges = pass_defaults(here), pass_ranges(here)
+    defaults, ranges = pass_defaults(), pass_ranges()
     ok = True
     for name, (lo, hi) in ranges.items():
         if name in defaults and not lo <= defaults[name] <= hi:
@@ -524,10 +524,10 @@ def ranges_agree(here):
     return ok
 
 
-def defaults_agree(here):
+def defaults_agree():
     """Each property's default is the same in the XML table, in the representation's member and
     in the pass (CORE) where the representation hands it to a pass setting."""
-    passes = pass_defaults(here)
+    passes = pass_defaults()
     ok = True
     for kind, name, cmd, default, *_ in PROPS:
         cxx = CXX.get(name)
@@ -547,8 +547,7 @@ def defaults_agree(here):
 
 def main():
     check = "--check" in sys.argv[1:]
-    here = os.path.dirname(os.path.abspath(__file__))
-    if not (defaults_agree(here) & ranges_agree(here)):
+    if not (defaults_agree() & ranges_agree()):
         sys.exit(1)
     vectors = '''      <StringVectorProperty name="SelectInputVectors" label="Vectors" command="SelectInputVectors"
         number_of_elements="5" element_types="0 0 0 0 2">
