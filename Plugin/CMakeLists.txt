@@ -13,4 +13,10 @@ paraview_add_plugin(ParallelSurfaceLIC
   SERVER_MANAGER_XML
     Sources.xml
     Representation.xml
+  # on several pvbatch/Catalyst ranks, ParaView's per-rank X display test can deadlock the first
+  # render: the plugin skips it there (vtkPSLPluginStartup.h)
+  INITIALIZERS
+    vtkPSLPluginStartup::SkipXDisplayTestInParallelBatch
+  EXTRA_INCLUDES
+    vtkPSLPluginStartup.h
   XML_DOCUMENTATION OFF)

@@ -402,16 +402,19 @@ if (PSL_PVBATCH)
       FIXTURES_SETUP psl_det3 FIXTURES_REQUIRED psl_det1 ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=200")
     set_tests_properties(psl.pv.pvbatch.determinism.np3b PROPERTIES
       FIXTURES_REQUIRED "psl_det1;psl_det3" ENVIRONMENT "PSL_ATTEMPT_TIMEOUT=200")
-    # the rank launcher keeps ParaView's first-render deadlock away: with rank 1's first X
-    # connection refused (a test-only LD_PRELOAD shim), 2-rank runs through it must stop at the
-    # refused connection instead of deadlocking (scripts/repro-paraview-hang shows the deadlock)
+    # ParaView's first-render deadlock kept away: with rank 1's X display test refused (a
+    # test-only LD_PRELOAD shim), 2-rank runs through the tests' launcher (ParaView alone) and,
+    # without the launcher's option, with our plugin loaded must render (Repro/refused_x.sh;
+    # scripts/repro-paraview-hang shows the deadlock without either)
     add_library(psl_refuse_first_xopen MODULE Repro/refuse_first_xopen.c)
     target_link_libraries(psl_refuse_first_xopen PRIVATE ${CMAKE_DL_LIBS})
-    add_test(NAME psl.pv.launcher.refused_x.np2
-      COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Repro/launcher_refused_x.sh"
-      "$<TARGET_FILE:psl_refuse_first_xopen>" "${PSL_PVBATCH}" "${psl_test_output}/launcher_refused_x"
-      ${PSL_MPIEXEC_LAUNCH})
-    set_tests_properties(psl.pv.launcher.refused_x.np2 PROPERTIES TIMEOUT 300)
+    foreach (psl_mode IN ITEMS launcher plugin)
+      add_test(NAME psl.pv.${psl_mode}.refused_x.np2
+        COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Repro/refused_x.sh" ${psl_mode}
+        "$<TARGET_FILE:psl_refuse_first_xopen>" "${PSL_PVBATCH}" "${psl_plugin_file}"
+        "${psl_test_output}/${psl_mode}_refused_x" ${PSL_MPIEXEC_LAUNCH})
+      set_tests_properties(psl.pv.${psl_mode}.refused_x.np2 PROPERTIES TIMEOUT 300)
+    endforeach ()
     # a long session in short (scripts/soak --paraview runs 500 frames): property changes,
     # representation switches, hide/show, resizes and time steps at 2 ranks; every frame against
     # its state's first render, malloc's live bytes within 1% and the resident size within 5%

@@ -2,5 +2,6 @@
 # drawn by the view's vtkParallelSurfaceLICPass.
 vtk_module_add_module(ParallelSurfaceLIC::Representation
   CLASSES
+    vtkPSLPluginStartup
     vtkPSLRepresentation
     vtkPSLViewPass)

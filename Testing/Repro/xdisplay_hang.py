@@ -2,10 +2,11 @@
 
     mpirun -np 2 pvbatch --symmetric xdisplay_hang.py OUTDIR
 
-Run by scripts/repro-paraview-hang with an LD_PRELOAD shim that refuses one rank's first X
-connection (its X display test). That rank then turns remote rendering off for itself alone and
-gathers the sphere to rank 0 while the others render: the first Render() never returns
-(docs/reliability.md, "The hang's cause"). Writes OUTDIR/render.ok on rank 0 when it returns.
+Run by scripts/repro-paraview-hang and Testing/Repro/refused_x.sh with an LD_PRELOAD shim that
+refuses the X connection of one rank's X display test. That rank then turns remote rendering off
+for itself alone and gathers the sphere to rank 0 while the others render: the first Render()
+never returns (docs/reliability.md, "The hang's cause"). Writes OUTDIR/render.ok on rank 0 when
+it returns.
 """
 import os
 import sys
