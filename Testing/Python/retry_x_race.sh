@@ -5,7 +5,7 @@
 # Any other failure is final: ParaView's vtkPVRenderView::Render assertion (the ranks disagree
 # about distributed rendering) is reported as "PV-ASSERT", and an attempt that runs longer than
 # PSL_ATTEMPT_TIMEOUT seconds (default 60; a run takes at most about 20) is a hang, reported as
-# "HANG" with its processes, their states and kernel wait channels and the last collectives each
+# "FAIL: ... (a hang)" with its processes, their states and kernel wait channels and the last collectives each
 # rank entered (PSL_TRACE_DIR: psl_pv_scene.start() logs the compositer's collectives there through
 # vtkLogger); its processes are killed and the test
 # fails. The verdict is the file OK (written by the test script). The last line of every test's
@@ -34,7 +34,7 @@ for attempt in 1 2 3 4 5 6 7 8; do
     waited=$((waited + 1))
   done
   if kill -0 "$pid" 2>/dev/null; then
-    echo "HANG: attempt $attempt still running after $LIMIT s; its processes:"
+    echo "FAIL: attempt $attempt still running after $LIMIT s (a hang); its processes:"
     for p in $(pgrep -f "$TAG"); do
       [ "$p" = "$$" ] && continue
       echo "== pid $p: $(tr '\0' ' ' </proc/$p/cmdline 2>/dev/null | cut -c1-160)"
